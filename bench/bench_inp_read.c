@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include "fem/fem_inp.h"
+#include "fem/reader/fem_inp.h"
 #include "util/progress.h"
 
 static int write_plate(const char *path, int n)

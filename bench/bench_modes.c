@@ -15,8 +15,8 @@
 #include <string.h>
 #include <sys/stat.h>
 #include "fem/fem_assembly.h"
-#include "fem/fem_inp.h"
-#include "fem/fem_modal.h"
+#include "fem/reader/fem_inp.h"
+#include "fem/eigensolver/fem_modal.h"
 #include "util/progress.h"
 
 #define DIR "/tmp/fehybrid_bench_modes"

@@ -7,7 +7,7 @@
  * sanity check. Usage: bench_static [NODES_PER_SIDE] (default 291: 501,126 equations). */
 #include "fem/fem_assembly.h"
 #include "fem/fem_model.h"
-#include "fem/fem_solver.h"
+#include "fem/solvers/fem_solver.h"
 #include "util/progress.h"
 #include <stdio.h>
 #include <stdlib.h>

@@ -8,7 +8,7 @@
 #define ELEM_CYLINDER_H
 #include "fem/fem_model.h"
 #include "fem/fem_assembly.h"
-#include "fem/fem_solver.h"
+#include "fem/solvers/fem_solver.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

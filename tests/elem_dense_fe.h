@@ -3,7 +3,7 @@
  * the element library alone, independent of the sparse assembly (fem_assembly.c). */
 #ifndef ELEM_DENSE_FE_H
 #define ELEM_DENSE_FE_H
-#include "fem/fem_element.h"
+#include "fem/elements/fem_element.h"
 #include <lapacke.h>
 #include <math.h>
 #include <stdio.h>

@@ -7,7 +7,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include "fem/fem_sparse.h"
+#include "fem/solvers/fem_sparse.h"
 
 static uint64_t tm_rng_ = 88172645463325252ULL;
 __attribute__((unused)) static double tm_rand(void)

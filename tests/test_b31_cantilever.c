@@ -8,7 +8,7 @@
  * axis-aligned beams also a prescribed tip displacement delta (a *BOUNDARY value): the
  * force it takes is delta / (L^3/(3EI) + L/(kappa G A)). */
 #include "testlib.h"
-#include "fem/fem_element.h"
+#include "fem/elements/fem_element.h"
 #include "fem/fem_model.h"
 #include "fem/fem_static.h"
 #include <string.h>

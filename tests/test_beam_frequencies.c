@@ -7,8 +7,8 @@
  * (Timoshenko 1921; e.g. Han, Benaroya & Wei, J. Sound Vib. 225 (1999) 935, eq. for the
  * hinged-hinged beam), the lower root for each n. First five within 0.5 %. */
 #include "fem/fem_assembly.h"
-#include "fem/fem_inp.h"
-#include "fem/fem_modal.h"
+#include "fem/reader/fem_inp.h"
+#include "fem/eigensolver/fem_modal.h"
 #include "modes_testinp.h"
 #include "testlib.h"
 

@@ -4,7 +4,7 @@
  * sections with unequal walls or flanges, a numerical integration of the area and second
  * moments over a fine raster of the cross-section drawn here. Bad dimensions are errors. */
 #include "testlib.h"
-#include "fem/fem_element.h"
+#include "fem/elements/fem_element.h"
 
 static const double PI = 3.14159265358979323846, NU = 0.3;
 

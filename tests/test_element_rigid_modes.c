@@ -4,7 +4,7 @@
  * definite with the right total mass. Oracle: dense LAPACK eigenvalues, the rigid
  * motions built by hand, and rho t A / rho A L. */
 #include "testlib.h"
-#include "fem/fem_element.h"
+#include "fem/elements/fem_element.h"
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>

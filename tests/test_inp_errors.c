@@ -2,7 +2,7 @@
  * message that names the right file:line and says what was wrong. Each case is a small
  * deck whose offending line is known by construction. */
 #include "testlib.h"
-#include "fem/fem_inp.h"
+#include "fem/reader/fem_inp.h"
 #include <string.h>
 
 #define HEAD "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n"          /* lines 1-4 */

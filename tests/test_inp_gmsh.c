@@ -4,7 +4,7 @@
  * ELSETs still give node sets. The mesh is generated here, in $TESTS_OUT, from the
  * shipped plate.geo; the expected counts follow from its 8 x 4 transfinite grid. */
 #include "testlib.h"
-#include "fem/fem_inp.h"
+#include "fem/reader/fem_inp.h"
 #include <stdlib.h>
 #include <string.h>
 

@@ -4,7 +4,7 @@
  * the expected values below are read off that file by hand. Smaller decks check one
  * feature each. */
 #include "testlib.h"
-#include "fem/fem_inp.h"
+#include "fem/reader/fem_inp.h"
 #include <stdlib.h>
 #include <string.h>
 

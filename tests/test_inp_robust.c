@@ -4,7 +4,7 @@
  * FH_EXIT_BADINPUT and a message that begins "FILE:LINE:". (Run under SAN=1 this also
  * proves the paths are free of memory errors.) */
 #include "testlib.h"
-#include "fem/fem_inp.h"
+#include "fem/reader/fem_inp.h"
 #include <ctype.h>
 #include <stdlib.h>
 #include <string.h>

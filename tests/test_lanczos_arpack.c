@@ -4,8 +4,8 @@
  * dense solve in a test), with every check of fem_modes passing. ARPACK's operator uses a
  * CHOLMOD factorisation of K - sigma M through fem_solver.h. */
 #include <stdio.h>
-#include "fem/fem_modes.h"
-#include "fem/fem_solver.h"
+#include "fem/eigensolver/fem_modes.h"
+#include "fem/solvers/fem_solver.h"
 #include "lanczos_testmodels.h"
 #include "testlib.h"
 #include "util/progress.h"

@@ -7,9 +7,9 @@
 #include <lapacke.h>
 #include <stdio.h>
 #include "fem/fem_assembly.h"
-#include "fem/fem_inp.h"
-#include "fem/fem_lanczos.h"
-#include "fem/fem_modes.h"
+#include "fem/reader/fem_inp.h"
+#include "fem/eigensolver/fem_lanczos.h"
+#include "fem/eigensolver/fem_modes.h"
 #include "lanczos_testmodels.h"
 #include "modes_testinp.h"
 #include "testlib.h"

@@ -4,7 +4,7 @@
  * hinge in the middle. A slender but properly clamped beam must not be taken for a
  * mechanism. */
 #include "testlib.h"
-#include "fem/fem_element.h"
+#include "fem/elements/fem_element.h"
 #include "fem/fem_model.h"
 #include "fem/fem_static.h"
 #include <string.h>

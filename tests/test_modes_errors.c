@@ -6,8 +6,8 @@
  * checked by tests/test_modes_cli.sh. */
 #include <string.h>
 #include "fem/fem_assembly.h"
-#include "fem/fem_inp.h"
-#include "fem/fem_modal.h"
+#include "fem/reader/fem_inp.h"
+#include "fem/eigensolver/fem_modal.h"
 #include "lanczos_testmodels.h"
 #include "testlib.h"
 

@@ -12,8 +12,8 @@
  * bilinear element's stiffening. A free-free plate: exactly six rigid modes below 1e-3 Hz, the seventh
  * well above. */
 #include "fem/fem_assembly.h"
-#include "fem/fem_inp.h"
-#include "fem/fem_modal.h"
+#include "fem/reader/fem_inp.h"
+#include "fem/eigensolver/fem_modal.h"
 #include "modes_testinp.h"
 #include "testlib.h"
 

@@ -8,8 +8,8 @@
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
-#include "fem/fem_inertia.h"
-#include "fem/fem_solver.h"
+#include "fem/solvers/fem_inertia.h"
+#include "fem/solvers/fem_solver.h"
 #include "testlib.h"
 
 static unsigned long rng = 12345;

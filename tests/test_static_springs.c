@@ -6,7 +6,7 @@
  * carries the total mass worked out by hand, with K giving that motion no force. */
 #include "testlib.h"
 #include "fem/fem_assembly.h"
-#include "fem/fem_element.h"
+#include "fem/elements/fem_element.h"
 #include "fem/fem_model.h"
 #include "fem/fem_static.h"
 #include <stdlib.h>

@@ -14,7 +14,7 @@
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "cli/modes_output.h"
-#include "fem/fem_inp.h"
+#include "fem/reader/fem_inp.h"
 #include "pipeline/case_model.h"
 #include "util/json.h"
 #include "util/outfile.h"

@@ -10,7 +10,7 @@
 #include <ctype.h>
 #include "cli/commands.h"
 #include "cli/cli_util.h"
-#include "fem/fem_inp.h"
+#include "fem/reader/fem_inp.h"
 #include "fem/fem_reduce.h"
 #include "util/json.h"
 #include "util/outfile.h"

@@ -6,7 +6,7 @@
  * folder). --json prints only the JSON document on stdout; warnings go to stderr. */
 #include "cli/cli_util.h"
 #include "cli/commands.h"
-#include "fem/fem_inp.h"
+#include "fem/reader/fem_inp.h"
 #include "fem/fem_static.h"
 #include "fem/fem_vtu.h"
 #include "util/json.h"

@@ -6,7 +6,7 @@
 #define FH_MODES_OUTPUT_H
 #include <stdio.h>
 #include "fem/fem_assembly.h"
-#include "fem/fem_modal.h"
+#include "fem/eigensolver/fem_modal.h"
 #include "util/json.h"
 
 /* What the user asked for on top of the model's own *FREQUENCY step (0/unset: keep). */

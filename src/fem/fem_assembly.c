@@ -10,7 +10,7 @@
  * one after another. */
 #include "fem/fem_assembly.h"
 #include "fem/fem_assembly_internal.h"
-#include "fem/fem_element.h"
+#include "fem/elements/fem_element.h"
 #include "util/progress.h"
 #include <math.h>
 #include <stdio.h>

@@ -8,7 +8,7 @@
 #ifndef FEM_ASSEMBLY_H
 #define FEM_ASSEMBLY_H
 #include "fem/fem_model.h"
-#include "fem/fem_sparse.h"
+#include "fem/solvers/fem_sparse.h"
 
 typedef struct fem_assembly_opts {
     int lumped_mass;        /* 0: consistent mass (default), 1: lumped */

@@ -5,7 +5,7 @@
  * r = K u - f at the fixed DOFs, also element by element so no full matrix is stored. */
 #include "fem/fem_assembly.h"
 #include "fem/fem_assembly_internal.h"
-#include "fem/fem_element.h"
+#include "fem/elements/fem_element.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -8,8 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include "fem/fem_assembly.h"
-#include "fem/fem_modes.h"
-#include "fem/fem_solver.h"
+#include "fem/eigensolver/fem_modes.h"
+#include "fem/solvers/fem_solver.h"
 
 /* Equation numbers of the set's nodes in direction dir; errors name the node. */
 static int set_equations(const fem_model *m, const fem_system *s, const fem_set *set, int dir,

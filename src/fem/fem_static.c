@@ -5,8 +5,8 @@
 #include "fem/fem_static.h"
 #include "fem/fem_assembly.h"
 #include "fem/fem_assembly_internal.h"
-#include "fem/fem_element.h"
-#include "fem/fem_solver.h"
+#include "fem/elements/fem_element.h"
+#include "fem/solvers/fem_solver.h"
 #include "util/progress.h"
 #include <math.h>
 #include <stdio.h>

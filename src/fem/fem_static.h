@@ -13,7 +13,7 @@
 #define FEM_STATIC_H
 #include "fem/fem_assembly.h"
 #include "fem/fem_model.h"
-#include "fem/fem_solver.h"
+#include "fem/solvers/fem_solver.h"
 
 /* Pivot ratio |pivot| / |K_jj| below which a column counts as a mechanism. */
 #define FEM_STATIC_MECHANISM_RATIO 1e-10

@@ -20,7 +20,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "case/case.h"
-#include "fem/fem_inp.h"
+#include "fem/reader/fem_inp.h"
 #include "lumped/lumped.h"
 
 typedef struct hang { fem_model *m; int next_elem; const char *file; } hang;

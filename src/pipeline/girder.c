@@ -2,7 +2,7 @@
 #include "pipeline/girder.h"
 #include <math.h>
 #include <stddef.h>
-#include "fem/fem_inp.h"
+#include "fem/reader/fem_inp.h"
 
 int pipeline_reduce_girder(const fh_case *c, int quiet, const fh_warn_sink *warn, fem_model **bare,
                            fem_reduce_opts *ro, fem_reduce_result *r, fh_error *err)

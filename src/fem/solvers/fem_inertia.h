@@ -4,7 +4,7 @@
  * factorisation (MUMPS' multifrontal symmetric indefinite LDL^T). */
 #ifndef FEM_INERTIA_H
 #define FEM_INERTIA_H
-#include "fem/fem_sparse.h"
+#include "fem/solvers/fem_sparse.h"
 #include "util/fh_error.h"
 
 /* *negative = number of negative eigenvalues of K - sigma*M (M may be NULL). Returns 0;

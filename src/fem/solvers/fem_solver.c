@@ -6,8 +6,8 @@
  * definite matrix; LDLT, for an indefinite K - sigma*M and its inertia, goes to MUMPS'
  * multifrontal LDL^T with pivoting (fem_solver_mumps.c): CHOLMOD's own LDL^T is
  * simplicial (slow on shells) and does not pivot (unstable on indefinite matrices). */
-#include "fem/fem_solver.h"
-#include "fem/fem_solver_mumps.h"
+#include "fem/solvers/fem_solver.h"
+#include "fem/solvers/fem_solver_mumps.h"
 #include <cholmod.h>
 #include <math.h>
 #include <stdlib.h>

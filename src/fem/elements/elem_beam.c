@@ -19,7 +19,7 @@
  * and torsional (rho (I11+I22)) linear. Lumped option: rho A L/2 for each
  * translation and rho (I11+I22) L/2 for each of the three rotations (isotropic, so the
  * matrix stays diagonal in the global frame). */
-#include "fem/fem_element.h"
+#include "fem/elements/fem_element.h"
 #include <math.h>
 #include <string.h>
 

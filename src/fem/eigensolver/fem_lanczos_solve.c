@@ -15,7 +15,7 @@
  *
  * With a shift given (opts, or fmin), the modes are the nev eigenvalues above it and the
  * factorisation is an LDL^T, whose negative pivots count the eigenvalues below it. */
-#include "fem/fem_lanczos.h"
+#include "fem/eigensolver/fem_lanczos.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

@@ -4,7 +4,7 @@
  * "Part-1-1.17") or given INSTANCE=. Anything more (several parts or instances, moved
  * instances, a set name used both in the part and in the assembly) is an error that says
  * so, never a silent merge. */
-#include "fem/fem_inp_priv.h"
+#include "fem/reader/fem_inp_priv.h"
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>

@@ -27,8 +27,8 @@
  * rotary rho t^3/12 A/12 (1 + delta_ij) for all three rotations (the drilling inertia is
  * given the same rotary value so that M is positive definite). Lumped: the row sums
  * (rho t A/3 and rho t^3/12 A/3 per node), a diagonal with rotary terms. */
-#include "fem/fem_element.h"
-#include "fem/elem_shell_util.h"
+#include "fem/elements/fem_element.h"
+#include "fem/elements/elem_shell_util.h"
 #include <math.h>
 #include <string.h>
 

@@ -1,11 +1,11 @@
 /* Generalized and effective masses of the modes (conventions in fem_modal.h), and the
  * modes of an assembled system with errors that name nodes. */
-#include "fem/fem_modal.h"
+#include "fem/eigensolver/fem_modal.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "fem/fem_lanczos.h"
+#include "fem/eigensolver/fem_lanczos.h"
 
 void fem_modal_mass_free(fem_modal_mass *mm)
 {

@@ -2,7 +2,7 @@
  * set names as items, *NSET from an ELSET). gmsh meshes are accepted: CPS3/CPS4 become
  * S3/S4 (checked against a *SHELL SECTION at the end), T3D2 edges are kept aside as
  * "ghosts" so that their element sets still give node sets, but never reach the model. */
-#include "fem/fem_inp_priv.h"
+#include "fem/reader/fem_inp_priv.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -3,8 +3,8 @@
  * (residual, M-orthonormality, and a Sturm count that nothing below was missed). */
 #ifndef FEM_MODES_H
 #define FEM_MODES_H
-#include "fem/fem_solver.h"
-#include "fem/fem_sparse.h"
+#include "fem/solvers/fem_solver.h"
+#include "fem/solvers/fem_sparse.h"
 #include "util/fh_error.h"
 
 typedef struct fem_modes_opts {

@@ -2,8 +2,8 @@
  * a last Rayleigh-Ritz on K and M themselves (so omega^2 is phi^T K phi of an exactly
  * M-orthonormalised set, not 1/theta through the shift), explicit residuals, and the
  * Sturm count of an LDL^T that proves nothing below the highest mode was missed. */
-#include "fem/fem_inertia.h"
-#include "fem/fem_lanczos.h"
+#include "fem/solvers/fem_inertia.h"
+#include "fem/eigensolver/fem_lanczos.h"
 #include <cblas.h>
 #include <lapacke.h>
 #include <math.h>

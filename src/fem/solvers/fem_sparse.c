@@ -1,5 +1,5 @@
 /* Symmetric compressed-column matrices, upper triangle stored (see fem_sparse.h). */
-#include "fem/fem_sparse.h"
+#include "fem/solvers/fem_sparse.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

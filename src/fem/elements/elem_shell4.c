@@ -39,8 +39,8 @@
  * for all three rotations (the drilling inertia, zero in the theory, is given the same
  * rotary value so that M is positive definite). Lumped: the row sums (HRZ gives the same
  * for bilinear functions), a diagonal with rotary terms. */
-#include "fem/fem_element.h"
-#include "fem/elem_shell_util.h"
+#include "fem/elements/fem_element.h"
+#include "fem/elements/elem_shell_util.h"
 #include <math.h>
 #include <string.h>
 

@@ -2,7 +2,7 @@
  * sections (*SHELL SECTION, *BEAM SECTION, *MASS, *SPRING). Material names are resolved
  * at the end of reading (Abaqus/CAE writes materials after the sections), so are beam
  * section properties, which need the material's Poisson ratio. */
-#include "fem/fem_inp_priv.h"
+#include "fem/reader/fem_inp_priv.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -2,8 +2,8 @@
  * multifrontal, with pivoting) reports the number of negative pivots, which for a
  * symmetric matrix factorised with 1x1 and 2x2 pivots is its number of negative
  * eigenvalues. */
-#include "fem/fem_inertia.h"
-#include "fem/fem_solver.h"
+#include "fem/solvers/fem_inertia.h"
+#include "fem/solvers/fem_solver.h"
 
 int fem_inertia(const fem_csc *K, const fem_csc *M, double sigma, int *negative, fh_error *err)
 {

@@ -1,5 +1,5 @@
 /* Vector and matrix helpers shared by the shell elements (see elem_shell_util.h). */
-#include "fem/elem_shell_util.h"
+#include "fem/elements/elem_shell_util.h"
 #include <math.h>
 #include <string.h>
 

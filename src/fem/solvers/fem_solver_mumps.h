@@ -3,7 +3,7 @@
  * indefinite K - sigma*M, where a factorisation without pivoting is not). */
 #ifndef FEM_SOLVER_MUMPS_H
 #define FEM_SOLVER_MUMPS_H
-#include "fem/fem_solver.h"
+#include "fem/solvers/fem_solver.h"
 
 typedef struct fem_mumps fem_mumps;
 

@@ -5,8 +5,8 @@
  * mechanism); these are not part of the agreed interface. */
 #ifndef FEM_LANCZOS_H
 #define FEM_LANCZOS_H
-#include "fem/fem_modes.h"
-#include "fem/fem_solver.h"
+#include "fem/eigensolver/fem_modes.h"
+#include "fem/solvers/fem_solver.h"
 
 /* One thick-restart Lanczos run on A = (K - sigma M)^-1 M in the M inner product.
  * Finds the nwant largest positive theta (the eigenvalues lambda = sigma + 1/theta just

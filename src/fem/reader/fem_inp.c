@@ -25,8 +25,8 @@
  *   *INCLUDE INPUT=                    relative to the including file; may hold data lines only
  *   *PART, *ASSEMBLY, *INSTANCE     one part, one instance without transform (fem_inp_part.c)
  * Output requests, *HEADING, *PREPRINT, *RESTART and thermal material data warn. */
-#include "fem/fem_inp.h"
-#include "fem/fem_inp_priv.h"
+#include "fem/reader/fem_inp.h"
+#include "fem/reader/fem_inp_priv.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,7 +1,7 @@
 /* Boundary conditions, steps and loads of the .inp reader: *BOUNDARY (numbered DOFs and
  * the named types ENCASTRE, PINNED, XSYMM...), *STEP ... *END STEP with *STATIC or
  * *FREQUENCY, *CLOAD and *DLOAD (GRAV, P). */
-#include "fem/fem_inp_priv.h"
+#include "fem/reader/fem_inp_priv.h"
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

@@ -6,7 +6,7 @@
 #ifndef FEM_MODAL_H
 #define FEM_MODAL_H
 #include "fem/fem_assembly.h"
-#include "fem/fem_modes.h"
+#include "fem/eigensolver/fem_modes.h"
 
 /* Conventions. r_d (d = x, y, z) is 1 at every free translational equation in direction d
  * and 0 elsewhere (rotations, other directions), i.e. a unit rigid translation of the free

@@ -3,7 +3,7 @@
  * parameters, comma-separated fields with their line and column, strict number parsing,
  * and the "file:line:col: message" errors every input problem must carry. */
 #define _XOPEN_SOURCE 700   /* realpath */
-#include "fem/fem_inp_priv.h"
+#include "fem/reader/fem_inp_priv.h"
 #include "util/outfile.h"
 #include <ctype.h>
 #include <errno.h>

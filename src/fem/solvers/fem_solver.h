@@ -4,7 +4,7 @@
  * and can be reused for another shift through fem_factor_refactor(). */
 #ifndef FEM_SOLVER_H
 #define FEM_SOLVER_H
-#include "fem/fem_sparse.h"
+#include "fem/solvers/fem_sparse.h"
 #include "util/fh_error.h"
 
 typedef struct fem_factor fem_factor;

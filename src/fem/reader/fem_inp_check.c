@@ -2,8 +2,8 @@
  * *STEP, sections resolved against their materials, each element given exactly one
  * section of a kind that fits its type, beam section properties computed, every element
  * covered, and the gmsh warnings (CPS read as shells, T3D2 skipped). */
-#include "fem/fem_inp_priv.h"
-#include "fem/fem_element.h"
+#include "fem/reader/fem_inp_priv.h"
+#include "fem/elements/fem_element.h"
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -12,7 +12,7 @@
  * together with the last residual vector. Ritz vectors are returned purified
  * (Ericsson-Ruhe: y + beta s_mi / theta_i v_m+1 = A y / theta without another solve),
  * which removes components along the null space of a singular M. */
-#include "fem/fem_lanczos.h"
+#include "fem/eigensolver/fem_lanczos.h"
 #include <cblas.h>
 #include <lapacke.h>
 #include <math.h>

@@ -3,7 +3,7 @@
  * keeps its own copy of the factors, so one analysis and factorisation serve any number
  * of solves. Null-pivot detection (ICNTL(24)) turns an exactly singular K - sigma*M into
  * an error. Nothing is printed: MUMPS' output streams are switched off. */
-#include "fem/fem_solver_mumps.h"
+#include "fem/solvers/fem_solver_mumps.h"
 #include <dmumps_c.h>
 #include <math.h>
 #include <stdlib.h>

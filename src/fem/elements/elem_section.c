@@ -27,7 +27,7 @@
  *   6(1+nu)(1+m^2)^2 / ((7+6nu)(1+m^2)^2 + (20+12nu) m^2) (the thin-wall limit is
  *   2(1+nu)/(4+3nu)); for BOX and I the ratio of the walls parallel to the shear (webs for
  *   shear along n2, flanges for n1) to the whole area, a common engineering estimate. */
-#include "fem/fem_element.h"
+#include "fem/elements/fem_element.h"
 #include <math.h>
 
 static int need(fem_beam_shape shape, const char *name, int ndims, int want, const double *dims,
