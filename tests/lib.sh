@@ -10,3 +10,7 @@ expect_exit() {
   if [ "$rc" -eq "$want" ] && printf '%s' "$err" | grep -Eq -- "$pat"; then pass "$name"
   else fail "$name (exit $rc, want $want; stderr: $(printf '%s' "$err" | head -c 300))"; fi
 }
+# plan N: this script runs N checks (PASS, FAIL or SKIP lines); fewer or more fails it.
+plan() { echo "PLAN: $1"; }
+# skip NAME WHY: a check that cannot run here, counted as skipped.
+skip() { echo "SKIP: $*"; }

@@ -32,5 +32,17 @@ static inline void test_close(const char *name, double got, double want, double 
                got, want, err / scale, rtol);
 }
 
+/* A test program declares at its start how many checks it will run ("PLAN: n"); the
+ * runner counts a program that prints fewer (or more) PASS/FAIL/SKIP lines as failed, so a
+ * check cannot vanish behind an early return. */
+static inline void test_plan(int n) { printf("PLAN: %d\n", n); fflush(stdout); }
+
+/* A check that cannot run here (a missing optional tool): counted and shown as skipped. */
+static inline void test_skip(const char *name, const char *why)
+{
+    printf("SKIP: %s (%s)\n", name, why);
+    fflush(stdout);
+}
+
 static inline int test_summary(void) { return test_failures_ ? 1 : 0; }
 #endif

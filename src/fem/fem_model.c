@@ -58,9 +58,14 @@ void fem_model_free(fem_model *m)
     }
     for (int i = 0; i < m->nstep; i++) {
         free(m->step[i].bc); free(m->step[i].cload); free(m->step[i].dload);
+        free(m->step[i].print_sets);
+        free(m->step[i].modal_damping.first); free(m->step[i].modal_damping.last);
+        free(m->step[i].modal_damping.ratio);
     }
     free(m->node_id); free(m->xyz); free(m->elem); free(m->mat); free(m->sec);
     free(m->set); free(m->bc); free(m->step);
+    for (int i = 0; i < m->namp; i++) { free(m->amp[i].t); free(m->amp[i].a); }
+    free(m->amp);
     for (int i = 0; i < m->nfile; i++) free(m->files[i]);
     free(m->files);
     free(m);
@@ -191,7 +196,7 @@ int fem_model_add_section(fem_model *m, const fem_section *s, fh_error *err)
 int fem_model_add_bc(fem_model *m, int node, int dof_first, int dof_last, double value)
 {
     if (grow((void **)&m->bc, &m->cap_bc, m->nbc, sizeof *m->bc)) return -1;
-    m->bc[m->nbc] = (fem_bc){ node, dof_first, dof_last, value };
+    m->bc[m->nbc] = (fem_bc){ node, dof_first, dof_last, value, -1 };
     return m->nbc++;
 }
 
@@ -209,14 +214,14 @@ int fem_model_add_step(fem_model *m, const char *name, fem_steptype type)
 int fem_step_add_bc(fem_step *s, int node, int dof_first, int dof_last, double value)
 {
     if (grow_pow2((void **)&s->bc, s->nbc, sizeof *s->bc)) return -1;
-    s->bc[s->nbc] = (fem_bc){ node, dof_first, dof_last, value };
+    s->bc[s->nbc] = (fem_bc){ node, dof_first, dof_last, value, -1 };
     return s->nbc++;
 }
 
 int fem_step_add_cload(fem_step *s, int node, int dof, double value)
 {
     if (grow_pow2((void **)&s->cload, s->ncload, sizeof *s->cload)) return -1;
-    s->cload[s->ncload] = (fem_cload){ node, dof, value };
+    s->cload[s->ncload] = (fem_cload){ node, dof, value, -1 };
     return s->ncload++;
 }
 
@@ -225,6 +230,65 @@ int fem_step_add_dload(fem_step *s, const fem_dload *d)
     if (grow_pow2((void **)&s->dload, s->ndload, sizeof *s->dload)) return -1;
     s->dload[s->ndload] = *d;
     return s->ndload++;
+}
+
+int fem_model_add_amplitude(fem_model *m, const char *name, int n, const double *t, const double *a, int line,
+                            fh_error *err)
+{
+    if (!name[0] || strlen(name) >= FEM_NAME_MAX) {
+        fh_fail(err, FH_EXIT_BADINPUT, "amplitude name empty or longer than %d characters", FEM_NAME_MAX - 1);
+        return -1;
+    }
+    if (fem_model_find_amplitude(m, name) >= 0) {
+        fh_fail(err, FH_EXIT_BADINPUT, "amplitude %s defined twice", name);
+        return -1;
+    }
+    if (n < 1) { fh_fail(err, FH_EXIT_BADINPUT, "amplitude %s has no points", name); return -1; }
+    for (int i = 0; i < n; i++) {
+        if (!isfinite(t[i]) || !isfinite(a[i])) {
+            fh_fail(err, FH_EXIT_BADINPUT, "amplitude %s: point %d is not a finite number", name, i + 1);
+            return -1;
+        }
+        if (i > 0 && !(t[i] > t[i - 1])) {
+            fh_fail(err, FH_EXIT_BADINPUT, "amplitude %s: times must increase (point %d: %g after %g)", name, i + 1,
+                    t[i], t[i - 1]);
+            return -1;
+        }
+    }
+    if (grow((void **)&m->amp, &m->cap_amp, m->namp, sizeof *m->amp)) return oom(err);
+    fem_amplitude *A = &m->amp[m->namp];
+    memset(A, 0, sizeof *A);
+    A->t = malloc((size_t)n * sizeof *A->t);
+    A->a = malloc((size_t)n * sizeof *A->a);
+    if (!A->t || !A->a) { free(A->t); free(A->a); return oom(err); }
+    memcpy(A->t, t, (size_t)n * sizeof *t);
+    memcpy(A->a, a, (size_t)n * sizeof *a);
+    snprintf(A->name, sizeof A->name, "%s", name);
+    A->n = n;
+    A->line = line;
+    return m->namp++;
+}
+
+int fem_model_find_amplitude(const fem_model *m, const char *name)
+{
+    for (int i = 0; i < m->namp; i++)
+        if (!strcasecmp(m->amp[i].name, name)) return i;
+    return -1;
+}
+
+/* Binary search for the interval; linear inside, held outside. */
+double fem_amplitude_value(const fem_amplitude *A, double t)
+{
+    if (!A || A->n == 0) return 1.0;
+    if (t <= A->t[0]) return A->a[0];
+    if (t >= A->t[A->n - 1]) return A->a[A->n - 1];
+    int lo = 0, hi = A->n - 1;
+    while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        if (A->t[mid] <= t) lo = mid; else hi = mid;
+    }
+    double w = (t - A->t[lo]) / (A->t[hi] - A->t[lo]);
+    return A->a[lo] + w * (A->a[hi] - A->a[lo]);
 }
 
 int fem_model_node_index(const fem_model *m, int id)

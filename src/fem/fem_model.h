@@ -26,6 +26,8 @@ typedef struct fem_material {
     char name[FEM_NAME_MAX];
     double E, nu, rho;
     int has_elastic, has_density;
+    double damp_alpha, damp_beta;  /* *DAMPING, ALPHA=, BETA=: Rayleigh C_e = alpha M_e + beta K_e */
+    int has_damping;
 } fem_material;
 
 typedef enum { FEM_BEAM_RECT, FEM_BEAM_BOX, FEM_BEAM_PIPE, FEM_BEAM_CIRC, FEM_BEAM_I } fem_beam_shape;
@@ -75,10 +77,24 @@ typedef struct fem_set {
     void *seen;                /* private: membership hash of fem_set_add (freed by fem_model_free) */
 } fem_set;
 
-/* Prescribed displacement: DOFs first..last of a node set to value (0 for supports). */
-typedef struct fem_bc { int node; int dof_first, dof_last; double value; } fem_bc;
-/* Concentrated force (dof 1..3) or moment (4..6) at a node. */
-typedef struct fem_cload { int node; int dof; double value; } fem_cload;
+/* Prescribed displacement: DOFs first..last of a node set to value (0 for supports). In a
+ * dynamic step, amplitude >= 0 (index into fem_model.amp) makes it value * a(t): enforced
+ * motion; -1 holds it at value. */
+typedef struct fem_bc { int node; int dof_first, dof_last; double value; int amplitude; } fem_bc;
+/* Concentrated force (dof 1..3) or moment (4..6) at a node; value * a(t) when amplitude >= 0. */
+typedef struct fem_cload { int node; int dof; double value; int amplitude; } fem_cload;
+
+/* A tabular *AMPLITUDE: a(t) through the points (t[i], a[i]), t strictly increasing,
+ * linear between them and held at the first/last value outside (Abaqus' TABULAR with
+ * the default smoothing off). TIME=STEP TIME is the only time base. */
+typedef struct fem_amplitude {
+    char name[FEM_NAME_MAX];
+    int n;
+    double *t, *a;             /* n points each, owned */
+    int line;                  /* line of the keyword, for messages */
+} fem_amplitude;
+/* a(t); for n == 0, 1. */
+double fem_amplitude_value(const fem_amplitude *A, double t);
 
 typedef enum { FEM_DLOAD_GRAV, FEM_DLOAD_P } fem_dload_kind;
 /* GRAV: acceleration of magnitude `value` along dir[] on the elements of elset (-1: all).
@@ -86,7 +102,17 @@ typedef enum { FEM_DLOAD_GRAV, FEM_DLOAD_P } fem_dload_kind;
  * pushes into the face, as Abaqus). elset = -1 and element >= 0 for a single element. */
 typedef struct fem_dload { fem_dload_kind kind; int elset; int element; double value; double dir[3]; } fem_dload;
 
-typedef enum { FEM_STEP_STATIC, FEM_STEP_FREQUENCY } fem_steptype;
+typedef enum { FEM_STEP_STATIC, FEM_STEP_FREQUENCY, FEM_STEP_DYNAMIC, FEM_STEP_MODAL_DYNAMIC } fem_steptype;
+
+/* *MODAL DAMPING of a *MODAL DYNAMIC step: per-mode ratios of critical damping (data lines
+ * "first mode, last mode, ratio") or Rayleigh (alpha, beta on the modal level). */
+typedef struct fem_modal_damping {
+    int rayleigh;              /* 1: alpha/beta below; 0: the ratio table */
+    double alpha, beta;
+    int nrange;
+    int *first, *last;         /* 1-based mode numbers, inclusive */
+    double *ratio;
+} fem_modal_damping;
 
 typedef struct fem_step {
     char name[FEM_NAME_MAX];
@@ -95,6 +121,15 @@ typedef struct fem_step {
     double fmin, fmax;         /* *FREQUENCY: optional range in Hz (0 = not given) */
     double shift;              /* *FREQUENCY: optional shift (Hz^2 as Abaqus: cycles/time squared), 0 = not given */
     int has_shift;
+    /* *DYNAMIC (direct, implicit) and *MODAL DYNAMIC: constant time increment dt over a step
+       of duration t_end (the data line "dt, t_end"); *DYNAMIC, ALPHA= gives HHT's alpha in
+       [-1/3, 0] (0: Newmark average acceleration, also when not given). */
+    double dt, t_end;
+    double hht_alpha;
+    int has_alpha;
+    fem_modal_damping modal_damping;   /* *MODAL DYNAMIC only */
+    int nprint;                /* node sets named by *NODE PRINT / *NODE OUTPUT in the step */
+    int *print_sets;           /* their indices into fem_model.set, unique */
     int nbc, ncload, ndload;
     fem_bc *bc;                /* step-level boundary conditions (added to the model's) */
     fem_cload *cload;
@@ -118,6 +153,8 @@ typedef struct fem_model {
     fem_bc *bc;                /* model-level boundary conditions (before the first *STEP) */
     int nstep, cap_step;
     fem_step *step;
+    int namp, cap_amp;
+    fem_amplitude *amp;        /* *AMPLITUDE definitions (model level) */
     int nfile;
     char **files;              /* the input files the model was read from (the top file and
                                   every *INCLUDE), for messages; owned */
@@ -144,6 +181,10 @@ int fem_model_add_step(fem_model *m, const char *name, fem_steptype type);
 int fem_step_add_bc(fem_step *s, int node, int dof_first, int dof_last, double value);
 int fem_step_add_cload(fem_step *s, int node, int dof, double value);
 int fem_step_add_dload(fem_step *s, const fem_dload *d);
+/* Adds an amplitude (copies t and a); -1 with err on a bad table or a duplicate name. */
+int fem_model_add_amplitude(fem_model *m, const char *name, int n, const double *t, const double *a, int line,
+                            fh_error *err);
+int fem_model_find_amplitude(const fem_model *m, const char *name);
 
 /* Lookups: -1 when absent. Names compare case-insensitively. */
 int fem_model_node_index(const fem_model *m, int id);

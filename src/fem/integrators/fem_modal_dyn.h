@@ -1,0 +1,78 @@
+/* Mode superposition for the linear structure M a + C v + K u = f(t), on the M-orthonormal
+ * modes of fem_modes (K phi_j = w_j^2 M phi_j), for loads that are a few fixed spatial
+ * shapes with time-varying amplitudes (f(t) = sum_k s_k(t) b_k; a crane's hoist force, an
+ * .inp's *CLOAD with AMPLITUDE=) and for enforced motion at np prescribed coordinates.
+ *
+ *   u(t) = sum_j phi_j q_j(t)  +  sum_k s_k(t) r_k  +  u_qs(t)
+ *
+ *  - q_j: uncoupled modal equations q'' + 2 zeta_j w_j q' + w_j^2 q = phi_j^T f(t) (damping
+ *    ratio per mode, or from Rayleigh alpha, beta: zeta_j = alpha/(2 w_j) + beta w_j / 2),
+ *    integrated with the same Newmark scheme as fem_newmark (so that direct and modal
+ *    differ only by the truncation), or exactly for piecewise-linear loads (opts.exact);
+ *  - r_k = K^-1 b_k - sum_j phi_j phi_j^T b_k / w_j^2: the static correction for the
+ *    truncated modes (mode acceleration method), one solve per shape with the caller's
+ *    factor of K, once;
+ *  - u_qs = -K^-1 K_fp u_p: the quasi-static part of an enforced motion (one solve per
+ *    prescribed coordinate, once); the modes are then loaded by -M (phi^T ...) the
+ *    inertia of u_qs and of u_p (M_ff u_qs'' + M_fp a_p).
+ *
+ * Cost per step: O(nmode * (nshape + np)) plus O(nmode) per output equation. Full vectors
+ * (snapshots) on demand, O(neq * nmode). Nothing of size neq is touched per step unless asked.
+ *
+ * Two-way coupling: the same predict / commit protocol as fem_newmark (fem_newmark.h), with
+ * the shape amplitudes solved by the caller between the two. */
+#ifndef FEM_MODAL_DYN_H
+#define FEM_MODAL_DYN_H
+#include "fem/eigensolver/fem_modes.h"
+#include "fem/fem_coupling.h"
+#include "fem/solvers/fem_solver.h"
+#include "util/fh_error.h"
+
+typedef struct fem_modal_dyn_opts {
+    double dt;
+    double hht_alpha, beta, gamma;   /* as fem_newmark_opts (modal equations) */
+    int exact;                       /* 1: exact integration for loads linear over a step */
+    const double *zeta;              /* nmode damping ratios, or NULL: Rayleigh below */
+    double rayleigh_alpha, rayleigh_beta;
+    int static_correction;           /* 1 (default to ask for): add r_k and the quasi-static part */
+} fem_modal_dyn_opts;
+
+typedef struct fem_modal_dyn fem_modal_dyn;
+
+/* md: modes of (K, M) (borrowed); Kfac: an LL^T of K (borrowed; needed for the static
+ * correction and for enforced motion, may be NULL when neither is used); cp: coupling or
+ * NULL. */
+int fem_modal_dyn_new(const fem_csc *K, const fem_csc *M, const fem_modes *md, fem_factor *Kfac,
+                      const fem_coupling *cp, const fem_modal_dyn_opts *o, fem_modal_dyn **out, fh_error *err);
+void fem_modal_dyn_free(fem_modal_dyn *d);
+
+/* A load shape b (neq) whose amplitude s_k(t) is given each step; returns k. */
+int fem_modal_dyn_add_load(fem_modal_dyn *d, const double *b, fh_error *err);
+/* A coupling shape (amplitude solved by the caller each step, as fem_newmark_add_shape). */
+int fem_modal_dyn_add_shape(fem_modal_dyn *d, const double *b, fh_error *err);
+/* Equations whose u, v, a are tracked every step (the probes); copies the list. */
+int fem_modal_dyn_set_outputs(fem_modal_dyn *d, int nout, const int *eq, fh_error *err);
+
+/* Zero initial modal state at t0 (the caller starts from static equilibrium), load
+ * amplitudes s0 (nload) and prescribed motion up0, vp0, ap0 at t0 (NULL = zero). */
+int fem_modal_dyn_init(fem_modal_dyn *d, double t0, const double *s0, const double *up0, const double *vp0,
+                       const double *ap0, fh_error *err);
+int fem_modal_dyn_predict(fem_modal_dyn *d, const double *s_next, const double *up_next, const double *vp_next,
+                          const double *ap_next, fh_error *err);
+/* Trial u, v at output i (before the coupling amplitudes), and the response of output i's
+ * u to a unit amplitude of coupling shape k (dynamic modal part plus static correction). */
+double fem_modal_dyn_trial_u(const fem_modal_dyn *d, int i);
+double fem_modal_dyn_trial_v(const fem_modal_dyn *d, int i);
+double fem_modal_dyn_shape_response(const fem_modal_dyn *d, int k, int i);
+double fem_modal_dyn_shape_response_v(const fem_modal_dyn *d, int k, int i);
+int fem_modal_dyn_commit(fem_modal_dyn *d, const double *amp, fh_error *err);
+int fem_modal_dyn_step(fem_modal_dyn *d, const double *s_next, const double *up_next, const double *vp_next,
+                       const double *ap_next, fh_error *err);
+
+double fem_modal_dyn_time(const fem_modal_dyn *d);
+int fem_modal_dyn_nmode(const fem_modal_dyn *d);
+/* u, v, a at output i (after commit). */
+void fem_modal_dyn_output(const fem_modal_dyn *d, int i, double *u, double *v, double *a);
+/* Full neq vectors of the current state (any of them NULL to skip). */
+void fem_modal_dyn_full(const fem_modal_dyn *d, double *u, double *v, double *a);
+#endif
