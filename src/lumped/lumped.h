@@ -124,6 +124,32 @@ typedef struct lumped_problem {
 int lumped_simulate(const lumped_problem *pb, lumped_result *res, fh_error *err);
 void lumped_result_free(lumped_result *res);
 
+/* ---- the hoist side alone, its drum axle moved from outside ----
+ * For two-way coupling with a structure integrated elsewhere: the load, the drum rotation
+ * with its drive, the one-sided length-dependent rope and the ground, with the drum axle's
+ * q3 (positive down) and q3' given by the caller at any time of the current interval.
+ * The girder (m1, c1, b1, c3) of the 4-DOF model is not used. */
+typedef struct lumped_axle_fn {
+    void (*motion)(void *ctx, double t, double *q3, double *v3);
+    void *ctx;
+} lumped_axle_fn;
+typedef struct lumped_side lumped_side;
+/* At rest in the start-up's state with the drum axle at q3_0 (the rope's offset follows, so
+ * the start-up's slack or pre-tension holds at t = 0). */
+int lumped_side_new(const lumped_problem *pb, double q3_0, lumped_side **out, fh_error *err);
+/* Integrates the committed state over [t, t + h] with the axle following fn (RK4 sub-steps of
+ * at most sim.h, landing on every event), as a trial: the rope force at t + h and its mean
+ * over the interval. May be repeated with another fn before the commit. */
+int lumped_side_trial(lumped_side *s, double h, const lumped_axle_fn *fn, double *F_end, double *F_mean,
+                      fh_error *err);
+void lumped_side_commit(lumped_side *s, double h);
+/* The committed state (q1 and v1 are NaN: no girder here). */
+void lumped_side_sample(const lumped_side *s, lumped_sample *out);
+/* Event counters and lift-off time of the committed state (no history rows). */
+const lumped_result *lumped_side_events(const lumped_side *s);
+const lumped_static *lumped_side_static(const lumped_side *s);
+void lumped_side_free(lumped_side *s);
+
 /* ---- linear modes of the lifted state (load hanging, ground off, rope length L0) ---- */
 /* drum_locked = 1: DOFs q1, q3, q2 (3 modes); 0: q1, q3, q2, phi3 (4 modes, the first the
  * drum's rigid rotation, 0 Hz). freq_hz sorted ascending; returns the count or -1. */

@@ -17,7 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { NS = 8, NY = 11 };           /* 8 states + W_drive, W_param, W_diss */
+enum { NS = 8, NY = 12 };           /* 8 states + W_drive, W_param, W_diss, int F dt */
 enum { EV_ROPE, EV_GROUND, EV_DRIVE, NEV };
 
 typedef struct sim_mode {
@@ -32,6 +32,7 @@ typedef struct sim_forces {
 
 typedef struct sim_ctx {
     const lumped_problem *pb;
+    const lumped_axle_fn *axle;  /* hoist side alone: the drum axle q3 moved from outside */
     lumped_static st;
     double Jeff;        /* drum inertia, plus the motor's reflected inertia */
     sim_mode m;
@@ -97,9 +98,20 @@ static void drive_torque(const sim_ctx *c, double t, const double *y, sim_forces
     }
 }
 
-static void forces(const sim_ctx *c, double t, const double *y, sim_forces *f)
+/* With the drum axle moved from outside, q3 and q3' are the caller's, not states. */
+static const double *with_axle(const sim_ctx *c, double t, const double *y, double *buf)
+{
+    if (!c->axle) return y;
+    memcpy(buf, y, NY * sizeof *buf);
+    c->axle->motion(c->axle->ctx, t, &buf[2], &buf[6]);
+    return buf;
+}
+
+static void forces(const sim_ctx *c, double t, const double *y_in, sim_forces *f)
 {
     const lumped_params *p = &c->pb->p;
+    double ybuf[NY];
+    const double *y = with_axle(c, t, y_in, ybuf);
     double len = p->L0 - p->R3 * y[3];      /* the rope's free length */
     f->cL = p->n_lin * p->A_l * p->E_l / len;
     f->bL = 2 * p->zeta * sqrt(f->cL * (p->m2 + p->n_lin * p->rho_l * p->A_l * len));
@@ -130,6 +142,8 @@ static void rhs(sim_ctx *c, double t, const double *y, double *dy)
     dy[9] = c->m.rope ? 0.5 * dcL * y[7] * f.delta * f.delta : 0;
     dy[10] = p->b1 * y[4] * y[4] + (c->m.rope ? f.bL * f.ddelta * f.ddelta : 0)
            + (c->m.ground ? p->b_p * y[5] * y[5] : 0);
+    dy[11] = f.F;
+    if (c->axle) { dy[0] = dy[4] = dy[2] = dy[6] = 0; }   /* no girder; q3 is the caller's */
 }
 
 /* Switching functions of the current mode: g > 0 means the mode must change. Each is the
@@ -531,3 +545,90 @@ void lumped_result_free(lumped_result *res)
     res->rows = NULL;
     res->nrows = res->cap = 0;
 }
+
+/* ---- the hoist side alone (two-way coupling with a structure) ----
+ * The load q2, the drum rotation phi3 with its drive, the rope and the ground, with the
+ * drum axle q3(t) moved by the caller (a structure integrated elsewhere). Each interval is
+ * taken in RK4 sub-steps of at most sim.h that land on every rope, ground and drive event,
+ * exactly as lumped_simulate does, first as a trial that the caller may repeat with another
+ * axle motion, then committed. */
+struct lumped_side {
+    sim_ctx c;
+    lumped_axle_fn fn;
+    double t, y[NY], yt[NY];
+    sim_mode mode, mode_t;
+    lumped_result res, res_t;     /* event counters only (no rows) */
+};
+
+int lumped_side_new(const lumped_problem *pb, double q3_0, lumped_side **out, fh_error *err)
+{
+    *out = NULL;
+    lumped_side *s = calloc(1, sizeof *s);
+    if (!s) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    int rc = setup(&s->c, pb, &s->res, s->y, err);
+    if (rc) { free(s); return rc; }
+    /* the rope's offset for the caller's q3(0): Delta(0) stays what the start-up asks */
+    double delta0 = -s->c.st.q2 - s->c.st.q3 - s->c.st.rope_offset;
+    s->c.st.rope_offset = -s->c.st.q2 - q3_0 - delta0;
+    s->c.st.q3 = q3_0;
+    s->y[0] = 0; s->y[2] = q3_0;
+    s->mode = s->c.m;
+    *out = s;
+    return 0;
+}
+
+void lumped_side_free(lumped_side *s) { free(s); }
+
+const lumped_static *lumped_side_static(const lumped_side *s) { return &s->c.st; }
+
+int lumped_side_trial(lumped_side *s, double h, const lumped_axle_fn *fn, double *F_end, double *F_mean, fh_error *err)
+{
+    memcpy(s->yt, s->y, sizeof s->y);
+    s->c.m = s->mode;
+    s->res_t = s->res;
+    s->fn = *fn;
+    s->c.axle = &s->fn;
+    double t = s->t, t_end = s->t + h, hs = s->c.pb->sim.h;
+    long nsub = (long)ceil(h / hs - 1e-9);
+    if (nsub < 1) nsub = 1;
+    for (long k = 1; k <= nsub; k++) {
+        double tk = k == nsub ? t_end : s->t + k * (h / nsub);
+        if (advance_rk4(&s->c, &s->res_t, &t, s->yt, tk - t))
+            return fh_fail(err, FH_EXIT_FAILED, "hoist: more than a million switching events by t = %g s", t);
+    }
+    const lumped_params *p = &s->c.pb->p;
+    if (p->L0 - p->R3 * s->yt[3] < 0.1 * p->L0)
+        return fh_fail(err, FH_EXIT_BADINPUT, "by t = %.4g s the drum has wound in 90 %% of the rope (L0 = %g m); shorten the lift",
+                       t_end, p->L0);
+    sim_forces f;
+    forces(&s->c, t_end, s->yt, &f);
+    *F_end = f.F;
+    *F_mean = (s->yt[11] - s->y[11]) / h;
+    s->mode_t = s->c.m;
+    if (!isfinite(*F_end) || !isfinite(*F_mean))
+        return fh_fail(err, FH_EXIT_FAILED, "hoist: the rope force is not finite at t = %g s", t_end);
+    return 0;
+}
+
+void lumped_side_commit(lumped_side *s, double h)
+{
+    memcpy(s->y, s->yt, sizeof s->y);
+    s->mode = s->mode_t;
+    s->res = s->res_t;
+    s->t += h;
+}
+
+void lumped_side_sample(const lumped_side *s, lumped_sample *out)
+{
+    sim_ctx c = s->c;
+    c.m = s->mode;
+    sim_forces f;
+    forces(&c, s->t, s->y, &f);
+    double q3, v3;
+    s->fn.motion ? s->fn.motion(s->fn.ctx, s->t, &q3, &v3) : (void)(q3 = s->y[2], v3 = s->y[6]);
+    lumped_sample r = { s->t, NAN, s->y[1], q3, s->y[3], NAN, s->y[5], v3, s->y[7], f.F, f.N, f.M,
+                        s->y[8], s->y[9], s->y[10] };
+    *out = r;
+}
+
+const lumped_result *lumped_side_events(const lumped_side *s) { return &s->res; }

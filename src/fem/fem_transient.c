@@ -1,0 +1,926 @@
+/* The transient driver (fem_transient.h). It turns a model step into what the integrators
+ * take (the free-free K, M and damping, the enforced-motion coupling, the load shapes and
+ * their amplitudes), finds the initial state, runs the steps and keeps the probe histories.
+ *
+ * Loads: every *CLOAD with an amplitude joins a shape b_k (one per amplitude) whose
+ * amplitude is a_k(t); all other loads form f_c, constant in time. Enforced motion: every
+ * DOF of a *BOUNDARY with an amplitude is a prescribed coordinate u_p(t) = value * a(t).
+ * With START_STATIC the integrators see only the increments over t0 (loads a_k(t) - a_k(t0),
+ * motion u_p(t) - u_p(t0)), so f_c and the static part never enter a step. */
+#include "fem/fem_transient.h"
+#include "fem/eigensolver/fem_modal.h"
+#include "fem/fem_assembly_internal.h"
+#include "fem/fem_coupling.h"
+#include "fem/fem_static.h"
+#include "fem/integrators/fem_modal_dyn.h"
+#include "fem/integrators/fem_newmark.h"
+#include "fem/solvers/fem_solver.h"
+#include "util/progress.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void fem_transient_opts_default(fem_transient_opts *o)
+{
+    memset(o, 0, sizeof *o);
+    o->method = FEM_TR_DIRECT;
+    o->start = FEM_TR_START_STATIC;
+    o->nmodes = 20;
+    o->static_correction = 1;
+    o->snapshot_peak = 1;
+}
+
+/* A prescribed coordinate: DOF g moves as scale * a(t) (derivatives from amp_vel/acc). */
+typedef struct presc { int dof, amp; double scale; } presc;
+
+/* Everything one run holds; freed by run_free. */
+typedef struct run {
+    const fem_model *m;
+    const fem_step *st;
+    fem_transient_opts o;
+    fem_system *s;
+    fem_step cstep;            /* the step's constant part: loads without amplitude */
+    fem_cload *ccload;
+    double *fc;                /* neq: constant load f_c */
+    int nshape;                /* load shapes, one per amplitude used by a *CLOAD */
+    int *shape_amp;            /* amplitude index of each */
+    double **shape;            /* neq each */
+    int np;
+    presc *p;
+    int *pdof;
+    fem_coupling *cp;
+    double *up0, *up, *vp, *ap;/* np: prescribed motion at t0 and the current increments */
+    double *shape0;            /* nshape: amplitudes at t0 */
+    fem_csc *C;                /* material damping, or NULL */
+    fem_factor *Kfac;          /* LL^T of K (static start, modal static correction) */
+    fem_modes *modes;          /* owned when computed here */
+    const fem_modes *md;
+    fem_newmark *nm;
+    fem_modal_dyn *mdyn;
+    double *u0_full;           /* 6*nnode */
+    double *case_full;         /* 6*nnode per extra static case */
+    double *w, *fnext;         /* neq */
+    /* outputs: equation / prescribed index of each probe DOF */
+    int nout;                  /* modal: outputs tracked */
+    int *out_eq;
+    int *couple_eq;            /* n: equations of the coupling DOFs */
+    int *couple_out;           /* modal: output index of each */
+    double *peak_w, *peak_v, *peak_a; /* the state at the first probe's peak (neq) */
+    double peak_mag;
+    fem_transient_result *res;
+} run;
+
+static int oom(fh_error *err) { return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+
+static double amp_at(const run *r, int k, double t)
+{
+    return k >= 0 ? fem_amplitude_value(&r->m->amp[k], t) : 1.0;
+}
+
+/* Derivative amplitude (index from amp_vel/amp_acc) or NAN when not given. */
+static double amp_deriv(const run *r, const int *map, int k, double t)
+{
+    if (!map || k < 0 || map[k] < 0) return NAN;
+    return fem_amplitude_value(&r->m->amp[map[k]], t);
+}
+
+static int check_step(const run *r, fh_error *err)
+{
+    const fem_step *st = r->st;
+    if (!(r->o.dt > 0) || !isfinite(r->o.dt))
+        return fh_fail(err, FH_EXIT_BADINPUT, "step '%s' (line %d): the time increment must be positive", st->name,
+                       st->line);
+    if (!(r->o.t_end >= r->o.dt) || !isfinite(r->o.t_end))
+        return fh_fail(err, FH_EXIT_BADINPUT, "step '%s' (line %d): the time period %g s is shorter than one increment %g s",
+                       st->name, st->line, r->o.t_end, r->o.dt);
+    if (r->o.t_end / r->o.dt > 5e7)
+        return fh_fail(err, FH_EXIT_BADINPUT, "step '%s': %.3g increments (time period / increment) is too many",
+                       st->name, r->o.t_end / r->o.dt);
+    if (r->o.hht_alpha < -1.0 / 3.0 - 1e-12 || r->o.hht_alpha > 0)
+        return fh_fail(err, FH_EXIT_BADINPUT, "HHT alpha = %g: must lie in [-1/3, 0]", r->o.hht_alpha);
+    if (r->o.method == FEM_TR_MODAL && r->o.nmodes < 1)
+        return fh_fail(err, FH_EXIT_BADINPUT, "modal transient: the number of modes must be at least 1");
+    for (int i = 0; i < r->o.nprobe; i++) {
+        int k = r->o.probe_set[i];
+        if (k < 0 || k >= r->m->nset || r->m->set[k].is_elset || r->m->set[k].n == 0)
+            return fh_fail(err, FH_EXIT_BADINPUT, "probe %d: not a node set with nodes", i + 1);
+    }
+    return 0;
+}
+
+/* The constant part of the step (cloads without amplitude; the amplitude BCs stay, since
+ * they fix their DOFs, but their values are handled by the coupling). */
+static int split_step(run *r, fh_error *err)
+{
+    const fem_step *st = r->st;
+    r->cstep = *st;
+    r->ccload = malloc(sizeof *r->ccload * (size_t)(st->ncload + 1));
+    if (!r->ccload) return oom(err);
+    r->cstep.cload = r->ccload;
+    r->cstep.ncload = 0;
+    for (int i = 0; i < st->ncload; i++)
+        if (st->cload[i].amplitude < 0) r->ccload[r->cstep.ncload++] = st->cload[i];
+    return 0;
+}
+
+static int add_shape_amp(run *r, int amp, fh_error *err)
+{
+    for (int k = 0; k < r->nshape; k++) if (r->shape_amp[k] == amp) return k;
+    int k = r->nshape;
+    int *na = realloc(r->shape_amp, sizeof *na * (size_t)(k + 1));
+    if (!na) return -oom(err);
+    r->shape_amp = na;
+    double **ns = realloc(r->shape, sizeof *ns * (size_t)(k + 1));
+    if (!ns) return -oom(err);
+    r->shape = ns;
+    r->shape[k] = calloc((size_t)r->s->neq + 1, sizeof(double));
+    if (!r->shape[k]) return -oom(err);
+    r->shape_amp[k] = amp;
+    r->nshape++;
+    return k;
+}
+
+/* Load shapes from the amplitude *CLOADs and the prescribed coordinates from the amplitude
+ * *BOUNDARY entries. */
+static int collect_histories(run *r, fh_error *err)
+{
+    const fem_step *st = r->st;
+    const fem_system *s = r->s;
+    for (int i = 0; i < st->ncload; i++) {
+        const fem_cload *c = &st->cload[i];
+        if (c->amplitude < 0) continue;
+        int g = 6 * c->node + c->dof - 1;
+        if (!s->active[g])
+            return fh_fail(err, FH_EXIT_BADINPUT, "step '%s' (line %d): *CLOAD on node %d DOF %d, which no element gives stiffness",
+                           st->name, st->line, r->m->node_id[c->node], c->dof);
+        int k = add_shape_amp(r, c->amplitude, err);
+        if (k < 0) return -k;
+        if (s->eq_of_dof[g] >= 0) r->shape[k][s->eq_of_dof[g]] += c->value;
+    }
+    for (int i = 0; i < st->nbc; i++) {
+        const fem_bc *b = &st->bc[i];
+        if (b->amplitude < 0) continue;
+        for (int d = b->dof_first; d <= b->dof_last; d++) {
+            int g = 6 * b->node + d - 1;
+            if (!s->active[g]) continue;   /* nothing there to move */
+            int dup = -1;
+            for (int j = 0; j < r->np; j++) if (r->p[j].dof == g) dup = j;
+            if (dup >= 0)
+                return fh_fail(err, FH_EXIT_BADINPUT, "step '%s': node %d DOF %d has two enforced motions", st->name,
+                               r->m->node_id[b->node], d);
+            presc *np = realloc(r->p, sizeof *np * (size_t)(r->np + 1));
+            if (!np) return oom(err);
+            r->p = np;
+            r->p[r->np++] = (presc){ g, b->amplitude, b->value };
+        }
+    }
+    return 0;
+}
+
+/* C = sum_e (alpha_e M_e + beta_e K_e) over the elements whose material has *DAMPING, on
+ * the pattern of K (K and M share it). NULL when no material is damped. */
+static int material_damping(run *r, fh_error *err)
+{
+    const fem_model *m = r->m;
+    int any = 0;
+    for (int i = 0; i < m->nmat; i++) if (m->mat[i].has_damping) any = 1;
+    if (!any) return 0;
+    r->C = fem_csc_copy(r->s->K);
+    if (!r->C) return oom(err);
+    memset(r->C->val, 0, sizeof(double) * fem_csc_nnz(r->C));
+    fem_elmat *em = malloc(sizeof *em);
+    if (!em) return oom(err);
+    for (int e = 0; e < m->nelem; e++) {
+        const fem_element *el = &m->elem[e];
+        if (el->section < 0) continue;
+        int mat = m->sec[el->section].material;
+        if (mat < 0 || !m->mat[mat].has_damping) continue;
+        double al = m->mat[mat].damp_alpha, be = m->mat[mat].damp_beta;
+        int rc = fem_elmat_compute(m, e, r->o.lumped_mass, 1, 1, em, err);
+        if (rc) { free(em); return rc; }
+        int nd = em->nd, eq[FEM_ELMAT_MAX];
+        for (int a = 0; a < nd; a++) eq[a] = r->s->eq_of_dof[6 * em->node[a] + em->dof[a]];
+        for (int b = 0; b < nd; b++)
+            for (int a = 0; a < nd; a++) {
+                if (eq[a] < 0 || eq[b] < 0 || eq[a] > eq[b]) continue;
+                long p = fem_csc_find(r->C, eq[a], eq[b]);
+                if (p >= 0) r->C->val[p] += al * em->M[a * nd + b] + be * em->K[a * nd + b];
+            }
+    }
+    free(em);
+    return 0;
+}
+
+/* u_p(t) - base (base = u_p(t0) for a static start, 0 from rest) and its derivatives. */
+static void prescribed_at(run *r, double t, int incremental)
+{
+    for (int j = 0; j < r->np; j++) {
+        const presc *p = &r->p[j];
+        r->up[j] = p->scale * amp_at(r, p->amp, t) - (incremental ? r->up0[j] : 0);
+        r->vp[j] = p->scale * amp_deriv(r, r->o.amp_vel, p->amp, t);
+        r->ap[j] = p->scale * amp_deriv(r, r->o.amp_acc, p->amp, t);
+    }
+}
+
+static int derivs_given(const run *r)
+{
+    for (int j = 0; j < r->np; j++)
+        if (!r->o.amp_vel || !r->o.amp_acc || r->p[j].amp < 0 || r->o.amp_vel[r->p[j].amp] < 0
+            || r->o.amp_acc[r->p[j].amp] < 0)
+            return 0;
+    return 1;
+}
+
+/* f(t) as the integrators see it, into r->fnext (direct) and the shape amplitudes s[]. */
+static void loads_at(run *r, double t, int incremental, double *s_amp)
+{
+    for (int k = 0; k < r->nshape; k++)
+        s_amp[k] = amp_at(r, r->shape_amp[k], t) - (incremental ? r->shape0[k] : 0);
+}
+
+static void direct_load(run *r, const double *s_amp, int with_fc)
+{
+    int n = r->s->neq;
+    if (with_fc) memcpy(r->fnext, r->fc, sizeof(double) * (size_t)n);
+    else memset(r->fnext, 0, sizeof(double) * (size_t)n);
+    for (int k = 0; k < r->nshape; k++) {
+        if (s_amp[k] == 0.0) continue;
+        const double *b = r->shape[k];
+        for (int i = 0; i < n; i++) r->fnext[i] += s_amp[k] * b[i];
+    }
+}
+
+/* Extra static case c into the full field (a 6*nnode buffer after u0_full's use); f, u are
+ * neq scratch vectors. The probes' means are taken in setup_probes from case_full. */
+static int static_case(run *r, const fem_tr_static_case *sc, double *f, double *u, int c, fh_error *err)
+{
+    const fem_system *s = r->s;
+    int n = s->neq, n6 = 6 * r->m->nnode;
+    memset(f, 0, sizeof(double) * (size_t)n);
+    for (int i = 0; i < sc->nforce; i++) {
+        int node = sc->node[i], d = sc->dof[i];
+        if (node < 0 || node >= r->m->nnode || d < 1 || d > 6)
+            return fh_fail(err, FH_EXIT_BADINPUT, "static case %d: node index %d DOF %d out of range", c + 1, node, d);
+        int q = s->eq_of_dof[6 * node + d - 1];
+        if (q >= 0) f[q] += sc->value[i];
+    }
+    double *dp = NULL;
+    if (sc->motion != 0 && r->cp) {
+        dp = malloc(sizeof(double) * (size_t)r->np);
+        if (!dp) return oom(err);
+        for (int j = 0; j < r->np; j++) dp[j] = sc->motion * r->p[j].scale;
+        fem_coupling_kfp(r->cp, -1.0, dp, f);
+    }
+    int rc = fem_factor_solve(r->Kfac, f, u, 1, err);
+    if (!rc) {
+        double *full = r->case_full + (size_t)c * (size_t)n6;
+        for (int g = 0; g < n6; g++) full[g] = s->eq_of_dof[g] >= 0 ? u[s->eq_of_dof[g]] : 0;
+        for (int j = 0; j < r->np && dp; j++) full[r->p[j].dof] = dp[j];
+    }
+    free(dp);
+    return rc;
+}
+
+/* The initial state: static equilibrium under f(t0) and u_p(t0), or rest. */
+static int initial_state(run *r, fh_error *err)
+{
+    const fem_system *s = r->s;
+    int n = s->neq, n6 = 6 * r->m->nnode;
+    r->u0_full = calloc((size_t)n6 + 1, sizeof(double));
+    if (!r->u0_full) return oom(err);
+    double t0 = 0;
+    for (int k = 0; k < r->nshape; k++) r->shape0[k] = amp_at(r, r->shape_amp[k], t0);
+    for (int j = 0; j < r->np; j++) r->up0[j] = r->p[j].scale * amp_at(r, r->p[j].amp, t0);
+    int need_K = r->o.start == FEM_TR_START_STATIC || r->o.method == FEM_TR_MODAL;
+    if (need_K) {
+        double t1 = fh_now();
+        int rc = fem_static_factorise(r->m, s, &r->Kfac, err);
+        if (rc) return rc;
+        r->res->factor_s += fh_now() - t1;
+    }
+    if (r->o.ncase > 4 || (r->o.ncase > 0 && r->o.start != FEM_TR_START_STATIC))
+        return fh_fail(err, FH_EXIT_BADINPUT, "extra static cases: at most 4, and only from a static start");
+    if (r->o.ncase && !(r->case_full = calloc((size_t)r->o.ncase * (size_t)n6 + 1, sizeof(double)))) return oom(err);
+    if (r->o.start != FEM_TR_START_STATIC) {
+        fem_system_expand(s, r->w, r->u0_full);   /* w = 0: fixed values only */
+        for (int j = 0; j < r->np; j++) r->u0_full[r->p[j].dof] = 0;
+        return 0;
+    }
+    double t1 = fh_now();
+    double *f0 = malloc(sizeof(double) * (size_t)(n + 1));
+    if (!f0) return oom(err);
+    memcpy(f0, r->fc, sizeof(double) * (size_t)n);
+    for (int k = 0; k < r->nshape; k++)
+        for (int i = 0; i < n; i++) f0[i] += r->shape0[k] * r->shape[k][i];
+    const fem_tr_couple *cu = &r->o.couple;
+    for (int i = 0; i < cu->n; i++) if (cu->force0) f0[r->couple_eq[i]] += cu->force0[i];
+    if (r->cp) fem_coupling_kfp(r->cp, -1.0, r->up0, f0);
+    double *u0 = malloc(sizeof(double) * (size_t)(n + 1));
+    if (!u0) { free(f0); return oom(err); }
+    int rc = fem_factor_solve(r->Kfac, f0, u0, 1, err);
+    if (!rc) {
+        fem_system_expand(s, u0, r->u0_full);
+        for (int j = 0; j < r->np; j++) r->u0_full[r->p[j].dof] = r->up0[j];
+    }
+    for (int c = 0; c < r->o.ncase && !rc; c++) rc = static_case(r, &r->o.cases[c], f0, u0, c, err);
+    free(f0);
+    free(u0);
+    r->res->static_s = fh_now() - t1;
+    return rc;
+}
+
+/* ---- probes ---- */
+
+/* Where probe DOF g's dynamic part lives: an equation (>= 0), a prescribed coordinate
+ * (-2 - j), or nowhere (-1: fixed or inactive). */
+static int dof_slot(const run *r, int g)
+{
+    if (r->s->eq_of_dof[g] >= 0) return r->s->eq_of_dof[g];
+    for (int j = 0; j < r->np; j++) if (r->p[j].dof == g) return -2 - j;
+    return -1;
+}
+
+static int setup_probes(run *r, fh_error *err)
+{
+    fem_transient_result *res = r->res;
+    res->nprobe = r->o.nprobe;
+    res->probe = calloc((size_t)res->nprobe + 1, sizeof *res->probe);
+    if (!res->probe) return oom(err);
+    long nrow_max = (long)floor(r->o.t_end / (r->o.output_dt > r->o.dt ? r->o.output_dt : r->o.dt) + 1e-9) + 2;
+    for (int i = 0; i < res->nprobe; i++) {
+        fem_tr_probe *p = &res->probe[i];
+        const fem_set *set = &r->m->set[r->o.probe_set[i]];
+        p->set = r->o.probe_set[i];
+        snprintf(p->name, sizeof p->name, "%s", set->name);
+        p->nnode = set->n;
+        p->node = malloc(sizeof(int) * (size_t)set->n);
+        p->t = malloc(sizeof(double) * (size_t)nrow_max);
+        p->u = malloc(sizeof(double) * 3 * (size_t)nrow_max);
+        p->v = malloc(sizeof(double) * 3 * (size_t)nrow_max);
+        p->a = malloc(sizeof(double) * 3 * (size_t)nrow_max);
+        if (!p->node || !p->t || !p->u || !p->v || !p->a) return oom(err);
+        memcpy(p->node, set->items, sizeof(int) * (size_t)set->n);
+        if (r->o.all_nodes) {
+            size_t sz = sizeof(double) * 3 * (size_t)set->n * (size_t)nrow_max;
+            p->node_u = malloc(sz); p->node_v = malloc(sz); p->node_a = malloc(sz);
+            if (!p->node_u || !p->node_v || !p->node_a) return oom(err);
+        }
+        for (int d = 0; d < 3; d++) {
+            double sum = 0;
+            for (int k = 0; k < set->n; k++) sum += r->u0_full[6 * set->items[k] + d];
+            p->u0[d] = sum / set->n;
+            for (int c = 0; c < r->o.ncase; c++) {
+                const double *full = r->case_full + (size_t)c * 6 * (size_t)r->m->nnode;
+                double sc = 0;
+                for (int k = 0; k < set->n; k++) sc += full[6 * set->items[k] + d];
+                p->u_case[3 * c + d] = sc / set->n;
+            }
+        }
+    }
+    return 0;
+}
+
+/* The list of equations the modal integrator must track: every probe DOF that is an
+ * equation, then the coupling DOFs. out_eq[] maps probe DOFs in order. */
+static int modal_outputs(run *r, fh_error *err)
+{
+    int cap = r->o.couple.n;
+    for (int i = 0; i < r->o.nprobe; i++) cap += 3 * r->m->set[r->o.probe_set[i]].n;
+    r->out_eq = malloc(sizeof(int) * (size_t)(cap + 1));
+    if (!r->out_eq) return oom(err);
+    r->nout = 0;
+    for (int i = 0; i < r->o.nprobe; i++) {
+        const fem_set *set = &r->m->set[r->o.probe_set[i]];
+        for (int k = 0; k < set->n; k++)
+            for (int d = 0; d < 3; d++) {
+                int q = r->s->eq_of_dof[6 * set->items[k] + d];
+                if (q >= 0) r->out_eq[r->nout++] = q;
+            }
+    }
+    for (int i = 0; i < r->o.couple.n; i++) {
+        r->couple_out[i] = r->nout;
+        r->out_eq[r->nout++] = r->couple_eq[i];
+    }
+    return fem_modal_dyn_set_outputs(r->mdyn, r->nout, r->out_eq, err);
+}
+
+/* u, v, a increments of DOF g now. */
+static void dof_state(const run *r, int g, int *next_out, double *u, double *v, double *a)
+{
+    int slot = dof_slot(r, g);
+    *u = *v = *a = 0;
+    if (slot <= -2) {
+        int j = -2 - slot;
+        *u = r->up[j];
+        *v = isnan(r->vp[j]) ? 0 : r->vp[j];
+        *a = isnan(r->ap[j]) ? 0 : r->ap[j];
+    } else if (slot >= 0) {
+        if (r->nm) {
+            *u = fem_newmark_u(r->nm)[slot];
+            *v = fem_newmark_v(r->nm)[slot];
+            *a = fem_newmark_a(r->nm)[slot];
+        } else {
+            fem_modal_dyn_output(r->mdyn, (*next_out)++, u, v, a);
+        }
+    }
+}
+
+static void keep_peak(double *peak, double *tpeak, double v, double t)
+{
+    if (fabs(v) > fabs(*peak)) { *peak = v; if (tpeak) *tpeak = t; }
+}
+
+/* One output row of every probe at time t; returns the first probe's |u - u0|. */
+static double record_row(run *r, double t)
+{
+    int next_out = 0;
+    double first = 0;
+    for (int i = 0; i < r->res->nprobe; i++) {
+        fem_tr_probe *p = &r->res->probe[i];
+        int row = p->nrow++;
+        double su[3] = { 0, 0, 0 }, sv[3] = { 0, 0, 0 }, sa[3] = { 0, 0, 0 };
+        for (int k = 0; k < p->nnode; k++)
+            for (int d = 0; d < 3; d++) {
+                int g = 6 * p->node[k] + d;
+                double u, v, a;
+                dof_state(r, g, &next_out, &u, &v, &a);
+                u += r->u0_full[g];   /* at a prescribed DOF u0 holds u_p(t0), u its increment */
+                su[d] += u; sv[d] += v; sa[d] += a;
+                if (p->node_u) {
+                    size_t at = ((size_t)row * (size_t)p->nnode + (size_t)k) * 3 + (size_t)d;
+                    p->node_u[at] = u; p->node_v[at] = v; p->node_a[at] = a;
+                }
+            }
+        p->t[row] = t;
+        double mag = 0;
+        for (int d = 0; d < 3; d++) {
+            p->u[3 * row + d] = su[d] / p->nnode;
+            p->v[3 * row + d] = sv[d] / p->nnode;
+            p->a[3 * row + d] = sa[d] / p->nnode;
+            keep_peak(&p->peak_u[d], &p->t_peak_u[d], p->u[3 * row + d], t);
+            keep_peak(&p->peak_v[d], NULL, p->v[3 * row + d], t);
+            keep_peak(&p->peak_a[d], &p->t_peak_a[d], p->a[3 * row + d], t);
+            double du = p->u[3 * row + d] - p->u0[d];
+            mag += du * du;
+        }
+        if (i == 0) first = sqrt(mag);
+    }
+    return first;
+}
+
+/* Whole-field totals of the current state into u, v, a (6*nnode). */
+static void full_state(run *r, const double *w, const double *v, const double *a, double *U, double *V, double *A)
+{
+    int n6 = 6 * r->m->nnode;
+    for (int g = 0; g < n6; g++) {
+        int q = r->s->eq_of_dof[g];
+        U[g] = r->u0_full[g] + (q >= 0 ? w[q] : 0);
+        V[g] = q >= 0 ? v[q] : 0;
+        A[g] = q >= 0 ? a[q] : 0;
+    }
+    for (int j = 0; j < r->np; j++) {
+        int g = r->p[j].dof;
+        U[g] = r->u0_full[g] + r->up[j];
+        V[g] = isnan(r->vp[j]) ? 0 : r->vp[j];
+        A[g] = isnan(r->ap[j]) ? 0 : r->ap[j];
+    }
+}
+
+static int snapshot(run *r, int index, double t, const double *w, const double *v, const double *a, fh_error *err)
+{
+    int n6 = 6 * r->m->nnode;
+    double *buf = malloc(sizeof(double) * 3 * (size_t)(n6 + 1));
+    if (!buf) return oom(err);
+    full_state(r, w, v, a, buf, buf + n6, buf + 2 * n6);
+    int rc = r->o.snapshot(r->o.snapshot_ctx, index, t, buf, buf + n6, buf + 2 * n6, err);
+    free(buf);
+    return rc;
+}
+
+/* Current increments as neq vectors (direct: the integrator's; modal: reconstructed). */
+static int current_state(run *r, double **w, double **v, double **a, double *scratch)
+{
+    int n = r->s->neq;
+    if (r->nm) {
+        *w = (double *)fem_newmark_u(r->nm);
+        *v = (double *)fem_newmark_v(r->nm);
+        *a = (double *)fem_newmark_a(r->nm);
+        return 0;
+    }
+    *w = scratch; *v = scratch + n; *a = scratch + 2 * n;
+    fem_modal_dyn_full(r->mdyn, *w, *v, *a);
+    return 0;
+}
+
+/* ---- the coupled step ---- */
+
+static int couple_step(run *r, double t_next, double *amp, fh_error *err)
+{
+    const fem_tr_couple *cu = &r->o.couple;
+    int n = cu->n;
+    double ut[16], vt[16], Gu[256], Gv[256], F[16];
+    for (int i = 0; i < n; i++) {
+        int g = 6 * cu->node[i] + cu->dof[i] - 1;
+        if (r->nm) {
+            int q = r->couple_eq[i];
+            double w = fem_newmark_trial(r->nm)[q];
+            ut[i] = r->u0_full[g] + w;
+            vt[i] = 0;   /* filled below from the Newmark relation */
+        } else {
+            ut[i] = r->u0_full[g] + fem_modal_dyn_trial_u(r->mdyn, r->couple_out[i]);
+            vt[i] = fem_modal_dyn_trial_v(r->mdyn, r->couple_out[i]);
+        }
+        for (int j = 0; j < n; j++) {
+            if (r->nm) {
+                Gu[i + n * j] = fem_newmark_shape_response(r->nm, j, r->couple_eq[i]);
+                Gv[i + n * j] = fem_newmark_dv_du(r->nm) * Gu[i + n * j];
+            } else {
+                Gu[i + n * j] = fem_modal_dyn_shape_response(r->mdyn, j, r->couple_out[i]);
+                Gv[i + n * j] = fem_modal_dyn_shape_response_v(r->mdyn, j, r->couple_out[i]);
+            }
+        }
+    }
+    if (r->nm) {
+        /* The trial velocity is the one the Newmark relations give for u* (the state with
+         * every coupling force at zero):
+         *   a* = a0 (u* - u_n) - a0 dt v_n - (1/(2 beta) - 1) a_n,
+         *   v* = v_n + dt ((1 - gamma) a_n + gamma a*),
+         * with beta = 1/(a0 dt^2) and gamma = a1/(a0 dt). */
+        double a0 = fem_newmark_da_du(r->nm), a1 = fem_newmark_dv_du(r->nm), dt = r->o.dt;
+        double beta = 1.0 / (a0 * dt * dt), gamma = a1 / (a0 * dt);
+        for (int i = 0; i < n; i++) {
+            int q = r->couple_eq[i];
+            double un = fem_newmark_u(r->nm)[q], vn = fem_newmark_v(r->nm)[q], an = fem_newmark_a(r->nm)[q];
+            double as = a0 * (fem_newmark_trial(r->nm)[q] - un) - a0 * dt * vn - (1.0 / (2.0 * beta) - 1.0) * an;
+            vt[i] = vn + dt * ((1 - gamma) * an + gamma * as);
+        }
+    }
+    int rc = cu->solve(cu->ctx, t_next, ut, vt, Gu, Gv, F, err);
+    if (rc) return rc;
+    for (int i = 0; i < n; i++) {
+        if (!isfinite(F[i])) return fh_fail(err, FH_EXIT_FAILED, "t = %.6g s: the coupled force %d is not finite", t_next, i);
+        amp[i] = F[i] - (r->o.start == FEM_TR_START_STATIC && cu->force0 ? cu->force0[i] : 0);
+    }
+    return 0;
+}
+
+static int couple_commit(run *r, double t, fh_error *err)
+{
+    const fem_tr_couple *cu = &r->o.couple;
+    if (!cu->commit) return 0;
+    double u[16], v[16], a[16];
+    for (int i = 0; i < cu->n; i++) {
+        int g = 6 * cu->node[i] + cu->dof[i] - 1, q = r->couple_eq[i];
+        if (r->nm) {
+            u[i] = fem_newmark_u(r->nm)[q]; v[i] = fem_newmark_v(r->nm)[q]; a[i] = fem_newmark_a(r->nm)[q];
+        } else {
+            fem_modal_dyn_output(r->mdyn, r->couple_out[i], &u[i], &v[i], &a[i]);
+        }
+        u[i] += r->u0_full[g];
+    }
+    return cu->commit(cu->ctx, t, u, v, a, err);
+}
+
+/* ---- setup of the integrators ---- */
+
+static int setup_direct(run *r, fh_error *err)
+{
+    fem_newmark_opts no;
+    memset(&no, 0, sizeof no);
+    no.dt = r->o.dt;
+    no.hht_alpha = r->o.hht_alpha;
+    no.rayleigh_alpha = r->o.rayleigh_alpha;
+    no.rayleigh_beta = r->o.rayleigh_beta;
+    no.C = r->C;
+    /* The LL^T of K is not needed any more: free it before K_eff's factor exists. */
+    fem_factor_free(r->Kfac);
+    r->Kfac = NULL;
+    double t1 = fh_now();
+    int rc = fem_newmark_new(r->s->K, r->s->M, r->cp, &no, &r->nm, err);
+    if (rc) return rc;
+    r->res->factor_s += fh_now() - t1;
+    r->res->nnz_factor = fem_newmark_get_stats(r->nm)->nnz_factor;
+    int n = r->s->neq;
+    double *b = calloc((size_t)n + 1, sizeof(double));
+    if (!b) return oom(err);
+    for (int i = 0; i < r->o.couple.n && !rc; i++) {
+        memset(b, 0, sizeof(double) * (size_t)n);
+        b[r->couple_eq[i]] = 1.0;
+        rc = fem_newmark_add_shape(r->nm, b, err) < 0;
+        if (rc) rc = err->code ? err->code : FH_EXIT_FAILED;
+    }
+    free(b);
+    if (rc) return rc;
+    /* a0: zero from static equilibrium; from rest, M a0 = f(t0) (solved with an LL^T of M) */
+    double *a0 = NULL;
+    if (r->o.start == FEM_TR_START_REST) {
+        double *s0 = calloc((size_t)r->nshape + 1, sizeof(double));
+        if (!s0) return oom(err);
+        loads_at(r, 0, 0, s0);
+        direct_load(r, s0, 1);
+        free(s0);
+        int nz = 0;
+        for (int i = 0; i < n; i++) if (r->fnext[i] != 0) nz = 1;
+        if (nz) {
+            fem_factor *Mf = NULL;
+            rc = fem_factor_new(r->s->M, NULL, 0, FEM_FACTOR_LLT, &Mf, NULL, err);
+            if (rc) {
+                fh_error_prefix(err, "the initial acceleration M^-1 f(0) (the loads do not start at zero): ");
+                return rc;
+            }
+            a0 = malloc(sizeof(double) * (size_t)(n + 1));
+            if (!a0) { fem_factor_free(Mf); return oom(err); }
+            rc = fem_factor_solve(Mf, r->fnext, a0, 1, err);
+            fem_factor_free(Mf);
+            if (rc) { free(a0); return rc; }
+        }
+    }
+    prescribed_at(r, 0, r->o.start == FEM_TR_START_STATIC);
+    int exact = derivs_given(r);
+    rc = fem_newmark_init(r->nm, 0, NULL, NULL, a0, r->o.start == FEM_TR_START_REST ? r->fnext : NULL,
+                          r->np ? r->up : NULL, r->np && exact ? r->vp : NULL, r->np && exact ? r->ap : NULL, err);
+    free(a0);
+    return rc;
+}
+
+static int setup_modal(run *r, fh_error *err)
+{
+    double t1 = fh_now();
+    if (r->o.modes) r->md = r->o.modes;
+    else {
+        fem_modes_opts mo;
+        memset(&mo, 0, sizeof mo);
+        mo.nev = r->o.nmodes;
+        mo.has_sigma = 1;
+        mo.sigma = 0;
+        mo.factor = r->Kfac;
+        mo.quiet = r->o.quiet;
+        int rc = fem_modal_solve(r->m, r->s, &mo, &r->modes, err);
+        if (rc) return rc;
+        r->md = r->modes;
+    }
+    r->res->modes_s = fh_now() - t1;
+    fem_modal_dyn_opts mo;
+    memset(&mo, 0, sizeof mo);
+    mo.dt = r->o.dt;
+    mo.hht_alpha = r->o.hht_alpha;
+    mo.rayleigh_alpha = r->o.rayleigh_alpha;
+    mo.rayleigh_beta = r->o.rayleigh_beta;
+    mo.static_correction = r->o.static_correction;
+    double *zeta = NULL;
+    int nm = r->md->nev;
+    if (r->o.zeta && r->o.nzeta > 0) {
+        zeta = malloc(sizeof(double) * (size_t)nm);
+        if (!zeta) return oom(err);
+        for (int j = 0; j < nm; j++) zeta[j] = r->o.zeta[j < r->o.nzeta ? j : r->o.nzeta - 1];
+        mo.zeta = zeta;
+    }
+    int rc = fem_modal_dyn_new(r->s->K, r->s->M, r->md, r->Kfac, r->cp, &mo, &r->mdyn, err);
+    free(zeta);
+    if (rc) return rc;
+    r->res->nmodes = nm;
+    int n = r->s->neq;
+    for (int k = 0; k < r->nshape && !rc; k++)
+        if (fem_modal_dyn_add_load(r->mdyn, r->shape[k], err) < 0) rc = err->code ? err->code : FH_EXIT_FAILED;
+    if (rc) return rc;
+    /* from rest, f_c is one more load, at amplitude 1 from t0 on (modal_amps) */
+    if (r->o.start == FEM_TR_START_REST && fem_modal_dyn_add_load(r->mdyn, r->fc, err) < 0)
+        return err->code ? err->code : FH_EXIT_FAILED;
+    double *b = calloc((size_t)n + 1, sizeof(double));
+    if (!b) return oom(err);
+    for (int i = 0; i < r->o.couple.n && !rc; i++) {
+        memset(b, 0, sizeof(double) * (size_t)n);
+        b[r->couple_eq[i]] = 1.0;
+        if (fem_modal_dyn_add_shape(r->mdyn, b, err) < 0) rc = err->code ? err->code : FH_EXIT_FAILED;
+    }
+    free(b);
+    if (rc) return rc;
+    rc = modal_outputs(r, err);
+    if (rc) return rc;
+    return 0;
+}
+
+/* Shape amplitudes for the modal integrator: the loads' (and, from rest, f_c's at 1). */
+static void modal_amps(run *r, double t, double *s_amp)
+{
+    loads_at(r, t, r->o.start == FEM_TR_START_STATIC, s_amp);
+    if (r->o.start == FEM_TR_START_REST) s_amp[r->nshape] = 1.0;
+}
+
+/* ---- the loop ---- */
+
+static int integrate(run *r, fh_error *err)
+{
+    fem_transient_result *res = r->res;
+    const fem_transient_opts *o = &r->o;
+    int incremental = o->start == FEM_TR_START_STATIC, exact = derivs_given(r);
+    long nsteps = (long)floor(o->t_end / o->dt + 1e-9);
+    double out_dt = o->output_dt > o->dt ? o->output_dt : o->dt, next_out = out_dt;
+    int n = r->s->neq;
+    double *s_amp = calloc((size_t)r->nshape + 2, sizeof(double));
+    double *camp = calloc((size_t)o->couple.n + 1, sizeof(double));
+    double *scratch = NULL;
+    if (!s_amp || !camp) { free(s_amp); free(camp); return oom(err); }
+    if (r->mdyn) {
+        modal_amps(r, 0, s_amp);
+        prescribed_at(r, 0, incremental);
+        int rc = fem_modal_dyn_init(r->mdyn, 0, s_amp, r->np ? r->up : NULL, r->np && exact ? r->vp : NULL,
+                                    r->np && exact ? r->ap : NULL, err);
+        if (rc) { free(s_amp); free(camp); return rc; }
+    }
+    if (r->mdyn || o->snapshot) {
+        scratch = malloc(sizeof(double) * 3 * (size_t)(n + 1));
+        if (!scratch) { free(s_amp); free(camp); return oom(err); }
+    }
+    record_row(r, 0);
+    fh_progress pr;
+    fh_progress_start(&pr, "transient", "steps", (double)nsteps, o->quiet);
+    double t1 = fh_now();
+    int rc = 0, nsnap = 0;
+    for (long k = 1; k <= nsteps && !rc; k++) {
+        double t = k * o->dt;
+        prescribed_at(r, t, incremental);
+        const double *vp = r->np && exact ? r->vp : NULL, *ap = r->np && exact ? r->ap : NULL;
+        if (r->nm) {
+            loads_at(r, t, incremental, s_amp);
+            direct_load(r, s_amp, !incremental);
+            double t2 = fh_now();
+            rc = fem_newmark_predict(r->nm, r->fnext, r->np ? r->up : NULL, vp, ap, err);
+            res->solve_s += fh_now() - t2;
+        } else {
+            modal_amps(r, t, s_amp);
+            rc = fem_modal_dyn_predict(r->mdyn, s_amp, r->np ? r->up : NULL, vp, ap, err);
+        }
+        if (!rc && o->couple.n) rc = couple_step(r, t, camp, err);
+        if (!rc) rc = r->nm ? fem_newmark_commit(r->nm, o->couple.n ? camp : NULL, err)
+                            : fem_modal_dyn_commit(r->mdyn, o->couple.n ? camp : NULL, err);
+        if (!rc && o->couple.n) rc = couple_commit(r, t, err);
+        if (rc) break;
+        if (r->nm) {
+            const double *w = fem_newmark_u(r->nm);
+            for (int i = 0; i < n; i++)
+                if (!isfinite(w[i])) { rc = fh_fail(err, FH_EXIT_FAILED, "t = %.6g s: the solution is not finite (diverged)", t); break; }
+            if (rc) break;
+        }
+        res->steps = k;
+        if (t >= next_out - 1e-9 * o->dt || k == nsteps) {
+            double mag = record_row(r, t);
+            next_out += out_dt;
+            if (o->snapshot && o->snapshot_peak && mag > r->peak_mag) {
+                double *w, *v, *a;
+                current_state(r, &w, &v, &a, scratch);
+                if (!r->peak_w) {
+                    r->peak_w = malloc(sizeof(double) * 3 * (size_t)(n + 1));
+                    if (!r->peak_w) { rc = oom(err); break; }
+                    r->peak_v = r->peak_w + n; r->peak_a = r->peak_w + 2 * n;
+                }
+                memcpy(r->peak_w, w, sizeof(double) * (size_t)n);
+                memcpy(r->peak_v, v, sizeof(double) * (size_t)n);
+                memcpy(r->peak_a, a, sizeof(double) * (size_t)n);
+                r->peak_mag = mag;
+                res->t_peak = t;
+            }
+        }
+        if (o->snapshot && o->snapshot_every > 0 && k % o->snapshot_every == 0) {
+            double *w, *v, *a;
+            current_state(r, &w, &v, &a, scratch);
+            rc = snapshot(r, nsnap++, t, w, v, a, err);
+        }
+        fh_progress_update(&pr, (double)k);
+    }
+    fh_progress_end(&pr);
+    res->integrate_s = fh_now() - t1;
+    if (!rc && o->snapshot && o->snapshot_peak && r->peak_w) {
+        /* the peak state was taken with the prescribed motion of its own time */
+        prescribed_at(r, res->t_peak, incremental);
+        rc = snapshot(r, -1, res->t_peak, r->peak_w, r->peak_v, r->peak_a, err);
+    }
+    res->nsnapshot = nsnap;
+    free(s_amp); free(camp); free(scratch);
+    return rc;
+}
+
+static void run_free(run *r)
+{
+    free(r->ccload);
+    free(r->fc);
+    for (int k = 0; k < r->nshape; k++) free(r->shape[k]);
+    free(r->shape); free(r->shape_amp);
+    free(r->p); free(r->pdof);
+    fem_coupling_free(r->cp);
+    free(r->up0); free(r->up); free(r->vp); free(r->ap); free(r->shape0);
+    fem_csc_free(r->C);
+    fem_newmark_free(r->nm);
+    fem_modal_dyn_free(r->mdyn);
+    fem_factor_free(r->Kfac);
+    fem_modes_free(r->modes);
+    free(r->w); free(r->fnext);
+    free(r->out_eq); free(r->couple_eq); free(r->couple_out);
+    free(r->peak_w);
+    free(r->case_full);
+    fem_system_free(r->s);
+}
+
+static int setup(run *r, fh_error *err)
+{
+    fem_assembly_opts ao = { r->o.lumped_mass, 1 };
+    int rc = split_step(r, err);
+    if (rc) return rc;
+    rc = fem_system_new(r->m, r->st, &ao, &r->s, err);
+    if (rc) return rc;
+    r->res->assemble_s = r->s->assemble_s;
+    r->res->neq = r->s->neq;
+    rc = collect_histories(r, err);
+    if (rc) return rc;
+    /* the amplitude BCs' values enter through the coupling, not fem_system_load */
+    for (int j = 0; j < r->np; j++) r->s->prescribed[r->p[j].dof] = 0;
+    int n = r->s->neq;
+    r->fc = calloc((size_t)n + 1, sizeof(double));
+    r->w = calloc((size_t)n + 1, sizeof(double));
+    r->fnext = calloc((size_t)n + 1, sizeof(double));
+    r->shape0 = calloc((size_t)r->nshape + 1, sizeof(double));
+    int np1 = r->np + 1;
+    r->up0 = calloc((size_t)np1, sizeof(double)); r->up = calloc((size_t)np1, sizeof(double));
+    r->vp = calloc((size_t)np1, sizeof(double)); r->ap = calloc((size_t)np1, sizeof(double));
+    int nc = r->o.couple.n + 1;
+    r->couple_eq = calloc((size_t)nc, sizeof(int));
+    r->couple_out = calloc((size_t)nc, sizeof(int));
+    if (!r->fc || !r->w || !r->fnext || !r->shape0 || !r->up0 || !r->up || !r->vp || !r->ap || !r->couple_eq
+        || !r->couple_out)
+        return oom(err);
+    rc = fem_system_load(r->m, r->s, &r->cstep, r->fc, err);
+    if (rc) return rc;
+    r->res->nprescribed = r->np;
+    if (r->np) {
+        r->pdof = malloc(sizeof(int) * (size_t)r->np);
+        if (!r->pdof) return oom(err);
+        for (int j = 0; j < r->np; j++) r->pdof[j] = r->p[j].dof;
+        rc = fem_coupling_new(r->m, r->s, r->np, r->pdof, &ao, &r->cp, err);
+        if (rc) return rc;
+    }
+    const fem_tr_couple *cu = &r->o.couple;
+    if (cu->n > 16) return fh_fail(err, FH_EXIT_BADINPUT, "at most 16 coupled DOFs (%d given)", cu->n);
+    for (int i = 0; i < cu->n; i++) {
+        int node = cu->node[i], d = cu->dof[i];
+        if (node < 0 || node >= r->m->nnode || d < 1 || d > 6 || r->s->eq_of_dof[6 * node + d - 1] < 0)
+            return fh_fail(err, FH_EXIT_BADINPUT, "coupled DOF %d: node index %d DOF %d is not a free equation", i + 1,
+                           node, d);
+        r->couple_eq[i] = r->s->eq_of_dof[6 * node + d - 1];
+    }
+    rc = material_damping(r, err);
+    if (rc) return rc;
+    rc = initial_state(r, err);
+    if (rc) return rc;
+    rc = setup_probes(r, err);
+    if (rc) return rc;
+    return r->o.method == FEM_TR_MODAL ? setup_modal(r, err) : setup_direct(r, err);
+}
+
+int fem_transient_run(const fem_model *m, int step, const fem_transient_opts *o, fem_transient_result **out,
+                      fh_error *err)
+{
+    *out = NULL;
+    if (step < 0 || step >= m->nstep) return fh_fail(err, FH_EXIT_BADINPUT, "transient: no such step (%d)", step);
+    double t0 = fh_now();
+    run r;
+    memset(&r, 0, sizeof r);
+    r.m = m;
+    r.st = &m->step[step];
+    r.o = *o;
+    if (!(r.o.dt > 0)) r.o.dt = r.st->dt;
+    if (!(r.o.t_end > 0)) r.o.t_end = r.st->t_end;
+    if (!r.o.has_alpha) r.o.hht_alpha = r.st->has_alpha ? r.st->hht_alpha : 0;
+    r.res = calloc(1, sizeof *r.res);
+    if (!r.res) return oom(err);
+    r.res->method = r.o.method;
+    r.res->dt = r.o.dt;
+    r.res->t_end = r.o.t_end;
+    r.res->hht_alpha = r.o.hht_alpha;
+    int rc = check_step(&r, err);
+    if (!rc) rc = setup(&r, err);
+    if (!rc) rc = integrate(&r, err);
+    if (!rc) {
+        r.res->u0 = r.u0_full;
+        r.u0_full = NULL;
+    }
+    free(r.u0_full);
+    run_free(&r);
+    if (rc) { fem_transient_result_free(r.res); return rc; }
+    r.res->total_s = fh_now() - t0;
+    *out = r.res;
+    return 0;
+}
+
+void fem_transient_result_free(fem_transient_result *r)
+{
+    if (!r) return;
+    for (int i = 0; i < r->nprobe; i++) {
+        fem_tr_probe *p = &r->probe[i];
+        free(p->node); free(p->t); free(p->u); free(p->v); free(p->a);
+        free(p->node_u); free(p->node_v); free(p->node_a);
+    }
+    free(r->probe);
+    free(r->u0);
+    free(r);
+}

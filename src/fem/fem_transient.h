@@ -1,0 +1,136 @@
+/* The transient analysis of a model's dynamic step: the driver above the two integrators
+ * (fem_newmark: direct Newmark/HHT; fem_modal_dyn: mode superposition with static
+ * correction). It knows node sets, DOFs and load histories, nothing of cranes: the hoist's
+ * drives reach it as a model step (src/pipeline builds one) whose
+ *   - *CLOAD entries with an amplitude are forces value * a(t),
+ *   - *BOUNDARY entries with an amplitude are enforced motion value * a(t) (free/prescribed
+ *     partition through fem_coupling, not a penalty),
+ *   - everything else (*DLOAD GRAV, *CLOAD without amplitude, supports) is held constant,
+ * plus, for two-way coupling, a callback that returns the forces at a few DOFs each step
+ * from their trial motion and flexibility (fem_tr_couple).
+ *
+ * The state is integrated as an increment w(t) over an initial state u0:
+ *   START_STATIC  u0 = K^-1 f(t0) (static equilibrium under the loads and the prescribed
+ *                 motion at t0), v0 = a0 = 0: the motion reported is the structure's
+ *                 response to the change of the loads, accelerations start at zero;
+ *   START_REST    u0 = 0, v0 = 0, a0 = M^-1 f(t0) (an Abaqus/CalculiX deck's first step).
+ * Reported displacements are totals u0 + w.
+ *
+ * Output: the history of every probe set (the mean of its nodes' translations, or every
+ * node), one row every output interval, with peaks; snapshots of the whole field through a
+ * callback every k-th step and at the largest deflection of the first probe. */
+#ifndef FEM_TRANSIENT_H
+#define FEM_TRANSIENT_H
+#include "fem/eigensolver/fem_modes.h"
+#include "fem/fem_assembly.h"
+#include "fem/fem_model.h"
+#include "util/fh_error.h"
+
+typedef enum { FEM_TR_DIRECT = 0, FEM_TR_MODAL = 1 } fem_tr_method;
+typedef enum { FEM_TR_START_STATIC = 0, FEM_TR_START_REST = 1 } fem_tr_start;
+
+/* Two-way coupling: n forces at (node index, DOF 1..6) solved each step by the caller.
+ * After the structure's trial solution for t_next (coupling forces at zero), solve() gets
+ * the trial total displacement and velocity at the n DOFs and the flexibilities
+ * G_u[i + n*j] (displacement at i per unit force at j, at t_next) and G_v, and returns the
+ * n forces at t_next (acting along +DOF). It may be called only once per step. */
+typedef struct fem_tr_couple {
+    int n;
+    const int *node, *dof;
+    int (*solve)(void *ctx, double t_next, const double *u_trial, const double *v_trial, const double *G_u,
+                 const double *G_v, double *force, fh_error *err);
+    /* after the step's commit: the final total u, v, a at the n DOFs (may be NULL) */
+    int (*commit)(void *ctx, double t, const double *u, const double *v, const double *a, fh_error *err);
+    void *ctx;
+    const double *force0;    /* the coupling forces at t0 (n values, NULL = 0), part of f(t0) */
+} fem_tr_couple;
+
+/* The whole-field callback for snapshots: u, v, a are 6*nnode totals (global frame). */
+typedef int (*fem_tr_snapshot_fn)(void *ctx, int index, double t, const double *u, const double *v,
+                                  const double *a, fh_error *err);
+
+/* An extra static load case, solved with the factor of the static start (START_STATIC
+ * only): forces value[i] at (node[i], dof[i]) and a motion of every prescribed coordinate by
+ * `motion` times its *BOUNDARY value. Its response at each probe is reported as an
+ * increment over nothing (the case alone), e.g. the static flexibility a dynamic factor
+ * needs. */
+typedef struct fem_tr_static_case {
+    int nforce;
+    const int *node, *dof;
+    const double *value;
+    double motion;
+} fem_tr_static_case;
+
+typedef struct fem_transient_opts {
+    fem_tr_method method;
+    fem_tr_start start;
+    double dt, t_end;           /* 0: the step's */
+    double hht_alpha;           /* used when has_alpha, else the step's (0: Newmark) */
+    int has_alpha;
+    double rayleigh_alpha;      /* global Rayleigh damping, added to the materials' *DAMPING */
+    double rayleigh_beta;
+    /* modal method */
+    int nmodes;                 /* modes used (default 20) */
+    const double *zeta;         /* per-mode damping ratios (nzeta; the last repeats), or NULL */
+    int nzeta;
+    int static_correction;      /* 1: mode-acceleration correction for the truncated modes */
+    const fem_modes *modes;     /* optional: modes of this very system to reuse */
+    int lumped_mass;
+    /* output */
+    double output_dt;           /* probe row interval (0: every step) */
+    int nprobe;
+    const int *probe_set;       /* node-set indices */
+    int all_nodes;              /* also keep each node's history */
+    int snapshot_every;         /* steps between snapshots (0: none) */
+    fem_tr_snapshot_fn snapshot;
+    void *snapshot_ctx;
+    int snapshot_peak;          /* 1: one more snapshot (index -1) at the first probe's largest |u| */
+    /* enforced motion with exact derivatives: for amplitude k of the model, the indices of
+       the amplitudes of its first and second time derivative (namp entries each, -1 none);
+       NULL: derivatives from the Newmark relations */
+    const int *amp_vel, *amp_acc;
+    fem_tr_couple couple;
+    int ncase;                  /* extra static cases (at most 4) */
+    const fem_tr_static_case *cases;
+    int quiet;                  /* no progress line */
+} fem_transient_opts;
+
+void fem_transient_opts_default(fem_transient_opts *o);
+
+typedef struct fem_tr_probe {
+    int set;                    /* node-set index */
+    char name[FEM_NAME_MAX];
+    int nnode;
+    int *node;                  /* node indices */
+    int nrow;
+    double *t;                  /* nrow */
+    double *u, *v, *a;          /* 3*nrow: the set's mean translations, row after row */
+    double *node_u, *node_v, *node_a; /* all_nodes: 3*nnode*nrow, row-major [row][node][3] */
+    double peak_u[3], peak_v[3], peak_a[3];   /* largest magnitude per direction, signed */
+    double t_peak_u[3], t_peak_a[3];
+    double u0[3];               /* the initial (static) state's mean translation */
+    double u_case[12];          /* 3 per extra static case: the set's mean translation under it */
+} fem_tr_probe;
+
+typedef struct fem_transient_result {
+    fem_tr_method method;
+    double dt, t_end, hht_alpha;
+    long steps;
+    int neq, nprescribed, nmodes;
+    double nnz_factor;
+    int nprobe;
+    fem_tr_probe *probe;
+    double t_peak;              /* time of the first probe's largest |u| (the peak snapshot) */
+    int nsnapshot;
+    double *u0;                 /* 6*nnode initial state */
+    double assemble_s, static_s, factor_s, modes_s, integrate_s, total_s;
+    double solve_s;             /* direct: time in the step solves */
+} fem_transient_result;
+
+/* Runs step `step` of m (a FEM_STEP_DYNAMIC or FEM_STEP_MODAL_DYNAMIC step, or any step
+ * whose loads the options' dt/t_end make a transient). Returns 0, FH_EXIT_BADINPUT (a bad
+ * step, a mechanism, a probe set that is not a node set...) or FH_EXIT_FAILED. */
+int fem_transient_run(const fem_model *m, int step, const fem_transient_opts *o, fem_transient_result **out,
+                      fh_error *err);
+void fem_transient_result_free(fem_transient_result *r);
+#endif
