@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef enum { K_FLOAT, K_INT, K_STRING, K_BOOL, K_ENUM } key_kind;
+typedef enum { K_FLOAT, K_INT, K_STRING, K_BOOL, K_ENUM, K_STRLIST } key_kind;
 
 typedef struct case_key {
     const char *table, *key;
@@ -29,6 +29,10 @@ static const char *const drive_names[] = { "constant_torque", "speed_limited", "
 static const char *const integ_names[] = { "rk4", "adaptive", NULL };
 static const char *const hc_names[] = { "HC1", "HC2", "HC3", "HC4", NULL };
 static const char *const hd_names[] = { "HD1", "HD2", "HD3", "HD4", "HD5", NULL };
+static const char *const trdrive_names[] = { "displacement", "force", "coupled", NULL };
+static const char *const trmethod_names[] = { "direct", "modal", NULL };
+static const char *const trinteg_names[] = { "newmark", "hht", NULL };
+static const char *const trdamp_names[] = { "rayleigh", "modal", NULL };
 
 #define H(k, lo, lo_open) { "hoist", #k, K_FLOAT, offsetof(fh_case, hoist.k), 0, lo, INFINITY, lo_open, 1, NULL, 0 }
 #define F(t, k, field, lo, hi, lo_open, hi_open) \
@@ -67,13 +71,34 @@ static const case_key keys[] = {
     { "structure", "attach", K_STRING, offsetof(fh_case, structure.attach), sizeof(((fh_case *)0)->structure.attach), 0, 0, 0, 0, NULL, 0 },
     { "structure", "nev", K_INT, offsetof(fh_case, structure.nev), 0, 1, 10000, 0, 0, NULL, 0 },
     { "structure", "girder_from_mesh", K_BOOL, offsetof(fh_case, structure.girder_from_mesh), 0, 0, 0, 0, 0, NULL, 0 },
+    E("transient", "drive", transient.drive, trdrive_names, 0),
+    E("transient", "method", transient.method, trmethod_names, 0),
+    E("transient", "integrator", transient.integrator, trinteg_names, 0),
+    F("transient", "hht_alpha", transient.hht_alpha, -1.0 / 3.0, 0, 0, 0),
+    F("transient", "dt_s", transient.dt_s, 0, 0.1, 1, 0),
+    F("transient", "end_s", transient.end_s, 0, 1e6, 1, 0),
+    E("transient", "damping", transient.damping, trdamp_names, 0),
+    F("transient", "zeta", transient.zeta, 0, 1, 0, 1),
+    F("transient", "f1_hz", transient.f1_hz, 0, INFINITY, 1, 1),
+    F("transient", "f2_hz", transient.f2_hz, 0, INFINITY, 1, 1),
+    F("transient", "rayleigh_alpha", transient.rayleigh_alpha, 0, INFINITY, 0, 1),
+    F("transient", "rayleigh_beta", transient.rayleigh_beta, 0, INFINITY, 0, 1),
+    { "transient", "nmodes", K_INT, offsetof(fh_case, transient.nmodes), 0, 1, 5000, 0, 0, NULL, 0 },
+    { "transient", "static_correction", K_BOOL, offsetof(fh_case, transient.static_correction), 0, 0, 0, 0, 0, NULL, 0 },
+    { "transient", "probes", K_STRLIST, offsetof(fh_case, transient.probes), sizeof(((fh_case *)0)->transient.probes[0]), 1, 16, 0, 0, NULL, 0 },
+    F("transient", "output_dt_s", transient.output_dt_s, 0, 1e3, 0, 0),
+    { "transient", "snapshot_every", K_INT, offsetof(fh_case, transient.snapshot_every), 0, 0, 1e9, 0, 0, NULL, 0 },
+    { "transient", "all_nodes", K_BOOL, offsetof(fh_case, transient.all_nodes), 0, 0, 0, 0, 0, NULL, 0 },
+    { "transient", "lumped_mass", K_BOOL, offsetof(fh_case, transient.lumped_mass), 0, 0, 0, 0, 0, NULL, 0 },
 };
-static const char *const tables[] = { "hoist", "startup", "drive", "simulation", "en13001", "structure", NULL };
+static const char *const tables[] = { "hoist", "startup", "drive", "simulation", "en13001", "structure", "transient", NULL };
 enum { NKEYS = sizeof keys / sizeof keys[0] };
 
 const char *fh_case_start_name(lumped_start_mode m) { return m <= LUMPED_START_TENSIONED ? start_names[m] : "?"; }
 const char *fh_case_drive_name(lumped_drive_kind k) { return k <= LUMPED_DRIVE_INDUCTION ? drive_names[k] : "?"; }
 const char *fh_case_integrator_name(lumped_integrator i) { return i <= LUMPED_ADAPTIVE ? integ_names[i] : "?"; }
+const char *fh_case_tr_drive_name(int d) { return d >= 0 && d <= FH_TR_DRIVE_COUPLED ? trdrive_names[d] : "?"; }
+const char *fh_case_tr_method_name(int m) { return m >= 0 && m <= 1 ? trmethod_names[m] : "?"; }
 
 void fh_case_defaults(fh_case *c)
 {
@@ -88,6 +113,21 @@ void fh_case_defaults(fh_case *c)
     c->en13001.drive_class = 1;
     snprintf(c->structure.attach, sizeof c->structure.attach, "TROLLEY");
     c->structure.nev = 10;
+    c->transient.drive = FH_TR_DRIVE_COUPLED;
+    c->transient.method = 0;
+    c->transient.integrator = 0;
+    c->transient.hht_alpha = -0.05;
+    c->transient.dt_s = 1e-3;
+    c->transient.damping = 0;
+    c->transient.zeta = 0.02;
+    c->transient.f1_hz = 2.0;
+    c->transient.f2_hz = 40.0;
+    c->transient.nmodes = 30;
+    c->transient.static_correction = 1;
+    c->transient.nprobe = 3;
+    snprintf(c->transient.probes[0], sizeof c->transient.probes[0], "S");
+    snprintf(c->transient.probes[1], sizeof c->transient.probes[1], "S1");
+    snprintf(c->transient.probes[2], sizeof c->transient.probes[2], "S2");
 }
 
 /* ---- suggestions for typos ---- */
@@ -138,7 +178,7 @@ static void suggest_table(const char *name, char *buf, size_t n)
         if (d < bd) { bd = d; best = tables[i]; }
     }
     if (best && bd <= 3) snprintf(buf, n, " (did you mean [%s]?)", best);
-    else snprintf(buf, n, " (known tables: [hoist] [startup] [drive] [simulation] [en13001] [structure])");
+    else snprintf(buf, n, " (known tables: [hoist] [startup] [drive] [simulation] [en13001] [structure] [transient])");
 }
 
 /* ---- applying one value ---- */
@@ -155,6 +195,26 @@ static void range_text(const case_key *k, char *buf, size_t n)
 {
     if (!isfinite(k->hi)) snprintf(buf, n, "must be %s %g", k->lo_open ? ">" : ">=", k->lo);
     else snprintf(buf, n, "must lie in %c%g, %g%c", k->lo_open ? '(' : '[', k->lo, k->hi, k->hi_open ? ')' : ']');
+}
+
+/* An array of strings (the probe sets): lo..hi items, each non-empty and short enough.
+ * Only [transient] probes uses it, so the count lands in transient.nprobe. */
+static int apply_strlist(fh_case *c, const case_key *k, const toml_value *v, const char *where, fh_error *err)
+{
+    if (v->type != TOML_ARRAY)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: expected an array of strings, found %s", where, toml_type_name(v->type));
+    if (v->n < k->lo || v->n > k->hi)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: %d items; give %g to %g", where, v->n, k->lo, k->hi);
+    char *base = (char *)c + k->off;
+    for (int i = 0; i < v->n; i++) {
+        const toml_value *it = v->items[i];
+        if (it->type != TOML_STRING || !it->s[0] || strlen(it->s) >= k->size)
+            return fh_fail(err, FH_EXIT_BADINPUT, "%s: item %d must be a non-empty string of at most %zu characters",
+                           where, i + 1, k->size - 1);
+        memcpy(base + (size_t)i * k->size, it->s, strlen(it->s) + 1);
+    }
+    c->transient.nprobe = v->n;
+    return 0;
 }
 
 static int apply_key(fh_case *c, const char *file, const case_key *k, const toml_value *v, fh_error *err)
@@ -213,6 +273,8 @@ static int apply_key(fh_case *c, const char *file, const case_key *k, const toml
         }
         return fh_fail(err, FH_EXIT_BADINPUT, "%s = \"%s\" is not one of %s", where, v->s, list);
     }
+    case K_STRLIST:
+        return apply_strlist(c, k, v, where, err);
     }
     return fh_fail(err, FH_EXIT_BADINPUT, "%s: expected %s, found %s", where, want, toml_type_name(v->type));
 }
@@ -255,7 +317,7 @@ static int apply_doc(fh_case *c, const toml_doc *d, fh_error *err)
                                t->col, t->key, toml_type_name(t->type));
             }
             return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:%d: unknown key '%s' outside any table (keys belong in "
-                           "[hoist], [startup], [drive], [simulation], [en13001] or [structure])",
+                           "[hoist], [startup], [drive], [simulation], [en13001], [structure] or [transient])",
                            d->name, t->key_line, t->key_col, t->key);
         }
         int known = 0;
@@ -272,6 +334,8 @@ static int apply_doc(fh_case *c, const toml_doc *d, fh_error *err)
                                t->items[j]->key_line, t->items[j]->key_col, t->key, t->items[j]->key);
         if (apply_table(c, d->name, t, err)) return FH_EXIT_BADINPUT;
     }
+    const toml_value *tr = toml_get(root, "transient");
+    if (toml_get(tr, "rayleigh_alpha") || toml_get(tr, "rayleigh_beta")) c->transient.has_alpha_beta = 1;
     /* the drive torque: one way of stating it */
     const toml_value *dr = toml_get(root, "drive");
     const toml_value *tn = toml_get(dr, "torque_nm"), *tf = toml_get(dr, "torque_factor");
@@ -297,6 +361,12 @@ static int finish(fh_case *c, fh_error *err)
         fh_error_prefix(err, "%s: ", c->path);
         return FH_EXIT_BADINPUT;
     }
+    if (c->transient.f2_hz <= c->transient.f1_hz)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: transient.f2_hz = %g must be above f1_hz = %g", c->path,
+                       c->transient.f2_hz, c->transient.f1_hz);
+    if (c->transient.end_s > c->sim.duration_s)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: transient.end_s = %g is after the hoist's end, simulation.duration_s = %g",
+                       c->path, c->transient.end_s, c->sim.duration_s);
     if (c->sim.h > c->sim.duration_s)
         return fh_fail(err, FH_EXIT_BADINPUT, "%s: simulation.h_s = %g is longer than duration_s = %g", c->path,
                        c->sim.h, c->sim.duration_s);
@@ -367,6 +437,8 @@ int fh_case_override(fh_case *c, const char *assignment, fh_error *err)
     if (k->off == offsetof(fh_case, torque_given_nm)) c->torque_factor = 0;
     if (k->off == offsetof(fh_case, torque_factor)) c->torque_given_nm = 0;
     if (k->off == offsetof(fh_case, structure.mesh) && resolve_mesh(c, err)) return FH_EXIT_BADINPUT;
+    if (k->off == offsetof(fh_case, transient.rayleigh_alpha) || k->off == offsetof(fh_case, transient.rayleigh_beta))
+        c->transient.has_alpha_beta = 1;
     return finish(c, err) ? FH_EXIT_BADINPUT : 0;
 }
 

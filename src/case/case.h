@@ -23,7 +23,31 @@ typedef struct fh_case {
         int nev;                /* number of modes, default 10 */
         int girder_from_mesh;   /* 1: the hoist's m1, c1, b1 come from the mesh reduced at attach */
     } structure;
+    struct {                    /* [transient]: the bridge's response to the hoist (docs/transient.md) */
+        int drive;              /* FH_TR_DRIVE_* */
+        int method;             /* 0 direct, 1 modal */
+        int integrator;         /* 0 newmark (average acceleration), 1 hht */
+        double hht_alpha;       /* HHT's alpha in [-1/3, 0] */
+        double dt_s, end_s;     /* time step; end time (0: simulation.duration_s) */
+        int damping;            /* 0 rayleigh (fitted to zeta at f1, f2 unless alpha/beta given), 1 modal */
+        double zeta;            /* damping ratio */
+        double f1_hz, f2_hz;    /* the band the Rayleigh fit holds zeta at */
+        double rayleigh_alpha, rayleigh_beta;
+        int has_alpha_beta;     /* 1: rayleigh_alpha or rayleigh_beta given */
+        int nmodes;             /* modal: modes used */
+        int static_correction;
+        int nprobe;
+        char probes[16][80];    /* node sets */
+        double output_dt_s;     /* 0: every step */
+        int snapshot_every;     /* steps between .vtu snapshots, 0 none */
+        int all_nodes;
+        int lumped_mass;
+    } transient;
 } fh_case;
+
+enum { FH_TR_DRIVE_DISPLACEMENT = 0, FH_TR_DRIVE_FORCE = 1, FH_TR_DRIVE_COUPLED = 2 };
+const char *fh_case_tr_drive_name(int d);
+const char *fh_case_tr_method_name(int m);
 
 /* Fills every default (Table 2, docs/hoist.md). */
 void fh_case_defaults(fh_case *c);

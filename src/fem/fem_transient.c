@@ -734,6 +734,10 @@ static int integrate(run *r, fh_error *err)
         if (!scratch) { free(s_amp); free(camp); return oom(err); }
     }
     record_row(r, 0);
+    if (o->couple.n && o->couple.commit) {   /* the coupled model starts where the structure is */
+        int rc = couple_commit(r, 0, err);
+        if (rc) { free(s_amp); free(camp); free(scratch); return rc; }
+    }
     fh_progress pr;
     fh_progress_start(&pr, "transient", "steps", (double)nsteps, o->quiet);
     double t1 = fh_now();

@@ -61,7 +61,9 @@ static fem_section spring_section(double k, int dof)
     return s;
 }
 
-static int hang_hoist(fem_model *m, const fh_case *c, int set, fh_error *err)
+/* The drum axle: node D at the centroid of the attachment set with the drum mass m3, held
+ * by c3 spread over the set. New ids above the mesh's largest; *drum_id receives D's. */
+static int hang_drum(fem_model *m, const fh_case *c, int set, hang *h, int *drum_id, fh_error *err)
 {
     const fem_set *a = &m->set[set];
     const lumped_params *p = &c->hoist;
@@ -71,37 +73,70 @@ static int hang_hoist(fem_model *m, const fh_case *c, int set, fh_error *err)
         for (int k = 0; k < 3; k++) xc[k] += m->xyz[3 * a->items[i] + k] / n;
     for (int i = 0; i < m->nnode; i++) if (m->node_id[i] > max_node) max_node = m->node_id[i];
     for (int i = 0; i < m->nelem; i++) if (m->elem[i].id > max_elem) max_elem = m->elem[i].id;
-    int drum = max_node + 1, load = max_node + 2;
-    if (fem_model_add_node(m, drum, xc[0], xc[1], xc[2], err) < 0
-        || fem_model_add_node(m, load, xc[0], xc[1], xc[2] - p->L0, err) < 0)
-        return FH_EXIT_FAILED;
-    hang h = { m, max_elem + 1, c->path };
-    double c_rope = lumped_rope_stiffness(p, 0.0), k_pend = p->m2 * p->g / p->L0;
-    int rc = add_part(&h, "HOIST_DRUM", FEM_EL_MASS, &drum, 1, mass_section(p->m3), err)
-          || add_part(&h, "HOIST_LOAD", FEM_EL_MASS, &load, 1, mass_section(p->m2), err);
-    int dl[2] = { drum, load };
-    if (!rc) rc = add_part(&h, "HOIST_ROPE", FEM_EL_SPRINGA, dl, 2, spring_section(c_rope, 0), err);
+    int drum = max_node + 1;
+    if (fem_model_add_node(m, drum, xc[0], xc[1], xc[2], err) < 0) return FH_EXIT_FAILED;
+    *h = (hang){ m, max_elem + 1, c->path };
+    int rc = add_part(h, "HOIST_DRUM", FEM_EL_MASS, &drum, 1, mass_section(p->m3), err);
     static const char *axle[3] = { "HOIST_AXLE_X", "HOIST_AXLE_Y", "HOIST_AXLE_Z" };
     for (int i = 0; i < n && !rc; i++) {
         int nodes[2] = { drum, m->node_id[m->set[set].items[i]] };
         for (int d = 1; d <= 3 && !rc; d++)
-            rc = add_part(&h, axle[d - 1], FEM_EL_SPRING2, nodes, 2, spring_section(p->c3 / n, d), err);
+            rc = add_part(h, axle[d - 1], FEM_EL_SPRING2, nodes, 2, spring_section(p->c3 / n, d), err);
     }
+    *drum_id = drum;
+    return rc;
+}
+
+static int hang_hoist(fem_model *m, const fh_case *c, int set, fh_error *err)
+{
+    const lumped_params *p = &c->hoist;
+    hang h;
+    int drum;
+    int rc = hang_drum(m, c, set, &h, &drum, err);
+    if (rc) return rc;
+    int di = fem_model_node_index(m, drum), load = drum + 1;
+    if (fem_model_add_node(m, load, m->xyz[3 * di], m->xyz[3 * di + 1], m->xyz[3 * di + 2] - p->L0, err) < 0)
+        return FH_EXIT_FAILED;
+    double c_rope = lumped_rope_stiffness(p, 0.0), k_pend = p->m2 * p->g / p->L0;
+    rc = add_part(&h, "HOIST_LOAD", FEM_EL_MASS, &load, 1, mass_section(p->m2), err);
+    int dl[2] = { drum, load };
+    if (!rc) rc = add_part(&h, "HOIST_ROPE", FEM_EL_SPRINGA, dl, 2, spring_section(c_rope, 0), err);
     if (!rc) rc = add_part(&h, "HOIST_PENDULUM_X", FEM_EL_SPRING2, dl, 2, spring_section(k_pend, 1), err);
     if (!rc) rc = add_part(&h, "HOIST_PENDULUM_Y", FEM_EL_SPRING2, dl, 2, spring_section(k_pend, 2), err);
     return rc;
+}
+
+static int attach_set(const fem_model *m, const fh_case *c, int *set, fh_error *err)
+{
+    const char *attach = c->structure.attach[0] ? c->structure.attach : "TROLLEY";
+    *set = fem_model_find_set(m, attach, 0);
+    if (*set < 0 || m->set[*set].n == 0)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: [structure] attach = \"%s\": %s has no such node set", c->path,
+                       attach, c->structure.mesh);
+    return 0;
+}
+
+int pipeline_hang_drum(fem_model *m, const fh_case *c, int *drum_index, fh_error *err)
+{
+    if (!(c->hoist.c3 > 0) || !(c->hoist.m3 >= 0))
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: [hoist]: c3 must be positive to hang the drum", c->path);
+    int set, drum;
+    hang h;
+    int rc = attach_set(m, c, &set, err);
+    if (!rc) rc = hang_drum(m, c, set, &h, &drum, err);
+    if (rc) { fh_error_prefix(err, "%s: hanging the drum on %s: ", c->path, c->structure.mesh); return rc; }
+    *drum_index = fem_model_node_index(m, drum);
+    return 0;
 }
 
 int pipeline_hang_hoist(fem_model *m, const fh_case *c, fh_error *err)
 {
     if (!(c->hoist.L0 > 0) || !(c->hoist.m2 > 0) || !(c->hoist.c3 > 0) || !(c->hoist.m3 >= 0))
         return fh_fail(err, FH_EXIT_BADINPUT, "%s: [hoist]: L0, m2 and c3 must be positive to hang the load", c->path);
-    const char *attach = c->structure.attach[0] ? c->structure.attach : "TROLLEY";
-    int set = fem_model_find_set(m, attach, 0);
-    if (set < 0 || m->set[set].n == 0)
-        return fh_fail(err, FH_EXIT_BADINPUT, "%s: [structure] attach = \"%s\": %s has no such node set", c->path,
-                       attach, c->structure.mesh);
-    int rc = hang_hoist(m, c, set, err);
+    int set;
+    int rc = attach_set(m, c, &set, err);
+    if (rc) return rc;
+    rc = hang_hoist(m, c, set, err);
     if (rc) fh_error_prefix(err, "%s: hanging the hoist on %s: ", c->path, c->structure.mesh);
     return rc;
 }

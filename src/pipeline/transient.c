@@ -1,0 +1,604 @@
+/* The hybrid step (transient.h): builds the structure and a dynamic step for the case's
+ * drive, runs the hoist where the drive needs its history first, and hands both to the
+ * crane-agnostic driver fem_transient_run().
+ *
+ * Static references for the dynamic factor at S. The structure is linear, so S's
+ * deflection under a rope force F is d(F) = d(F0) + (F - F0) s, with s the deflection at S
+ * per newton of rope force (one extra static case with the driver's factor of K, or, for the
+ * displacement drive, of the free structure). "Unloaded" is F = 0 (the load's weight on the
+ * ground), "hanging" is F = m2 g, as the lumped model's q1_unloaded and q1_hanging. */
+#include "pipeline/transient.h"
+#include "fem/fem_assembly.h"
+#include "fem/fem_static.h"
+#include "fem/fem_vtu.h"
+#include "fem/reader/fem_inp.h"
+#include "fem/solvers/fem_solver.h"
+#include "pipeline/case_model.h"
+#include "pipeline/girder.h"
+#include "util/outfile.h"
+#include "util/progress.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int oom(fh_error *err) { return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+
+/* ---- small builders ---- */
+
+static int add_amplitude(fem_model *m, const char *name, int n, const double *t, const double *a, fh_error *err)
+{
+    int k = fem_model_add_amplitude(m, name, n, t, a, 0, err);
+    if (k < 0) fh_error_prefix(err, "hoist history: ");
+    return k;
+}
+
+static int find_probes(const fem_model *m, const fh_case *c, int *sets, int *s_probe, fh_error *err)
+{
+    *s_probe = 0;
+    for (int i = 0; i < c->transient.nprobe; i++) {
+        sets[i] = fem_model_find_set(m, c->transient.probes[i], 0);
+        if (sets[i] < 0 || m->set[sets[i]].n == 0)
+            return fh_fail(err, FH_EXIT_BADINPUT, "%s: transient.probes: \"%s\" is not a node set of %s", c->path,
+                           c->transient.probes[i], c->structure.mesh);
+    }
+    for (int i = 0; i < c->transient.nprobe; i++)
+        if (!strcmp(c->transient.probes[i], "S")) { *s_probe = i; break; }
+    return 0;
+}
+
+/* Rayleigh alpha, beta holding zeta at f1 and f2: alpha = 2 zeta w1 w2/(w1 + w2),
+ * beta = 2 zeta/(w1 + w2); between the two the ratio is slightly below zeta, outside above. */
+static void rayleigh(const fh_case *c, double *al, double *be)
+{
+    if (c->transient.has_alpha_beta) { *al = c->transient.rayleigh_alpha; *be = c->transient.rayleigh_beta; return; }
+    const double two_pi = 6.283185307179586;
+    double w1 = two_pi * c->transient.f1_hz, w2 = two_pi * c->transient.f2_hz, z = c->transient.zeta;
+    *al = 2 * z * w1 * w2 / (w1 + w2);
+    *be = 2 * z / (w1 + w2);
+}
+
+/* The hoist over the transient's time with every grid point kept. */
+static int run_hoist(const fh_case *c, double t_end, lumped_problem *pb, lumped_result *lr, lumped_static *st,
+                     fh_error *err)
+{
+    fh_case_lumped_problem(c, pb);
+    pb->sim.duration_s = t_end;
+    pb->sim.output_every = 1;
+    memset(lr, 0, sizeof *lr);
+    int rc = lumped_simulate(pb, lr, err);
+    if (rc) { fh_error_prefix(err, "%s: the hoist: ", c->path); return rc; }
+    return lumped_static_state(&pb->p, &pb->start, st, err);
+}
+
+static double girder_accel(const lumped_params *p, const lumped_sample *s)
+{
+    return (p->m1 * p->g - p->c1 * s->q1 - p->b1 * s->v1 - p->c3 * (s->q1 - s->q3)) / p->m1;
+}
+
+/* Keeps the hoist's rows as the result's history. */
+static int keep_hoist(pipeline_transient_result *r, const lumped_result *lr, fh_error *err)
+{
+    r->hoist = malloc(sizeof *r->hoist * (size_t)(lr->nrows + 1));
+    if (!r->hoist) return oom(err);
+    memcpy(r->hoist, lr->rows, sizeof *r->hoist * (size_t)lr->nrows);
+    r->nhoist = lr->nrows;
+    r->liftoff_s = lr->liftoff_s;
+    r->max_rope_force_n = lr->max_rope_force;
+    r->t_max_rope_force = lr->t_max_rope_force;
+    return 0;
+}
+
+/* ---- static state of the free structure (displacement drive) ---- */
+
+typedef struct free_static {
+    double *u;       /* 6*nnode under self-weight and the hoist's pre-lift load */
+    double *unit;    /* 6*nnode under 1 N down spread over the attachment set */
+} free_static;
+
+static int solve_free_static(const fem_model *m, const fh_case *c, int attach, double F0, free_static *fs,
+                             fh_error *err)
+{
+    fem_assembly_opts ao = { c->transient.lumped_mass, 0 };
+    fem_system *s = NULL;
+    fem_factor *F = NULL;
+    int rc = fem_system_new(m, NULL, &ao, &s, err);
+    if (!rc) rc = fem_static_factorise(m, s, &F, err);
+    int n = s ? s->neq : 0, n6 = 6 * m->nnode;
+    double *f = calloc(2 * (size_t)n + 1, sizeof(double)), *x = calloc(2 * (size_t)n + 1, sizeof(double));
+    fs->u = calloc((size_t)n6 + 1, sizeof(double));
+    fs->unit = calloc((size_t)n6 + 1, sizeof(double));
+    if (!rc && (!f || !x || !fs->u || !fs->unit)) rc = oom(err);
+    if (!rc) {
+        fem_dload grav = { FEM_DLOAD_GRAV, -1, -1, c->hoist.g, { 0, 0, -1 } };
+        fem_step st;
+        memset(&st, 0, sizeof st);
+        snprintf(st.name, sizeof st.name, "self-weight");
+        st.dload = &grav;
+        st.ndload = 1;
+        rc = fem_system_load(m, s, &st, f, err);
+    }
+    if (!rc) {
+        const fem_set *a = &m->set[attach];
+        double w = (c->hoist.m3 * c->hoist.g + F0) / a->n;
+        for (int i = 0; i < a->n; i++) {
+            int q = s->eq_of_dof[6 * a->items[i] + 2];
+            if (q >= 0) { f[q] -= w; f[n + q] -= 1.0 / a->n; }
+        }
+        rc = fem_factor_solve(F, f, x, 2, err);
+    }
+    if (!rc) {
+        fem_system_expand(s, x, fs->u);
+        for (int g = 0; g < n6; g++) fs->unit[g] = s->eq_of_dof[g] >= 0 ? x[n + s->eq_of_dof[g]] : 0;
+    }
+    free(f); free(x);
+    fem_factor_free(F);
+    fem_system_free(s);
+    return rc;
+}
+
+static double set_mean(const fem_model *m, int set, const double *full, int d)
+{
+    const fem_set *s = &m->set[set];
+    double sum = 0;
+    for (int i = 0; i < s->n; i++) sum += full[6 * s->items[i] + d];
+    return sum / s->n;
+}
+
+/* Adds the free structure's static state to the probe histories (the driver integrated
+ * the motion over it from zero) and recomputes the peaks. */
+static void add_static(fem_transient_result *fe, const fem_model *m, const double *u)
+{
+    for (int i = 0; i < fe->nprobe; i++) {
+        fem_tr_probe *p = &fe->probe[i];
+        double s[3];
+        for (int d = 0; d < 3; d++) { s[d] = set_mean(m, p->set, u, d); p->u0[d] += s[d]; p->peak_u[d] = 0; }
+        for (int row = 0; row < p->nrow; row++)
+            for (int d = 0; d < 3; d++) {
+                double *v = &p->u[3 * row + d];
+                *v += s[d];
+                if (fabs(*v) > fabs(p->peak_u[d])) { p->peak_u[d] = *v; p->t_peak_u[d] = p->t[row]; }
+            }
+        if (p->node_u)
+            for (int row = 0; row < p->nrow; row++)
+                for (int k = 0; k < p->nnode; k++)
+                    for (int d = 0; d < 3; d++)
+                        p->node_u[((size_t)row * (size_t)p->nnode + (size_t)k) * 3 + (size_t)d] += u[6 * p->node[k] + d];
+    }
+    int n6 = 6 * m->nnode;
+    for (int g = 0; g < n6; g++) fe->u0[g] += u[g];
+}
+
+/* ---- snapshots ---- */
+
+typedef struct snap_ctx {
+    const fem_model *m;
+    const char *dir;
+    const double *u_add;        /* static field to add (displacement drive), or NULL */
+    double *buf;                /* 9*nnode */
+    int n;
+    double *times;
+    int cap;
+} snap_ctx;
+
+static int write_snapshot(void *vctx, int index, double t, const double *u, const double *v, const double *a,
+                          fh_error *err)
+{
+    snap_ctx *s = vctx;
+    int nn = s->m->nnode;
+    for (int i = 0; i < nn; i++)
+        for (int d = 0; d < 3; d++) {
+            s->buf[3 * i + d] = u[6 * i + d] + (s->u_add ? s->u_add[6 * i + d] : 0);
+            s->buf[3 * nn + 3 * i + d] = v[6 * i + d];
+            s->buf[6 * nn + 3 * i + d] = a[6 * i + d];
+        }
+    fem_vtu_field f[3] = { { "displacement", 3, s->buf }, { "velocity", 3, s->buf + 3 * nn },
+                           { "acceleration", 3, s->buf + 6 * nn } };
+    char name[64], path[4200];
+    if (index < 0) snprintf(name, sizeof name, "peak.vtu");
+    else snprintf(name, sizeof name, "snapshots/step_%05d.vtu", index);
+    fh_path_join(path, sizeof path, s->dir, name);
+    int rc = fem_vtu_write(path, s->m, f, 3, NULL, 0, err);
+    if (rc || index < 0) return rc;
+    if (s->n == s->cap) {
+        int cap = s->cap ? 2 * s->cap : 64;
+        double *nt = realloc(s->times, sizeof *nt * (size_t)cap);
+        if (!nt) return oom(err);
+        s->times = nt; s->cap = cap;
+    }
+    s->times[s->n++] = t;
+    return 0;
+}
+
+/* DIR/transient.pvd: the snapshot series, for ParaView to play. */
+static int write_pvd(const snap_ctx *s, fh_error *err)
+{
+    char path[4200];
+    fh_path_join(path, sizeof path, s->dir, "transient.pvd");
+    fh_outfile o;
+    if (fh_outfile_open(&o, path, err)) return FH_EXIT_FAILED;
+    fprintf(o.f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n");
+    for (int i = 0; i < s->n; i++)
+        fprintf(o.f, "    <DataSet timestep=\"%.9g\" part=\"0\" file=\"snapshots/step_%05d.vtu\"/>\n", s->times[i], i);
+    fprintf(o.f, "  </Collection>\n</VTKFile>\n");
+    return fh_outfile_commit(&o, err);
+}
+
+/* ---- the coupled drive ---- */
+
+typedef struct coupled_ctx {
+    lumped_problem pb;
+    lumped_side *side;
+    double dt, t_n, u_n, v_n;   /* drum axle D, z, total (up positive) at the committed time */
+    double u1, v1;              /* its trial end state */
+    double X;                   /* the last force on D (+z), -rope force */
+    long iters;
+    lumped_sample *rows;
+    int nrows, cap;
+    double max_F, t_max_F;
+    fh_error *err;
+} coupled_ctx;
+
+/* The drum axle over the interval: cubic Hermite through (u_n, v_n) and (u1, v1); the
+ * hoist's q3 is down positive. */
+static void axle_motion(void *vctx, double t, double *q3, double *v3)
+{
+    const coupled_ctx *c = vctx;
+    double h = c->dt, s = (t - c->t_n) / h;
+    if (s < 0) s = 0;
+    if (s > 1) s = 1;
+    double s2 = s * s, s3 = s2 * s;
+    double u = (2 * s3 - 3 * s2 + 1) * c->u_n + (s3 - 2 * s2 + s) * h * c->v_n + (-2 * s3 + 3 * s2) * c->u1
+             + (s3 - s2) * h * c->v1;
+    double du = ((6 * s2 - 6 * s) * c->u_n + (3 * s2 - 4 * s + 1) * h * c->v_n + (-6 * s2 + 6 * s) * c->u1
+                 + (3 * s2 - 2 * s) * h * c->v1) / h;
+    *q3 = -u;
+    *v3 = -du;
+}
+
+/* Residual of the step's force balance at D for a trial force X: X + F_rope(t_next). */
+static int coupled_residual(coupled_ctx *c, double X, double ut, double vt, double Gu, double Gv, double *R,
+                            fh_error *err)
+{
+    c->u1 = ut + Gu * X;
+    c->v1 = vt + Gv * X;
+    lumped_axle_fn fn = { axle_motion, c };
+    double F_end, F_mean;
+    int rc = lumped_side_trial(c->side, c->dt, &fn, &F_end, &F_mean, err);
+    if (rc) return rc;
+    c->iters++;
+    *R = X + F_end;
+    return 0;
+}
+
+/* Secant iteration on the scalar force; the last residual evaluated is at the answer, so
+ * the hoist side's trial state is the one that goes with it. */
+static int coupled_solve(void *vctx, double t_next, const double *u_trial, const double *v_trial, const double *G_u,
+                         const double *G_v, double *force, fh_error *err)
+{
+    coupled_ctx *c = vctx;
+    double ut = u_trial[0], vt = v_trial[0], Gu = G_u[0], Gv = G_v[0];
+    double scale = fmax(c->pb.p.m2 * c->pb.p.g, fabs(c->X)), tol = 1e-10 * scale;
+    double x0 = c->X, r0, x1, r1;
+    int rc = coupled_residual(c, x0, ut, vt, Gu, Gv, &r0, err);
+    if (rc) return rc;
+    if (fabs(r0) <= tol) { force[0] = x0; c->X = x0; return 0; }
+    x1 = x0 - r0;                               /* the fixed-point step X = -F(X) */
+    rc = coupled_residual(c, x1, ut, vt, Gu, Gv, &r1, err);
+    for (int it = 0; !rc && fabs(r1) > tol; it++) {
+        if (it >= 60)
+            return fh_fail(err, FH_EXIT_FAILED, "coupled drive: the rope force did not converge at t = %.6g s "
+                           "(residual %.3g N); a smaller transient.dt_s may help", t_next, r1);
+        double x2 = r1 != r0 ? x1 - r1 * (x1 - x0) / (r1 - r0) : x1 - r1;
+        if (!isfinite(x2)) x2 = x1 - r1;
+        x0 = x1; r0 = r1; x1 = x2;
+        rc = coupled_residual(c, x1, ut, vt, Gu, Gv, &r1, err);
+    }
+    if (rc) return rc;
+    force[0] = x1;
+    c->X = x1;
+    return 0;
+}
+
+static int coupled_record(coupled_ctx *c, fh_error *err)
+{
+    if (c->nrows == c->cap) {
+        int cap = c->cap ? 2 * c->cap : 4096;
+        lumped_sample *n = realloc(c->rows, sizeof *n * (size_t)cap);
+        if (!n) return oom(err);
+        c->rows = n; c->cap = cap;
+    }
+    lumped_sample *s = &c->rows[c->nrows++];
+    lumped_side_sample(c->side, s);
+    s->t = c->t_n;
+    s->q3 = -c->u_n;
+    s->v3 = -c->v_n;
+    if (s->rope_force > c->max_F) { c->max_F = s->rope_force; c->t_max_F = s->t; }
+    return 0;
+}
+
+static int coupled_commit(void *vctx, double t, const double *u, const double *v, const double *a, fh_error *err)
+{
+    coupled_ctx *c = vctx;
+    (void)a;
+    if (!c->side) {   /* the initial state: the hoist side starts at rest with D where it is */
+        int rc = lumped_side_new(&c->pb, -u[0], &c->side, err);
+        if (rc) return rc;
+    } else {
+        lumped_side_commit(c->side, c->dt);
+    }
+    c->t_n = t;
+    c->u_n = u[0];
+    c->v_n = v[0];
+    return coupled_record(c, err);
+}
+
+/* ---- the run ---- */
+
+typedef struct build {
+    fem_model *m;
+    int step, attach, drum;
+    int *amp_vel, *amp_acc;
+    lumped_result lr;
+    lumped_static st;
+    lumped_problem pb;
+    free_static fs;
+    coupled_ctx cc;
+    int case_node, case_dof;
+    double case_value;
+    fem_tr_static_case sc;
+} build;
+
+static int add_grav(fem_model *m, int step, double g)
+{
+    fem_dload grav = { FEM_DLOAD_GRAV, -1, -1, g, { 0, 0, -1 } };
+    return fem_step_add_dload(&m->step[step], &grav) < 0;
+}
+
+static int amp_maps(build *b, fh_error *err)
+{
+    int n = b->m->namp + 1;
+    b->amp_vel = malloc(sizeof(int) * (size_t)n);
+    b->amp_acc = malloc(sizeof(int) * (size_t)n);
+    if (!b->amp_vel || !b->amp_acc) return oom(err);
+    for (int i = 0; i < n; i++) b->amp_vel[i] = b->amp_acc[i] = -1;
+    return 0;
+}
+
+/* The trolley's nodes follow -(q1(t) - q1(0)) in z (the lumped q1 is down positive). */
+static int build_displacement(build *b, const fh_case *c, double t_end, fh_error *err)
+{
+    int rc = run_hoist(c, t_end, &b->pb, &b->lr, &b->st, err);
+    if (rc) return rc;
+    int n = b->lr.nrows;
+    double *t = malloc(sizeof(double) * 4 * (size_t)n);
+    if (!t) return oom(err);
+    double *u = t + n, *v = t + 2 * n, *a = t + 3 * n, q10 = b->lr.rows[0].q1;
+    for (int i = 0; i < n; i++) {
+        const lumped_sample *s = &b->lr.rows[i];
+        t[i] = s->t;
+        u[i] = -(s->q1 - q10);
+        v[i] = -s->v1;
+        a[i] = -girder_accel(&b->pb.p, s);
+    }
+    int ku = add_amplitude(b->m, "HOIST_Q1", n, t, u, err);
+    int kv = ku < 0 ? -1 : add_amplitude(b->m, "HOIST_Q1_V", n, t, v, err);
+    int ka = kv < 0 ? -1 : add_amplitude(b->m, "HOIST_Q1_A", n, t, a, err);
+    free(t);
+    if (ka < 0) return err->code;
+    if (amp_maps(b, err)) return FH_EXIT_FAILED;
+    b->amp_vel[ku] = kv;
+    b->amp_acc[ku] = ka;
+    fem_step *st = &b->m->step[b->step];
+    const fem_set *set = &b->m->set[b->attach];
+    for (int i = 0; i < set->n; i++) {
+        int k = fem_step_add_bc(st, set->items[i], 3, 3, 1.0);
+        if (k < 0) return oom(err);
+        st->bc[k].amplitude = ku;
+    }
+    return solve_free_static(b->m, c, b->attach, b->st.rope_force, &b->fs, err);
+}
+
+/* The rope force F(t) of the lumped model on the drum axle, down. */
+static int build_force(build *b, const fh_case *c, double t_end, fh_error *err)
+{
+    int rc = run_hoist(c, t_end, &b->pb, &b->lr, &b->st, err);
+    if (!rc) rc = pipeline_hang_drum(b->m, c, &b->drum, err);
+    if (rc) return rc;
+    int n = b->lr.nrows;
+    double *t = malloc(sizeof(double) * 2 * (size_t)n);
+    if (!t) return oom(err);
+    for (int i = 0; i < n; i++) { t[i] = b->lr.rows[i].t; t[n + i] = b->lr.rows[i].rope_force; }
+    int k = add_amplitude(b->m, "HOIST_ROPE_FORCE", n, t, t + n, err);
+    free(t);
+    if (k < 0) return err->code;
+    fem_step *st = &b->m->step[b->step];
+    int j = fem_step_add_cload(st, b->drum, 3, -1.0);
+    if (j < 0) return oom(err);
+    st->cload[j].amplitude = k;
+    return add_grav(b->m, b->step, c->hoist.g) ? oom(err) : 0;
+}
+
+static int build_coupled(build *b, const fh_case *c, fh_error *err)
+{
+    fh_case_lumped_problem(c, &b->pb);
+    int rc = lumped_static_state(&b->pb.p, &b->pb.start, &b->st, err);
+    if (!rc) rc = pipeline_hang_drum(b->m, c, &b->drum, err);
+    if (rc) return rc;
+    b->cc.pb = b->pb;
+    b->cc.dt = c->transient.dt_s;
+    b->cc.X = -b->st.rope_force;
+    b->cc.err = err;
+    return add_grav(b->m, b->step, c->hoist.g) ? oom(err) : 0;
+}
+
+static int read_structure(const fh_case *c, const pipeline_transient_opts *o, fem_model **m, fh_error *err)
+{
+    if (!c->structure.mesh[0])
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: [structure] mesh: not given (the bridge .inp the transient runs on)",
+                       c->path);
+    return fem_inp_read(c->structure.mesh, o->warn, m, err);
+}
+
+/* The dynamic factor at S from the deflection history and the two static references. */
+static void dynamic_factor(pipeline_transient_result *r, const fh_case *c, const build *b, double s_per_newton)
+{
+    const fem_tr_probe *p = &r->fe->probe[r->s_probe];
+    double F0 = b->st.rope_force, d0 = -p->u0[2];
+    r->defl_unloaded_m = d0 + (0 - F0) * s_per_newton;
+    r->defl_hanging_m = d0 + (c->hoist.m2 * c->hoist.g - F0) * s_per_newton;
+    r->defl_max_m = -INFINITY;
+    for (int i = 0; i < p->nrow; i++)
+        if (-p->u[3 * i + 2] > r->defl_max_m) { r->defl_max_m = -p->u[3 * i + 2]; r->t_defl_max = p->t[i]; }
+    r->dynamic_factor = (r->defl_max_m - r->defl_unloaded_m) / (r->defl_hanging_m - r->defl_unloaded_m);
+    r->dynamic_factor_total = r->defl_max_m / r->defl_hanging_m;
+}
+
+static int setup_run(build *b, const fh_case *c, const pipeline_transient_opts *o, pipeline_transient_result *r,
+                     double t_end, fh_error *err)
+{
+    int rc = read_structure(c, o, &b->m, err);
+    if (rc) return rc;
+    r->model = b->m;
+    const char *attach = c->structure.attach[0] ? c->structure.attach : "TROLLEY";
+    b->attach = fem_model_find_set(b->m, attach, 0);
+    if (b->attach < 0 || b->m->set[b->attach].n == 0)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: [structure] attach = \"%s\": %s has no such node set", c->path, attach,
+                       c->structure.mesh);
+    b->step = fem_model_add_step(b->m, "HOIST TRANSIENT", FEM_STEP_DYNAMIC);
+    if (b->step < 0) return oom(err);
+    b->m->step[b->step].dt = c->transient.dt_s;
+    b->m->step[b->step].t_end = t_end;
+    double t1 = fh_now();
+    if (r->drive == FH_TR_DRIVE_DISPLACEMENT) rc = build_displacement(b, c, t_end, err);
+    else if (r->drive == FH_TR_DRIVE_FORCE) rc = build_force(b, c, t_end, err);
+    else rc = build_coupled(b, c, err);
+    r->hoist_s = fh_now() - t1;
+    if (!rc && r->drive != FH_TR_DRIVE_COUPLED) {
+        rc = keep_hoist(r, &b->lr, err);
+        r->lumped_dynamic_factor = lumped_dynamic_factor(&b->st, b->lr.max_q1);
+    }
+    return rc;
+}
+
+int pipeline_transient(const fh_case *c_in, const pipeline_transient_opts *o, pipeline_transient_result *r,
+                       fh_error *err)
+{
+    double t0 = fh_now();
+    memset(r, 0, sizeof *r);
+    fh_case cbuf = *c_in, *c = &cbuf;
+    r->drive = o->drive >= 0 ? o->drive : c->transient.drive;
+    r->method = o->method >= 0 ? o->method : c->transient.method;
+    if (c->transient.damping == 1 && r->method == 0)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: transient.damping = \"modal\" needs method = \"modal\" (the direct "
+                       "method takes Rayleigh damping)", c->path);
+    double t_end = c->transient.end_s > 0 ? c->transient.end_s : c->sim.duration_s;
+    if (c->transient.dt_s > t_end)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: transient.dt_s = %g is longer than the run (%g s)", c->path,
+                       c->transient.dt_s, t_end);
+    if (c->structure.girder_from_mesh && r->drive != FH_TR_DRIVE_COUPLED) {
+        fem_model *bare = NULL;
+        fem_reduce_opts ro;
+        fem_reduce_result red;
+        int rc = pipeline_reduce_girder(c, o->quiet, o->warn, &bare, &ro, &red, err);
+        fem_model_free(bare);
+        if (rc) return rc;
+        pipeline_girder_into_hoist(c, &red);
+    }
+    build b;
+    memset(&b, 0, sizeof b);
+    int rc = setup_run(&b, c, o, r, t_end, err);
+    int sets[16];
+    if (!rc) rc = find_probes(b.m, c, sets, &r->s_probe, err);
+    snap_ctx sn = { b.m, o->out_dir, b.fs.u, NULL, 0, NULL, 0 };
+    fem_transient_opts to;
+    fem_transient_opts_default(&to);
+    if (!rc) {
+        to.method = r->method ? FEM_TR_MODAL : FEM_TR_DIRECT;
+        to.dt = c->transient.dt_s;
+        to.t_end = t_end;
+        to.has_alpha = 1;
+        to.hht_alpha = c->transient.integrator == 1 ? c->transient.hht_alpha : 0;
+        if (c->transient.damping == 0) rayleigh(c, &to.rayleigh_alpha, &to.rayleigh_beta);
+        r->rayleigh_alpha = to.rayleigh_alpha;
+        r->rayleigh_beta = to.rayleigh_beta;
+        double zeta = c->transient.zeta;
+        if (c->transient.damping == 1) { to.zeta = &zeta; to.nzeta = 1; }
+        to.nmodes = c->transient.nmodes;
+        to.static_correction = c->transient.static_correction;
+        to.lumped_mass = c->transient.lumped_mass;
+        to.output_dt = c->transient.output_dt_s;
+        to.nprobe = c->transient.nprobe;
+        to.probe_set = sets;
+        to.all_nodes = o->all_nodes || c->transient.all_nodes;
+        to.amp_vel = b.amp_vel;
+        to.amp_acc = b.amp_acc;
+        to.quiet = o->quiet;
+        if (o->out_dir) {
+            char sub[4200];
+            fh_path_join(sub, sizeof sub, o->out_dir, "snapshots");
+            rc = fh_mkdir_p(sub, err);
+            sn.buf = malloc(sizeof(double) * 9 * (size_t)(b.m->nnode + 1));
+            if (!rc && !sn.buf) rc = oom(err);
+            to.snapshot = write_snapshot;
+            to.snapshot_ctx = &sn;
+            to.snapshot_every = c->transient.snapshot_every;
+            to.snapshot_peak = 1;
+        }
+        if (r->drive != FH_TR_DRIVE_DISPLACEMENT) {
+            b.case_node = b.drum; b.case_dof = 3; b.case_value = -1.0;
+            b.sc = (fem_tr_static_case){ 1, &b.case_node, &b.case_dof, &b.case_value, 0 };
+            to.ncase = 1;
+            to.cases = &b.sc;
+        }
+        if (r->drive == FH_TR_DRIVE_COUPLED) {
+            static const int dof3 = 3;
+            b.cc.err = err;
+            to.couple = (fem_tr_couple){ 1, &b.drum, &dof3, coupled_solve, coupled_commit, &b.cc, NULL };
+            double f0 = -b.st.rope_force;
+            to.couple.force0 = &f0;
+            if (!rc) rc = fem_transient_run(b.m, b.step, &to, &r->fe, err);
+        } else if (!rc) {
+            rc = fem_transient_run(b.m, b.step, &to, &r->fe, err);
+        }
+    }
+    if (!rc && sn.n > 0) rc = write_pvd(&sn, err);
+    r->nsnapshot = sn.n;
+    if (!rc) {
+        double s_per_n;
+        if (r->drive == FH_TR_DRIVE_DISPLACEMENT) {
+            add_static(r->fe, b.m, b.fs.u);
+            s_per_n = -set_mean(b.m, sets[r->s_probe], b.fs.unit, 2);
+        } else {
+            s_per_n = -r->fe->probe[r->s_probe].u_case[2];
+        }
+        dynamic_factor(r, c, &b, s_per_n);
+        if (r->drive == FH_TR_DRIVE_COUPLED) {
+            r->hoist = b.cc.rows;
+            r->nhoist = b.cc.nrows;
+            b.cc.rows = NULL;
+            r->max_rope_force_n = b.cc.max_F;
+            r->t_max_rope_force = b.cc.t_max_F;
+            r->coupling_iterations = b.cc.iters;
+            const lumped_result *ev = b.cc.side ? lumped_side_events(b.cc.side) : NULL;
+            r->liftoff_s = ev ? ev->liftoff_s : -1;
+        }
+    }
+    free(sn.buf); free(sn.times);
+    free(b.amp_vel); free(b.amp_acc);
+    free(b.fs.u); free(b.fs.unit);
+    lumped_result_free(&b.lr);
+    lumped_side_free(b.cc.side);
+    free(b.cc.rows);
+    r->total_s = fh_now() - t0;
+    if (rc) { pipeline_transient_result_free(r); return rc; }
+    return 0;
+}
+
+void pipeline_transient_result_free(pipeline_transient_result *r)
+{
+    fem_transient_result_free(r->fe);
+    fem_model_free(r->model);
+    free(r->hoist);
+    memset(r, 0, sizeof *r);
+}

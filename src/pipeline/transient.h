@@ -1,0 +1,50 @@
+/* The hybrid step: the bridge's transient response to the hoist (issue 9). Three drives:
+ *   displacement  the paper's kinematic excitation: the attachment set's nodes follow the
+ *                 lumped girder's q1(t) - q1(0) in z (enforced motion), over the static
+ *                 state of the free structure;
+ *   force         the lumped model's rope force F(t) on the drum axle D of the structure
+ *                 (the drum m3 hung on its springs c3), from static equilibrium;
+ *   coupled       two-way: the structure (with the drum) replaces the lumped girder; the
+ *                 load, the drum's rotation and drive, the one-sided rope and the ground
+ *                 (lumped_side) are integrated with it in the same step, the rope force
+ *                 solved each step from the structure's flexibility at D, the hoist's events
+ *                 located inside the step.
+ * Plain values out: the FE probe histories (fem_transient_result), the hoist's history, the
+ * static deflections and the dynamic factor at S. */
+#ifndef FH_PIPELINE_TRANSIENT_H
+#define FH_PIPELINE_TRANSIENT_H
+#include "case/case.h"
+#include "fem/fem_transient.h"
+#include "lumped/lumped.h"
+
+typedef struct pipeline_transient_opts {
+    int quiet;
+    const char *out_dir;      /* snapshots (.vtu, .pvd) go here when the case asks; NULL: none */
+    int drive, method;        /* -1: the case's */
+    int all_nodes;            /* 1: also each node's history */
+    const fh_warn_sink *warn;
+} pipeline_transient_opts;
+
+typedef struct pipeline_transient_result {
+    int drive, method;
+    fem_model *model;         /* the structure as integrated (owned) */
+    fem_transient_result *fe; /* owned */
+    int s_probe;              /* the probe the dynamic factor is read at ("S", else the first) */
+    /* the hoist: lumped history for displacement/force; the hoist side's for coupled */
+    int nhoist;
+    lumped_sample *hoist;     /* owned */
+    double liftoff_s, max_rope_force_n, t_max_rope_force;
+    /* deflection at S (down positive, total with self-weight) */
+    double defl_unloaded_m, defl_hanging_m, defl_max_m, t_defl_max;
+    double dynamic_factor, dynamic_factor_total;
+    double lumped_dynamic_factor;   /* displacement/force: the lumped model's own */
+    double rayleigh_alpha, rayleigh_beta;
+    int nsnapshot;
+    double hoist_s, total_s;
+    long coupling_iterations;       /* coupled: secant iterations over all steps */
+} pipeline_transient_result;
+
+int pipeline_transient(const fh_case *c, const pipeline_transient_opts *o, pipeline_transient_result *r,
+                       fh_error *err);
+void pipeline_transient_result_free(pipeline_transient_result *r);
+#endif
