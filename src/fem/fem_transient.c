@@ -928,3 +928,61 @@ void fem_transient_result_free(fem_transient_result *r)
     free(r->u0);
     free(r);
 }
+
+int fem_transient_find_step(const fem_model *m)
+{
+    for (int i = 0; i < m->nstep; i++)
+        if (m->step[i].type == FEM_STEP_DYNAMIC || m->step[i].type == FEM_STEP_MODAL_DYNAMIC) return i;
+    return -1;
+}
+
+/* Per-mode ratios from *MODAL DAMPING's ranges (modes outside every range: undamped). */
+static int modal_ratios(const fem_modal_damping *md, int nmodes, double **zeta, fh_error *err)
+{
+    *zeta = calloc((size_t)nmodes + 1, sizeof(double));
+    if (!*zeta) return oom(err);
+    for (int k = 0; k < md->nrange; k++)
+        for (int j = md->first[k]; j <= md->last[k] && j <= nmodes; j++)
+            if (j >= 1) (*zeta)[j - 1] = md->ratio[k];
+    return 0;
+}
+
+int fem_transient_opts_for_step(const fem_model *m, int step, fem_transient_opts *o, double **zeta, int **probes,
+                                fh_error *err)
+{
+    *zeta = NULL;
+    *probes = NULL;
+    const fem_step *st = &m->step[step];
+    fem_transient_opts_default(o);
+    o->start = FEM_TR_START_REST;
+    o->dt = st->dt;
+    o->t_end = st->t_end;
+    o->has_alpha = 1;
+    o->hht_alpha = st->has_alpha ? st->hht_alpha : 0;
+    o->snapshot_peak = 0;
+    if (st->type == FEM_STEP_MODAL_DYNAMIC) {
+        o->method = FEM_TR_MODAL;
+        o->nmodes = st->nev > 0 ? st->nev : 0;
+        for (int i = step - 1; i >= 0 && o->nmodes == 0; i--)
+            if (m->step[i].type == FEM_STEP_FREQUENCY && m->step[i].nev > 0) o->nmodes = m->step[i].nev;
+        if (o->nmodes == 0) o->nmodes = 20;
+        const fem_modal_damping *md = &st->modal_damping;
+        if (md->rayleigh) { o->rayleigh_alpha = md->alpha; o->rayleigh_beta = md->beta; }
+        else if (md->nrange > 0) {
+            if (modal_ratios(md, o->nmodes, zeta, err)) return FH_EXIT_FAILED;
+            o->zeta = *zeta;
+            o->nzeta = o->nmodes;
+        }
+    } else if (st->type == FEM_STEP_DYNAMIC) {
+        o->method = FEM_TR_DIRECT;
+    } else {
+        return fh_fail(err, FH_EXIT_BADINPUT, "step '%s' (line %d) is not a *DYNAMIC or *MODAL DYNAMIC step", st->name,
+                       st->line);
+    }
+    *probes = malloc(sizeof(int) * (size_t)(st->nprint + 1));
+    if (!*probes) return oom(err);
+    memcpy(*probes, st->print_sets, sizeof(int) * (size_t)st->nprint);
+    o->nprobe = st->nprint;
+    o->probe_set = *probes;
+    return 0;
+}

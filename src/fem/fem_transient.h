@@ -97,6 +97,15 @@ typedef struct fem_transient_opts {
 
 void fem_transient_opts_default(fem_transient_opts *o);
 
+/* The options an Abaqus/CalculiX deck's own dynamic step asks for: *DYNAMIC (direct, its
+ * ALPHA) or *MODAL DYNAMIC (modal, *MODAL DAMPING as per-mode ratios or Rayleigh, the
+ * number of modes of the deck's *FREQUENCY step, 20 if none), from rest, the node sets of
+ * its *NODE PRINT / *NODE OUTPUT as probes. *zeta and *probes are allocated (free them). */
+int fem_transient_opts_for_step(const fem_model *m, int step, fem_transient_opts *o, double **zeta, int **probes,
+                                fh_error *err);
+/* The first *DYNAMIC or *MODAL DYNAMIC step, or -1. */
+int fem_transient_find_step(const fem_model *m);
+
 typedef struct fem_tr_probe {
     int set;                    /* node-set index */
     char name[FEM_NAME_MAX];

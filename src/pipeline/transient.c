@@ -602,3 +602,19 @@ void pipeline_transient_result_free(pipeline_transient_result *r)
     free(r->hoist);
     memset(r, 0, sizeof *r);
 }
+
+void pipeline_probe_difference(const fem_tr_probe *a, const fem_tr_probe *b, int d, double *peak_rel, double *corr)
+{
+    *peak_rel = fabs(b->peak_a[d]) > 0 ? (fabs(a->peak_a[d]) - fabs(b->peak_a[d])) / fabs(b->peak_a[d]) : 0;
+    int n = a->nrow < b->nrow ? a->nrow : b->nrow;
+    double ma = 0, mb = 0;
+    for (int i = 0; i < n; i++) { ma += a->a[3 * i + d]; mb += b->a[3 * i + d]; }
+    ma /= n > 0 ? n : 1;
+    mb /= n > 0 ? n : 1;
+    double sab = 0, saa = 0, sbb = 0;
+    for (int i = 0; i < n; i++) {
+        double x = a->a[3 * i + d] - ma, y = b->a[3 * i + d] - mb;
+        sab += x * y; saa += x * x; sbb += y * y;
+    }
+    *corr = saa > 0 && sbb > 0 ? sab / sqrt(saa * sbb) : (saa == sbb ? 1 : 0);
+}

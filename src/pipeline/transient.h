@@ -47,4 +47,8 @@ typedef struct pipeline_transient_result {
 int pipeline_transient(const fh_case *c, const pipeline_transient_opts *o, pipeline_transient_result *r,
                        fh_error *err);
 void pipeline_transient_result_free(pipeline_transient_result *r);
+/* How far two histories of the same probe are apart in direction d (0..2): the relative
+ * difference of their peak accelerations (a against b) and the correlation coefficient of
+ * the two acceleration histories (rows matched by index; the shorter length counts). */
+void pipeline_probe_difference(const fem_tr_probe *a, const fem_tr_probe *b, int d, double *peak_rel, double *corr);
 #endif

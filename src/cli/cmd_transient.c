@@ -1,0 +1,260 @@
+/* `fehybrid transient CASE.toml|MODEL.inp [-o DIR] [--json] ...`: the bridge's transient.
+ * For a case: the hoist drives the structure ([transient] table; --drive, --method and --set
+ * override it); DIR (default out/CASENAME/transient) gets probe_SET.csv for every probe
+ * set, hoist.csv, peak.vtu, snapshots/ with transient.pvd, and transient.json (the same JSON
+ * as --json). --check-direct runs a modal case again by the direct method and reports how
+ * far the two are apart at every probe. For an .inp: the deck's own *DYNAMIC or
+ * *MODAL DYNAMIC step, from rest, with the node sets of its *NODE PRINT / *NODE OUTPUT as
+ * probes. Nothing is computed here: src/pipeline and src/fem do the work. */
+#include "case/case.h"
+#include "cli/cli_util.h"
+#include "cli/commands.h"
+#include "fem/fem_transient.h"
+#include "fem/reader/fem_inp.h"
+#include "pipeline/transient.h"
+#include "pipeline/transient_output.h"
+#include "util/json.h"
+#include "util/json_file.h"
+#include "util/outfile.h"
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *usage =
+    "fehybrid transient CASE.toml|MODEL.inp [-o DIR] [--json] [--drive displacement|force|coupled]\n"
+    "                   [--method direct|modal] [--check-direct] [--all-nodes] [--set TABLE.KEY=VALUE ...]";
+
+typedef struct args {
+    const char *model, *dir;
+    int json, drive, method, check_direct, all_nodes;
+    const char *sets[64];
+    int nset;
+} args;
+
+static int pick(const char *v, const char *const *names, int *out)
+{
+    for (int i = 0; names[i]; i++) if (!strcmp(v, names[i])) { *out = i; return 0; }
+    return -1;
+}
+
+static int parse_args(int argc, char **argv, args *a)
+{
+    static const char *const drives[] = { "displacement", "force", "coupled", NULL };
+    static const char *const methods[] = { "direct", "modal", NULL };
+    memset(a, 0, sizeof *a);
+    a->drive = a->method = -1;
+    for (int i = 1; i < argc; i++) {
+        const char *s = argv[i];
+        if (!strcmp(s, "--json")) a->json = 1;
+        else if (!strcmp(s, "--check-direct")) a->check_direct = 1;
+        else if (!strcmp(s, "--all-nodes")) a->all_nodes = 1;
+        else if (!strcmp(s, "-o") || !strcmp(s, "--drive") || !strcmp(s, "--method") || !strcmp(s, "--set")) {
+            if (i + 1 >= argc) return cli_usage(usage, "transient: %s needs a value", s);
+            const char *v = argv[++i];
+            if (!strcmp(s, "-o")) a->dir = v;
+            else if (!strcmp(s, "--drive")) {
+                if (pick(v, drives, &a->drive)) return cli_usage(usage, "transient: --drive '%s': displacement, force or coupled", v);
+            } else if (!strcmp(s, "--method")) {
+                if (pick(v, methods, &a->method)) return cli_usage(usage, "transient: --method '%s': direct or modal", v);
+            } else {
+                if (a->nset >= 64) return cli_usage(usage, "transient: too many --set options");
+                a->sets[a->nset++] = v;
+            }
+        } else if (s[0] == '-' && s[1]) return cli_usage(usage, "transient: unknown option '%s'", s);
+        else if (a->model) return cli_usage(usage, "transient: more than one input ('%s')", s);
+        else a->model = s;
+    }
+    if (!a->model) return cli_usage(usage, "transient: no case or model given");
+    return 0;
+}
+
+/* out/NAME/transient for NAME.toml, out/NAME for NAME.inp */
+static void default_dir(char *buf, size_t n, const char *path, int is_case)
+{
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    size_t len = strlen(base);
+    const char *dot = strrchr(base, '.');
+    if (dot) len = (size_t)(dot - base);
+    snprintf(buf, n, "out/%.*s%s", (int)len, base, is_case ? "/transient" : "");
+}
+
+static void print_probes(const fem_transient_result *fe)
+{
+    for (int i = 0; i < fe->nprobe; i++) {
+        const fem_tr_probe *p = &fe->probe[i];
+        printf("  %-8s peak uz %+.4f mm   peak az %+.4f m/s^2 (t = %.3f s)   static uz %+.4f mm\n", p->name,
+               1e3 * p->peak_u[2], p->peak_a[2], p->t_peak_a[2], 1e3 * p->u0[2]);
+    }
+}
+
+/* --check-direct: the same case by the direct method; per probe the relative difference of
+ * the peak vertical acceleration and the correlation of the two az histories. */
+typedef struct check { int done; pipeline_transient_result direct; } check;
+
+static void check_json(json_writer *w, const pipeline_transient_result *modal, const check *ck)
+{
+    json_key(w, "check_direct");
+    json_begin_object(w);
+    for (int i = 0; i < modal->fe->nprobe; i++) {
+        const fem_tr_probe *a = &modal->fe->probe[i], *b = &ck->direct.fe->probe[i];
+        double peak_rel, corr;
+        pipeline_probe_difference(a, b, 2, &peak_rel, &corr);
+        json_key(w, a->name);
+        json_begin_object(w);
+        json_kv_num(w, "peak_accel_rel_diff", peak_rel);
+        json_kv_num(w, "accel_correlation", corr);
+        json_kv_num(w, "peak_accel_direct_m_s2", b->peak_a[2]);
+        json_kv_num(w, "peak_accel_modal_m_s2", a->peak_a[2]);
+        json_end_object(w);
+    }
+    json_kv_num(w, "dynamic_factor_direct", ck->direct.dynamic_factor);
+    json_kv_num(w, "wall_direct_s", ck->direct.total_s);
+    json_end_object(w);
+}
+
+typedef struct case_doc { const fh_case *c; const pipeline_transient_result *r; const char *dir; const check *ck; } case_doc;
+
+static void case_members(json_writer *w, const void *ctx)
+{
+    const case_doc *d = ctx;
+    pipeline_transient_json(w, d->c, d->r, d->dir);
+    if (d->ck && d->ck->done) check_json(w, d->r, d->ck);
+}
+
+static int emit_json(fh_json_members_fn fn, const void *ctx, fh_error *err)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *mem = open_memstream(&buf, &len);
+    if (!mem) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    json_writer w;
+    json_init(&w, mem);
+    json_begin_object(&w);
+    fn(&w, ctx);
+    json_end_object(&w);
+    json_finish(&w);
+    fclose(mem);
+    int rc = 0;
+    if (w.nonfinite) rc = fh_fail(err, FH_EXIT_FAILED, "transient: %d results are not finite numbers", w.nonfinite);
+    else fwrite(buf, 1, len, stdout);
+    free(buf);
+    return rc;
+}
+
+static int run_case(const args *a, fh_error *err)
+{
+    fh_case c;
+    int rc = fh_case_load(a->model, &c, err);
+    for (int i = 0; !rc && i < a->nset; i++) rc = fh_case_override(&c, a->sets[i], err);
+    if (rc) return rc;
+    char dir[4200];
+    if (a->dir) snprintf(dir, sizeof dir, "%s", a->dir);
+    else default_dir(dir, sizeof dir, a->model, 1);
+    if (fh_mkdir_p(dir, err)) return FH_EXIT_FAILED;
+    pipeline_transient_opts o = { a->json, dir, a->drive, a->method, a->all_nodes, &cli_warn_stderr };
+    pipeline_transient_result r;
+    rc = pipeline_transient(&c, &o, &r, err);
+    if (rc) return rc;
+    check ck = { 0 };
+    if (a->check_direct && r.method == 1) {
+        pipeline_transient_opts od = o;
+        od.out_dir = NULL;
+        od.method = 0;
+        rc = pipeline_transient(&c, &od, &ck.direct, err);
+        if (!rc) ck.done = 1;
+    }
+    if (!rc) rc = pipeline_write_probes(dir, r.model, r.fe, err);
+    if (!rc) rc = pipeline_write_hoist_csv(dir, &r, err);
+    case_doc d = { &c, &r, dir, &ck };
+    char path[4300];
+    if (!rc) rc = fh_json_write_file(fh_path_join(path, sizeof path, dir, "transient.json"), case_members, &d, err);
+    if (!rc && a->json) rc = emit_json(case_members, &d, err);
+    else if (!rc) {
+        printf("transient of %s: drive %s, method %s, dt %g s, %ld steps, %d equations, %.2f s\n", c.path,
+               fh_case_tr_drive_name(r.drive), fh_case_tr_method_name(r.method), r.fe->dt, r.fe->steps, r.fe->neq,
+               r.total_s);
+        print_probes(r.fe);
+        printf("  dynamic factor at %s: %.4f (load part), %.4f (total); deflection max %.3f mm, hanging %.3f mm, unloaded %.3f mm\n",
+               r.fe->probe[r.s_probe].name, r.dynamic_factor, r.dynamic_factor_total, 1e3 * r.defl_max_m,
+               1e3 * r.defl_hanging_m, 1e3 * r.defl_unloaded_m);
+        printf("  peak rope force %.1f N at %.3f s; lift-off %.4f s\n", r.max_rope_force_n, r.t_max_rope_force, r.liftoff_s);
+        if (ck.done) {
+            for (int i = 0; i < r.fe->nprobe; i++) {
+                double pr, co;
+                pipeline_probe_difference(&r.fe->probe[i], &ck.direct.fe->probe[i], 2, &pr, &co);
+                printf("  modal vs direct at %s: peak az %+.3f %%, correlation %.6f\n", r.fe->probe[i].name, 100 * pr, co);
+            }
+        }
+        printf("wrote %s/transient.json, probe_*.csv, hoist.csv, peak.vtu%s\n", dir, r.nsnapshot ? ", transient.pvd" : "");
+    }
+    if (ck.done) pipeline_transient_result_free(&ck.direct);
+    pipeline_transient_result_free(&r);
+    return rc;
+}
+
+typedef struct inp_doc { const char *model; const fem_transient_result *fe; const char *dir; } inp_doc;
+
+static void inp_members(json_writer *w, const void *ctx)
+{
+    const inp_doc *d = ctx;
+    json_kv_str(w, "model", d->model);
+    json_kv_str(w, "drive", "inp");
+    pipeline_transient_fe_json(w, d->fe, d->dir);
+}
+
+static int run_inp(const args *a, fh_error *err)
+{
+    if (a->drive >= 0 || a->nset || a->check_direct)
+        return fh_fail(err, FH_EXIT_BADINPUT, "transient %s: --drive, --set and --check-direct are for a case file", a->model);
+    fem_model *m = NULL;
+    int rc = fem_inp_read(a->model, &cli_warn_stderr, &m, err);
+    if (rc) return rc;
+    int step = fem_transient_find_step(m);
+    fem_transient_opts o;
+    double *zeta = NULL;
+    int *probes = NULL;
+    fem_transient_result *fe = NULL;
+    if (step < 0) rc = fh_fail(err, FH_EXIT_BADINPUT, "%s: no *DYNAMIC or *MODAL DYNAMIC step", a->model);
+    if (!rc) rc = fem_transient_opts_for_step(m, step, &o, &zeta, &probes, err);
+    if (!rc && o.nprobe == 0)
+        rc = fh_fail(err, FH_EXIT_BADINPUT, "%s: step '%s' has no *NODE PRINT or *NODE OUTPUT with NSET= to report",
+                     a->model, m->step[step].name);
+    if (!rc) {
+        if (a->method >= 0) o.method = a->method ? FEM_TR_MODAL : FEM_TR_DIRECT;
+        o.all_nodes = a->all_nodes;
+        o.quiet = a->json;
+        rc = fem_transient_run(m, step, &o, &fe, err);
+    }
+    char dir[4200];
+    if (a->dir) snprintf(dir, sizeof dir, "%s", a->dir);
+    else default_dir(dir, sizeof dir, a->model, 0);
+    if (!rc) rc = pipeline_write_probes(dir, m, fe, err);
+    inp_doc d = { a->model, fe, dir };
+    char path[4300];
+    if (!rc) rc = fh_json_write_file(fh_path_join(path, sizeof path, dir, "transient.json"), inp_members, &d, err);
+    if (!rc && a->json) rc = emit_json(inp_members, &d, err);
+    else if (!rc) {
+        printf("transient of %s, step '%s': %s, dt %g s, %ld steps, %d equations%s, %.2f s\n", a->model,
+               m->step[step].name, fe->method == FEM_TR_MODAL ? "modal" : "direct", fe->dt, fe->steps, fe->neq,
+               fe->method == FEM_TR_MODAL ? "" : "", fe->total_s);
+        print_probes(fe);
+        printf("wrote %s/transient.json, probe_*.csv\n", dir);
+    }
+    fem_transient_result_free(fe);
+    free(zeta);
+    free(probes);
+    fem_model_free(m);
+    return rc;
+}
+
+int cmd_transient(int argc, char **argv)
+{
+    args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc) return rc;
+    fh_error err;
+    fh_error_clear(&err);
+    rc = cli_ends_with(a.model, ".toml") ? run_case(&a, &err) : run_inp(&a, &err);
+    return rc ? cli_report(&err) : 0;
+}
