@@ -2,7 +2,8 @@
  *     M a + C v + K u = f(t)        (free equations, neq)
  * by Newmark's method (average acceleration beta = 1/4, gamma = 1/2 by default) or HHT-alpha
  * (Hilber-Hughes-Taylor, alpha in [-1/3, 0), beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha),
- * with a constant step dt. C = rayleigh_alpha M + rayleigh_beta K (+ an optional explicit C).
+ * with a constant step dt. C = rayleigh_alpha M + rayleigh_beta K (+ an optional explicit C,
+ * which acts on the free equations only: it has no coupling part to prescribed coordinates).
  *
  * The effective matrix K_eff = (1 + alpha)(K + a1 C) + a0 M (alpha = 0 for Newmark,
  * a0 = 1/(beta dt^2), a1 = gamma/(beta dt)) is factorised ONCE, in fem_newmark_new; a step is
@@ -40,7 +41,8 @@ typedef struct fem_newmark_opts {
 
 typedef struct fem_newmark_stats {
     double factor_s;             /* analyse + factorise K_eff */
-    double solve_s, matvec_s;    /* accumulated over the steps */
+    double solve_s;              /* accumulated over the solves (steps and add_shape) */
+    double matvec_s;             /* accumulated: the step's right-hand side (mat-vecs, coupling) */
     long steps, solves;
     double nnz_factor;
 } fem_newmark_stats;
@@ -53,7 +55,8 @@ int fem_newmark_new(const fem_csc *K, const fem_csc *M, const fem_coupling *cp, 
                     fem_newmark **out, fh_error *err);
 void fem_newmark_free(fem_newmark *nm);
 
-/* A load shape with an amplitude solved by the caller each step; returns its index k. */
+/* A load shape with an amplitude solved by the caller each step; returns its index k, or
+ * -1 with err set. One solve, once. Its amplitude at t0 is 0 unless fem_newmark_set_amplitudes. */
 int fem_newmark_add_shape(fem_newmark *nm, const double *b, fh_error *err);
 
 /* Initial state at t0: u0, v0, a0 (neq; NULL = zero), f0 the load at t0 (NULL = zero),
@@ -62,14 +65,22 @@ int fem_newmark_add_shape(fem_newmark *nm, const double *b, fh_error *err);
 int fem_newmark_init(fem_newmark *nm, double t0, const double *u0, const double *v0, const double *a0,
                      const double *f0, const double *up0, const double *vp0, const double *ap0, fh_error *err);
 
+/* The shapes' amplitudes at t0 (nshape; NULL = zero), after init: HHT weights the previous
+ * step's amplitude, so a start from a loaded state (a pre-tensioned rope) must say it. */
+int fem_newmark_set_amplitudes(fem_newmark *nm, const double *amp0, fh_error *err);
+
 /* f_next: the load at t_{n+1} (neq; NULL = zero), excluding the shapes. */
 int fem_newmark_predict(fem_newmark *nm, const double *f_next, const double *up_next, const double *vp_next,
                         const double *ap_next, fh_error *err);
 const double *fem_newmark_trial(const fem_newmark *nm);             /* u* (neq) */
+/* v* and a* at one equation: v_{n+1} = v* + a1 (u_{n+1} - u*), a_{n+1} = a* + a0 (u_{n+1} - u*). */
+double fem_newmark_trial_v(const fem_newmark *nm, int eq);
+double fem_newmark_trial_a(const fem_newmark *nm, int eq);
 /* u_{n+1} per unit amplitude of shape k at equation eq ((1 + alpha) g_k[eq]). */
 double fem_newmark_shape_response(const fem_newmark *nm, int k, int eq);
 double fem_newmark_dv_du(const fem_newmark *nm);                     /* a1 = gamma / (beta dt) */
 double fem_newmark_da_du(const fem_newmark *nm);                     /* a0 = 1 / (beta dt^2) */
+double fem_newmark_alpha(const fem_newmark *nm);                     /* HHT alpha (0: Newmark) */
 /* amp: nshape amplitudes at t_{n+1} (NULL = all zero). Advances t by dt. */
 int fem_newmark_commit(fem_newmark *nm, const double *amp, fh_error *err);
 int fem_newmark_step(fem_newmark *nm, const double *f_next, const double *up_next, const double *vp_next,
@@ -79,6 +90,11 @@ double fem_newmark_time(const fem_newmark *nm);
 const double *fem_newmark_u(const fem_newmark *nm);
 const double *fem_newmark_v(const fem_newmark *nm);
 const double *fem_newmark_a(const fem_newmark *nm);
+/* The prescribed coordinates' u_p, v_p, a_p at the current time (np), as given or as the
+ * Newmark relations completed them. */
+const double *fem_newmark_up(const fem_newmark *nm);
+const double *fem_newmark_vp(const fem_newmark *nm);
+const double *fem_newmark_ap(const fem_newmark *nm);
 /* Reactions at the prescribed coordinates (np) for the current state: the forces the
  * supports apply, K_pf u + K_pp u_p + C_pf v + C_pp v_p + M_pf a + M_pp a_p. */
 int fem_newmark_reactions(const fem_newmark *nm, double *r_p, fh_error *err);

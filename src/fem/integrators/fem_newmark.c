@@ -1,0 +1,377 @@
+/* Newmark / HHT-alpha direct integration (fem_newmark.h).
+ *
+ * With a0 = 1/(beta dt^2), a1 = gamma/(beta dt), the Newmark relations read
+ *     a_{n+1} = a0 u_{n+1} - A_n,   A_n = a0 u_n + a0 dt v_n + (1/(2 beta) - 1) a_n,
+ *     v_{n+1} = a1 u_{n+1} - V_n,   V_n = a1 u_n - (1 - gamma/beta) v_n - dt (1 - gamma/(2 beta)) a_n,
+ * and HHT's equation of motion (alpha <= 0; alpha = 0 is Newmark)
+ *     M a_{n+1} + (1+alpha)(C v_{n+1} + K u_{n+1}) - alpha (C v_n + K u_n) = (1+alpha) f_{n+1} - alpha f_n
+ * becomes K_eff u_{n+1} = r with K_eff = a0 M + (1+alpha)(K + a1 C) and
+ *     r = (1+alpha) f_{n+1} - alpha f_n + M A_n + C w + alpha K u_n,   w = (1+alpha) V_n + alpha v_n.
+ * For Rayleigh C = ar M + br K this is r = K (br w + alpha u_n) + M (A_n + ar w) + loads: two
+ * symmetric mat-vecs, fused into one pass when K and M share a pattern (fem_system's do), and
+ * K_eff = cK (K - sigma M) with cK = (1+alpha)(1 + a1 br), sigma = -(a0 + (1+alpha) a1 ar)/cK,
+ * which fem_factor_new factorises without our forming it. The prescribed coordinates enter r
+ * as the full system's rows would: -M_fp a_p(n+1) - (1+alpha)(C_fp v_p + K_fp u_p)(n+1)
+ * + alpha (C_fp v_p + K_fp u_p)(n), with C_fp = ar M_fp + br K_fp (an explicit C has no
+ * coupling part). Load shapes b_k with caller-solved amplitudes F_k enter r as
+ * (1+alpha) F_k(n+1) b_k - alpha F_k(n) b_k; the first part is added after the solve as
+ * F_k (1+alpha) g_k, g_k = K_eff^-1 b_k. */
+#include "fem/integrators/fem_newmark.h"
+#include "util/progress.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct fem_newmark {
+    int n, np;
+    const fem_csc *K, *M, *C;
+    const fem_coupling *cp;
+    fem_csc *owned;                 /* K + (cM/cK) M + ... when an explicit C is given */
+    fem_factor *F;
+    double cK;                      /* K_eff = cK * (factorised matrix) */
+    double dt, alpha, beta, gamma, a0, a1, ar, br;
+    int fused;                      /* K and M share one pattern */
+    double t;
+    double *u, *v, *a, *fprev, *fnext;
+    double *An, *Vn, *x1, *x2, *w, *r, *cw, *ustar;
+    double *up, *vp, *ap, *up1, *vp1, *ap1;
+    int nshape, cap_shape;
+    double **b, **g, *amp;          /* amp: the shapes' amplitudes at t_n */
+    int predicted, initialised;
+    fem_newmark_stats st;
+};
+
+static double *vec(int n) { return calloc((size_t)(n > 0 ? n : 1), sizeof(double)); }
+
+static int same_pattern(const fem_csc *A, const fem_csc *B)
+{
+    if (A->n != B->n) return 0;
+    if (A->colptr == B->colptr && A->rowind == B->rowind) return 1;
+    size_t nnz = fem_csc_nnz(A);
+    return nnz == fem_csc_nnz(B) && !memcmp(A->colptr, B->colptr, sizeof(int) * ((size_t)A->n + 1)) &&
+           !memcmp(A->rowind, B->rowind, sizeof(int) * nnz);
+}
+
+/* y = K x1 + M x2 (both symmetric, upper triangles, one shared pattern): one pass. */
+static void symv2(const fem_csc *K, const fem_csc *M, const double *x1, const double *x2, double *y)
+{
+    int n = K->n;
+    const int *cp = K->colptr, *ri = K->rowind;
+    const double *kv = K->val, *mv = M->val;
+    memset(y, 0, sizeof(double) * (size_t)n);
+    for (int j = 0; j < n; j++) {
+        double p1 = x1[j], p2 = x2[j], yj = 0;
+        for (int p = cp[j]; p < cp[j + 1]; p++) {
+            int i = ri[p];
+            double k = kv[p], m = mv[p];
+            if (i == j) { yj += k * p1 + m * p2; continue; }
+            y[i] += k * p1 + m * p2;
+            yj += k * x1[i] + m * x2[i];
+        }
+        y[j] += yj;
+    }
+}
+
+void fem_newmark_free(fem_newmark *nm)
+{
+    if (!nm) return;
+    fem_factor_free(nm->F);
+    fem_csc_free(nm->owned);
+    double *vs[] = { nm->u, nm->v, nm->a, nm->fprev, nm->fnext, nm->An, nm->Vn, nm->x1, nm->x2, nm->w,
+                     nm->r, nm->cw, nm->ustar, nm->up, nm->vp, nm->ap, nm->up1, nm->vp1, nm->ap1, nm->amp };
+    for (size_t i = 0; i < sizeof vs / sizeof vs[0]; i++) free(vs[i]);
+    for (int k = 0; k < nm->nshape; k++) { free(nm->b[k]); free(nm->g[k]); }
+    free(nm->b); free(nm->g);
+    free(nm);
+}
+
+static int check_opts(const fem_newmark_opts *o, double *beta, double *gamma, fh_error *err)
+{
+    if (!(o->dt > 0) || !isfinite(o->dt)) return fh_fail(err, FH_EXIT_BADINPUT, "time step dt = %g must be > 0", o->dt);
+    if (!(o->hht_alpha >= -1.0 / 3.0 - 1e-12 && o->hht_alpha <= 0))
+        return fh_fail(err, FH_EXIT_BADINPUT, "HHT alpha = %g must be in [-1/3, 0]", o->hht_alpha);
+    if (!(o->rayleigh_alpha >= 0) || !(o->rayleigh_beta >= 0))
+        return fh_fail(err, FH_EXIT_BADINPUT, "Rayleigh damping alpha = %g, beta = %g must be >= 0",
+                       o->rayleigh_alpha, o->rayleigh_beta);
+    *beta = o->beta; *gamma = o->gamma;
+    if (*beta == 0 && *gamma == 0) {
+        *beta = (1 - o->hht_alpha) * (1 - o->hht_alpha) / 4;
+        *gamma = 0.5 - o->hht_alpha;
+    }
+    if (!(*beta > 0) || !(*gamma >= 0.5))
+        return fh_fail(err, FH_EXIT_BADINPUT, "Newmark beta = %g must be > 0 and gamma = %g >= 1/2", *beta, *gamma);
+    return 0;
+}
+
+/* Factorises K_eff once: a shifted K (Rayleigh) or an explicitly formed matrix (explicit C). */
+static int factorise(fem_newmark *nm, fh_error *err)
+{
+    double op = 1 + nm->alpha;
+    double cK = op * (1 + nm->a1 * nm->br), cM = nm->a0 + op * nm->a1 * nm->ar;
+    double t0 = fh_now();
+    int bad = -1, rc;
+    nm->cK = cK;
+    if (nm->C) {
+        fem_csc *T = fem_csc_add(nm->K, cM / cK, nm->M);
+        nm->owned = T ? fem_csc_add(T, op * nm->a1 / cK, nm->C) : NULL;
+        fem_csc_free(T);
+        if (!nm->owned) return fh_fail(err, FH_EXIT_FAILED, "out of memory forming the effective matrix");
+        rc = fem_factor_new(nm->owned, NULL, 0.0, FEM_FACTOR_LLT, &nm->F, &bad, err);
+    } else {
+        rc = fem_factor_new(nm->K, nm->M, -cM / cK, FEM_FACTOR_LLT, &nm->F, &bad, err);
+    }
+    if (rc) {
+        if (bad >= 0) fh_error_prefix(err, "effective matrix of the time integration (equation %d): ", bad);
+        return rc;
+    }
+    nm->st.factor_s = fh_now() - t0;
+    nm->st.nnz_factor = fem_factor_get_stats(nm->F)->nnz_factor;
+    return 0;
+}
+
+int fem_newmark_new(const fem_csc *K, const fem_csc *M, const fem_coupling *cp, const fem_newmark_opts *o,
+                    fem_newmark **out, fh_error *err)
+{
+    *out = NULL;
+    double beta = 0, gamma = 0;
+    if (!K || !M || !o) return fh_fail(err, FH_EXIT_FAILED, "fem_newmark_new needs K, M and options");
+    if (K->n != M->n || (o->C && o->C->n != K->n))
+        return fh_fail(err, FH_EXIT_FAILED, "K, M (and C) differ in size");
+    if (cp && cp->neq != K->n) return fh_fail(err, FH_EXIT_FAILED, "the coupling has %d equations, K %d", cp->neq, K->n);
+    int rc = check_opts(o, &beta, &gamma, err);
+    if (rc) return rc;
+    fem_newmark *nm = calloc(1, sizeof *nm);
+    if (!nm) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    int n = K->n, np = cp ? cp->np : 0;
+    nm->n = n; nm->np = np; nm->K = K; nm->M = M; nm->C = o->C; nm->cp = cp;
+    nm->dt = o->dt; nm->alpha = o->hht_alpha; nm->beta = beta; nm->gamma = gamma;
+    nm->a0 = 1 / (beta * o->dt * o->dt); nm->a1 = gamma / (beta * o->dt);
+    nm->ar = o->rayleigh_alpha; nm->br = o->rayleigh_beta;
+    nm->fused = same_pattern(K, M);
+    double **vs[] = { &nm->u, &nm->v, &nm->a, &nm->fprev, &nm->fnext, &nm->An, &nm->Vn, &nm->x1, &nm->x2,
+                      &nm->w, &nm->r, &nm->cw, &nm->ustar };
+    for (size_t i = 0; i < sizeof vs / sizeof vs[0]; i++)
+        if (!(*vs[i] = vec(n))) { fem_newmark_free(nm); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+    double **ps[] = { &nm->up, &nm->vp, &nm->ap, &nm->up1, &nm->vp1, &nm->ap1 };
+    for (size_t i = 0; i < sizeof ps / sizeof ps[0]; i++)
+        if (!(*ps[i] = vec(np))) { fem_newmark_free(nm); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+    if ((rc = factorise(nm, err))) { fem_newmark_free(nm); return rc; }
+    *out = nm;
+    return 0;
+}
+
+/* x = (K_eff)^-1 y, through the factor of K_eff / cK. y may be x. */
+static int solve(fem_newmark *nm, const double *y, double *x, int nrhs, fh_error *err)
+{
+    double t0 = fh_now();
+    size_t len = (size_t)nm->n * (size_t)nrhs;
+    if (x != y) memcpy(x, y, sizeof(double) * len);
+    for (size_t i = 0; i < len; i++) x[i] /= nm->cK;
+    int rc = nm->n > 0 ? fem_factor_solve(nm->F, x, x, nrhs, err) : 0;
+    nm->st.solve_s += fh_now() - t0;
+    nm->st.solves += nrhs;
+    return rc;
+}
+
+int fem_newmark_add_shape(fem_newmark *nm, const double *b, fh_error *err)
+{
+    if (nm->nshape == nm->cap_shape) {
+        int cap = nm->cap_shape ? 2 * nm->cap_shape : 4;
+        double **nb = realloc(nm->b, sizeof *nb * (size_t)cap);
+        if (!nb) { fh_fail(err, FH_EXIT_FAILED, "out of memory"); return -1; }
+        nm->b = nb;
+        double **ng = realloc(nm->g, sizeof *ng * (size_t)cap);
+        if (!ng) { fh_fail(err, FH_EXIT_FAILED, "out of memory"); return -1; }
+        nm->g = ng;
+        double *na = realloc(nm->amp, sizeof *na * (size_t)cap);
+        if (!na) { fh_fail(err, FH_EXIT_FAILED, "out of memory"); return -1; }
+        nm->amp = na;
+        nm->cap_shape = cap;
+    }
+    int k = nm->nshape;
+    double *bk = vec(nm->n), *gk = vec(nm->n);
+    if (!bk || !gk) { free(bk); free(gk); fh_fail(err, FH_EXIT_FAILED, "out of memory"); return -1; }
+    memcpy(bk, b, sizeof(double) * (size_t)nm->n);
+    int rc = solve(nm, bk, gk, 1, err);
+    if (rc) { free(bk); free(gk); return -1; }
+    nm->b[k] = bk; nm->g[k] = gk; nm->amp[k] = 0.0;
+    nm->nshape++;
+    return k;
+}
+
+static void copy_or_zero(double *dst, const double *src, int n)
+{
+    if (src) memcpy(dst, src, sizeof(double) * (size_t)n);
+    else memset(dst, 0, sizeof(double) * (size_t)(n > 0 ? n : 0));
+}
+
+int fem_newmark_init(fem_newmark *nm, double t0, const double *u0, const double *v0, const double *a0,
+                     const double *f0, const double *up0, const double *vp0, const double *ap0, fh_error *err)
+{
+    (void)err;
+    nm->t = t0;
+    copy_or_zero(nm->u, u0, nm->n);
+    copy_or_zero(nm->v, v0, nm->n);
+    copy_or_zero(nm->a, a0, nm->n);
+    copy_or_zero(nm->fprev, f0, nm->n);
+    copy_or_zero(nm->up, up0, nm->np);
+    copy_or_zero(nm->vp, vp0, nm->np);
+    copy_or_zero(nm->ap, ap0, nm->np);
+    for (int k = 0; k < nm->nshape; k++) nm->amp[k] = 0.0;
+    nm->predicted = 0;
+    nm->initialised = 1;
+    return 0;
+}
+
+int fem_newmark_set_amplitudes(fem_newmark *nm, const double *amp0, fh_error *err)
+{
+    (void)err;
+    for (int k = 0; k < nm->nshape; k++) nm->amp[k] = amp0 ? amp0[k] : 0.0;
+    return 0;
+}
+
+/* The prescribed motion at t_{n+1}: given, or completed by the Newmark relations. */
+static void prescribed_next(fem_newmark *nm, const double *up, const double *vp, const double *ap)
+{
+    double dt = nm->dt, be = nm->beta, ga = nm->gamma;
+    for (int j = 0; j < nm->np; j++) {
+        double u1 = up ? up[j] : 0.0, u0 = nm->up[j], v0 = nm->vp[j], a0 = nm->ap[j], a1, v1;
+        if (ap) a1 = ap[j];
+        else if (vp) a1 = (vp[j] - v0 - dt * (1 - ga) * a0) / (ga * dt);
+        else a1 = nm->a0 * (u1 - u0) - nm->a0 * dt * v0 - (1 / (2 * be) - 1) * a0;
+        v1 = vp ? vp[j] : v0 + dt * ((1 - ga) * a0 + ga * a1);
+        nm->up1[j] = u1; nm->vp1[j] = v1; nm->ap1[j] = a1;
+    }
+}
+
+/* r -= the prescribed coordinates' share of the alpha-weighted equation (header comment). */
+static void coupling_rhs(fem_newmark *nm)
+{
+    const fem_coupling *c = nm->cp;
+    double op = 1 + nm->alpha, al = nm->alpha, ar = nm->ar, br = nm->br;
+    for (int j = 0; j < nm->np; j++) {
+        double xk = op * (nm->up1[j] + br * nm->vp1[j]) - al * (nm->up[j] + br * nm->vp[j]);
+        double xm = nm->ap1[j] + op * ar * nm->vp1[j] - al * ar * nm->vp[j];
+        if (xk == 0.0 && xm == 0.0) continue;
+        for (int p = c->colptr[j]; p < c->colptr[j + 1]; p++)
+            nm->r[c->rowind[p]] -= c->kval[p] * xk + c->mval[p] * xm;
+    }
+}
+
+int fem_newmark_predict(fem_newmark *nm, const double *f_next, const double *up_next, const double *vp_next,
+                        const double *ap_next, fh_error *err)
+{
+    if (!nm->initialised) return fh_fail(err, FH_EXIT_FAILED, "fem_newmark_predict before fem_newmark_init");
+    int n = nm->n;
+    double dt = nm->dt, be = nm->beta, ga = nm->gamma, a0 = nm->a0, a1 = nm->a1, al = nm->alpha;
+    double op = 1 + al, ca = 1 / (2 * be) - 1, cv = 1 - ga / be, cva = dt * (1 - ga / (2 * be));
+    double t0 = fh_now();
+    for (int i = 0; i < n; i++) {
+        double ui = nm->u[i], vi = nm->v[i], ai = nm->a[i];
+        double An = a0 * ui + a0 * dt * vi + ca * ai, Vn = a1 * ui - cv * vi - cva * ai;
+        double w = op * Vn + al * vi;
+        nm->An[i] = An; nm->Vn[i] = Vn; nm->w[i] = w;
+        nm->x1[i] = nm->br * w + al * ui;
+        nm->x2[i] = An + nm->ar * w;
+    }
+    if (nm->fused) symv2(nm->K, nm->M, nm->x1, nm->x2, nm->r);
+    else {
+        fem_csc_symv(nm->K, nm->x1, nm->r);
+        fem_csc_symv(nm->M, nm->x2, nm->cw);
+        for (int i = 0; i < n; i++) nm->r[i] += nm->cw[i];
+    }
+    if (nm->C) {
+        fem_csc_symv(nm->C, nm->w, nm->cw);
+        for (int i = 0; i < n; i++) nm->r[i] += nm->cw[i];
+    }
+    if (nm->np) {
+        prescribed_next(nm, up_next, vp_next, ap_next);
+        coupling_rhs(nm);
+    }
+    nm->st.matvec_s += fh_now() - t0;
+    if (f_next) for (int i = 0; i < n; i++) nm->r[i] += op * f_next[i];
+    if (al != 0) {
+        for (int i = 0; i < n; i++) nm->r[i] -= al * nm->fprev[i];
+        for (int k = 0; k < nm->nshape; k++) {
+            double s = al * nm->amp[k];
+            if (s != 0.0) for (int i = 0; i < n; i++) nm->r[i] -= s * nm->b[k][i];
+        }
+        copy_or_zero(nm->fnext, f_next, n);
+    }
+    int rc = solve(nm, nm->r, nm->ustar, 1, err);
+    if (rc) return rc;
+    nm->predicted = 1;
+    return 0;
+}
+
+const double *fem_newmark_trial(const fem_newmark *nm) { return nm->ustar; }
+double fem_newmark_trial_v(const fem_newmark *nm, int eq) { return nm->a1 * nm->ustar[eq] - nm->Vn[eq]; }
+double fem_newmark_trial_a(const fem_newmark *nm, int eq) { return nm->a0 * nm->ustar[eq] - nm->An[eq]; }
+double fem_newmark_shape_response(const fem_newmark *nm, int k, int eq) { return (1 + nm->alpha) * nm->g[k][eq]; }
+double fem_newmark_dv_du(const fem_newmark *nm) { return nm->a1; }
+double fem_newmark_da_du(const fem_newmark *nm) { return nm->a0; }
+double fem_newmark_alpha(const fem_newmark *nm) { return nm->alpha; }
+
+int fem_newmark_commit(fem_newmark *nm, const double *amp, fh_error *err)
+{
+    if (!nm->predicted) return fh_fail(err, FH_EXIT_FAILED, "fem_newmark_commit without fem_newmark_predict");
+    int n = nm->n;
+    memcpy(nm->u, nm->ustar, sizeof(double) * (size_t)n);
+    for (int k = 0; k < nm->nshape; k++) {
+        double s = amp ? (1 + nm->alpha) * amp[k] : 0.0;
+        if (s != 0.0) for (int i = 0; i < n; i++) nm->u[i] += s * nm->g[k][i];
+        nm->amp[k] = amp ? amp[k] : 0.0;
+    }
+    for (int i = 0; i < n; i++) {
+        nm->a[i] = nm->a0 * nm->u[i] - nm->An[i];
+        nm->v[i] = nm->a1 * nm->u[i] - nm->Vn[i];
+    }
+    if (nm->alpha != 0) { double *t = nm->fprev; nm->fprev = nm->fnext; nm->fnext = t; }
+    double *s;
+    s = nm->up; nm->up = nm->up1; nm->up1 = s;
+    s = nm->vp; nm->vp = nm->vp1; nm->vp1 = s;
+    s = nm->ap; nm->ap = nm->ap1; nm->ap1 = s;
+    nm->t += nm->dt;
+    nm->st.steps++;
+    nm->predicted = 0;
+    return 0;
+}
+
+int fem_newmark_step(fem_newmark *nm, const double *f_next, const double *up_next, const double *vp_next,
+                     const double *ap_next, fh_error *err)
+{
+    int rc = fem_newmark_predict(nm, f_next, up_next, vp_next, ap_next, err);
+    return rc ? rc : fem_newmark_commit(nm, NULL, err);
+}
+
+double fem_newmark_time(const fem_newmark *nm) { return nm->t; }
+const double *fem_newmark_u(const fem_newmark *nm) { return nm->u; }
+const double *fem_newmark_v(const fem_newmark *nm) { return nm->v; }
+const double *fem_newmark_a(const fem_newmark *nm) { return nm->a; }
+const double *fem_newmark_up(const fem_newmark *nm) { return nm->up; }
+const double *fem_newmark_vp(const fem_newmark *nm) { return nm->vp; }
+const double *fem_newmark_ap(const fem_newmark *nm) { return nm->ap; }
+
+int fem_newmark_reactions(const fem_newmark *nm, double *r_p, fh_error *err)
+{
+    const fem_coupling *c = nm->cp;
+    if (!c) return fh_fail(err, FH_EXIT_FAILED, "reactions asked of an integrator without prescribed coordinates");
+    int np = c->np;
+    double ar = nm->ar, br = nm->br;
+    for (int j = 0; j < np; j++) {
+        double s = 0;
+        for (int p = c->colptr[j]; p < c->colptr[j + 1]; p++) {
+            int i = c->rowind[p];
+            s += c->kval[p] * (nm->u[i] + br * nm->v[i]) + c->mval[p] * (nm->a[i] + ar * nm->v[i]);
+        }
+        for (int q = 0; q < np; q++) {
+            size_t at = (size_t)j + (size_t)np * q;
+            s += c->Kpp[at] * (nm->up[q] + br * nm->vp[q]) + c->Mpp[at] * (nm->ap[q] + ar * nm->vp[q]);
+        }
+        r_p[j] = s;
+    }
+    return 0;
+}
+
+const fem_newmark_stats *fem_newmark_get_stats(const fem_newmark *nm) { return &nm->st; }
+const fem_factor *fem_newmark_factor(const fem_newmark *nm) { return nm->F; }
