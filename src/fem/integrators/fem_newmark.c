@@ -35,6 +35,8 @@ struct fem_newmark {
     double *u, *v, *a, *fprev, *fnext;
     double *An, *Vn, *x1, *x2, *w, *r, *cw, *ustar;
     double *up, *vp, *ap, *up1, *vp1, *ap1;
+    double *uph1, *uph2, *up_init, *vp_init;   /* u_p at t_{n-1}, t_{n-2}; u_p, v_p at t0 */
+    long steps0;                    /* st.steps at init */
     int nshape, cap_shape;
     double **b, **g, *amp;          /* amp: the shapes' amplitudes at t_n */
     int predicted, initialised;
@@ -78,7 +80,8 @@ void fem_newmark_free(fem_newmark *nm)
     fem_factor_free(nm->F);
     fem_csc_free(nm->owned);
     double *vs[] = { nm->u, nm->v, nm->a, nm->fprev, nm->fnext, nm->An, nm->Vn, nm->x1, nm->x2, nm->w,
-                     nm->r, nm->cw, nm->ustar, nm->up, nm->vp, nm->ap, nm->up1, nm->vp1, nm->ap1, nm->amp };
+                     nm->r, nm->cw, nm->ustar, nm->up, nm->vp, nm->ap, nm->up1, nm->vp1, nm->ap1, nm->amp,
+                     nm->uph1, nm->uph2, nm->up_init, nm->vp_init };
     for (size_t i = 0; i < sizeof vs / sizeof vs[0]; i++) free(vs[i]);
     for (int k = 0; k < nm->nshape; k++) { free(nm->b[k]); free(nm->g[k]); }
     free(nm->b); free(nm->g);
@@ -152,7 +155,8 @@ int fem_newmark_new(const fem_csc *K, const fem_csc *M, const fem_coupling *cp, 
                       &nm->w, &nm->r, &nm->cw, &nm->ustar };
     for (size_t i = 0; i < sizeof vs / sizeof vs[0]; i++)
         if (!(*vs[i] = vec(n))) { fem_newmark_free(nm); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
-    double **ps[] = { &nm->up, &nm->vp, &nm->ap, &nm->up1, &nm->vp1, &nm->ap1 };
+    double **ps[] = { &nm->up, &nm->vp, &nm->ap, &nm->up1, &nm->vp1, &nm->ap1,
+                      &nm->uph1, &nm->uph2, &nm->up_init, &nm->vp_init };
     for (size_t i = 0; i < sizeof ps / sizeof ps[0]; i++)
         if (!(*ps[i] = vec(np))) { fem_newmark_free(nm); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
     if ((rc = factorise(nm, err))) { fem_newmark_free(nm); return rc; }
@@ -217,6 +221,9 @@ int fem_newmark_init(fem_newmark *nm, double t0, const double *u0, const double 
     copy_or_zero(nm->up, up0, nm->np);
     copy_or_zero(nm->vp, vp0, nm->np);
     copy_or_zero(nm->ap, ap0, nm->np);
+    copy_or_zero(nm->up_init, up0, nm->np);
+    copy_or_zero(nm->vp_init, vp0, nm->np);
+    nm->steps0 = nm->st.steps;
     for (int k = 0; k < nm->nshape; k++) nm->amp[k] = 0.0;
     nm->predicted = 0;
     nm->initialised = 1;
@@ -230,17 +237,38 @@ int fem_newmark_set_amplitudes(fem_newmark *nm, const double *amp0, fh_error *er
     return 0;
 }
 
-/* The prescribed motion at t_{n+1}: given, or completed by the Newmark relations. */
+/* The prescribed motion at t_{n+1}, v_p and a_p where not given from the cubic through the
+ * latest u_p samples, differentiated at t_{n+1}: on the first two steps the cubic also
+ * matches u_p, v_p (and a_p) at t0; from the third on it runs through u_{n-2} .. u_{n+1}
+ *     v = (11 u_{n+1} - 18 u_n + 9 u_{n-1} - 2 u_{n-2}) / (6 dt),
+ *     a = (2 u_{n+1} - 5 u_n + 4 u_{n-1} - u_{n-2}) / dt^2   (error 11/12 dt^2 u^(4)).
+ * Why not the Newmark relations: completing a_p from sampled u_p by them is marginally
+ * stable with a double root at -1, so its round-off and truncation errors grow linearly
+ * into a sawtooth (hundreds of times a_p after 10^4 steps); the difference formulas carry
+ * no history of their own errors. */
 static void prescribed_next(fem_newmark *nm, const double *up, const double *vp, const double *ap)
 {
-    double dt = nm->dt, be = nm->beta, ga = nm->gamma;
+    double dt = nm->dt;
+    long k = nm->st.steps - nm->steps0 + 1;   /* the step being taken, 1-based since init */
     for (int j = 0; j < nm->np; j++) {
-        double u1 = up ? up[j] : 0.0, u0 = nm->up[j], v0 = nm->vp[j], a0 = nm->ap[j], a1, v1;
-        if (ap) a1 = ap[j];
-        else if (vp) a1 = (vp[j] - v0 - dt * (1 - ga) * a0) / (ga * dt);
-        else a1 = nm->a0 * (u1 - u0) - nm->a0 * dt * v0 - (1 / (2 * be) - 1) * a0;
-        v1 = vp ? vp[j] : v0 + dt * ((1 - ga) * a0 + ga * a1);
-        nm->up1[j] = u1; nm->vp1[j] = v1; nm->ap1[j] = a1;
+        double u3 = up ? up[j] : 0.0, u2 = nm->up[j], u1 = nm->uph1[j], u0 = nm->uph2[j], v1, a1;
+        if (k == 1) {
+            double c3 = (u3 - u2 - nm->vp[j] * dt - nm->ap[j] * dt * dt / 2) / (dt * dt * dt);
+            v1 = nm->vp[j] + nm->ap[j] * dt + 3 * c3 * dt * dt;
+            a1 = nm->ap[j] + 6 * c3 * dt;
+        } else if (k == 2) {
+            double ui = nm->up_init[j], vi = nm->vp_init[j];
+            double d1 = u2 - ui - vi * dt, d2 = u3 - ui - 2 * vi * dt;
+            double c3 = (d2 - 4 * d1) / (4 * dt * dt * dt), c2 = (d1 - c3 * dt * dt * dt) / (dt * dt);
+            v1 = vi + 4 * c2 * dt + 12 * c3 * dt * dt;
+            a1 = 2 * c2 + 12 * c3 * dt;
+        } else {
+            v1 = (11 * u3 - 18 * u2 + 9 * u1 - 2 * u0) / (6 * dt);
+            a1 = (2 * u3 - 5 * u2 + 4 * u1 - u0) / (dt * dt);
+        }
+        nm->up1[j] = u3;
+        nm->vp1[j] = vp ? vp[j] : v1;
+        nm->ap1[j] = ap ? ap[j] : a1;
     }
 }
 
@@ -328,6 +356,8 @@ int fem_newmark_commit(fem_newmark *nm, const double *amp, fh_error *err)
     }
     if (nm->alpha != 0) { double *t = nm->fprev; nm->fprev = nm->fnext; nm->fnext = t; }
     double *s;
+    s = nm->uph2; nm->uph2 = nm->uph1; nm->uph1 = s;
+    memcpy(nm->uph1, nm->up, sizeof(double) * (size_t)nm->np);
     s = nm->up; nm->up = nm->up1; nm->up1 = s;
     s = nm->vp; nm->vp = nm->vp1; nm->vp1 = s;
     s = nm->ap; nm->ap = nm->ap1; nm->ap1 = s;

@@ -12,7 +12,8 @@
  *
  * Enforced motion: optionally np prescribed coordinates coupled to the free equations
  * through a fem_coupling (fem_coupling.h); each step takes their u_p, v_p, a_p at t_{n+1}
- * (v_p, a_p may be NULL: then they follow from u_p by the Newmark relations).
+ * (v_p, a_p may be NULL: then they are differentiated from the latest u_p samples, second
+ * order in dt (fem_newmark.c says why not by the Newmark relations); give them where known).
  *
  * Two-way coupling to another model (the hoist): load shapes b_k (neq) with amplitudes not
  * known until the step's end. fem_newmark_add_shape() precomputes g_k = K_eff^-1 b_k once;
