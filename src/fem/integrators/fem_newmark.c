@@ -404,4 +404,4 @@ int fem_newmark_reactions(const fem_newmark *nm, double *r_p, fh_error *err)
 }
 
 const fem_newmark_stats *fem_newmark_get_stats(const fem_newmark *nm) { return &nm->st; }
-const fem_factor *fem_newmark_factor(const fem_newmark *nm) { return nm->F; }
+fem_factor *fem_newmark_factor(const fem_newmark *nm) { return nm->F; }

@@ -100,5 +100,7 @@ const double *fem_newmark_ap(const fem_newmark *nm);
  * supports apply, K_pf u + K_pp u_p + C_pf v + C_pp v_p + M_pf a + M_pp a_p. */
 int fem_newmark_reactions(const fem_newmark *nm, double *r_p, fh_error *err);
 const fem_newmark_stats *fem_newmark_get_stats(const fem_newmark *nm);
-const fem_factor *fem_newmark_factor(const fem_newmark *nm);
+/* The factor of K_eff / c (c = (1 + alpha)(1 + a1 rayleigh_beta)), for solves of ones own (a
+ * bench, a coupled drive's extra shapes); borrowed. */
+fem_factor *fem_newmark_factor(const fem_newmark *nm);
 #endif
