@@ -3,6 +3,7 @@
  * code, and a 1 x 1 fem_csc. */
 #ifndef NEWMARK_TESTLIB_H
 #define NEWMARK_TESTLIB_H
+#include "fem/elements/fem_element.h"
 #include "fem/fem_model.h"
 #include "fem/solvers/fem_sparse.h"
 #include <math.h>
@@ -59,6 +60,37 @@ __attribute__((unused)) static int nt_mass(fem_model *m, int id, int node, doubl
     memset(&s, 0, sizeof s);
     s.kind = FEM_SEC_MASS; s.elset = set; s.material = -1; s.mass = mass;
     return fem_model_add_section(m, &s, err);
+}
+
+/* A cantilever of nel B31 along x (nodes 1..nel+1), square a x a section, clamped at node 1,
+ * bending in x-z only (ux, uy, rx, rz fixed everywhere). NULL on a section error. */
+__attribute__((unused)) static fem_model *nt_cantilever(int nel, double L, double a, double E, double nu,
+                                                        double rho, fh_error *err)
+{
+    fem_model *m = fem_model_new();
+    fem_model_add_material(m, "STEEL", E, nu, rho, err);
+    m->mat[0].has_elastic = 1; m->mat[0].has_density = 1;
+    for (int i = 0; i <= nel; i++) fem_model_add_node(m, i + 1, L * i / nel, 0, 0, err);
+    int set = fem_model_add_set(m, "BEAM", 1, err);
+    for (int i = 0; i < nel; i++) {
+        int nodes[2] = { i + 1, i + 2 };
+        fem_set_add(&m->set[set], fem_model_add_element(m, i + 1, FEM_EL_B31, nodes, 2, err));
+    }
+    fem_section s;
+    memset(&s, 0, sizeof s);
+    double dims[2] = { a, a };
+    s.kind = FEM_SEC_BEAM; s.elset = set; s.material = 0; s.shape = FEM_BEAM_RECT; s.ndims = 2;
+    memcpy(s.dims, dims, sizeof dims);
+    s.n1[2] = -1;
+    if (fem_beam_section_props(FEM_BEAM_RECT, dims, 2, nu, &s.props, err)) { fem_model_free(m); return NULL; }
+    fem_model_add_section(m, &s, err);
+    for (int i = 0; i <= nel; i++) {
+        fem_model_add_bc(m, i, 1, 2, 0.0);
+        fem_model_add_bc(m, i, 4, 4, 0.0);
+        fem_model_add_bc(m, i, 6, 6, 0.0);
+    }
+    fem_model_add_bc(m, 0, 1, 6, 0.0);
+    return m;
 }
 
 __attribute__((unused)) static fem_csc *nt_scalar(double v)

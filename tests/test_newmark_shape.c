@@ -26,29 +26,8 @@ enum { NEL = 20, XNODE = 100 };
 
 static fem_model *model(int with_mass)
 {
-    fem_model *m = fem_model_new();
-    fem_model_add_material(m, "STEEL", E, NU, RHO, &err);
-    m->mat[0].has_elastic = 1; m->mat[0].has_density = 1;
-    for (int i = 0; i <= NEL; i++) fem_model_add_node(m, i + 1, L * i / NEL, 0, 0, &err);
-    int set = fem_model_add_set(m, "BEAM", 1, &err);
-    for (int i = 0; i < NEL; i++) {
-        int nodes[2] = { i + 1, i + 2 };
-        fem_set_add(&m->set[set], fem_model_add_element(m, i + 1, FEM_EL_B31, nodes, 2, &err));
-    }
-    fem_section s;
-    memset(&s, 0, sizeof s);
-    double dims[2] = { A_SIDE, A_SIDE };
-    s.kind = FEM_SEC_BEAM; s.elset = set; s.material = 0; s.shape = FEM_BEAM_RECT; s.ndims = 2;
-    memcpy(s.dims, dims, sizeof dims);
-    s.n1[2] = -1;
-    if (fem_beam_section_props(FEM_BEAM_RECT, dims, 2, NU, &s.props, &err)) { fem_model_free(m); return NULL; }
-    fem_model_add_section(m, &s, &err);
-    for (int i = 0; i <= NEL; i++) {
-        fem_model_add_bc(m, i, 1, 2, 0.0);
-        fem_model_add_bc(m, i, 4, 4, 0.0);
-        fem_model_add_bc(m, i, 6, 6, 0.0);
-    }
-    fem_model_add_bc(m, 0, 1, 6, 0.0);
+    fem_model *m = nt_cantilever(NEL, L, A_SIDE, E, NU, RHO, &err);
+    if (!m) return NULL;
     if (with_mass) {
         fem_model_add_node(m, XNODE, L, 0, -0.5, &err);
         nt_spring2(m, 1000, NEL + 1, XNODE, 3, 3, K2, &err);

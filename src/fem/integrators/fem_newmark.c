@@ -15,9 +15,15 @@
  * + alpha (C_fp v_p + K_fp u_p)(n), with C_fp = ar M_fp + br K_fp (an explicit C has no
  * coupling part). Load shapes b_k with caller-solved amplitudes F_k enter r as
  * (1+alpha) F_k(n+1) b_k - alpha F_k(n) b_k; the first part is added after the solve as
- * F_k (1+alpha) g_k, g_k = K_eff^-1 b_k. */
+ * F_k (1+alpha) g_k, g_k = K_eff^-1 b_k.
+ *
+ * Modal damping ratios add the low-rank C_md = U D U^T, U = M Phi (n x k), D = diag(2 zeta_j w_j),
+ * which would fill K_eff's pattern: K_eff = A + U D' U^T, D' = (1+alpha) a1 D, is solved by
+ * Woodbury with A's factor, K_eff^-1 r = A^-1 r - Z S^-1 U^T A^-1 r, Z = A^-1 U (k solves,
+ * once), S = D'^-1 + U^T Z (k x k, Cholesky, once); per step 4 k n flops beyond the solve. */
 #include "fem/integrators/fem_newmark.h"
 #include "util/progress.h"
+#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,6 +45,8 @@ struct fem_newmark {
     long steps0;                    /* st.steps at init */
     int nshape, cap_shape;
     double **b, **g, *amp;          /* amp: the shapes' amplitudes at t_n */
+    int nmd;                        /* modal damping: rank k of C_md */
+    double *U, *Z, *S, *dmd, *tk;   /* n*k, n*k, k*k (Cholesky factor), k, k */
     int predicted, initialised;
     fem_newmark_stats st;
 };
@@ -85,6 +93,7 @@ void fem_newmark_free(fem_newmark *nm)
     for (size_t i = 0; i < sizeof vs / sizeof vs[0]; i++) free(vs[i]);
     for (int k = 0; k < nm->nshape; k++) { free(nm->b[k]); free(nm->g[k]); }
     free(nm->b); free(nm->g);
+    free(nm->U); free(nm->Z); free(nm->S); free(nm->dmd); free(nm->tk);
     free(nm);
 }
 
@@ -132,6 +141,8 @@ static int factorise(fem_newmark *nm, fh_error *err)
     return 0;
 }
 
+static int modal_setup(fem_newmark *nm, const fem_modes *md, const double *zeta, fh_error *err);
+
 int fem_newmark_new(const fem_csc *K, const fem_csc *M, const fem_coupling *cp, const fem_newmark_opts *o,
                     fem_newmark **out, fh_error *err)
 {
@@ -160,21 +171,102 @@ int fem_newmark_new(const fem_csc *K, const fem_csc *M, const fem_coupling *cp, 
     for (size_t i = 0; i < sizeof ps / sizeof ps[0]; i++)
         if (!(*ps[i] = vec(np))) { fem_newmark_free(nm); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
     if ((rc = factorise(nm, err))) { fem_newmark_free(nm); return rc; }
+    double t0 = fh_now();
+    if (o->modes && o->modal_zeta && (rc = modal_setup(nm, o->modes, o->modal_zeta, err))) {
+        fem_newmark_free(nm);
+        return rc;
+    }
+    nm->st.factor_s += fh_now() - t0;
     *out = nm;
     return 0;
 }
 
-/* x = (K_eff)^-1 y, through the factor of K_eff / cK. y may be x. */
-static int solve(fem_newmark *nm, const double *y, double *x, int nrhs, fh_error *err)
+/* x = A^-1 y, through the factor of A / cK (A = K_eff without modal damping). y may be x. */
+static int solve_base(fem_newmark *nm, const double *y, double *x, int nrhs, fh_error *err)
 {
-    double t0 = fh_now();
     size_t len = (size_t)nm->n * (size_t)nrhs;
     if (x != y) memcpy(x, y, sizeof(double) * len);
     for (size_t i = 0; i < len; i++) x[i] /= nm->cK;
-    int rc = nm->n > 0 ? fem_factor_solve(nm->F, x, x, nrhs, err) : 0;
+    return nm->n > 0 ? fem_factor_solve(nm->F, x, x, nrhs, err) : 0;
+}
+
+/* x = K_eff^-1 y (Woodbury for the modal damping). y may be x. */
+static int solve(fem_newmark *nm, const double *y, double *x, int nrhs, fh_error *err)
+{
+    double t0 = fh_now();
+    int rc = solve_base(nm, y, x, nrhs, err), n = nm->n, k = nm->nmd;
+    for (int c = 0; c < nrhs && !rc && k; c++) {
+        double *xc = x + (size_t)n * c;
+        for (int j = 0; j < k; j++) {
+            const double *uj = nm->U + (size_t)n * j;
+            double t = 0;
+            for (int i = 0; i < n; i++) t += uj[i] * xc[i];
+            nm->tk[j] = t;
+        }
+        if (LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', k, 1, nm->S, k, nm->tk, k))
+            rc = fh_fail(err, FH_EXIT_FAILED, "modal damping: the k x k Woodbury solve failed");
+        for (int j = 0; j < k && !rc; j++) {
+            const double *zj = nm->Z + (size_t)n * j;
+            double t = nm->tk[j];
+            for (int i = 0; i < n; i++) xc[i] -= t * zj[i];
+        }
+    }
     nm->st.solve_s += fh_now() - t0;
     nm->st.solves += nrhs;
     return rc;
+}
+
+/* y += C_md w = U D (U^T w). */
+static void modal_damping_times(fem_newmark *nm, const double *w, double *y)
+{
+    int n = nm->n;
+    for (int j = 0; j < nm->nmd; j++) {
+        const double *uj = nm->U + (size_t)n * j;
+        double t = 0;
+        for (int i = 0; i < n; i++) t += uj[i] * w[i];
+        t *= nm->dmd[j];
+        for (int i = 0; i < n; i++) y[i] += t * uj[i];
+    }
+}
+
+/* U = M phi_j and D for the modes with zeta_j > 0; Z = A^-1 U; S = D'^-1 + U^T Z, factorised. */
+static int modal_setup(fem_newmark *nm, const fem_modes *md, const double *zeta, fh_error *err)
+{
+    int n = nm->n, k = 0;
+    if (md->n != n) return fh_fail(err, FH_EXIT_FAILED, "modal damping: the modes have %d equations, K %d", md->n, n);
+    for (int j = 0; j < md->nev; j++) {
+        if (!(zeta[j] >= 0) || !isfinite(zeta[j]))
+            return fh_fail(err, FH_EXIT_BADINPUT, "modal damping ratio of mode %d is %g: must be >= 0", j + 1, zeta[j]);
+        k += zeta[j] > 0 && md->omega2[j] > 0;
+    }
+    if (!k) return 0;
+    nm->U = malloc(sizeof(double) * (size_t)n * k);
+    nm->Z = malloc(sizeof(double) * (size_t)n * k);
+    nm->S = calloc((size_t)k * k, sizeof(double));
+    nm->dmd = malloc(sizeof(double) * (size_t)k);
+    nm->tk = malloc(sizeof(double) * (size_t)k);
+    if (!nm->U || !nm->Z || !nm->S || !nm->dmd || !nm->tk)
+        return fh_fail(err, FH_EXIT_FAILED, "out of memory for modal damping of rank %d", k);
+    int c = 0;
+    for (int j = 0; j < md->nev; j++) {
+        if (!(zeta[j] > 0 && md->omega2[j] > 0)) continue;
+        fem_csc_symv(nm->M, md->phi + (size_t)n * j, nm->U + (size_t)n * c);
+        nm->dmd[c++] = 2 * zeta[j] * sqrt(md->omega2[j]);
+    }
+    int rc = solve_base(nm, nm->U, nm->Z, k, err);
+    if (rc) return rc;
+    double op = (1 + nm->alpha) * nm->a1;
+    for (int q = 0; q < k; q++)
+        for (int p = q; p < k; p++) {
+            const double *up = nm->U + (size_t)n * p, *zq = nm->Z + (size_t)n * q;
+            double t = 0;
+            for (int i = 0; i < n; i++) t += up[i] * zq[i];
+            nm->S[p + (size_t)k * q] = t + (p == q ? 1 / (op * nm->dmd[p]) : 0);
+        }
+    if (LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', k, nm->S, k))
+        return fh_fail(err, FH_EXIT_FAILED, "modal damping: the k x k Woodbury matrix is not positive definite");
+    nm->nmd = k;
+    return 0;
 }
 
 int fem_newmark_add_shape(fem_newmark *nm, const double *b, fh_error *err)
@@ -312,6 +404,7 @@ int fem_newmark_predict(fem_newmark *nm, const double *f_next, const double *up_
         fem_csc_symv(nm->C, nm->w, nm->cw);
         for (int i = 0; i < n; i++) nm->r[i] += nm->cw[i];
     }
+    if (nm->nmd) modal_damping_times(nm, nm->w, nm->r);
     if (nm->np) {
         prescribed_next(nm, up_next, vp_next, ap_next);
         coupling_rhs(nm);

@@ -26,6 +26,7 @@
  * The object follows SUNDIALS' shape: create, (add shapes), init, step, read, free. */
 #ifndef FEM_NEWMARK_H
 #define FEM_NEWMARK_H
+#include "fem/eigensolver/fem_modes.h"
 #include "fem/fem_coupling.h"
 #include "fem/solvers/fem_solver.h"
 #include "fem/solvers/fem_sparse.h"
@@ -38,10 +39,16 @@ typedef struct fem_newmark_opts {
     double rayleigh_alpha;       /* [1/s] */
     double rayleigh_beta;        /* [s] */
     const fem_csc *C;            /* optional explicit damping matrix (upper triangle), or NULL */
+    /* Optional modal damping ratios: C += M Phi diag(2 zeta_j w_j) Phi^T M over the modes
+       with zeta_j > 0 (modes M-orthonormal, of the same K, M; borrowed only during
+       fem_newmark_new). A low-rank term kept out of K_eff's pattern (Woodbury with K_eff's
+       factor: k extra solves once, O(k n) a step); no coupling part. */
+    const fem_modes *modes;
+    const double *modal_zeta;    /* modes->nev ratios, or NULL */
 } fem_newmark_opts;
 
 typedef struct fem_newmark_stats {
-    double factor_s;             /* analyse + factorise K_eff */
+    double factor_s;             /* analyse + factorise K_eff (and the modal damping's setup) */
     double solve_s;              /* accumulated over the solves (steps and add_shape) */
     double matvec_s;             /* accumulated: the step's right-hand side (mat-vecs, coupling) */
     long steps, solves;
@@ -100,7 +107,7 @@ const double *fem_newmark_ap(const fem_newmark *nm);
  * supports apply, K_pf u + K_pp u_p + C_pf v + C_pp v_p + M_pf a + M_pp a_p. */
 int fem_newmark_reactions(const fem_newmark *nm, double *r_p, fh_error *err);
 const fem_newmark_stats *fem_newmark_get_stats(const fem_newmark *nm);
-/* The factor of K_eff / c (c = (1 + alpha)(1 + a1 rayleigh_beta)), for solves of ones own (a
- * bench, a coupled drive's extra shapes); borrowed. */
+/* The factor of K_eff / c (c = (1 + alpha)(1 + a1 rayleigh_beta); without modal damping's
+ * low-rank term), for solves of one's own (a bench); borrowed. */
 fem_factor *fem_newmark_factor(const fem_newmark *nm);
 #endif
