@@ -18,7 +18,9 @@
  *  - HHT-alpha: spectral radius at w dt = 1000 equal to (1 + alpha)/(1 - alpha) (Hilber,
  *    Hughes & Taylor 1977) within 0.1 % for alpha = -0.05, -0.1, -1/3, and 1 for Newmark
  *    (eigenvalues of the black-box step's 3 x 3 amplification matrix by LAPACK dgeev), while
- *    at w dt = 0.1 it stays within 1e-5 of 1 (low modes nearly undamped). */
+ *    at w dt = 0.1 it stays within 1e-5 of 1 (low modes nearly undamped);
+ *  - bad input (a free DOF or one named twice as prescribed, dt <= 0, alpha < -1/3) is
+ *    FH_EXIT_BADINPUT. */
 #include "testlib.h"
 #include "newmark_testlib.h"
 #include "fem/fem_assembly.h"
@@ -215,12 +217,33 @@ static void test_spectral_radius(void)
     }
 }
 
+/* Bad input comes back as FH_EXIT_BADINPUT with a message, not a crash. */
+static void test_errors(void)
+{
+    sdof d;
+    int rc = sdof_new(&d), mass_uz = 6 * 1 + 2, twice[2] = { 2, 2 };
+    fem_coupling *cp = NULL;
+    fem_assembly_opts ao = { .want_mass = 1 };
+    int e1 = rc ? -1 : fem_coupling_new(d.m, d.s, 1, &mass_uz, &ao, &cp, &err);
+    test_check(e1 == FH_EXIT_BADINPUT && !cp && strstr(err.msg, "not fixed"), "coupling_rejects_a_free_dof", "%s", err.msg);
+    int e2 = rc ? -1 : fem_coupling_new(d.m, d.s, 2, twice, &ao, &cp, &err);
+    test_check(e2 == FH_EXIT_BADINPUT && !cp && strstr(err.msg, "twice"), "coupling_rejects_a_dof_named_twice", "%s", err.msg);
+    fem_newmark *nm = NULL;
+    fem_newmark_opts bad_dt = { .dt = 0 }, bad_alpha = { .dt = 0.01, .hht_alpha = -0.5 };
+    int e3 = rc ? -1 : fem_newmark_new(d.s->K, d.s->M, d.cp, &bad_dt, &nm, &err);
+    int e4 = rc ? -1 : fem_newmark_new(d.s->K, d.s->M, d.cp, &bad_alpha, &nm, &err);
+    test_check(e3 == FH_EXIT_BADINPUT && e4 == FH_EXIT_BADINPUT && !nm, "newmark_rejects_bad_dt_and_alpha",
+               "%s", err.msg);
+    sdof_free(&d);
+}
+
 int main(void)
 {
-    test_plan(4 + 5 + 3 + 4 + 3);
+    test_plan(4 + 5 + 3 + 4 + 3 + 3);
     test_harmonic_force();
     test_base_motion();
     test_free_vibration();
     test_spectral_radius();
+    test_errors();
     return test_summary();
 }

@@ -39,7 +39,8 @@ void fem_coupling_free(fem_coupling *c)
 
 /* pidx[g] = index of DOF g among the prescribed ones, or -1; checks each is fixed, active
  * and named once. */
-static int prescribed_index(const fem_system *s, int np, const int *dof, int *pidx, fh_error *err)
+static int prescribed_index(const fem_model *m, const fem_system *s, int np, const int *dof, int *pidx,
+                            fh_error *err)
 {
     int n6 = 6 * s->nnode;
     for (int g = 0; g < n6; g++) pidx[g] = -1;
@@ -49,10 +50,10 @@ static int prescribed_index(const fem_system *s, int np, const int *dof, int *pi
             return fh_fail(err, FH_EXIT_BADINPUT, "prescribed coordinate %d: DOF %d is outside the model", j, g);
         if (!s->fixed[g] || !s->active[g])
             return fh_fail(err, FH_EXIT_BADINPUT,
-                           "prescribed coordinate %d (node index %d DOF %d) is %s", j, g / 6, g % 6 + 1,
+                           "prescribed coordinate %d (node %d DOF %d) is %s", j, m->node_id[g / 6], g % 6 + 1,
                            !s->active[g] ? "not on any element" : "not fixed by a boundary condition");
         if (pidx[g] >= 0)
-            return fh_fail(err, FH_EXIT_BADINPUT, "node index %d DOF %d is prescribed twice", g / 6, g % 6 + 1);
+            return fh_fail(err, FH_EXIT_BADINPUT, "node %d DOF %d is prescribed twice", m->node_id[g / 6], g % 6 + 1);
         pidx[g] = j;
     }
     return 0;
@@ -130,7 +131,7 @@ int fem_coupling_new(const fem_model *m, const fem_system *s, int np, const int 
     c->Mpp = calloc(npp ? npp : 1, sizeof(double));
     if (!c->dof || !c->colptr || !c->Kpp || !c->Mpp) { rc = fh_fail(err, FH_EXIT_FAILED, "out of memory"); goto done; }
     if (np) memcpy(c->dof, dof, sizeof(int) * (size_t)np);
-    if ((rc = prescribed_index(s, np, dof, pidx, err))) goto done;
+    if ((rc = prescribed_index(m, s, np, dof, pidx, err))) goto done;
     for (int e = 0; e < m->nelem && np; e++) {
         if ((rc = fem_elmat_dofs(m, e, em, err))) goto done;
         int any = 0;
