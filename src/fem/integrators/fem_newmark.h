@@ -98,13 +98,16 @@ double fem_newmark_time(const fem_newmark *nm);
 const double *fem_newmark_u(const fem_newmark *nm);
 const double *fem_newmark_v(const fem_newmark *nm);
 const double *fem_newmark_a(const fem_newmark *nm);
-/* The prescribed coordinates' u_p, v_p, a_p at the current time (np), as given or as the
- * Newmark relations completed them. */
+/* The prescribed coordinates' u_p, v_p, a_p at the current time (np), as given or as
+ * differentiated from the u_p samples. */
 const double *fem_newmark_up(const fem_newmark *nm);
 const double *fem_newmark_vp(const fem_newmark *nm);
 const double *fem_newmark_ap(const fem_newmark *nm);
 /* Reactions at the prescribed coordinates (np) for the current state: the forces the
- * supports apply, K_pf u + K_pp u_p + C_pf v + C_pp v_p + M_pf a + M_pp a_p. */
+ * supports apply, K_pf u + K_pp u_p + C_pf v + C_pp v_p + M_pf a + M_pp a_p (C: the Rayleigh
+ * part). Instantaneous: with Newmark the whole system balances at every step, r + f =
+ * M_full a + C_full v + K_full u summed over any rigid motion; under HHT it is the
+ * alpha-weighted equation that balances (tests/test_newmark_cantilever.c, zbalance). */
 int fem_newmark_reactions(const fem_newmark *nm, double *r_p, fh_error *err);
 const fem_newmark_stats *fem_newmark_get_stats(const fem_newmark *nm);
 /* The factor of K_eff / c (c = (1 + alpha)(1 + a1 rayleigh_beta); without modal damping's
