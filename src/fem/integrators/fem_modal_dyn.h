@@ -30,9 +30,12 @@
 
 typedef struct fem_modal_dyn_opts {
     double dt;
-    double hht_alpha, beta, gamma;   /* as fem_newmark_opts (modal equations) */
-    int exact;                       /* 1: exact integration for loads linear over a step */
-    const double *zeta;              /* nmode damping ratios, or NULL: Rayleigh below */
+    double hht_alpha, beta, gamma;   /* as fem_newmark_opts (modal equations); 0, 0, 0: average
+                                        acceleration; beta, gamma 0: HHT's from hht_alpha */
+    int exact;                       /* 1: exact integration for loads linear over a step
+                                        (hht_alpha then unused; beta, gamma only serve
+                                        prescribed v_p, a_p given as NULL) */
+    const double *zeta;              /* nmode damping ratios, or NULL; added to Rayleigh's */
     double rayleigh_alpha, rayleigh_beta;
     int static_correction;           /* 1 (default to ask for): add r_k and the quasi-static part */
 } fem_modal_dyn_opts;
@@ -46,17 +49,24 @@ int fem_modal_dyn_new(const fem_csc *K, const fem_csc *M, const fem_modes *md, f
                       const fem_coupling *cp, const fem_modal_dyn_opts *o, fem_modal_dyn **out, fh_error *err);
 void fem_modal_dyn_free(fem_modal_dyn *d);
 
-/* A load shape b (neq) whose amplitude s_k(t) is given each step; returns k. */
+/* A load shape b (neq) whose amplitude s_k(t) is given each step; returns k >= 0, or a
+ * negative -FH_EXIT_* with err set. */
 int fem_modal_dyn_add_load(fem_modal_dyn *d, const double *b, fh_error *err);
-/* A coupling shape (amplitude solved by the caller each step, as fem_newmark_add_shape). */
+/* A coupling shape (amplitude solved by the caller each step, as fem_newmark_add_shape);
+ * returns k >= 0 or, on failure, < 0. */
 int fem_modal_dyn_add_shape(fem_modal_dyn *d, const double *b, fh_error *err);
 /* Equations whose u, v, a are tracked every step (the probes); copies the list. */
 int fem_modal_dyn_set_outputs(fem_modal_dyn *d, int nout, const int *eq, fh_error *err);
 
-/* Zero initial modal state at t0 (the caller starts from static equilibrium), load
- * amplitudes s0 (nload) and prescribed motion up0, vp0, ap0 at t0 (NULL = zero). */
-int fem_modal_dyn_init(fem_modal_dyn *d, double t0, const double *s0, const double *up0, const double *vp0,
-                       const double *ap0, fh_error *err);
+/* Initial state at t0: load amplitudes s0 (nload), coupling amplitudes amp0 (nshape) and
+ * prescribed motion up0, vp0, ap0 (np), each NULL = zero. The modes start at rest in the
+ * static equilibrium of the modal load at t0 (q_j = g_j / w_j^2, q_j' = q_j'' = 0; a mode
+ * with w_j^2 <= 0 starts at q_j = q_j' = 0), so u(t0) is the static response to the loads
+ * at t0 (exactly so with the static correction): with s0, amp0, up0 zero and the support
+ * at rest, that is the zero state. Loads, shapes and outputs are added before the first
+ * init; init may be called again to restart. */
+int fem_modal_dyn_init(fem_modal_dyn *d, double t0, const double *s0, const double *amp0, const double *up0,
+                       const double *vp0, const double *ap0, fh_error *err);
 int fem_modal_dyn_predict(fem_modal_dyn *d, const double *s_next, const double *up_next, const double *vp_next,
                           const double *ap_next, fh_error *err);
 /* Trial u, v at output i (before the coupling amplitudes), and the response of output i's

@@ -1,0 +1,595 @@
+/* Mode superposition for the linear structure (fem_modal_dyn.h): every spatial vector of
+ * size neq (the load shapes' modal loads and static corrections, the quasi-static response
+ * to a support's motion, the modes at the output equations) is made once, in _new, _add_*
+ * and the first _init, so that a step only touches arrays of size nmode, the number of
+ * shapes and the number of prescribed coordinates.
+ *
+ * The modal load of mode j is split in two parts, because HHT-alpha evaluates inertia at
+ * t_{n+1} and the other forces at t_{n+alpha}, as the direct method does (fem_newmark.h):
+ *   gA  the external and the stiffness/damping-like forces, averaged  (1+alpha) gA_{n+1} - alpha gA_n;
+ *   gI  the inertia of the prescribed motion, taken at t_{n+1}.
+ * With the static correction (mode acceleration) the prescribed motion enters through the
+ * quasi-static part u_qs = S u_p, S = -K^-1 K_fp, and the relative motion w = u - u_qs obeys
+ *   M w'' + C w' + K w = f - (M S + M_fp)(a_p + alpha_R v_p)
+ * (K S + K_fp = 0 and, for Rayleigh C, C S + C_fp = alpha_R (M S + M_fp)). Without it the
+ * prescribed motion is a plain load, f - K_fp u_p - C_fp v_p - M_fp a_p, on the modes alone
+ * (the mode displacement method). With all modes the two are the same and both equal the
+ * direct integration. Modal damping ratios (zeta) damp the relative motion only. */
+#include "fem/integrators/fem_modal_dyn.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* A family of fixed spatial shapes b: modal loads phi^T b (nm per shape) and, with the
+ * static correction, r = K^-1 b - sum_j phi_j phi_j^T b / w_j^2 (neq per shape). */
+typedef struct shape_set {
+    int n, cap;
+    double *B, *R;
+} shape_set;
+
+struct fem_modal_dyn {
+    const fem_csc *K, *M;
+    const fem_modes *md;
+    fem_factor *Kfac;
+    const fem_coupling *cp;
+    int neq, nm, np, corr, exact, frozen, ready, predicted;
+    double h, alpha, beta, gamma, ralpha, rbeta;
+    double a0, a1, a2, a3, a4, a5;    /* Newmark: a = a0 D - a2 v - a3 a, v' = a1 D + a4 v + a5 a */
+    double *k, *c;                    /* nm: w_j^2 and the damping coefficient 2 zeta_j w_j */
+    double *keff;                     /* nm: a0 + (1 + alpha)(k + a1 c) */
+    double *ex;                       /* 8 nm: exact recurrence coefficients */
+    shape_set load, shape;
+    /* Enforced motion: gI = -PI a_p; gA -= PA u_p + PV v_p (nm x np each, PA may be NULL). */
+    double *PI, *PA, *PV;
+    double *S, *Rp;                   /* neq x np (static correction only) */
+    /* Correction columns: loads, then shapes, then (corr) the np inertia shapes. */
+    int ncol;
+    double *x, *xv, *xa, *x1, *xv1, *xa1;
+    /* Outputs. */
+    int nout;
+    int *oeq;
+    double *phio, *Ro, *So;           /* nout x nm, nout x ncol, nout x np (row i contiguous) */
+    double *ru, *rv;                  /* nshape x nout: output response per unit shape amplitude */
+    /* Modal state at t_n and trial at t_{n+1}. */
+    double t;
+    double *q, *v, *a, *qt, *vt, *at, *gA, *gI, *gA1, *gI1;
+    double *dq, *dv, *da;             /* nm x nshape: modal response per unit shape amplitude */
+    double *up, *vp, *ap, *up1, *vp1, *ap1;
+    double *work;                     /* neq */
+};
+
+static double *zalloc(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
+
+static double dot(int n, const double *x, const double *y)
+{
+    double s = 0;
+    for (int i = 0; i < n; i++) s += x[i] * y[i];
+    return s;
+}
+
+/* ---- exact recurrence for q'' + c q' + k q = g(t), g linear over the step ---------------
+ * In the scaled state x = (q, h q') and time tau = t/h the equation is x' = Z x + e2 h^2 g,
+ * Z = [0 1; -k h^2  -c h], e2 = (0, 1). Over one step, g = g0 + (g1 - g0) tau:
+ *     x(1) = E x(0) + Phi1 e2 h^2 g0 + Phi2 e2 h^2 (g1 - g0),
+ * E = exp(Z), Phi1 = int_0^1 exp(Z s) ds = Z^-1 (E - I), Phi2 = Z^-1 (Phi1 - I); the same
+ * numbers as Nigam and Jennings' (1969) closed form, computed so that they stay accurate
+ * for any w h and any damping (under-, critically and over-damped, w = 0). For small
+ * k h^2 the differences (E - I) would cancel: there E, Phi1 e2, Phi2 e2 are the last two
+ * columns of exp of the augmented 4 x 4 [Z e2 0; 0 0 1; 0 0 0], by Taylor series and
+ * squaring; otherwise the closed form of exp(Z) and the Z^-1 formulas. */
+static void expm4_taylor(double W[16], double Eout[16])
+{
+    double nrm = 0;
+    for (int i = 0; i < 4; i++) {
+        double r = 0;
+        for (int j = 0; j < 4; j++) r += fabs(W[4 * i + j]);
+        if (r > nrm) nrm = r;
+    }
+    int s = 0;
+    while (nrm > 0.5 && s < 60) { nrm /= 2; s++; }
+    double sc = ldexp(1.0, -s), A[16], T[16], R[16], P[16];
+    for (int i = 0; i < 16; i++) A[i] = W[i] * sc;
+    memset(R, 0, sizeof R);
+    memset(T, 0, sizeof T);
+    for (int i = 0; i < 4; i++) R[5 * i] = T[5 * i] = 1;
+    for (int m = 1; m <= 24; m++) {          /* T = A^m / m!, 0.5^24 / 24! < 1e-30 */
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                double acc = 0;
+                for (int l = 0; l < 4; l++) acc += T[4 * i + l] * A[4 * l + j];
+                P[4 * i + j] = acc / m;
+            }
+        memcpy(T, P, sizeof T);
+        for (int i = 0; i < 16; i++) R[i] += T[i];
+    }
+    for (; s > 0; s--) {
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                double acc = 0;
+                for (int l = 0; l < 4; l++) acc += R[4 * i + l] * R[4 * l + j];
+                P[4 * i + j] = acc;
+            }
+        memcpy(R, P, sizeof R);
+    }
+    memcpy(Eout, R, sizeof R);
+}
+
+/* e^-mu cos(nu) and e^-mu sin(nu)/nu for nu^2 = nu2 of either sign (cosh, sinh beyond). */
+static void damped_cs(double mu, double nu2, double *C, double *S)
+{
+    if (nu2 >= 0) {
+        double nu = sqrt(nu2), em = exp(-mu);
+        *C = em * cos(nu);
+        *S = em * (nu > 1e-4 ? sin(nu) / nu : 1 - nu2 / 6);
+        return;
+    }
+    double ka = sqrt(-nu2), ep = exp(ka - mu), en = exp(-ka - mu);   /* ka < mu: no overflow */
+    *C = 0.5 * (ep + en);
+    *S = ka > 1e-4 ? 0.5 * (ep - en) / ka : exp(-mu) * (1 + ka * ka / 6);
+}
+
+static void exact_coeffs(double k, double c, double h, double co[8])
+{
+    double kh2 = k * h * h, ch = c * h, E[4], p1[2], p2[2];
+    if (kh2 <= 4) {
+        double W[16] = { 0, 1, 0, 0, -kh2, -ch, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0 }, X[16];
+        expm4_taylor(W, X);
+        E[0] = X[0]; E[1] = X[1]; E[2] = X[4]; E[3] = X[5];
+        p1[0] = X[2]; p1[1] = X[6]; p2[0] = X[3]; p2[1] = X[7];
+    } else {
+        double mu = ch / 2, C, S;
+        damped_cs(mu, kh2 - mu * mu, &C, &S);
+        E[0] = C + S * mu; E[1] = S; E[2] = -S * kh2; E[3] = C - S * mu;
+        /* Z^-1 = [-ch -1; kh2 0] / kh2 */
+        double y0 = E[1], y1 = E[3] - 1;
+        p1[0] = (-ch * y0 - y1) / kh2; p1[1] = y0;
+        y0 = p1[0]; y1 = p1[1] - 1;
+        p2[0] = (-ch * y0 - y1) / kh2; p2[1] = y0;
+    }
+    co[0] = E[0]; co[1] = E[1] * h; co[2] = E[2] / h; co[3] = E[3];
+    co[4] = h * h * (p1[0] - p2[0]); co[5] = h * h * p2[0];   /* q_{n+1} from g_n, g_{n+1} */
+    co[6] = h * (p1[1] - p2[1]); co[7] = h * p2[1];           /* v_{n+1} from g_n, g_{n+1} */
+}
+
+/* ---- construction ---------------------------------------------------------------------- */
+
+static int set_scheme(fem_modal_dyn *d, const fem_modal_dyn_opts *o, fh_error *err)
+{
+    const fem_modes *md = d->md;
+    if (!(o->dt > 0) || !isfinite(o->dt)) return fh_fail(err, FH_EXIT_BADINPUT, "modal dynamics: time step %g must be > 0", o->dt);
+    if (!o->exact && !(o->hht_alpha >= -1.0 / 3 && o->hht_alpha <= 0))
+        return fh_fail(err, FH_EXIT_BADINPUT, "modal dynamics: HHT alpha %g outside [-1/3, 0]", o->hht_alpha);
+    if (!(o->rayleigh_alpha >= 0) || !(o->rayleigh_beta >= 0))
+        return fh_fail(err, FH_EXIT_BADINPUT, "modal dynamics: Rayleigh alpha %g, beta %g must be >= 0",
+                       o->rayleigh_alpha, o->rayleigh_beta);
+    d->h = o->dt;
+    d->alpha = o->exact ? 0 : o->hht_alpha;
+    d->beta = o->beta > 0 ? o->beta : (1 - d->alpha) * (1 - d->alpha) / 4;
+    d->gamma = o->gamma > 0 ? o->gamma : 0.5 - d->alpha;
+    d->ralpha = o->rayleigh_alpha;
+    d->rbeta = o->rayleigh_beta;
+    double h = d->h, b = d->beta, g = d->gamma;
+    d->a0 = 1 / (b * h * h); d->a1 = g / (b * h); d->a2 = 1 / (b * h); d->a3 = 1 / (2 * b) - 1;
+    d->a4 = 1 - g / b; d->a5 = h * (1 - g / (2 * b));
+    for (int j = 0; j < d->nm; j++) {
+        double w2 = md->omega2[j], w = w2 > 0 ? sqrt(w2) : 0, z = o->zeta ? o->zeta[j] : 0;
+        if (!(z >= 0) || !isfinite(z)) return fh_fail(err, FH_EXIT_BADINPUT, "modal dynamics: damping ratio %g of mode %d", z, j + 1);
+        d->k[j] = w2;
+        d->c[j] = 2 * z * w + d->ralpha + d->rbeta * w2;
+        d->keff[j] = d->a0 + (1 + d->alpha) * (w2 + d->a1 * d->c[j]);
+        if (d->exact) exact_coeffs(w2, d->c[j], h, d->ex + 8 * j);
+    }
+    return 0;
+}
+
+/* phi^T b into B (nm), and, with the correction, r = K^-1 b - phi W^-2 B into R (neq). */
+static int project(fem_modal_dyn *d, const double *b, double *B, double *R, fh_error *err)
+{
+    const double *phi = d->md->phi;
+    for (int j = 0; j < d->nm; j++) B[j] = dot(d->neq, phi + (size_t)j * d->neq, b);
+    if (!R) return 0;
+    int rc = fem_factor_solve(d->Kfac, b, R, 1, err);
+    if (rc) { fh_error_prefix(err, "modal dynamics, static correction: "); return rc; }
+    for (int j = 0; j < d->nm; j++) {
+        double s = B[j] / d->k[j];
+        const double *pj = phi + (size_t)j * d->neq;
+        for (int i = 0; i < d->neq; i++) R[i] -= s * pj[i];
+    }
+    return 0;
+}
+
+static int need_factor(const fem_modal_dyn *d, const char *what, fh_error *err)
+{
+    if (!d->Kfac)
+        return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: the static correction for %s needs a factor of K", what);
+    for (int j = 0; j < d->nm; j++)
+        if (!(d->k[j] > 0))
+            return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: the static correction needs w^2 > 0 (mode %d has %g)",
+                           j + 1, d->k[j]);
+    return 0;
+}
+
+/* S = -K^-1 K_fp; PI = phi^T (M S + M_fp), PV = alpha_R PI; Rp its static correction. */
+static int enforced_corrected(fem_modal_dyn *d, fh_error *err)
+{
+    int n = d->neq, np = d->np, rc = need_factor(d, "enforced motion", err);
+    if (rc) return rc;
+    d->S = zalloc((size_t)n * np);
+    d->Rp = zalloc((size_t)n * np);
+    double *e = zalloc((size_t)np), *b = d->work;
+    if (!d->S || !d->Rp || !e) { free(e); return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: out of memory"); }
+    for (int p = 0; p < np; p++) {
+        e[p] = 1;
+        fem_coupling_kfp(d->cp, -1, e, d->S + (size_t)p * n);
+        e[p] = 0;
+    }
+    rc = fem_factor_solve(d->Kfac, d->S, d->S, np, err);
+    for (int p = 0; !rc && p < np; p++) {
+        fem_csc_symv(d->M, d->S + (size_t)p * n, b);
+        e[p] = 1;
+        fem_coupling_mfp(d->cp, 1, e, b);
+        e[p] = 0;
+        double *B = d->PI + (size_t)p * d->nm;
+        rc = project(d, b, B, d->Rp + (size_t)p * n, err);
+        for (int j = 0; j < d->nm; j++) d->PV[(size_t)p * d->nm + j] = d->ralpha * B[j];
+    }
+    free(e);
+    if (rc) fh_error_prefix(err, "modal dynamics, quasi-static part: ");
+    return rc;
+}
+
+/* Without the correction: PA = phi^T K_fp, PI = phi^T M_fp, PV = beta_R PA + alpha_R PI. */
+static void enforced_plain(fem_modal_dyn *d)
+{
+    int nm = d->nm, np = d->np;
+    double *yk = d->work, *ym = d->work + np;
+    for (int j = 0; j < nm; j++) {
+        const double *pj = d->md->phi + (size_t)j * d->neq;
+        memset(d->work, 0, 2 * (size_t)np * sizeof(double));
+        fem_coupling_kpf(d->cp, 1, pj, yk);
+        fem_coupling_mpf(d->cp, 1, pj, ym);
+        for (int p = 0; p < np; p++) {
+            d->PA[(size_t)p * nm + j] = yk[p];
+            d->PI[(size_t)p * nm + j] = ym[p];
+            d->PV[(size_t)p * nm + j] = d->rbeta * yk[p] + d->ralpha * ym[p];
+        }
+    }
+}
+
+int fem_modal_dyn_new(const fem_csc *K, const fem_csc *M, const fem_modes *md, fem_factor *Kfac,
+                      const fem_coupling *cp, const fem_modal_dyn_opts *o, fem_modal_dyn **out, fh_error *err)
+{
+    *out = NULL;
+    if (!K || !M || !md || !o || md->nev < 1 || md->n != K->n || M->n != K->n)
+        return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: K, M and at least one mode of the same size are needed");
+    if (Kfac && fem_factor_n(Kfac) != K->n) return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: the factor of K has the wrong size");
+    if (cp && cp->np > 0 && cp->neq != K->n) return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: coupling of %d equations for %d", cp->neq, K->n);
+    fem_modal_dyn *d = calloc(1, sizeof *d);
+    if (!d) return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: out of memory");
+    d->K = K; d->M = M; d->md = md; d->Kfac = Kfac; d->cp = cp && cp->np > 0 ? cp : NULL;
+    d->neq = K->n; d->nm = md->nev; d->np = d->cp ? cp->np : 0;
+    d->corr = o->static_correction != 0; d->exact = o->exact != 0;
+    size_t nm = (size_t)d->nm, np = (size_t)d->np;
+    d->k = zalloc(nm); d->c = zalloc(nm); d->keff = zalloc(nm); d->ex = zalloc(8 * nm);
+    d->work = zalloc((size_t)d->neq > 2 * np ? (size_t)d->neq : 2 * np);
+    d->PI = zalloc(nm * np); d->PV = zalloc(nm * np);
+    d->up = zalloc(np); d->vp = zalloc(np); d->ap = zalloc(np);
+    d->up1 = zalloc(np); d->vp1 = zalloc(np); d->ap1 = zalloc(np);
+    d->q = zalloc(nm); d->v = zalloc(nm); d->a = zalloc(nm); d->qt = zalloc(nm); d->vt = zalloc(nm); d->at = zalloc(nm);
+    d->gA = zalloc(nm); d->gI = zalloc(nm); d->gA1 = zalloc(nm); d->gI1 = zalloc(nm);
+    if (!d->k || !d->c || !d->keff || !d->ex || !d->work || !d->PI || !d->PV || !d->up || !d->vp || !d->ap ||
+        !d->up1 || !d->vp1 || !d->ap1 || !d->q || !d->v || !d->a || !d->qt || !d->vt || !d->at || !d->gA ||
+        !d->gI || !d->gA1 || !d->gI1) {
+        fem_modal_dyn_free(d);
+        return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: out of memory");
+    }
+    int rc = set_scheme(d, o, err);
+    if (!rc && d->np && d->corr) rc = enforced_corrected(d, err);
+    if (!rc && d->np && !d->corr) {
+        d->PA = zalloc(nm * np);
+        if (!d->PA) rc = fh_fail(err, FH_EXIT_FAILED, "modal dynamics: out of memory");
+        else enforced_plain(d);
+    }
+    if (rc) { fem_modal_dyn_free(d); return rc; }
+    *out = d;
+    return 0;
+}
+
+static void shape_set_free(shape_set *s) { free(s->B); free(s->R); }
+
+void fem_modal_dyn_free(fem_modal_dyn *d)
+{
+    if (!d) return;
+    shape_set_free(&d->load); shape_set_free(&d->shape);
+    double *f[] = { d->k, d->c, d->keff, d->ex, d->PI, d->PA, d->PV, d->S, d->Rp, d->x, d->xv, d->xa, d->x1,
+                    d->xv1, d->xa1, d->phio, d->Ro, d->So, d->ru, d->rv, d->q, d->v, d->a, d->qt, d->vt, d->at,
+                    d->gA, d->gI, d->gA1, d->gI1, d->dq, d->dv, d->da, d->up, d->vp, d->ap, d->up1, d->vp1,
+                    d->ap1, d->work };
+    for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) free(f[i]);
+    free(d->oeq);
+    free(d);
+}
+
+static int add_to(fem_modal_dyn *d, shape_set *s, const double *b, const char *what, fh_error *err)
+{
+    if (d->frozen) return -fh_fail(err, FH_EXIT_FAILED, "modal dynamics: %s added after init", what);
+    if (d->corr) { int rc = need_factor(d, what, err); if (rc) return -rc; }
+    if (s->n == s->cap) {
+        int cap = s->cap ? 2 * s->cap : 4;
+        double *B = realloc(s->B, (size_t)cap * d->nm * sizeof *B);
+        if (B) s->B = B;
+        double *R = d->corr ? realloc(s->R, (size_t)cap * d->neq * sizeof *R) : NULL;
+        if (R) s->R = R;
+        if (!B || (d->corr && !R)) return -fh_fail(err, FH_EXIT_FAILED, "modal dynamics: out of memory");
+        s->cap = cap;
+    }
+    int rc = project(d, b, s->B + (size_t)s->n * d->nm, d->corr ? s->R + (size_t)s->n * d->neq : NULL, err);
+    if (rc) return -rc;
+    return s->n++;
+}
+
+int fem_modal_dyn_add_load(fem_modal_dyn *d, const double *b, fh_error *err) { return add_to(d, &d->load, b, "a load shape", err); }
+int fem_modal_dyn_add_shape(fem_modal_dyn *d, const double *b, fh_error *err) { return add_to(d, &d->shape, b, "a coupling shape", err); }
+
+int fem_modal_dyn_set_outputs(fem_modal_dyn *d, int nout, const int *eq, fh_error *err)
+{
+    if (d->frozen) return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: outputs set after init");
+    if (nout < 0) return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: %d outputs", nout);
+    for (int i = 0; i < nout; i++)
+        if (eq[i] < 0 || eq[i] >= d->neq) return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: output equation %d outside 0..%d", eq[i], d->neq - 1);
+    int *o = malloc((nout ? (size_t)nout : 1) * sizeof *o);
+    if (!o) return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: out of memory");
+    if (nout) memcpy(o, eq, (size_t)nout * sizeof *o);
+    free(d->oeq);
+    d->oeq = o;
+    d->nout = nout;
+    return 0;
+}
+
+/* Correction column c as a full vector (NULL when there is none). */
+static const double *corr_col(const fem_modal_dyn *d, int c)
+{
+    if (!d->corr) return NULL;
+    if (c < d->load.n) return d->load.R + (size_t)c * d->neq;
+    c -= d->load.n;
+    if (c < d->shape.n) return d->shape.R + (size_t)c * d->neq;
+    return d->Rp + (size_t)(c - d->shape.n) * d->neq;
+}
+
+/* Everything that depends on the final lists of loads, shapes and outputs, made once. */
+static int freeze(fem_modal_dyn *d, fh_error *err)
+{
+    int nm = d->nm, ns = d->shape.n, nout = d->nout;
+    d->ncol = d->load.n + ns + (d->corr ? d->np : 0);
+    size_t nc = (size_t)d->ncol;
+    d->x = zalloc(nc); d->xv = zalloc(nc); d->xa = zalloc(nc);
+    d->x1 = zalloc(nc); d->xv1 = zalloc(nc); d->xa1 = zalloc(nc);
+    d->dq = zalloc((size_t)nm * ns); d->dv = zalloc((size_t)nm * ns); d->da = zalloc((size_t)nm * ns);
+    d->phio = zalloc((size_t)nout * nm); d->Ro = zalloc((size_t)nout * nc); d->So = zalloc((size_t)nout * d->np);
+    d->ru = zalloc((size_t)ns * nout); d->rv = zalloc((size_t)ns * nout);
+    if (!d->x || !d->xv || !d->xa || !d->x1 || !d->xv1 || !d->xa1 || !d->dq || !d->dv || !d->da || !d->phio ||
+        !d->Ro || !d->So || !d->ru || !d->rv)
+        return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: out of memory");
+    for (int k = 0; k < ns; k++)
+        for (int j = 0; j < nm; j++) {
+            double B = d->shape.B[(size_t)k * nm + j], *q = d->dq + (size_t)k * nm + j;
+            double *v = d->dv + (size_t)k * nm + j, *a = d->da + (size_t)k * nm + j;
+            if (d->exact) {
+                const double *co = d->ex + 8 * j;
+                *q = co[5] * B; *v = co[7] * B; *a = B - d->c[j] * *v - d->k[j] * *q;
+            } else {
+                *q = (1 + d->alpha) * B / d->keff[j]; *v = d->a1 * *q; *a = d->a0 * *q;
+            }
+        }
+    for (int i = 0; i < nout; i++) {
+        int e = d->oeq[i];
+        for (int j = 0; j < nm; j++) d->phio[(size_t)i * nm + j] = d->md->phi[(size_t)j * d->neq + e];
+        for (int c = 0; d->corr && c < d->ncol; c++) d->Ro[(size_t)i * nc + c] = corr_col(d, c)[e];
+        for (int p = 0; d->S && p < d->np; p++) d->So[(size_t)i * d->np + p] = d->S[(size_t)p * d->neq + e];
+        for (int k = 0; k < ns; k++) {
+            double R = d->corr ? d->Ro[(size_t)i * nc + d->load.n + k] : 0;
+            d->ru[(size_t)k * nout + i] = dot(nm, d->phio + (size_t)i * nm, d->dq + (size_t)k * nm) + R;
+            d->rv[(size_t)k * nout + i] = dot(nm, d->phio + (size_t)i * nm, d->dv + (size_t)k * nm) +
+                                          R * (d->exact ? 1 / d->h : d->a1);
+        }
+    }
+    d->frozen = 1;
+    return 0;
+}
+
+/* ---- stepping ---------------------------------------------------------------------------- */
+
+/* gA, gI of the loads, shapes and prescribed motion given (any NULL = zero). */
+static void modal_load(const fem_modal_dyn *d, const double *s, const double *F, const double *up,
+                       const double *vp, const double *ap, double *gA, double *gI)
+{
+    int nm = d->nm;
+    memset(gA, 0, (size_t)nm * sizeof *gA);
+    memset(gI, 0, (size_t)nm * sizeof *gI);
+    for (int k = 0; s && k < d->load.n; k++)
+        for (int j = 0; j < nm; j++) gA[j] += d->load.B[(size_t)k * nm + j] * s[k];
+    for (int k = 0; F && k < d->shape.n; k++)
+        for (int j = 0; j < nm; j++) gA[j] += d->shape.B[(size_t)k * nm + j] * F[k];
+    for (int p = 0; p < d->np; p++) {
+        const double *PI = d->PI + (size_t)p * nm, *PV = d->PV + (size_t)p * nm;
+        const double *PA = d->PA ? d->PA + (size_t)p * nm : NULL;
+        for (int j = 0; j < nm; j++) {
+            gI[j] -= PI[j] * ap[p];
+            gA[j] -= PV[j] * vp[p] + (PA ? PA[j] * up[p] : 0);
+        }
+    }
+}
+
+/* Rates of a correction amplitude going from x0 (rates v0, a0) to x1 over the step:
+ * the Newmark relations (the limit of the direct scheme for a mode far stiffer than 1/dt)
+ * or, for the exact scheme, the slope of the piecewise-linear amplitude. */
+static void amp_rates(const fem_modal_dyn *d, double x0, double v0, double a0, double x1, double *v1, double *a1)
+{
+    double D = x1 - x0;
+    if (d->exact) { *v1 = D / d->h; *a1 = 0; return; }
+    *a1 = d->a0 * D - d->a2 * v0 - d->a3 * a0;
+    *v1 = d->a1 * D + d->a4 * v0 + d->a5 * a0;
+}
+
+static void newmark_rates(const fem_modal_dyn *d, double x0, double v0, double a0, double x1, double *v1, double *a1)
+{
+    double D = x1 - x0;
+    *a1 = d->a0 * D - d->a2 * v0 - d->a3 * a0;
+    *v1 = d->a1 * D + d->a4 * v0 + d->a5 * a0;
+}
+
+int fem_modal_dyn_init(fem_modal_dyn *d, double t0, const double *s0, const double *amp0, const double *up0,
+                       const double *vp0, const double *ap0, fh_error *err)
+{
+    if (!d->frozen) { int rc = freeze(d, err); if (rc) return rc; }
+    int nm = d->nm, np = d->np, nl = d->load.n, ns = d->shape.n;
+    for (int p = 0; p < np; p++) {
+        d->up[p] = up0 ? up0[p] : 0; d->vp[p] = vp0 ? vp0[p] : 0; d->ap[p] = ap0 ? ap0[p] : 0;
+    }
+    for (int c = 0; c < d->ncol; c++) {
+        if (c < nl) d->x[c] = s0 ? s0[c] : 0;
+        else if (c < nl + ns) d->x[c] = amp0 ? amp0[c - nl] : 0;
+        else d->x[c] = -(d->ap[c - nl - ns] + d->ralpha * d->vp[c - nl - ns]);
+        d->xv[c] = d->xa[c] = 0;
+    }
+    modal_load(d, s0, amp0, d->up, d->vp, d->ap, d->gA, d->gI);
+    for (int j = 0; j < nm; j++) {
+        double g = d->gA[j] + d->gI[j];
+        d->q[j] = d->k[j] > 0 ? g / d->k[j] : 0;
+        d->v[j] = 0;
+        d->a[j] = d->k[j] > 0 ? 0 : g;
+    }
+    d->t = t0;
+    d->ready = 1;
+    d->predicted = 0;
+    return 0;
+}
+
+/* The trial state at t_{n+1}, every coupling amplitude at zero. */
+static void modal_trial(fem_modal_dyn *d)
+{
+    double al = d->alpha;
+    for (int j = 0; j < d->nm; j++) {
+        double q = d->q[j], v = d->v[j], a = d->a[j], k = d->k[j], c = d->c[j];
+        if (d->exact) {
+            const double *co = d->ex + 8 * j;
+            double g0 = d->gA[j] + d->gI[j], g1 = d->gA1[j] + d->gI1[j];
+            d->qt[j] = co[0] * q + co[1] * v + co[4] * g0 + co[5] * g1;
+            d->vt[j] = co[2] * q + co[3] * v + co[6] * g0 + co[7] * g1;
+            d->at[j] = g1 - c * d->vt[j] - k * d->qt[j];
+            continue;
+        }
+        double g = (1 + al) * d->gA1[j] - al * d->gA[j] + d->gI1[j];
+        double D = (g - k * q + d->a2 * v + d->a3 * a - c * ((1 + al) * (d->a4 * v + d->a5 * a) - al * v)) / d->keff[j];
+        d->qt[j] = q + D;
+        d->at[j] = d->a0 * D - d->a2 * v - d->a3 * a;
+        d->vt[j] = d->a1 * D + d->a4 * v + d->a5 * a;
+    }
+}
+
+int fem_modal_dyn_predict(fem_modal_dyn *d, const double *s_next, const double *up_next, const double *vp_next,
+                          const double *ap_next, fh_error *err)
+{
+    if (!d->ready) return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: predict before init");
+    int np = d->np, nl = d->load.n, ns = d->shape.n;
+    for (int p = 0; p < np; p++) {
+        double v1, a1;
+        d->up1[p] = up_next ? up_next[p] : 0;
+        newmark_rates(d, d->up[p], d->vp[p], d->ap[p], d->up1[p], &v1, &a1);
+        d->vp1[p] = vp_next ? vp_next[p] : v1;
+        d->ap1[p] = ap_next ? ap_next[p] : a1;
+    }
+    for (int c = 0; c < d->ncol; c++) {
+        if (c < nl) d->x1[c] = s_next ? s_next[c] : 0;
+        else if (c < nl + ns) d->x1[c] = 0;
+        else d->x1[c] = -(d->ap1[c - nl - ns] + d->ralpha * d->vp1[c - nl - ns]);
+        amp_rates(d, d->x[c], d->xv[c], d->xa[c], d->x1[c], &d->xv1[c], &d->xa1[c]);
+    }
+    modal_load(d, s_next, NULL, d->up1, d->vp1, d->ap1, d->gA1, d->gI1);
+    modal_trial(d);
+    d->predicted = 1;
+    return 0;
+}
+
+int fem_modal_dyn_commit(fem_modal_dyn *d, const double *amp, fh_error *err)
+{
+    if (!d->predicted) return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: commit without predict");
+    int nm = d->nm, nl = d->load.n, ns = d->shape.n;
+    for (int k = 0; amp && k < ns; k++) {
+        double F = amp[k];
+        const double *B = d->shape.B + (size_t)k * nm;
+        const double *dq = d->dq + (size_t)k * nm, *dv = d->dv + (size_t)k * nm, *da = d->da + (size_t)k * nm;
+        for (int j = 0; j < nm; j++) {
+            d->qt[j] += dq[j] * F; d->vt[j] += dv[j] * F; d->at[j] += da[j] * F;
+            d->gA1[j] += B[j] * F;
+        }
+        int c = nl + k;
+        d->x1[c] = F;
+        amp_rates(d, d->x[c], d->xv[c], d->xa[c], F, &d->xv1[c], &d->xa1[c]);
+    }
+    size_t bm = (size_t)nm * sizeof(double), bc = (size_t)d->ncol * sizeof(double), bp = (size_t)d->np * sizeof(double);
+    memcpy(d->q, d->qt, bm); memcpy(d->v, d->vt, bm); memcpy(d->a, d->at, bm);
+    memcpy(d->gA, d->gA1, bm); memcpy(d->gI, d->gI1, bm);
+    if (bc) { memcpy(d->x, d->x1, bc); memcpy(d->xv, d->xv1, bc); memcpy(d->xa, d->xa1, bc); }
+    if (bp) { memcpy(d->up, d->up1, bp); memcpy(d->vp, d->vp1, bp); memcpy(d->ap, d->ap1, bp); }
+    d->t += d->h;
+    d->predicted = 0;
+    return 0;
+}
+
+int fem_modal_dyn_step(fem_modal_dyn *d, const double *s_next, const double *up_next, const double *vp_next,
+                       const double *ap_next, fh_error *err)
+{
+    int rc = fem_modal_dyn_predict(d, s_next, up_next, vp_next, ap_next, err);
+    return rc ? rc : fem_modal_dyn_commit(d, NULL, err);
+}
+
+/* ---- reading --------------------------------------------------------------------------- */
+
+/* Output i of modal vector m, correction amplitudes x and prescribed values p. */
+static double out_value(const fem_modal_dyn *d, int i, const double *m, const double *x, const double *p)
+{
+    double s = dot(d->nm, d->phio + (size_t)i * d->nm, m);
+    if (d->corr) s += dot(d->ncol, d->Ro + (size_t)i * d->ncol, x) + dot(d->np, d->So + (size_t)i * d->np, p);
+    return s;
+}
+
+double fem_modal_dyn_trial_u(const fem_modal_dyn *d, int i) { return out_value(d, i, d->qt, d->x1, d->up1); }
+double fem_modal_dyn_trial_v(const fem_modal_dyn *d, int i) { return out_value(d, i, d->vt, d->xv1, d->vp1); }
+double fem_modal_dyn_shape_response(const fem_modal_dyn *d, int k, int i) { return d->ru[(size_t)k * d->nout + i]; }
+double fem_modal_dyn_shape_response_v(const fem_modal_dyn *d, int k, int i) { return d->rv[(size_t)k * d->nout + i]; }
+double fem_modal_dyn_time(const fem_modal_dyn *d) { return d->t; }
+int fem_modal_dyn_nmode(const fem_modal_dyn *d) { return d->nm; }
+
+void fem_modal_dyn_output(const fem_modal_dyn *d, int i, double *u, double *v, double *a)
+{
+    if (u) *u = out_value(d, i, d->q, d->x, d->up);
+    if (v) *v = out_value(d, i, d->v, d->xv, d->vp);
+    if (a) *a = out_value(d, i, d->a, d->xa, d->ap);
+}
+
+static void full_one(const fem_modal_dyn *d, const double *m, const double *x, const double *p, double *y)
+{
+    int n = d->neq;
+    memset(y, 0, (size_t)n * sizeof *y);
+    for (int j = 0; j < d->nm; j++) {
+        const double *pj = d->md->phi + (size_t)j * n;
+        for (int i = 0; i < n; i++) y[i] += pj[i] * m[j];
+    }
+    if (!d->corr) return;
+    for (int c = 0; c < d->ncol; c++) {
+        const double *r = corr_col(d, c);
+        for (int i = 0; i < n; i++) y[i] += r[i] * x[c];
+    }
+    for (int q = 0; q < d->np; q++) {
+        const double *s = d->S + (size_t)q * n;
+        for (int i = 0; i < n; i++) y[i] += s[i] * p[q];
+    }
+}
+
+void fem_modal_dyn_full(const fem_modal_dyn *d, double *u, double *v, double *a)
+{
+    if (u) full_one(d, d->q, d->x, d->up, u);
+    if (v) full_one(d, d->v, d->xv, d->vp, v);
+    if (a) full_one(d, d->a, d->xa, d->ap, a);
+}
