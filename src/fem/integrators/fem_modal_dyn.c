@@ -454,10 +454,16 @@ int fem_modal_dyn_init(fem_modal_dyn *d, double t0, const double *s0, const doub
     }
     modal_load(d, s0, amp0, d->up, d->vp, d->ap, d->gA, d->gI);
     for (int j = 0; j < nm; j++) {
-        double g = d->gA[j] + d->gI[j];
-        d->q[j] = d->k[j] > 0 ? g / d->k[j] : 0;
-        d->v[j] = 0;
-        d->a[j] = d->k[j] > 0 ? 0 : g;
+        double g = d->gA[j] + d->gI[j], k = d->k[j];
+        if (!(k > 0)) { d->q[j] = d->v[j] = 0; d->a[j] = g; continue; }
+        /* Without the correction the modes carry the quasi-static motion of the support
+         * too: phi_j^T M S (u_p, v_p, a_p) = -(phi_j^T K_fp)(u_p, v_p, a_p) / w_j^2. */
+        d->v[j] = d->a[j] = 0;
+        for (int p = 0; d->PA && p < np; p++) {
+            d->v[j] -= d->PA[(size_t)p * nm + j] * d->vp[p] / k;
+            d->a[j] -= d->PA[(size_t)p * nm + j] * d->ap[p] / k;
+        }
+        d->q[j] = (g - d->a[j] - d->c[j] * d->v[j]) / k;
     }
     d->t = t0;
     d->ready = 1;
@@ -500,10 +506,17 @@ int fem_modal_dyn_predict(fem_modal_dyn *d, const double *s_next, const double *
         d->ap1[p] = ap_next ? ap_next[p] : a1;
     }
     for (int c = 0; c < d->ncol; c++) {
-        if (c < nl) d->x1[c] = s_next ? s_next[c] : 0;
-        else if (c < nl + ns) d->x1[c] = 0;
-        else d->x1[c] = -(d->ap1[c - nl - ns] + d->ralpha * d->vp1[c - nl - ns]);
-        amp_rates(d, d->x[c], d->xv[c], d->xa[c], d->x1[c], &d->xv1[c], &d->xa1[c]);
+        if (c < nl + ns) {
+            d->x1[c] = c < nl && s_next ? s_next[c] : 0;
+            amp_rates(d, d->x[c], d->xv[c], d->xa[c], d->x1[c], &d->xv1[c], &d->xa1[c]);
+        } else {
+            /* The inertia shapes' amplitude is already an acceleration: its rates would be
+             * the third and fourth derivatives of u_p, and the Newmark relations applied
+             * to an a_p that itself came from them resonate (grow without bound under
+             * average acceleration). Their correction enters u alone. */
+            d->x1[c] = -(d->ap1[c - nl - ns] + d->ralpha * d->vp1[c - nl - ns]);
+            d->xv1[c] = d->xa1[c] = 0;
+        }
     }
     modal_load(d, s_next, NULL, d->up1, d->vp1, d->ap1, d->gA1, d->gI1);
     modal_trial(d);
