@@ -15,7 +15,7 @@
 
 #define DD_PI 3.14159265358979323846
 
-static double *dd_zeros(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
+__attribute__((unused)) static double *dd_zeros(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
 
 /* A dense model: n free equations, np prescribed coordinates. */
 typedef struct dd_model {
@@ -24,7 +24,7 @@ typedef struct dd_model {
     double *Kfp, *Mfp;  /* n x np */
 } dd_model;
 
-static void dd_model_free(dd_model *m) { free(m->K); free(m->M); free(m->Kfp); free(m->Mfp); }
+__attribute__((unused)) static void dd_model_free(dd_model *m) { free(m->K); free(m->M); free(m->Kfp); free(m->Mfp); }
 
 /* A chain of nfree + 2 nodes on a line joined by springs with a consistent bar mass
  * (m_e / 6 [2 1; 1 2]) and a lumped mass at each node; the two end nodes are the
@@ -59,7 +59,7 @@ __attribute__((unused)) static dd_model dd_chain(int nfree)
 }
 
 /* The upper triangle of a dense symmetric matrix (diagonal always kept). */
-static fem_csc *dd_csc(int n, const double *A)
+__attribute__((unused)) static fem_csc *dd_csc(int n, const double *A)
 {
     size_t nnz = 0;
     for (int j = 0; j < n; j++)
@@ -75,7 +75,7 @@ static fem_csc *dd_csc(int n, const double *A)
 }
 
 /* The dense M-orthonormal modes of (K, M) (dsygv), the first nev of them, as fem_modes. */
-static fem_modes *dd_modes(int n, const double *K, const double *M, int nev)
+__attribute__((unused)) static fem_modes *dd_modes(int n, const double *K, const double *M, int nev)
 {
     double *A = malloc(sizeof(double) * n * n), *B = malloc(sizeof(double) * n * n), *w = malloc(sizeof(double) * n);
     memcpy(A, K, sizeof(double) * n * n);
@@ -94,7 +94,7 @@ static fem_modes *dd_modes(int n, const double *K, const double *M, int nev)
 }
 
 /* fem_coupling with the pattern of the nonzero rows of K_fp or M_fp. */
-static fem_coupling *dd_coupling(const dd_model *m)
+__attribute__((unused)) static fem_coupling *dd_coupling(const dd_model *m)
 {
     fem_coupling *c = calloc(1, sizeof *c);
     int n = m->n, np = m->np;
@@ -118,14 +118,14 @@ static fem_coupling *dd_coupling(const dd_model *m)
     return c;
 }
 
-static void dd_coupling_free(fem_coupling *c)
+__attribute__((unused)) static void dd_coupling_free(fem_coupling *c)
 {
     if (!c) return;
     free(c->dof); free(c->colptr); free(c->rowind); free(c->kval); free(c->mval); free(c->Kpp); free(c->Mpp); free(c);
 }
 
 /* y = A x (+ y if acc) for a dense n x m column-major A. */
-static void dd_gemv(int n, int m, const double *A, const double *x, double *y, double s, int acc)
+__attribute__((unused)) static void dd_gemv(int n, int m, const double *A, const double *x, double *y, double s, int acc)
 {
     if (!acc) memset(y, 0, sizeof(double) * n);
     for (int j = 0; j < m; j++)
@@ -133,7 +133,7 @@ static void dd_gemv(int n, int m, const double *A, const double *x, double *y, d
 }
 
 /* Solves A X = B (A symmetric positive definite, n x n) for nrhs columns, in place. */
-static int dd_solve(int n, const double *A, double *B, int nrhs)
+__attribute__((unused)) static int dd_solve(int n, const double *A, double *B, int nrhs)
 {
     double *L = malloc(sizeof(double) * n * n);
     memcpy(L, A, sizeof(double) * n * n);
@@ -152,7 +152,7 @@ typedef struct dd_newmark {
 } dd_newmark;
 
 /* C = ra M + rb K (+ Cx if given), C_fp = ra M_fp + rb K_fp. */
-static dd_newmark *dd_newmark_new(const dd_model *m, double h, double al, double ra, double rb, const double *Cx)
+__attribute__((unused)) static dd_newmark *dd_newmark_new(const dd_model *m, double h, double al, double ra, double rb, const double *Cx)
 {
     dd_newmark *d = calloc(1, sizeof *d);
     int n = m->n, np = m->np;
@@ -174,7 +174,7 @@ static dd_newmark *dd_newmark_new(const dd_model *m, double h, double al, double
     return d;
 }
 
-static void dd_newmark_free(dd_newmark *d)
+__attribute__((unused)) static void dd_newmark_free(dd_newmark *d)
 {
     if (!d) return;
     free(d->C); free(d->Cfp); free(d->L); free(d->u); free(d->v); free(d->a); free(d->fA);
@@ -182,7 +182,7 @@ static void dd_newmark_free(dd_newmark *d)
 }
 
 /* fA = f - K_fp u_p - C_fp v_p into out. */
-static void dd_forces(const dd_newmark *d, const double *f, const double *up, const double *vp, double *out)
+__attribute__((unused)) static void dd_forces(const dd_newmark *d, const double *f, const double *up, const double *vp, double *out)
 {
     for (int i = 0; i < d->n; i++) out[i] = f ? f[i] : 0;
     if (!d->np) return;
@@ -191,7 +191,7 @@ static void dd_forces(const dd_newmark *d, const double *f, const double *up, co
 }
 
 /* Initial state (u0, v0, a0 given, NULL = 0), load f0 and prescribed state at t0. */
-static void dd_newmark_init(dd_newmark *d, const double *u0, const double *v0, const double *a0, const double *f0,
+__attribute__((unused)) static void dd_newmark_init(dd_newmark *d, const double *u0, const double *v0, const double *a0, const double *f0,
                             const double *up0, const double *vp0, const double *ap0)
 {
     for (int i = 0; i < d->n; i++) { d->u[i] = u0 ? u0[i] : 0; d->v[i] = v0 ? v0[i] : 0; d->a[i] = a0 ? a0[i] : 0; }
@@ -200,7 +200,7 @@ static void dd_newmark_init(dd_newmark *d, const double *u0, const double *v0, c
 }
 
 /* The prescribed rates at t_{n+1} from u_p by the Newmark relations. */
-static void dd_prescribed_rates(const dd_newmark *d, const double *up1, double *vp1, double *ap1)
+__attribute__((unused)) static void dd_prescribed_rates(const dd_newmark *d, const double *up1, double *vp1, double *ap1)
 {
     for (int p = 0; p < d->np; p++) {
         double D = up1[p] - d->up[p];
@@ -211,7 +211,7 @@ static void dd_prescribed_rates(const dd_newmark *d, const double *up1, double *
 
 /*  K_eff u1 = (1+al) fA1 - al fA0 - M_fp a_p1 + M (a0 u + a2 v + a3 a)
  *            + (1+al) C (a1 u - a4 v - a5 a) + al (C v + K u) */
-static void dd_newmark_step(dd_newmark *d, const double *f1, const double *up1, const double *vp1, const double *ap1)
+__attribute__((unused)) static void dd_newmark_step(dd_newmark *d, const double *f1, const double *up1, const double *vp1, const double *ap1)
 {
     int n = d->n;
     double al = d->al, *r = d->w1, *t = d->w2, *fA1 = malloc(sizeof(double) * n);
