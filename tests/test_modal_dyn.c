@@ -253,9 +253,58 @@ static void compare_direct(chain *c, double al, int corr, int enforced, int give
     dd_newmark_free(dn);
 }
 
+/* The exact scheme on the chain (all modes, static correction): the load histories taken
+ * piecewise linear between the steps of h = 2e-3 are integrated exactly, so they must
+ * match a dense direct Newmark run on the same piecewise-linear load at h/40 (whose own
+ * error, ~ (w h)^2 / 12, is about 1e-7 here) to 1e-6. */
+static void exact_chain(chain *c)
+{
+    int n = NFREE, sub = 40;
+    double h = 2e-3, ra = 0.5, rb = 1e-4, b[2 * NFREE], s[2], s1[2], f[NFREE], e = 0, mx = 0;
+    for (int i = 0; i < n; i++) { b[i] = i == 2; b[n + i] = 0.5 + 0.1 * i; }
+    int eq[NFREE];
+    for (int i = 0; i < n; i++) eq[i] = i;
+    fem_modal_dyn_opts o = { .dt = h, .exact = 1, .rayleigh_alpha = ra, .rayleigh_beta = rb, .static_correction = 1 };
+    fem_modal_dyn *d = NULL;
+    fh_error err = { 0 };
+    int rc = fem_modal_dyn_new(c->K, c->M, c->md, c->F, NULL, &o, &d, &err);
+    if (!rc && (fem_modal_dyn_add_load(d, b, &err) < 0 || fem_modal_dyn_add_load(d, b + n, &err) < 0)) rc = 1;
+    if (!rc) rc = fem_modal_dyn_set_outputs(d, n, eq, &err);
+    dd_model dm = c->dm;
+    dm.np = 0;
+    dd_newmark *dn = dd_newmark_new(&dm, h / sub, 0, ra, rb, NULL);
+    double u0[NFREE];
+    loads_at(0, s);
+    dd_gemv(n, 2, b, s, u0, 1, 0);
+    memcpy(f, u0, sizeof f);
+    dd_solve(n, dm.K, u0, 1);
+    dd_newmark_init(dn, u0, NULL, NULL, f, NULL, NULL, NULL);
+    if (!rc) rc = fem_modal_dyn_init(d, 0, s, NULL, NULL, NULL, NULL, &err);
+    for (int st = 1; !rc && st <= 200; st++) {
+        loads_at(st * h, s1);
+        for (int k = 1; k <= sub; k++) {
+            double w = (double)k / sub, sk[2] = { (1 - w) * s[0] + w * s1[0], (1 - w) * s[1] + w * s1[1] };
+            dd_gemv(n, 2, b, sk, f, 1, 0);
+            dd_newmark_step(dn, f, NULL, NULL, NULL);
+        }
+        memcpy(s, s1, sizeof s);
+        rc = fem_modal_dyn_step(d, s, NULL, NULL, NULL, &err);
+        for (int i = 0; !rc && i < n; i++) {
+            double u;
+            fem_modal_dyn_output(d, i, &u, NULL, NULL);
+            e = fmax(e, fabs(u - dn->u[i]));
+            mx = fmax(mx, fabs(dn->u[i]));
+        }
+    }
+    test_check(!rc && mx > 0 && e <= 1e-6 * mx, "chain of 8, exact scheme + static correction: piecewise-linear loads == fine dense Newmark (dt/40) to 1e-6",
+               "max diff %.3g of %.3g", e, mx);
+    fem_modal_dyn_free(d);
+    dd_newmark_free(dn);
+}
+
 int main(void)
 {
-    test_plan(4 + 6 + 4 * 6);
+    test_plan(4 + 6 + 4 * 6 + 1);
     harmonic(0);
     harmonic(1);
     exact_ramp(0.05, 0.01, 37, "w dt small");
@@ -271,6 +320,7 @@ int main(void)
     compare_direct(&c, -0.1, 1, 1, 1);
     compare_direct(&c, 0, 0, 1, 0);
     compare_direct(&c, -0.1, 0, 1, 1);
+    exact_chain(&c);
     chain_free(&c);
     return test_summary();
 }

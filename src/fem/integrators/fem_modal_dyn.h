@@ -5,22 +5,38 @@
  *
  *   u(t) = sum_j phi_j q_j(t)  +  sum_k s_k(t) r_k  +  u_qs(t)
  *
- *  - q_j: uncoupled modal equations q'' + 2 zeta_j w_j q' + w_j^2 q = phi_j^T f(t) (damping
- *    ratio per mode, or from Rayleigh alpha, beta: zeta_j = alpha/(2 w_j) + beta w_j / 2),
- *    integrated with the same Newmark scheme as fem_newmark (so that direct and modal
- *    differ only by the truncation), or exactly for piecewise-linear loads (opts.exact);
+ *  - q_j: uncoupled modal equations q'' + c_j q' + w_j^2 q = phi_j^T f(t), with
+ *    c_j = 2 zeta_j w_j + alpha + beta w_j^2 (ratios per mode, Rayleigh alpha, beta, or
+ *    both added, as *MODAL DAMPING allows), integrated with the same Newmark / HHT scheme as
+ *    fem_newmark (inertia at t_{n+1}, every other force at t_{n+alpha}), so that direct
+ *    and modal differ only by the truncation (to round-off with all modes: tested), or
+ *    exactly for loads piecewise linear over the steps (opts.exact);
  *  - r_k = K^-1 b_k - sum_j phi_j phi_j^T b_k / w_j^2: the static correction for the
  *    truncated modes (mode acceleration method), one solve per shape with the caller's
  *    factor of K, once;
- *  - u_qs = -K^-1 K_fp u_p: the quasi-static part of an enforced motion (one solve per
- *    prescribed coordinate, once); the modes are then loaded by -M (phi^T ...) the
- *    inertia of u_qs and of u_p (M_ff u_qs'' + M_fp a_p).
+ *  - u_qs = S u_p, S = -K^-1 K_fp: the quasi-static part of an enforced motion (one solve
+ *    per prescribed coordinate, once); the modes are then loaded by the inertia
+ *    -phi^T (M S + M_fp)(a_p + alpha v_p) (for Rayleigh C, C S + C_fp = alpha (M S + M_fp)),
+ *    and that inertia load gets its static correction too (in u only: its rates would be
+ *    the third and fourth derivatives of u_p). Modal ratios zeta damp the relative motion.
+ *    With static_correction = 0 neither r_k nor u_qs is used: the support's motion is the
+ *    plain load -K_fp u_p - C_fp v_p - M_fp a_p on the modes (mode displacement method,
+ *    needs no factor of K, converges slowly). The correction assumes loads slow against
+ *    the truncated modes: a u_p with a kink whose rates come from the Newmark relations
+ *    (NULL v_p, a_p) carries an undamped alternating a_p under average acceleration,
+ *    which the correction passes on to u; give smooth v_p, a_p (or use HHT).
+ *  - The correction terms' velocities and accelerations follow from their amplitudes by
+ *    the Newmark relations (the limit of the direct scheme for a mode far stiffer than
+ *    1/dt), for the exact scheme from the slope of the piecewise-linear amplitude.
  *
  * Cost per step: O(nmode * (nshape + np)) plus O(nmode) per output equation. Full vectors
  * (snapshots) on demand, O(neq * nmode). Nothing of size neq is touched per step unless asked.
  *
  * Two-way coupling: the same predict / commit protocol as fem_newmark (fem_newmark.h), with
- * the shape amplitudes solved by the caller between the two. */
+ * the shape amplitudes solved by the caller between the two: after predict, u at output i
+ * is trial_u(i) + sum_k F_k shape_response(k, i) (v likewise with the _v functions), F_k
+ * the amplitudes at t_{n+1} that commit() then takes. Order of calls: new, add_load /
+ * add_shape / set_outputs, init, then predict + commit (or step) per step. */
 #ifndef FEM_MODAL_DYN_H
 #define FEM_MODAL_DYN_H
 #include "fem/eigensolver/fem_modes.h"
