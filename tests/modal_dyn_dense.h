@@ -22,9 +22,13 @@ typedef struct dd_model {
     int n, np;
     double *K, *M;      /* n x n */
     double *Kfp, *Mfp;  /* n x np */
+    double *Kpp, *Mpp;  /* np x np */
 } dd_model;
 
-__attribute__((unused)) static void dd_model_free(dd_model *m) { free(m->K); free(m->M); free(m->Kfp); free(m->Mfp); }
+__attribute__((unused)) static void dd_model_free(dd_model *m)
+{
+    free(m->K); free(m->M); free(m->Kfp); free(m->Mfp); free(m->Kpp); free(m->Mpp);
+}
 
 /* A chain of nfree + 2 nodes on a line joined by springs with a consistent bar mass
  * (m_e / 6 [2 1; 1 2]) and a lumped mass at each node; the two end nodes are the
@@ -42,7 +46,7 @@ __attribute__((unused)) static dd_model dd_chain(int nfree)
     }
     for (int i = 0; i < N; i++) Mf[i + N * i] += 0.5 + 0.1 * i;
     dd_model m = { nfree, 2, dd_zeros((size_t)nfree * nfree), dd_zeros((size_t)nfree * nfree),
-                   dd_zeros((size_t)nfree * 2), dd_zeros((size_t)nfree * 2) };
+                   dd_zeros((size_t)nfree * 2), dd_zeros((size_t)nfree * 2), dd_zeros(4), dd_zeros(4) };
     int pdof[2] = { 0, N - 1 };
     for (int j = 0; j < nfree; j++)
         for (int i = 0; i < nfree; i++) {
@@ -53,6 +57,11 @@ __attribute__((unused)) static dd_model dd_chain(int nfree)
         for (int i = 0; i < nfree; i++) {
             m.Kfp[i + nfree * p] = Kf[(i + 1) + N * pdof[p]];
             m.Mfp[i + nfree * p] = Mf[(i + 1) + N * pdof[p]];
+        }
+    for (int q = 0; q < 2; q++)
+        for (int p = 0; p < 2; p++) {
+            m.Kpp[p + 2 * q] = Kf[pdof[p] + N * pdof[q]];
+            m.Mpp[p + 2 * q] = Mf[pdof[p] + N * pdof[q]];
         }
     free(Kf); free(Mf);
     return m;
@@ -115,6 +124,8 @@ __attribute__((unused)) static fem_coupling *dd_coupling(const dd_model *m)
         }
         c->colptr[p + 1] = q;
     }
+    if (m->Kpp) memcpy(c->Kpp, m->Kpp, sizeof(double) * np * np);
+    if (m->Mpp) memcpy(c->Mpp, m->Mpp, sizeof(double) * np * np);
     return c;
 }
 

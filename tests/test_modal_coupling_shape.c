@@ -20,7 +20,7 @@ static double fx_at(double t) { return 30 * (1 - cos(2 * DD_PI * 3 * t)); } /* f
 static dd_model augmented(const dd_model *c)
 {
     int n = N + 1;
-    dd_model a = { n, 0, dd_zeros((size_t)n * n), dd_zeros((size_t)n * n), NULL, NULL };
+    dd_model a = { n, 0, dd_zeros((size_t)n * n), dd_zeros((size_t)n * n), NULL, NULL, NULL, NULL };
     for (int j = 0; j < N; j++)
         for (int i = 0; i < N; i++) { a.K[i + n * j] = c->K[i + N * j]; a.M[i + n * j] = c->M[i + N * j]; }
     a.K[AT + n * AT] += KX; a.K[N + n * N] = KX; a.K[AT + n * N] = a.K[N + n * AT] = -KX;

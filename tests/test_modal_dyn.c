@@ -215,7 +215,7 @@ static void compare_direct(chain *c, double al, int corr, int enforced, int give
     dd_newmark_init(dn, u0, v0, a0, f, up, vp, ap);
     if (!rc) rc = fem_modal_dyn_init(d, 0, enforced ? NULL : s, NULL, up, vp, ap, &err);
 
-    double emax[3] = { 0 }, dmax[3] = { 0 }, ufull[NFREE], fullerr = 0;
+    double emax[3] = { 0 }, dmax[3] = { 0 }, ufull[NFREE], fullerr = 0, rerr = 0, rmax = 0;
     for (int st = 1; !rc && st <= NSTEP; st++) {
         double t = st * h, vp1[2], ap1[2];
         if (!enforced) { loads_at(t, s); dd_gemv(n, 2, b, s, f, 1, 0); }
@@ -224,6 +224,19 @@ static void compare_direct(chain *c, double al, int corr, int enforced, int give
         dd_newmark_step(dn, enforced ? NULL : f, up, vp1, ap1);
         rc = fem_modal_dyn_step(d, enforced ? NULL : s, enforced ? up : NULL, given_rates ? vp1 : NULL,
                                 given_rates ? ap1 : NULL, &err);
+        if (!rc && enforced) {
+            /* r_p = K_pf u + K_pp u_p + C_pf v + C_pp v_p + M_pf a + M_pp a_p, dense */
+            double r[2], rd[2] = { 0, 0 }, Cpp[4];
+            for (int q = 0; q < 4; q++) Cpp[q] = ra * dm.Mpp[q] + rb * dm.Kpp[q];
+            for (int p = 0; p < 2; p++)
+                for (int i = 0; i < n; i++)
+                    rd[p] += dm.Kfp[i + n * p] * dn->u[i] + dn->Cfp[i + n * p] * dn->v[i] + dm.Mfp[i + n * p] * dn->a[i];
+            dd_gemv(2, 2, dm.Kpp, up, rd, 1, 1);
+            dd_gemv(2, 2, Cpp, vp1, rd, 1, 1);
+            dd_gemv(2, 2, dm.Mpp, ap1, rd, 1, 1);
+            rc = fem_modal_dyn_reactions(d, r, &err);
+            for (int p = 0; p < 2; p++) { rerr = fmax(rerr, fabs(r[p] - rd[p])); rmax = fmax(rmax, fabs(rd[p])); }
+        }
         for (int i = 0; !rc && i < n; i++) {
             double x[3], *ref[3] = { dn->u, dn->v, dn->a };
             fem_modal_dyn_output(d, i, x, x + 1, x + 2);
@@ -249,6 +262,11 @@ static void compare_direct(chain *c, double al, int corr, int enforced, int give
     snprintf(name, sizeof name, "chain of %d, %s%s, %s: full u at the end == dense direct to 1e-10", n, al ? "HHT" : "Newmark",
              corr ? " + static correction" : "", enforced ? "enforced motion" : "loads");
     test_check(!rc && fullerr <= 1e-10 * dmax[0], name, "max diff %.3g", fullerr);
+    if (enforced) {
+        snprintf(name, sizeof name, "chain of %d, %s%s, enforced motion: reactions at both ends == dense K_pf u + K_pp u_p + C.. + M.. to 1e-10",
+                 n, al ? "HHT" : "Newmark", corr ? " + static correction" : "");
+        test_check(!rc && rmax > 0 && rerr <= 1e-10 * rmax, name, "max diff %.3g of %.3g", rerr, rmax);
+    }
     fem_modal_dyn_free(d);
     dd_newmark_free(dn);
 }
@@ -304,7 +322,7 @@ static void exact_chain(chain *c)
 
 int main(void)
 {
-    test_plan(4 + 6 + 4 * 6 + 1);
+    test_plan(4 + 6 + 4 * 6 + 4 + 1);
     harmonic(0);
     harmonic(1);
     exact_ramp(0.05, 0.01, 37, "w dt small");

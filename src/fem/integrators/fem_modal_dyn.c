@@ -50,6 +50,10 @@ struct fem_modal_dyn {
     int *oeq;
     double *phio, *Ro, *So;           /* nout x nm, nout x ncol, nout x np (row i contiguous) */
     double *ru, *rv;                  /* nshape x nout: output response per unit shape amplitude */
+    /* Reactions: K_pf and M_pf times each vector u is made of (modes, correction columns,
+     * S's columns), np per vector. */
+    int nbasis;
+    double *Kb, *Mb;
     /* Modal state at t_n and trial at t_{n+1}. */
     double t;
     double *q, *v, *a, *qt, *vt, *at, *gA, *gI, *gA1, *gI1;
@@ -304,7 +308,7 @@ void fem_modal_dyn_free(fem_modal_dyn *d)
     double *f[] = { d->k, d->c, d->keff, d->ex, d->PI, d->PA, d->PV, d->S, d->Rp, d->x, d->xv, d->xa, d->x1,
                     d->xv1, d->xa1, d->phio, d->Ro, d->So, d->ru, d->rv, d->q, d->v, d->a, d->qt, d->vt, d->at,
                     d->gA, d->gI, d->gA1, d->gI1, d->dq, d->dv, d->da, d->up, d->vp, d->ap, d->up1, d->vp1,
-                    d->ap1, d->work };
+                    d->ap1, d->work, d->Kb, d->Mb };
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) free(f[i]);
     free(d->oeq);
     free(d);
@@ -356,6 +360,29 @@ static const double *corr_col(const fem_modal_dyn *d, int c)
     return d->Rp + (size_t)(c - d->shape.n) * d->neq;
 }
 
+/* Vector b of the basis u is made of: the modes, then the correction columns, then S. */
+static const double *basis_vec(const fem_modal_dyn *d, int b)
+{
+    if (b < d->nm) return d->md->phi + (size_t)b * d->neq;
+    b -= d->nm;
+    if (b < d->ncol) return corr_col(d, b);
+    return d->S + (size_t)(b - d->ncol) * d->neq;
+}
+
+static int reaction_basis(fem_modal_dyn *d, fh_error *err)
+{
+    int np = d->np;
+    d->nbasis = d->nm + (d->corr ? d->ncol + np : 0);
+    d->Kb = zalloc((size_t)d->nbasis * np);
+    d->Mb = zalloc((size_t)d->nbasis * np);
+    if (!d->Kb || !d->Mb) return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: out of memory");
+    for (int b = 0; b < d->nbasis; b++) {
+        fem_coupling_kpf(d->cp, 1, basis_vec(d, b), d->Kb + (size_t)b * np);
+        fem_coupling_mpf(d->cp, 1, basis_vec(d, b), d->Mb + (size_t)b * np);
+    }
+    return 0;
+}
+
 /* Everything that depends on the final lists of loads, shapes and outputs, made once. */
 static int freeze(fem_modal_dyn *d, fh_error *err)
 {
@@ -394,7 +421,7 @@ static int freeze(fem_modal_dyn *d, fh_error *err)
         }
     }
     d->frozen = 1;
-    return 0;
+    return d->cp ? reaction_basis(d, err) : 0;
 }
 
 /* ---- stepping ---------------------------------------------------------------------------- */
@@ -579,6 +606,29 @@ void fem_modal_dyn_output(const fem_modal_dyn *d, int i, double *u, double *v, d
     if (u) *u = out_value(d, i, d->q, d->x, d->up);
     if (v) *v = out_value(d, i, d->v, d->xv, d->vp);
     if (a) *a = out_value(d, i, d->a, d->xa, d->ap);
+}
+
+/* r_p = K_pf u + K_pp u_p + C_pf v + C_pp v_p + M_pf a + M_pp a_p, C = alpha_R M + beta_R K. */
+int fem_modal_dyn_reactions(const fem_modal_dyn *d, double *r_p, fh_error *err)
+{
+    if (!d->ready) return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: reactions before init");
+    int np = d->np;
+    const fem_coupling *cp = d->cp;
+    for (int p = 0; p < np; p++) r_p[p] = 0;
+    for (int b = 0; b < d->nbasis; b++) {
+        double cu, cv, ca;
+        if (b < d->nm) { cu = d->q[b]; cv = d->v[b]; ca = d->a[b]; }
+        else if (b < d->nm + d->ncol) { int c = b - d->nm; cu = d->x[c]; cv = d->xv[c]; ca = d->xa[c]; }
+        else { int q = b - d->nm - d->ncol; cu = d->up[q]; cv = d->vp[q]; ca = d->ap[q]; }
+        const double *K = d->Kb + (size_t)b * np, *M = d->Mb + (size_t)b * np;
+        for (int p = 0; p < np; p++) r_p[p] += K[p] * (cu + d->rbeta * cv) + M[p] * (ca + d->ralpha * cv);
+    }
+    for (int q = 0; q < np; q++)
+        for (int p = 0; p < np; p++) {
+            double K = cp->Kpp[p + (size_t)np * q], M = cp->Mpp[p + (size_t)np * q];
+            r_p[p] += K * (d->up[q] + d->rbeta * d->vp[q]) + M * (d->ap[q] + d->ralpha * d->vp[q]);
+        }
+    return 0;
 }
 
 static void full_one(const fem_modal_dyn *d, const double *m, const double *x, const double *p, double *y)

@@ -99,6 +99,11 @@ double fem_modal_dyn_time(const fem_modal_dyn *d);
 int fem_modal_dyn_nmode(const fem_modal_dyn *d);
 /* u, v, a at output i (after commit). */
 void fem_modal_dyn_output(const fem_modal_dyn *d, int i, double *u, double *v, double *a);
+/* Reactions at the prescribed coordinates (np) for the current state, the forces the
+ * supports apply, as fem_newmark_reactions: K_pf u + K_pp u_p + C_pf v + C_pp v_p + M_pf a
+ * + M_pp a_p, with C the Rayleigh part of the damping (modal ratios have no C_pf), from
+ * products made once: O(np * (nmode + nshape + nload + np)) per call. */
+int fem_modal_dyn_reactions(const fem_modal_dyn *d, double *r_p, fh_error *err);
 /* Full neq vectors of the current state (any of them NULL to skip). */
 void fem_modal_dyn_full(const fem_modal_dyn *d, double *u, double *v, double *a);
 #endif
