@@ -5,22 +5,38 @@
  *
  *   u(t) = sum_j phi_j q_j(t)  +  sum_k s_k(t) r_k  +  u_qs(t)
  *
- *  - q_j: uncoupled modal equations q'' + 2 zeta_j w_j q' + w_j^2 q = phi_j^T f(t) (damping
- *    ratio per mode, or from Rayleigh alpha, beta: zeta_j = alpha/(2 w_j) + beta w_j / 2),
- *    integrated with the same Newmark scheme as fem_newmark (so that direct and modal
- *    differ only by the truncation), or exactly for piecewise-linear loads (opts.exact);
+ *  - q_j: uncoupled modal equations q'' + c_j q' + w_j^2 q = phi_j^T f(t), with
+ *    c_j = 2 zeta_j w_j + alpha + beta w_j^2 (ratios per mode, Rayleigh alpha, beta, or
+ *    both added, as *MODAL DAMPING allows), integrated with the same Newmark / HHT scheme as
+ *    fem_newmark (inertia at t_{n+1}, every other force at t_{n+alpha}), so that direct
+ *    and modal differ only by the truncation (to round-off with all modes: tested), or
+ *    exactly for loads piecewise linear over the steps (opts.exact);
  *  - r_k = K^-1 b_k - sum_j phi_j phi_j^T b_k / w_j^2: the static correction for the
  *    truncated modes (mode acceleration method), one solve per shape with the caller's
  *    factor of K, once;
- *  - u_qs = -K^-1 K_fp u_p: the quasi-static part of an enforced motion (one solve per
- *    prescribed coordinate, once); the modes are then loaded by -M (phi^T ...) the
- *    inertia of u_qs and of u_p (M_ff u_qs'' + M_fp a_p).
+ *  - u_qs = S u_p, S = -K^-1 K_fp: the quasi-static part of an enforced motion (one solve
+ *    per prescribed coordinate, once); the modes are then loaded by the inertia
+ *    -phi^T (M S + M_fp)(a_p + alpha v_p) (for Rayleigh C, C S + C_fp = alpha (M S + M_fp)),
+ *    and that inertia load gets its static correction too (in u only: its rates would be
+ *    the third and fourth derivatives of u_p). Modal ratios zeta damp the relative motion.
+ *    With static_correction = 0 neither r_k nor u_qs is used: the support's motion is the
+ *    plain load -K_fp u_p - C_fp v_p - M_fp a_p on the modes (mode displacement method,
+ *    needs no factor of K, converges slowly). The correction assumes loads slow against
+ *    the truncated modes: a u_p with a kink whose rates come from the Newmark relations
+ *    (NULL v_p, a_p) carries an undamped alternating a_p under average acceleration,
+ *    which the correction passes on to u; give smooth v_p, a_p (or use HHT).
+ *  - The correction terms' velocities and accelerations follow from their amplitudes by
+ *    the Newmark relations (the limit of the direct scheme for a mode far stiffer than
+ *    1/dt), for the exact scheme from the slope of the piecewise-linear amplitude.
  *
  * Cost per step: O(nmode * (nshape + np)) plus O(nmode) per output equation. Full vectors
  * (snapshots) on demand, O(neq * nmode). Nothing of size neq is touched per step unless asked.
  *
  * Two-way coupling: the same predict / commit protocol as fem_newmark (fem_newmark.h), with
- * the shape amplitudes solved by the caller between the two. */
+ * the shape amplitudes solved by the caller between the two: after predict, u at output i
+ * is trial_u(i) + sum_k F_k shape_response(k, i) (v likewise with the _v functions), F_k
+ * the amplitudes at t_{n+1} that commit() then takes. Order of calls: new, add_load /
+ * add_shape / set_outputs, init, then predict + commit (or step) per step. */
 #ifndef FEM_MODAL_DYN_H
 #define FEM_MODAL_DYN_H
 #include "fem/eigensolver/fem_modes.h"
@@ -30,9 +46,12 @@
 
 typedef struct fem_modal_dyn_opts {
     double dt;
-    double hht_alpha, beta, gamma;   /* as fem_newmark_opts (modal equations) */
-    int exact;                       /* 1: exact integration for loads linear over a step */
-    const double *zeta;              /* nmode damping ratios, or NULL: Rayleigh below */
+    double hht_alpha, beta, gamma;   /* as fem_newmark_opts (modal equations); 0, 0, 0: average
+                                        acceleration; beta, gamma 0: HHT's from hht_alpha */
+    int exact;                       /* 1: exact integration for loads linear over a step
+                                        (hht_alpha then unused; beta, gamma only serve
+                                        prescribed v_p, a_p given as NULL) */
+    const double *zeta;              /* nmode damping ratios, or NULL; added to Rayleigh's */
     double rayleigh_alpha, rayleigh_beta;
     int static_correction;           /* 1 (default to ask for): add r_k and the quasi-static part */
 } fem_modal_dyn_opts;
@@ -46,17 +65,24 @@ int fem_modal_dyn_new(const fem_csc *K, const fem_csc *M, const fem_modes *md, f
                       const fem_coupling *cp, const fem_modal_dyn_opts *o, fem_modal_dyn **out, fh_error *err);
 void fem_modal_dyn_free(fem_modal_dyn *d);
 
-/* A load shape b (neq) whose amplitude s_k(t) is given each step; returns k. */
+/* A load shape b (neq) whose amplitude s_k(t) is given each step; returns k >= 0, or a
+ * negative -FH_EXIT_* with err set. */
 int fem_modal_dyn_add_load(fem_modal_dyn *d, const double *b, fh_error *err);
-/* A coupling shape (amplitude solved by the caller each step, as fem_newmark_add_shape). */
+/* A coupling shape (amplitude solved by the caller each step, as fem_newmark_add_shape);
+ * returns k >= 0 or, on failure, < 0. */
 int fem_modal_dyn_add_shape(fem_modal_dyn *d, const double *b, fh_error *err);
 /* Equations whose u, v, a are tracked every step (the probes); copies the list. */
 int fem_modal_dyn_set_outputs(fem_modal_dyn *d, int nout, const int *eq, fh_error *err);
 
-/* Zero initial modal state at t0 (the caller starts from static equilibrium), load
- * amplitudes s0 (nload) and prescribed motion up0, vp0, ap0 at t0 (NULL = zero). */
-int fem_modal_dyn_init(fem_modal_dyn *d, double t0, const double *s0, const double *up0, const double *vp0,
-                       const double *ap0, fh_error *err);
+/* Initial state at t0: load amplitudes s0 (nload), coupling amplitudes amp0 (nshape) and
+ * prescribed motion up0, vp0, ap0 (np), each NULL = zero. The modes start at rest in the
+ * static equilibrium of the modal load at t0 (q_j = g_j / w_j^2, q_j' = q_j'' = 0; a mode
+ * with w_j^2 <= 0 starts at q_j = q_j' = 0), so u(t0) is the static response to the loads
+ * at t0 (exactly so with the static correction): with s0, amp0, up0 zero and the support
+ * at rest, that is the zero state. Loads, shapes and outputs are added before the first
+ * init; init may be called again to restart. */
+int fem_modal_dyn_init(fem_modal_dyn *d, double t0, const double *s0, const double *amp0, const double *up0,
+                       const double *vp0, const double *ap0, fh_error *err);
 int fem_modal_dyn_predict(fem_modal_dyn *d, const double *s_next, const double *up_next, const double *vp_next,
                           const double *ap_next, fh_error *err);
 /* Trial u, v at output i (before the coupling amplitudes), and the response of output i's
@@ -73,6 +99,11 @@ double fem_modal_dyn_time(const fem_modal_dyn *d);
 int fem_modal_dyn_nmode(const fem_modal_dyn *d);
 /* u, v, a at output i (after commit). */
 void fem_modal_dyn_output(const fem_modal_dyn *d, int i, double *u, double *v, double *a);
+/* Reactions at the prescribed coordinates (np) for the current state, the forces the
+ * supports apply, as fem_newmark_reactions: K_pf u + K_pp u_p + C_pf v + C_pp v_p + M_pf a
+ * + M_pp a_p, with C the Rayleigh part of the damping (modal ratios have no C_pf), from
+ * products made once: O(np * (nmode + nshape + nload + np)) per call. */
+int fem_modal_dyn_reactions(const fem_modal_dyn *d, double *r_p, fh_error *err);
 /* Full neq vectors of the current state (any of them NULL to skip). */
 void fem_modal_dyn_full(const fem_modal_dyn *d, double *u, double *v, double *a);
 #endif
