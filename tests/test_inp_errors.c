@@ -63,7 +63,7 @@ static const err_case cases[] = {
     { "cload_outside_step", HEAD "*CLOAD\n1, 1, 1.\n", "e.inp:5:", "*CLOAD outside a *STEP" },
     { "model_data_inside_step", HEAD "*STEP\n*STATIC\n*NODE\n9, 0, 0, 0\n", "e.inp:7:", "inside a *STEP" },
     { "missing_end_step", HEAD "*STEP, NAME=s1\n*STATIC\n*CLOAD\n1, 1, 1.\n", "e.inp:5:", "step s1 has no *END STEP" },
-    { "step_without_procedure", HEAD "*STEP\n*END STEP\n", "e.inp:6:", "has no *STATIC or *FREQUENCY" },
+    { "step_without_procedure", HEAD "*STEP\n*END STEP\n", "e.inp:6:", "has no procedure (*STATIC, *FREQUENCY, *DYNAMIC or *MODAL DYNAMIC)" },
     { "cload_bad_dof", HEAD "*STEP\n*STATIC\n*CLOAD\n1, 0, 1.\n*END STEP\n", "e.inp:8:4:", "the DOF must be 1..6" },
     { "boundary_unknown_type", HEAD "*BOUNDARY\n1, CLAMPED\n", "e.inp:6:4:", "ENCASTRE" },
     { "dload_unknown_type", BEAM "*STEP\n*STATIC\n*DLOAD\nb, CENTRIF, 10., 0, 0, 0, 0, 0, 1\n*END STEP\n", "e.inp:10:4:", "load type CENTRIF is not supported" },

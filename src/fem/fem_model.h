@@ -123,13 +123,16 @@ typedef struct fem_step {
     int has_shift;
     /* *DYNAMIC (direct, implicit) and *MODAL DYNAMIC: constant time increment dt over a step
        of duration t_end (the data line "dt, t_end"); *DYNAMIC, ALPHA= gives HHT's alpha in
-       [-1/3, 0] (0: Newmark average acceleration, also when not given). */
+       [-1/3, 0] (0: Newmark average acceleration). Not given (has_alpha 0), the reader sets
+       -0.05, the default of both the Abaqus and the CalculiX manual. *MODAL DYNAMIC: nev,
+       fmin, fmax, shift are those of the last *FREQUENCY step before it (nev 0: none). */
     double dt, t_end;
     double hht_alpha;
     int has_alpha;
     fem_modal_damping modal_damping;   /* *MODAL DYNAMIC only */
     int nprint;                /* node sets named by *NODE PRINT / *NODE OUTPUT in the step */
     int *print_sets;           /* their indices into fem_model.set, unique */
+    int print_frequency;       /* their FREQUENCY=n: output every n-th increment (0: not given, every one) */
     int nbc, ncload, ndload;
     fem_bc *bc;                /* step-level boundary conditions (added to the model's) */
     fem_cload *cload;

@@ -12,7 +12,7 @@
  *                                      section is skipped. A line ending in a comma continues.
  *   *NSET NSET= [ELSET=] [GENERATE]    ids or set names; ELSET= adds the nodes of an element set
  *   *ELSET ELSET= [GENERATE]           ids or set names
- *   *MATERIAL NAME=, *ELASTIC (E, nu), *DENSITY (rho)
+ *   *MATERIAL NAME=, *ELASTIC (E, nu), *DENSITY (rho), *DAMPING ALPHA= BETA= (Rayleigh)
  *   *SHELL SECTION ELSET= MATERIAL=    thickness
  *   *BEAM SECTION ELSET= MATERIAL= SECTION=RECT|BOX|PIPE|CIRC|I   dimensions; n1 (default 0,0,-1)
  *   *MASS ELSET=                       mass
@@ -21,7 +21,10 @@
  *                                      XSYMM, YSYMM, ZSYMM, XASYMM, YASYMM, ZASYMM
  *   *STEP [NAME=] ... *END STEP        with *STATIC or *FREQUENCY (nev[, fmin[, fmax[, shift]]]),
  *                                      *BOUNDARY, *CLOAD (node|nset, dof, value),
- *                                      *DLOAD (elset|element|empty, GRAV, g, nx, ny, nz | P, p)
+ *                                      *DLOAD (elset|element|empty, GRAV, g, nx, ny, nz | P, p);
+ *                                      or *DYNAMIC / *MODAL DYNAMIC (dt, period) with *AMPLITUDE,
+ *                                      *CLOAD / *BOUNDARY AMPLITUDE=, *MODAL DAMPING and the
+ *                                      probe sets of *NODE PRINT / *NODE OUTPUT (fem_inp_dyn.c)
  *   *INCLUDE INPUT=                    relative to the including file; may hold data lines only
  *   *PART, *ASSEMBLY, *INSTANCE     one part, one instance without transform (fem_inp_part.c)
  * Output requests, *HEADING, *PREPRINT, *RESTART and thermal material data warn. */
@@ -31,7 +34,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef enum { IN_MODEL = 1, IN_STEP = 2, ANYWHERE = 3 } kw_place;
+/* STEP_OUTPUT: an output request, read inside a step, skipped with a warning elsewhere
+ * (also between steps, where model data would be an error). */
+typedef enum { IN_MODEL = 1, IN_STEP = 2, ANYWHERE = 3, STEP_OUTPUT = 4 } kw_place;
 
 typedef struct kw_entry {
     const char *name;
@@ -48,6 +53,7 @@ static const kw_entry keywords[] = {
     { "*MATERIAL", fem_inp_kw_material, IN_MODEL, 1 },
     { "*ELASTIC", fem_inp_kw_elastic, IN_MODEL, 1 },
     { "*DENSITY", fem_inp_kw_density, IN_MODEL, 1 },
+    { "*DAMPING", fem_inp_kw_damping, IN_MODEL, 1 },
     { "*SHELL SECTION", fem_inp_kw_shell_section, IN_MODEL, 0 },
     { "*BEAM SECTION", fem_inp_kw_beam_section, IN_MODEL, 0 },
     { "*MASS", fem_inp_kw_mass, IN_MODEL, 0 },
@@ -59,6 +65,12 @@ static const kw_entry keywords[] = {
     { "*CLOAD", fem_inp_kw_cload, IN_STEP, 0 },
     { "*DLOAD", fem_inp_kw_dload, IN_STEP, 0 },
     { "*END STEP", fem_inp_kw_end_step, IN_STEP, 0 },
+    { "*AMPLITUDE", fem_inp_kw_amplitude, ANYWHERE, 0 },
+    { "*DYNAMIC", fem_inp_kw_dynamic, IN_STEP, 0 },
+    { "*MODAL DYNAMIC", fem_inp_kw_modal_dynamic, IN_STEP, 0 },
+    { "*MODAL DAMPING", fem_inp_kw_modal_damping, IN_STEP, 0 },
+    { "*NODE PRINT", fem_inp_kw_node_print, STEP_OUTPUT, 0 },
+    { "*NODE OUTPUT", fem_inp_kw_node_print, STEP_OUTPUT, 0 },
     { "*PART", fem_inp_kw_part, IN_MODEL, 0 },
     { "*END PART", fem_inp_kw_end_part, IN_MODEL, 0 },
     { "*ASSEMBLY", fem_inp_kw_assembly, IN_MODEL, 0 },
@@ -67,11 +79,12 @@ static const kw_entry keywords[] = {
     { "*END INSTANCE", fem_inp_kw_end_instance, IN_MODEL, 0 },
 };
 
-/* Known to change nothing for a linear static or frequency analysis here: skipped, with
- * their data lines, and a warning. Thermal material data is inert without temperatures. */
+/* Known to change nothing here: skipped, with their data lines, and a warning. Thermal
+ * material data is inert without temperatures. (*NODE PRINT and *NODE OUTPUT outside a
+ * dynamic step are skipped the same way, by their handler.) */
 static const char *const ignored[] = {
-    "*HEADING", "*PREPRINT", "*NODE PRINT", "*EL PRINT", "*NODE FILE", "*EL FILE",
-    "*NODE OUTPUT", "*ELEMENT OUTPUT", "*OUTPUT", "*CONTACT OUTPUT", "*CONTACT PRINT",
+    "*HEADING", "*PREPRINT", "*EL PRINT", "*NODE FILE", "*EL FILE",
+    "*ELEMENT OUTPUT", "*OUTPUT", "*CONTACT OUTPUT", "*CONTACT PRINT",
     "*CONTACT FILE", "*RESTART", "*ENERGY PRINT", "*ENERGY OUTPUT", "*SECTION PRINT",
     "*FILE FORMAT", "*MONITOR", "*EXPANSION", "*CONDUCTIVITY", "*SPECIFIC HEAT",
 };
@@ -92,6 +105,7 @@ static int dispatch(fem_inp_reader *r)
         const kw_entry *e = &keywords[i];
         if (strcmp(e->name, r->kw)) continue;
         if (!e->material_option) r->cur_mat = -1;
+        if (e->place == STEP_OUTPUT) return e->fn(r);   /* outside a step it warns and skips itself */
         if (e->place == IN_MODEL && r->cur_step >= 0)
             return fem_inp_fail_kw(r, "%s inside a *STEP: model data must come before the first *STEP", r->kw);
         /* after the first step only steps may follow: a late *BOUNDARY or *NODE would
@@ -109,8 +123,9 @@ static int dispatch(fem_inp_reader *r)
     for (size_t i = 0; i < sizeof refused / sizeof *refused; i++)
         if (!strcmp(refused[i].name, r->kw)) return fem_inp_fail_kw(r, "%s: %s", r->kw, refused[i].why);
     return fem_inp_fail_kw(r, "unknown keyword %s (supported: *NODE, *ELEMENT, *NSET, *ELSET, *MATERIAL, *ELASTIC, "
-                          "*DENSITY, *SHELL SECTION, *BEAM SECTION, *MASS, *SPRING, *BOUNDARY, *STEP, *STATIC, "
-                          "*FREQUENCY, *CLOAD, *DLOAD, *END STEP, *INCLUDE)", r->kw);
+                          "*DENSITY, *DAMPING, *SHELL SECTION, *BEAM SECTION, *MASS, *SPRING, *BOUNDARY, *STEP, *STATIC, "
+                          "*FREQUENCY, *DYNAMIC, *MODAL DYNAMIC, *MODAL DAMPING, *AMPLITUDE, *CLOAD, *DLOAD, "
+                          "*NODE PRINT, *NODE OUTPUT, *END STEP, *INCLUDE)", r->kw);
 }
 
 static int read_all(fem_inp_reader *r)
@@ -143,6 +158,7 @@ static void reader_free(fem_inp_reader *r)
     free(r->paths); free(r->text); free(r->fld); free(r->block); free(r->elem_block);
     free(r->ghost); fem_imap_free(&r->ghost_ix); free(r->gin); free(r->mat_file); free(r->mat_line);
     free(r->sec_mat);
+    fem_inp_dyn_free(r);
 }
 
 static int run(const char *text, const char *path, const fh_warn_sink *warn, fem_model **out, fh_error *err)

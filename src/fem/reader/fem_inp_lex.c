@@ -437,3 +437,23 @@ int fem_inp_need_fields(fem_inp_reader *r, int n, const char *what)
     if (r->nfld < n) return fem_inp_fail(r, "too few values: expected %s (%d values), found %d", what, n, r->nfld);
     return 0;
 }
+
+/* A numeric parameter value (ALPHA=-0.05), strict as fem_inp_fld_double. given (may be
+ * NULL) says whether the parameter was there; v is left alone when it was not. */
+int fem_inp_param_double(fem_inp_reader *r, const char *key, double *v, int *given)
+{
+    const char *s = fem_inp_param_get(r, key);
+    if (given) *given = s != NULL;
+    if (!s) return 0;
+    char buf[128];
+    if (!s[0] || strlen(s) >= sizeof buf) return fem_inp_fail_kw(r, "%s, %s= expects a number, found '%.40s'", r->kw, key, s);
+    strcpy(buf, s);
+    for (char *p = buf; *p; p++) if (*p == 'd' || *p == 'D') *p = 'e';
+    char *end;
+    errno = 0;
+    double x = strtod(buf, &end);
+    if (end == buf || *end || !isfinite(x) || errno == ERANGE)
+        return fem_inp_fail_kw(r, "%s, %s= expects a number, found '%s'", r->kw, key, s);
+    *v = x;
+    return 0;
+}

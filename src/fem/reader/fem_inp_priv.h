@@ -83,6 +83,14 @@ typedef struct fem_inp_reader {
     int part_nsets_end;                    /* sets below this index belong to the part */
     int in_assembly, assembly_done, in_instance;
     char inst_name[FEM_NAME_MAX];
+
+    /* transient steps (fem_inp_dyn.c) */
+    unsigned char *amp_total; int cap_amp_total;  /* per amplitude: TIME=TOTAL TIME */
+    int step_ramp;                         /* the open *STEP has AMPLITUDE=RAMP */
+    int print_file, print_line;            /* an output request read before the step's procedure, line 0 none */
+    int auto_warned;                       /* the automatic-incrementation warning was given */
+    fem_modal_damping md;                  /* the last *MODAL DAMPING, kept for later *MODAL DYNAMIC steps */
+    int have_md;
 } fem_inp_reader;
 
 /* lexer (fem_inp_lex.c) */
@@ -107,6 +115,7 @@ int fem_inp_fld_double(fem_inp_reader *r, int k, const char *what, double *v);
 int fem_inp_fld_int(fem_inp_reader *r, int k, const char *what, int *v);
 int fem_inp_is_int(const char *s, int *v);
 int fem_inp_need_fields(fem_inp_reader *r, int n, const char *what);
+int fem_inp_param_double(fem_inp_reader *r, const char *key, double *v, int *given);  /* error at the keyword if not a number */
 int fem_inp_skip_data(fem_inp_reader *r);
 
 /* keyword handlers: 0 or an error code */
@@ -128,6 +137,16 @@ int fem_inp_kw_frequency(fem_inp_reader *r);
 int fem_inp_kw_cload(fem_inp_reader *r);
 int fem_inp_kw_dload(fem_inp_reader *r);
 int fem_inp_kw_end_step(fem_inp_reader *r);
+int fem_inp_kw_damping(fem_inp_reader *r);
+int fem_inp_kw_amplitude(fem_inp_reader *r);
+int fem_inp_kw_dynamic(fem_inp_reader *r);
+int fem_inp_kw_modal_dynamic(fem_inp_reader *r);
+int fem_inp_kw_modal_damping(fem_inp_reader *r);
+int fem_inp_kw_node_print(fem_inp_reader *r);     /* *NODE PRINT and *NODE OUTPUT */
+int fem_inp_procedure(fem_inp_reader *r);         /* the step's one procedure keyword: error if it has one */
+int fem_inp_amplitude_param(fem_inp_reader *r, int *amp);   /* AMPLITUDE= of *CLOAD, *BOUNDARY: -1 or its index */
+int fem_inp_dyn_end_step(fem_inp_reader *r);      /* output requests read before the procedure */
+void fem_inp_dyn_free(fem_inp_reader *r);
 int fem_inp_kw_part(fem_inp_reader *r);
 int fem_inp_kw_end_part(fem_inp_reader *r);
 int fem_inp_kw_assembly(fem_inp_reader *r);

@@ -1,4 +1,4 @@
-/* Property keywords of the .inp reader: *MATERIAL with *ELASTIC and *DENSITY, and the
+/* Property keywords of the .inp reader: *MATERIAL with *ELASTIC, *DENSITY and *DAMPING, and the
  * sections (*SHELL SECTION, *BEAM SECTION, *MASS, *SPRING). Material names are resolved
  * at the end of reading (Abaqus/CAE writes materials after the sections), so are beam
  * section properties, which need the material's Poisson ratio. */
@@ -87,6 +87,29 @@ int fem_inp_kw_density(fem_inp_reader *r)
     if (no_more_lines(r, "temperature-dependent density is not supported (one data line)")) return r->err->code;
     r->m->mat[r->cur_mat].rho = rho;
     r->m->mat[r->cur_mat].has_density = 1;
+    return 0;
+}
+
+/* Rayleigh damping of the material, C_e = alpha M_e + beta K_e (Abaqus' meaning; CalculiX
+ * reads one *DAMPING for the whole model, which is the same for a one-material deck). */
+int fem_inp_kw_damping(fem_inp_reader *r)
+{
+    if (need_material(r)) return r->err->code;
+    if (fem_inp_param_get(r, "STRUCTURAL"))
+        return fem_inp_fail_kw(r, "*DAMPING, STRUCTURAL= (hysteretic, for steady-state dynamics) is not supported: give Rayleigh ALPHA=, BETA=");
+    if (fem_inp_param_get(r, "COMPOSITE")) return fem_inp_fail_kw(r, "*DAMPING, COMPOSITE= is not supported: give Rayleigh ALPHA=, BETA=");
+    double alpha = 0, beta = 0;
+    int ga, gb;
+    if (fem_inp_param_double(r, "ALPHA", &alpha, &ga) || fem_inp_param_double(r, "BETA", &beta, &gb) || fem_inp_params_check(r))
+        return r->err->code;
+    if (!ga && !gb) return fem_inp_fail_kw(r, "*DAMPING needs ALPHA= and/or BETA= (Rayleigh C = alpha M + beta K)");
+    if (alpha < 0 || beta < 0) return fem_inp_fail_kw(r, "*DAMPING: ALPHA and BETA must not be negative (found %g, %g)", alpha, beta);
+    fem_material *mt = &r->m->mat[r->cur_mat];
+    if (mt->has_damping) return fem_inp_fail_kw(r, "material %s has *DAMPING twice", mt->name);
+    if (no_more_lines(r, "*DAMPING takes no data lines (ALPHA= and BETA= are parameters)")) return r->err->code;
+    mt->damp_alpha = alpha;
+    mt->damp_beta = beta;
+    mt->has_damping = 1;
     return 0;
 }
 

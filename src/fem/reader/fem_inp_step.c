@@ -1,6 +1,7 @@
 /* Boundary conditions, steps and loads of the .inp reader: *BOUNDARY (numbered DOFs and
  * the named types ENCASTRE, PINNED, XSYMM...), *STEP ... *END STEP with *STATIC or
- * *FREQUENCY, *CLOAD and *DLOAD (GRAV, P). */
+ * *FREQUENCY, *CLOAD and *DLOAD (GRAV, P). The transient procedures and the AMPLITUDE=
+ * of *CLOAD and *BOUNDARY are in fem_inp_dyn.c. */
 #include "fem/reader/fem_inp_priv.h"
 #include <math.h>
 #include <stdio.h>
@@ -22,11 +23,13 @@ static const bc_type bc_types[] = {
 
 static fem_step *cur_step(fem_inp_reader *r) { return r->cur_step >= 0 ? &r->m->step[r->cur_step] : NULL; }
 
-static int add_bc(fem_inp_reader *r, int node, int a, int b, double v)
+static int add_bc(fem_inp_reader *r, int node, int a, int b, double v, int amp)
 {
     fem_step *st = cur_step(r);
     int k = st ? fem_step_add_bc(st, node, a, b, v) : fem_model_add_bc(r->m, node, a, b, v);
-    return k < 0 ? fh_fail(r->err, FH_EXIT_FAILED, "out of memory") : 0;
+    if (k < 0) return fh_fail(r->err, FH_EXIT_FAILED, "out of memory");
+    (st ? st->bc : r->m->bc)[k].amplitude = amp;
+    return 0;
 }
 
 static int dof_field(fem_inp_reader *r, int k, const char *what, int *d)
@@ -36,7 +39,7 @@ static int dof_field(fem_inp_reader *r, int k, const char *what, int *d)
     return 0;
 }
 
-static int boundary_line(fem_inp_reader *r)
+static int boundary_line(fem_inp_reader *r, int amp)
 {
     const int *nodes;
     int n, a, b;
@@ -54,7 +57,7 @@ static int boundary_line(fem_inp_reader *r)
         for (int i = 0; i < n; i++)
             for (int k = 0, j; t->dof[k]; k = j) {
                 for (j = k + 1; t->dof[j] && t->dof[j] == t->dof[j - 1] + 1; j++) {}
-                if (add_bc(r, nodes[i], t->dof[k], t->dof[j - 1], 0)) return r->err->code;
+                if (add_bc(r, nodes[i], t->dof[k], t->dof[j - 1], 0, amp)) return r->err->code;
             }
         return 0;
     }
@@ -65,7 +68,7 @@ static int boundary_line(fem_inp_reader *r)
     if (!fem_inp_fld_empty(r, 3) && fem_inp_fld_double(r, 3, "the prescribed value", &v)) return r->err->code;
     if (r->nfld > 4) return fem_inp_fail_fld(r, 4, "*BOUNDARY takes node, first DOF, last DOF, value");
     for (int i = 0; i < n; i++)
-        if (add_bc(r, nodes[i], a, b, v)) return r->err->code;
+        if (add_bc(r, nodes[i], a, b, v, amp)) return r->err->code;
     return 0;
 }
 
@@ -79,11 +82,13 @@ static int op_mod_only(fem_inp_reader *r)
 int fem_inp_kw_boundary(fem_inp_reader *r)
 {
     const char *type = fem_inp_param_get(r, "TYPE");
-    if (type && strcasecmp(type, "DISPLACEMENT")) return fem_inp_fail_kw(r, "*BOUNDARY, TYPE=%s is not supported", type);
-    if (op_mod_only(r) || fem_inp_params_check(r)) return r->err->code;
-    int rc;
+    if (type && strcasecmp(type, "DISPLACEMENT"))
+        return fem_inp_fail_kw(r, "*BOUNDARY, TYPE=%s is not supported (only TYPE=DISPLACEMENT: give an enforced motion "
+                               "as a displacement history, *BOUNDARY, AMPLITUDE=)", type);
+    int amp, rc;
+    if (op_mod_only(r) || fem_inp_amplitude_param(r, &amp) || fem_inp_params_check(r)) return r->err->code;
     while ((rc = fem_inp_next_data(r)) == 1)
-        if (boundary_line(r)) return r->err->code;
+        if (boundary_line(r, amp)) return r->err->code;
     return rc < 0 ? r->err->code : 0;
 }
 
@@ -96,7 +101,8 @@ int fem_inp_kw_step(fem_inp_reader *r)
     if (nl && strcasecmp(nl, "NO")) return fem_inp_fail_kw(r, "*STEP, NLGEOM: only linear analysis is supported");
     fem_inp_param_get(r, "INC");
     fem_inp_param_get(r, "PERTURBATION");
-    fem_inp_param_get(r, "AMPLITUDE");
+    const char *amp = fem_inp_param_get(r, "AMPLITUDE");   /* RAMP or STEP: the same end state of a linear static step */
+    if (amp && strcasecmp(amp, "RAMP") && strcasecmp(amp, "STEP")) return fem_inp_fail_kw(r, "*STEP, AMPLITUDE=%s: expected RAMP or STEP", amp);
     if (fem_inp_params_check(r)) return r->err->code;
     if (name && strlen(name) >= FEM_NAME_MAX) return fem_inp_fail_kw(r, "step name longer than %d characters", FEM_NAME_MAX - 1);
     int k = fem_model_add_step(r->m, name, FEM_STEP_STATIC);
@@ -105,6 +111,7 @@ int fem_inp_kw_step(fem_inp_reader *r)
     r->cur_step = k;
     r->step_file = r->kw_file;
     r->step_has_proc = 0;
+    r->step_ramp = amp && !strcasecmp(amp, "RAMP");
     /* data lines of *STEP are a title */
     return fem_inp_skip_data(r);
 }
@@ -115,17 +122,18 @@ static int need_step(fem_inp_reader *r)
     return 0;
 }
 
-static int procedure(fem_inp_reader *r)
+int fem_inp_procedure(fem_inp_reader *r)
 {
     if (need_step(r)) return r->err->code;
-    if (r->step_has_proc) return fem_inp_fail_kw(r, "step %s already has a procedure (one *STATIC or *FREQUENCY a step)", cur_step(r)->name);
+    if (r->step_has_proc)
+        return fem_inp_fail_kw(r, "step %s already has a procedure (one *STATIC, *FREQUENCY, *DYNAMIC or *MODAL DYNAMIC a step)", cur_step(r)->name);
     r->step_has_proc = 1;
     return 0;
 }
 
 int fem_inp_kw_static(fem_inp_reader *r)
 {
-    if (procedure(r)) return r->err->code;
+    if (fem_inp_procedure(r)) return r->err->code;
     if (fem_inp_param_get(r, "RIKS")) return fem_inp_fail_kw(r, "*STATIC, RIKS: only linear analysis is supported");
     for (int i = 0; i < r->nparam; i++) r->param[i].used = 1;   /* SOLVER=, DIRECT...: no effect on a linear solve */
     cur_step(r)->type = FEM_STEP_STATIC;
@@ -134,7 +142,7 @@ int fem_inp_kw_static(fem_inp_reader *r)
 
 int fem_inp_kw_frequency(fem_inp_reader *r)
 {
-    if (procedure(r)) return r->err->code;
+    if (fem_inp_procedure(r)) return r->err->code;
     fem_inp_param_get(r, "EIGENSOLVER");
     fem_inp_param_get(r, "STORAGE");
     fem_inp_param_get(r, "SOLVER");
@@ -167,8 +175,8 @@ int fem_inp_kw_frequency(fem_inp_reader *r)
 
 int fem_inp_kw_cload(fem_inp_reader *r)
 {
-    if (need_step(r) || op_mod_only(r) || fem_inp_params_check(r)) return r->err->code;
-    int rc;
+    int amp, rc;
+    if (need_step(r) || op_mod_only(r) || fem_inp_amplitude_param(r, &amp) || fem_inp_params_check(r)) return r->err->code;
     while ((rc = fem_inp_next_data(r)) == 1) {
         const int *nodes;
         int n, dof;
@@ -178,8 +186,11 @@ int fem_inp_kw_cload(fem_inp_reader *r)
             fem_inp_fld_double(r, 2, "the load value", &v)) return r->err->code;
         if (r->nfld > 3) return fem_inp_fail_fld(r, 3, "*CLOAD takes node, DOF, value");
         if (n == 0) return fem_inp_fail_fld(r, 0, "node set %s is empty", r->fld[0].s);
-        for (int i = 0; i < n; i++)
-            if (fem_step_add_cload(cur_step(r), nodes[i], dof, v) < 0) return fh_fail(r->err, FH_EXIT_FAILED, "out of memory");
+        for (int i = 0; i < n; i++) {
+            int k = fem_step_add_cload(cur_step(r), nodes[i], dof, v);
+            if (k < 0) return fh_fail(r->err, FH_EXIT_FAILED, "out of memory");
+            cur_step(r)->cload[k].amplitude = amp;
+        }
     }
     return rc < 0 ? r->err->code : 0;
 }
@@ -246,7 +257,9 @@ int fem_inp_kw_dload(fem_inp_reader *r)
 int fem_inp_kw_end_step(fem_inp_reader *r)
 {
     if (need_step(r) || fem_inp_params_check(r)) return r->err->code;
-    if (!r->step_has_proc) return fem_inp_fail_kw(r, "step %s has no *STATIC or *FREQUENCY", cur_step(r)->name);
+    if (!r->step_has_proc)
+        return fem_inp_fail_kw(r, "step %s has no procedure (*STATIC, *FREQUENCY, *DYNAMIC or *MODAL DYNAMIC)", cur_step(r)->name);
+    if (fem_inp_dyn_end_step(r)) return r->err->code;
     r->cur_step = -1;
     return 0;
 }
