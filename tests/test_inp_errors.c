@@ -8,6 +8,8 @@
 #define HEAD "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n"          /* lines 1-4 */
 #define MAT "*MATERIAL, NAME=steel\n*ELASTIC\n2.1e11, 0.3\n"          /* 3 lines */
 #define BEAM HEAD "*ELEMENT, TYPE=B31, ELSET=b\n1, 1, 2\n"             /* lines 5-6 */
+#define DYN HEAD "*STEP\n*DYNAMIC, DIRECT\n0.01, 1.\n"                 /* lines 5-7: an open dynamic step */
+#define AMP "*AMPLITUDE, NAME=a\n0., 0., 1., 1.\n"                    /* 2 lines */
 
 typedef struct err_case {
     const char *name;
@@ -106,6 +108,59 @@ static const err_case cases[] = {
     { "boundary_empty_nset", HEAD "*NSET, NSET=e\n*BOUNDARY\ne, 1, 3\n", "e.inp:7:1:", "node set e is empty" },
     { "dload_elset_only_t3d2", HEAD "*ELEMENT, TYPE=T3D2, ELSET=edge\n7, 1, 2\n*STEP\n*STATIC\n*DLOAD\nedge, GRAV, 9.81, 0, 0, -1\n*END STEP\n", "e.inp:10:1:", "no elements that are read" },
     { "include_without_input", HEAD "*INCLUDE\n", "e.inp:5:", "needs INPUT=" },
+    /* transient keywords (fem_inp_dyn.c) */
+    { "amplitude_needs_name", HEAD "*AMPLITUDE\n0., 0.\n", "e.inp:5:", "*AMPLITUDE needs NAME=" },
+    { "amplitude_bad_number", HEAD "*AMPLITUDE, NAME=a\n0., 0., 1.x, 1.\n", "e.inp:6:9:", "expected a time, found '1.x'" },
+    { "amplitude_times_not_increasing", HEAD "*AMPLITUDE, NAME=a\n0., 0., 1., 1.\n1., 2.\n", "e.inp:7:1:", "times must increase, found 1 after 1" },
+    { "amplitude_values_not_in_pairs", HEAD "*AMPLITUDE, NAME=a\n0., 0., 1.\n", "e.inp:6:", "pairs time, amplitude" },
+    { "amplitude_more_than_four_pairs", HEAD "*AMPLITUDE, NAME=a\n0,0, 1,1, 2,2, 3,3, 4,4\n", "e.inp:6:", "at most four pairs a line" },
+    { "amplitude_without_points", HEAD "*AMPLITUDE, NAME=a\n*STEP\n", "e.inp:5:", "has no points" },
+    { "amplitude_defined_twice", HEAD AMP AMP, "e.inp:7:", "amplitude a defined twice" },
+    { "amplitude_smooth_step_refused", HEAD "*AMPLITUDE, NAME=a, DEFINITION=SMOOTH STEP\n0., 0., 1., 1.\n", "e.inp:5:", "DEFINITION=SMOOTH STEP is not supported" },
+    { "amplitude_value_absolute_refused", HEAD "*AMPLITUDE, NAME=a, VALUE=ABSOLUTE\n0., 0., 1., 1.\n", "e.inp:5:", "VALUE=ABSOLUTE is not supported" },
+    { "amplitude_time_bad_value", HEAD "*AMPLITUDE, NAME=a, TIME=WALL CLOCK\n0., 0.\n", "e.inp:5:", "TIME=WALL CLOCK: expected STEP TIME or TOTAL TIME" },
+    { "amplitude_smoothing_refused", HEAD "*AMPLITUDE, NAME=a, SMOOTH=0.25\n0., 0.\n", "e.inp:5:", "SMOOTH=0.25 is not supported" },
+    { "amplitude_spaced_needs_interval", HEAD "*AMPLITUDE, NAME=a, DEFINITION=EQUALLY SPACED\n0., 1.\n", "e.inp:5:", "needs FIXED INTERVAL=" },
+    { "amplitude_total_time_after_static", HEAD "*AMPLITUDE, NAME=tt, TIME=TOTAL TIME\n0., 0., 1., 1.\n*STEP\n*STATIC\n*END STEP\n"
+      "*STEP\n*DYNAMIC, DIRECT\n0.01, 1.\n*CLOAD, AMPLITUDE=tt\n1, 3, 1.\n*END STEP\n", "e.inp:13:", "TIME=TOTAL TIME, and step Step-1 (line 7)" },
+    { "dynamic_alpha_out_of_range", HEAD "*STEP\n*DYNAMIC, DIRECT, ALPHA=-0.5\n0.01, 1.\n*END STEP\n", "e.inp:6:", "ALPHA=-0.5: HHT's alpha must lie in [-1/3, 0]" },
+    { "dynamic_alpha_positive", HEAD "*STEP\n*DYNAMIC, ALPHA=0.1\n0.01, 1.\n*END STEP\n", "e.inp:6:", "must lie in [-1/3, 0]" },
+    { "dynamic_alpha_not_a_number", HEAD "*STEP\n*DYNAMIC, ALPHA=small\n0.01, 1.\n*END STEP\n", "e.inp:6:", "ALPHA= expects a number, found 'small'" },
+    { "dynamic_without_data_line", HEAD "*STEP\n*DYNAMIC, DIRECT\n*END STEP\n", "e.inp:6:", "time increment and the time period" },
+    { "dynamic_increment_not_positive", HEAD "*STEP\n*DYNAMIC, DIRECT\n0., 1.\n*END STEP\n", "e.inp:7:1:", "time increment must be positive" },
+    { "dynamic_increment_bad_number", HEAD "*STEP\n*DYNAMIC, DIRECT\n1e-3, one\n*END STEP\n", "e.inp:7:7:", "expected the time period, found 'one'" },
+    { "dynamic_increment_beyond_period", HEAD "*STEP\n*DYNAMIC, DIRECT\n2., 1.\n*END STEP\n", "e.inp:7:1:", "exceeds the time period" },
+    { "dynamic_two_data_lines", HEAD "*STEP\n*DYNAMIC, DIRECT\n0.01, 1.\n0.01, 1.\n*END STEP\n", "e.inp:8:", "takes one data line" },
+    { "dynamic_explicit_refused", HEAD "*STEP\n*DYNAMIC, EXPLICIT\n0.01, 1.\n*END STEP\n", "e.inp:6:", "only implicit direct integration" },
+    { "dynamic_application_refused", HEAD "*STEP\n*DYNAMIC, APPLICATION=QUASI-STATIC\n0.01, 1.\n*END STEP\n", "e.inp:6:", "APPLICATION=QUASI-STATIC is not supported" },
+    { "dynamic_step_ramp_refused", HEAD "*STEP, AMPLITUDE=RAMP\n*DYNAMIC, DIRECT\n0.01, 1.\n*END STEP\n", "e.inp:6:", "AMPLITUDE=RAMP is not supported" },
+    { "step_amplitude_bad_value", HEAD "*STEP, AMPLITUDE=SINE\n*STATIC\n*END STEP\n", "e.inp:5:", "AMPLITUDE=SINE: expected RAMP or STEP" },
+    { "modal_dynamic_steady_state_refused", HEAD "*STEP\n*MODAL DYNAMIC, STEADY STATE\n0.01, 0.01\n*END STEP\n", "e.inp:6:", "STEADY STATE is not supported" },
+    { "modal_dynamic_period_not_positive", HEAD "*STEP\n*MODAL DYNAMIC\n0.01, -1.\n*END STEP\n", "e.inp:7:7:", "time period must be positive" },
+    { "modal_damping_outside_step", HEAD "*MODAL DAMPING\n1, 5, 0.02\n", "e.inp:5:", "*MODAL DAMPING outside a *STEP" },
+    { "modal_damping_mode_zero", HEAD "*STEP\n*MODAL DYNAMIC\n0.01, 1.\n*MODAL DAMPING\n0, 5, 0.02\n*END STEP\n", "e.inp:9:1:", "mode numbers start at 1" },
+    { "modal_damping_last_below_first", HEAD "*STEP\n*MODAL DYNAMIC\n0.01, 1.\n*MODAL DAMPING\n5, 2, 0.02\n*END STEP\n", "e.inp:9:4:", "the last mode 2 is below the first 5" },
+    { "modal_damping_negative_ratio", HEAD "*STEP\n*MODAL DYNAMIC\n0.01, 1.\n*MODAL DAMPING\n1, 2, -0.02\n*END STEP\n", "e.inp:9:7:", "must not be negative" },
+    { "modal_damping_bad_number", HEAD "*STEP\n*MODAL DYNAMIC\n0.01, 1.\n*MODAL DAMPING\n1, 2, 2%\n*END STEP\n", "e.inp:9:7:", "expected the damping ratio, found '2%'" },
+    { "modal_damping_without_lines", HEAD "*STEP\n*MODAL DYNAMIC\n0.01, 1.\n*MODAL DAMPING\n*END STEP\n", "e.inp:8:", "expected data lines" },
+    { "modal_damping_rayleigh_two_lines", HEAD "*STEP\n*MODAL DYNAMIC\n0.01, 1.\n*MODAL DAMPING, RAYLEIGH\n,, 0.1, 1e-4\n,, 0.2, 1e-4\n*END STEP\n", "e.inp:10:", "takes one data line" },
+    { "modal_damping_rayleigh_no_values", HEAD "*STEP\n*MODAL DYNAMIC\n0.01, 1.\n*MODAL DAMPING, RAYLEIGH\n1, 20\n*END STEP\n", "e.inp:9:", "too few values" },
+    { "modal_damping_frequency_range_refused", HEAD "*STEP\n*MODAL DYNAMIC\n0.01, 1.\n*MODAL DAMPING, DEFINITION=FREQUENCY RANGE\n1., 10., 0.02\n*END STEP\n", "e.inp:8:", "DEFINITION=FREQUENCY RANGE is not supported" },
+    { "damping_outside_material", HEAD "*DAMPING, ALPHA=1.\n", "e.inp:5:", "*DAMPING must follow a *MATERIAL" },
+    { "damping_structural_refused", HEAD MAT "*DAMPING, STRUCTURAL=0.03\n", "e.inp:8:", "STRUCTURAL= (hysteretic" },
+    { "damping_without_values", HEAD MAT "*DAMPING\n", "e.inp:8:", "needs ALPHA= and/or BETA=" },
+    { "damping_bad_number", HEAD MAT "*DAMPING, ALPHA=1.2.3\n", "e.inp:8:", "ALPHA= expects a number, found '1.2.3'" },
+    { "damping_negative", HEAD MAT "*DAMPING, BETA=-1e-4\n", "e.inp:8:", "must not be negative" },
+    { "damping_twice", HEAD MAT "*DAMPING, ALPHA=1.\n*DAMPING, BETA=1e-4\n", "e.inp:9:", "material steel has *DAMPING twice" },
+    { "cload_unknown_amplitude", DYN "*CLOAD, AMPLITUDE=lift\n1, 3, 1.\n*END STEP\n", "e.inp:8:", "unknown amplitude lift" },
+    { "cload_amplitude_in_static_step", HEAD AMP "*STEP\n*STATIC\n*CLOAD, AMPLITUDE=a\n1, 3, 1.\n*END STEP\n", "e.inp:9:", "AMPLITUDE=a in a *STATIC step" },
+    { "cload_amplitude_before_procedure", HEAD AMP "*STEP\n*CLOAD, AMPLITUDE=a\n1, 3, 1.\n*DYNAMIC\n0.1, 1.\n*END STEP\n", "e.inp:8:", "before the step's procedure" },
+    { "cload_amplitude_without_name", DYN "*CLOAD, AMPLITUDE=\n1, 3, 1.\n*END STEP\n", "e.inp:8:", "AMPLITUDE= needs the name" },
+    { "boundary_amplitude_in_model_data", HEAD AMP "*BOUNDARY, AMPLITUDE=a\n1, 3, 3, 0.01\n", "e.inp:7:", "outside a *STEP" },
+    { "boundary_amplitude_unknown", DYN "*BOUNDARY, AMPLITUDE=base\n1, 3, 3, 0.01\n*END STEP\n", "e.inp:8:", "unknown amplitude base" },
+    { "boundary_velocity_refused", DYN "*BOUNDARY, TYPE=VELOCITY\n1, 3, 3, 0.01\n*END STEP\n", "e.inp:8:", "only TYPE=DISPLACEMENT" },
+    { "node_print_unknown_set", DYN "*NODE PRINT, NSET=tip\nU\n*END STEP\n", "e.inp:8:", "node set tip is not defined" },
+    { "node_output_bad_frequency", HEAD "*NSET, NSET=tip\n3\n*STEP\n*DYNAMIC, DIRECT\n0.01, 1.\n*NODE OUTPUT, NSET=tip, FREQUENCY=-2\nU\n*END STEP\n", "e.inp:10:", "FREQUENCY=-2: expected a whole number" },
 };
 
 static void run_case(const err_case *c)
@@ -131,6 +186,7 @@ static void file_case(const char *name, const char *path, const char *where, con
 
 int main(void)
 {
+    test_plan(140);
     for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) run_case(&cases[i]);
     file_case("include_missing_file_on_disk", "tests/data/inp/missing_include.inp", "tests/data/inp/missing_include.inp:3:", "no_such_file.inp");
     file_case("include_recursion", "tests/data/inp/recursive_a.inp", "tests/data/inp/recursive_b.inp:3:", "include recursion");

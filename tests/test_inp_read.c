@@ -258,6 +258,7 @@ static void data_only_include(void)
 
 int main(void)
 {
+    test_plan(48);
     data_only_include();
     cae_single_part();
     all_keywords();
