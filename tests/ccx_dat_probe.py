@@ -19,8 +19,8 @@ CSV for a set of several nodes), and writes  t,ux,uy,uz  (SI units as the deck's
 
 --summary prints the peak |component| and its time, and the main frequency of the
 component after time T (default 0): from the largest peak of the Fourier transform of
-the mean-free signal (refined by a parabola through the three bins around it, and by a
-zero-padded transform), and from the mean spacing of its zero crossings (of the
+the mean-free signal (Hann window, zero-padded transform, refined by a parabola through
+the three bins around it), and from the mean spacing of its zero crossings (of the
 mean-free signal). Plain Python (no numpy: the project's installer does not bring it).
 """
 import argparse
@@ -79,12 +79,14 @@ def history(blocks):
 
 
 def dft_peak(t, x):
-    """Main frequency of x(t) (uniform steps): largest |X(f)|, f > 0, on a 4x zero-padded
-    grid, refined by a parabola through the log magnitudes of the three points around it."""
+    """Main frequency of x(t) (uniform steps): largest |X(f)|, f > 0, of the Hann-windowed
+    signal on a 4x zero-padded grid, refined by a parabola through the log magnitudes of
+    the three points around it."""
     n = len(x)
     if n < 8:
         return float("nan")
     dt = (t[-1] - t[0]) / (n - 1)
+    x = [x[i] * (0.5 - 0.5 * math.cos(2 * math.pi * i / (n - 1))) for i in range(n)]
     pad = 4 * n
     best_k, mags = 0, []
     for k in range(pad // 2):
