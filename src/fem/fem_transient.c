@@ -541,21 +541,8 @@ static int couple_step(run *r, double t_next, double *amp, fh_error *err)
             }
         }
     }
-    if (r->nm) {
-        /* The trial velocity is the one the Newmark relations give for u* (the state with
-         * every coupling force at zero):
-         *   a* = a0 (u* - u_n) - a0 dt v_n - (1/(2 beta) - 1) a_n,
-         *   v* = v_n + dt ((1 - gamma) a_n + gamma a*),
-         * with beta = 1/(a0 dt^2) and gamma = a1/(a0 dt). */
-        double a0 = fem_newmark_da_du(r->nm), a1 = fem_newmark_dv_du(r->nm), dt = r->o.dt;
-        double beta = 1.0 / (a0 * dt * dt), gamma = a1 / (a0 * dt);
-        for (int i = 0; i < n; i++) {
-            int q = r->couple_eq[i];
-            double un = fem_newmark_u(r->nm)[q], vn = fem_newmark_v(r->nm)[q], an = fem_newmark_a(r->nm)[q];
-            double as = a0 * (fem_newmark_trial(r->nm)[q] - un) - a0 * dt * vn - (1.0 / (2.0 * beta) - 1.0) * an;
-            vt[i] = vn + dt * ((1 - gamma) * an + gamma * as);
-        }
-    }
+    if (r->nm)
+        for (int i = 0; i < n; i++) vt[i] = fem_newmark_trial_v(r->nm, r->couple_eq[i]);
     int rc = cu->solve(cu->ctx, t_next, ut, vt, Gu, Gv, F, err);
     if (rc) return rc;
     for (int i = 0; i < n; i++) {
@@ -725,7 +712,7 @@ static int integrate(run *r, fh_error *err)
     if (r->mdyn) {
         modal_amps(r, 0, s_amp);
         prescribed_at(r, 0, incremental);
-        int rc = fem_modal_dyn_init(r->mdyn, 0, s_amp, r->np ? r->up : NULL, r->np && exact ? r->vp : NULL,
+        int rc = fem_modal_dyn_init(r->mdyn, 0, s_amp, NULL, r->np ? r->up : NULL, r->np && exact ? r->vp : NULL,
                                     r->np && exact ? r->ap : NULL, err);
         if (rc) { free(s_amp); free(camp); return rc; }
     }
