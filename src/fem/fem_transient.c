@@ -881,7 +881,7 @@ int fem_transient_run(const fem_model *m, int step, const fem_transient_opts *o,
     r.o = *o;
     if (!(r.o.dt > 0)) r.o.dt = r.st->dt;
     if (!(r.o.t_end > 0)) r.o.t_end = r.st->t_end;
-    if (!r.o.has_alpha) r.o.hht_alpha = r.st->has_alpha ? r.st->hht_alpha : 0;
+    if (!r.o.has_alpha) r.o.hht_alpha = r.st->type == FEM_STEP_DYNAMIC ? r.st->hht_alpha : 0;
     r.res = calloc(1, sizeof *r.res);
     if (!r.res) return oom(err);
     r.res->method = r.o.method;
@@ -945,7 +945,8 @@ int fem_transient_opts_for_step(const fem_model *m, int step, fem_transient_opts
     o->dt = st->dt;
     o->t_end = st->t_end;
     o->has_alpha = 1;
-    o->hht_alpha = st->has_alpha ? st->hht_alpha : 0;
+    /* *DYNAMIC's ALPHA defaults to -0.05 in Abaqus and CalculiX; the reader stores it */
+    o->hht_alpha = st->type == FEM_STEP_DYNAMIC ? st->hht_alpha : 0;
     o->snapshot_peak = 0;
     if (st->type == FEM_STEP_MODAL_DYNAMIC) {
         o->method = FEM_TR_MODAL;

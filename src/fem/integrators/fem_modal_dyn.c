@@ -45,6 +45,7 @@ struct fem_modal_dyn {
     /* Correction columns: loads, then shapes, then (corr) the np inertia shapes. */
     int ncol;
     double *x, *xv, *xa, *x1, *xv1, *xa1;
+    double *xm;                       /* the amplitudes one step earlier (backward differences) */
     /* Outputs. */
     int nout;
     int *oeq;
@@ -305,7 +306,7 @@ void fem_modal_dyn_free(fem_modal_dyn *d)
 {
     if (!d) return;
     shape_set_free(&d->load); shape_set_free(&d->shape);
-    double *f[] = { d->k, d->c, d->keff, d->ex, d->PI, d->PA, d->PV, d->S, d->Rp, d->x, d->xv, d->xa, d->x1,
+    double *f[] = { d->k, d->c, d->keff, d->ex, d->PI, d->PA, d->PV, d->S, d->Rp, d->x, d->xm, d->xv, d->xa, d->x1,
                     d->xv1, d->xa1, d->phio, d->Ro, d->So, d->ru, d->rv, d->q, d->v, d->a, d->qt, d->vt, d->at,
                     d->gA, d->gI, d->gA1, d->gI1, d->dq, d->dv, d->da, d->up, d->vp, d->ap, d->up1, d->vp1,
                     d->ap1, d->work, d->Kb, d->Mb };
@@ -389,12 +390,12 @@ static int freeze(fem_modal_dyn *d, fh_error *err)
     int nm = d->nm, ns = d->shape.n, nout = d->nout;
     d->ncol = d->load.n + ns + (d->corr ? d->np : 0);
     size_t nc = (size_t)d->ncol;
-    d->x = zalloc(nc); d->xv = zalloc(nc); d->xa = zalloc(nc);
+    d->x = zalloc(nc); d->xm = zalloc(nc); d->xv = zalloc(nc); d->xa = zalloc(nc);
     d->x1 = zalloc(nc); d->xv1 = zalloc(nc); d->xa1 = zalloc(nc);
     d->dq = zalloc((size_t)nm * ns); d->dv = zalloc((size_t)nm * ns); d->da = zalloc((size_t)nm * ns);
     d->phio = zalloc((size_t)nout * nm); d->Ro = zalloc((size_t)nout * nc); d->So = zalloc((size_t)nout * d->np);
     d->ru = zalloc((size_t)ns * nout); d->rv = zalloc((size_t)ns * nout);
-    if (!d->x || !d->xv || !d->xa || !d->x1 || !d->xv1 || !d->xa1 || !d->dq || !d->dv || !d->da || !d->phio ||
+    if (!d->x || !d->xm || !d->xv || !d->xa || !d->x1 || !d->xv1 || !d->xa1 || !d->dq || !d->dv || !d->da || !d->phio ||
         !d->Ro || !d->So || !d->ru || !d->rv)
         return fh_fail(err, FH_EXIT_FAILED, "modal dynamics: out of memory");
     for (int k = 0; k < ns; k++)
@@ -417,7 +418,7 @@ static int freeze(fem_modal_dyn *d, fh_error *err)
             double R = d->corr ? d->Ro[(size_t)i * nc + d->load.n + k] : 0;
             d->ru[(size_t)k * nout + i] = dot(nm, d->phio + (size_t)i * nm, d->dq + (size_t)k * nm) + R;
             d->rv[(size_t)k * nout + i] = dot(nm, d->phio + (size_t)i * nm, d->dv + (size_t)k * nm) +
-                                          R * (d->exact ? 1 / d->h : d->a1);
+                                          R * (d->exact ? 1 / d->h : 1.5 / d->h);
         }
     }
     d->frozen = 1;
@@ -447,15 +448,19 @@ static void modal_load(const fem_modal_dyn *d, const double *s, const double *F,
     }
 }
 
-/* Rates of a correction amplitude going from x0 (rates v0, a0) to x1 over the step:
- * the Newmark relations (the limit of the direct scheme for a mode far stiffer than 1/dt)
- * or, for the exact scheme, the slope of the piecewise-linear amplitude. */
-static void amp_rates(const fem_modal_dyn *d, double x0, double v0, double a0, double x1, double *v1, double *a1)
+/* Rates of a correction amplitude at t_{n+1} from its samples x_{n-1}, x_n, x_{n+1}: the
+ * backward differences v = (3 x1 - 4 x0 + xm)/(2h) and a = (x1 - 2 x0 + xm)/h^2 (before the
+ * first step xm = x0: the amplitude was held). Not the Newmark relations: applied to an
+ * amplitude with a kink (a rope that takes the load, a tabular amplitude) they leave an
+ * undamped alternating acceleration r_k (-1)^n under average acceleration, which is the
+ * truncated stiff modes' ringing, not the structure's motion; the second difference puts
+ * the kink's impulse into the one step where it happens. For the exact scheme, the slope
+ * of the piecewise-linear amplitude. */
+static void amp_rates(const fem_modal_dyn *d, double xm, double x0, double x1, double *v1, double *a1)
 {
-    double D = x1 - x0;
-    if (d->exact) { *v1 = D / d->h; *a1 = 0; return; }
-    *a1 = d->a0 * D - d->a2 * v0 - d->a3 * a0;
-    *v1 = d->a1 * D + d->a4 * v0 + d->a5 * a0;
+    if (d->exact) { *v1 = (x1 - x0) / d->h; *a1 = 0; return; }
+    *v1 = (3 * x1 - 4 * x0 + xm) / (2 * d->h);
+    *a1 = (x1 - 2 * x0 + xm) / (d->h * d->h);
 }
 
 static void newmark_rates(const fem_modal_dyn *d, double x0, double v0, double a0, double x1, double *v1, double *a1)
@@ -478,6 +483,7 @@ int fem_modal_dyn_init(fem_modal_dyn *d, double t0, const double *s0, const doub
         else if (c < nl + ns) d->x[c] = amp0 ? amp0[c - nl] : 0;
         else d->x[c] = -(d->ap[c - nl - ns] + d->ralpha * d->vp[c - nl - ns]);
         d->xv[c] = d->xa[c] = 0;
+        d->xm[c] = d->x[c];
     }
     modal_load(d, s0, amp0, d->up, d->vp, d->ap, d->gA, d->gI);
     for (int j = 0; j < nm; j++) {
@@ -535,7 +541,7 @@ int fem_modal_dyn_predict(fem_modal_dyn *d, const double *s_next, const double *
     for (int c = 0; c < d->ncol; c++) {
         if (c < nl + ns) {
             d->x1[c] = c < nl && s_next ? s_next[c] : 0;
-            amp_rates(d, d->x[c], d->xv[c], d->xa[c], d->x1[c], &d->xv1[c], &d->xa1[c]);
+            amp_rates(d, d->xm[c], d->x[c], d->x1[c], &d->xv1[c], &d->xa1[c]);
         } else {
             /* The inertia shapes' amplitude is already an acceleration: its rates would be
              * the third and fourth derivatives of u_p, and the Newmark relations applied
@@ -565,12 +571,12 @@ int fem_modal_dyn_commit(fem_modal_dyn *d, const double *amp, fh_error *err)
         }
         int c = nl + k;
         d->x1[c] = F;
-        amp_rates(d, d->x[c], d->xv[c], d->xa[c], F, &d->xv1[c], &d->xa1[c]);
+        amp_rates(d, d->xm[c], d->x[c], F, &d->xv1[c], &d->xa1[c]);
     }
     size_t bm = (size_t)nm * sizeof(double), bc = (size_t)d->ncol * sizeof(double), bp = (size_t)d->np * sizeof(double);
     memcpy(d->q, d->qt, bm); memcpy(d->v, d->vt, bm); memcpy(d->a, d->at, bm);
     memcpy(d->gA, d->gA1, bm); memcpy(d->gI, d->gI1, bm);
-    if (bc) { memcpy(d->x, d->x1, bc); memcpy(d->xv, d->xv1, bc); memcpy(d->xa, d->xa1, bc); }
+    if (bc) { memcpy(d->xm, d->x, bc); memcpy(d->x, d->x1, bc); memcpy(d->xv, d->xv1, bc); memcpy(d->xa, d->xa1, bc); }
     if (bp) { memcpy(d->up, d->up1, bp); memcpy(d->vp, d->vp1, bp); memcpy(d->ap, d->ap1, bp); }
     d->t += d->h;
     d->predicted = 0;
