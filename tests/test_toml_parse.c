@@ -1,6 +1,7 @@
 /* The TOML reader: every value type with its line:column, and every kind of malformed
  * input rejected with the place named. The expected values are written in the TOML text
- * itself (the TOML spec is the oracle). Also the case layer's override API. */
+ * itself (the TOML spec is the oracle: TOML 1.0 for integers with a base prefix and for
+ * which tables may be defined where). Also the case layer's override API. */
 #include "case/case.h"
 #include "case/toml.h"
 #include "testlib.h"
@@ -34,7 +35,7 @@ static void test_good(void)
     fh_error err = { 0, "" };
     int rc = toml_parse_string("good.toml", good, &d, &err);
     test_check(rc == 0, "toml_parses_valid_document", "%s", err.msg);
-    if (rc) return;
+    if (rc) { for (int k = 0; k < 12; k++) test_check(0, "toml_good_not_parsed", "%s", ""); return; }
     const toml_value *r = d->root, *h = toml_get(r, "hoist"), *v;
     v = toml_get(r, "title");
     test_check(v && v->type == TOML_STRING && !strcmp(v->s, "basic \"quoted\" \xc3\xa9"), "toml_basic_string_escapes", "%s", v ? v->s : "");
@@ -68,6 +69,55 @@ static void test_good(void)
     toml_free(d);
 }
 
+/* TOML 1.0 documents the reader must accept: prefixed integers with separators, headers
+ * under tables that dotted keys defined, super-tables defined after their sub-tables,
+ * dotted keys into tables a header only implied. */
+static const char *good2 =
+    "hex = 0xdead_beef\n"
+    "hexup = 0xDEAD_BEEF\n"
+    "oct = 0o7_7\n"
+    "bin = 0b1_0\n"
+    "zeros = 0x00ff\n"
+    "fruit.apple.color = \"red\"\n"
+    "[fruit.apple.texture]\n"
+    "smooth = true\n"
+    "[x.y.z]\n"
+    "[x]\n"
+    "y.w = 1\n"
+    "[\"q r\"]\n"
+    "m1 = 5000 # kg\n";
+
+static void test_good2(void)
+{
+    toml_doc *d;
+    fh_error err = { 0, "" };
+    int rc = toml_parse_string("good2.toml", good2, &d, &err);
+    test_check(rc == 0, "toml_parses_toml10_tables_and_prefixed_integers", "%s", err.msg);
+    if (rc) { for (int k = 0; k < 7; k++) test_check(0, "toml_good2_not_parsed", "%s", ""); return; }
+    const toml_value *r = d->root, *v;
+    v = toml_get(r, "hex");
+    test_check(v && v->type == TOML_INT && v->i == 0xdeadbeefLL && toml_get(r, "hexup")->i == 0xdeadbeefLL,
+               "toml_hex_with_underscores", "%lld", v ? v->i : -1);
+    test_check(toml_get(r, "oct")->i == 63 && toml_get(r, "bin")->i == 2 && toml_get(r, "zeros")->i == 255,
+               "toml_octal_binary_leading_zeros_after_prefix", "%lld %lld %lld", toml_get(r, "oct")->i,
+               toml_get(r, "bin")->i, toml_get(r, "zeros")->i);
+    const toml_value *apple = toml_get(toml_get(r, "fruit"), "apple");
+    v = toml_get(toml_get(apple, "texture"), "smooth");
+    test_check(v && v->type == TOML_BOOL && toml_get(apple, "color"), "toml_header_under_dotted_table", "%s", "");
+    v = toml_get(toml_get(toml_get(r, "x"), "y"), "w");
+    test_check(v && v->i == 1 && toml_get(toml_get(toml_get(r, "x"), "y"), "z"), "toml_dotted_key_into_implied_table", "%s", "");
+    char name[128];
+    v = toml_get(toml_get(r, "q r"), "m1");
+    test_check(v && !strcmp(toml_full_name(v, name, sizeof name), "\"q r\".m1"), "toml_full_name_quotes_parts", "%s", name);
+    /* byte spans: what an editor would replace */
+    test_check(v && v->end - v->start == 4 && !strncmp(good2 + v->start, "5000", 4), "toml_value_span", "%zu..%zu",
+               v ? v->start : 0, v ? v->end : 0);
+    const toml_value *t = toml_get(r, "q r");
+    test_check(t->defined == TOML_BY_HEADER && t->end - t->start == 7 && !strncmp(good2 + t->start, "[\"q r\"]", 7),
+               "toml_header_span", "%zu..%zu", t->start, t->end);
+    toml_free(d);
+}
+
 /* Each bad text must fail with exit code 2 and name the line:column given. */
 static void bad(const char *name, const char *text, const char *where, const char *words)
 {
@@ -82,7 +132,7 @@ static void bad(const char *name, const char *text, const char *where, const cha
 static void test_bad(void)
 {
     bad("toml_error_unterminated_string", "a = \"abc\n", "bad.toml:1:5:", "unterminated string");
-    bad("toml_error_missing_value", "[x]\n\nkey =   \n", "bad.toml:3:9:", "missing value for the key 'key'");
+    bad("toml_error_missing_value", "[x]\n\nkey =   \n", "bad.toml:3:9:", "missing value for the key 'x.key'");
     bad("toml_error_missing_equals", "key 5\n", "bad.toml:1:5:", "expected '='");
     bad("toml_error_duplicate_key", "a = 1\nb = 2\na = 3\n", "bad.toml:3:1:", "duplicate key 'a'");
     bad("toml_error_table_twice", "[t]\na = 1\n[t]\n", "bad.toml:3:1:", "defined twice");
@@ -100,6 +150,35 @@ static void test_bad(void)
     bad("toml_error_bad_word", "a = yes\n", "bad.toml:1:5:", "expected a value");
     bad("toml_error_value_then_table", "a = 1\n[a]\n", "bad.toml:2:2:", "already a value");
     bad("toml_error_huge_integer", "a = 99999999999999999999\n", "bad.toml:1:5:", "64-bit");
+    /* prefixed integers: no sign after the prefix, no second prefix, digits of the base */
+    bad("toml_error_hex_minus_after_prefix", "a = 0x-5\n", "bad.toml:1:5:", "not a valid hexadecimal integer");
+    bad("toml_error_hex_plus_after_prefix", "a = 0x+5\n", "bad.toml:1:5:", "not a valid hexadecimal integer");
+    bad("toml_error_hex_twice_prefixed", "a = 0x0x5\n", "bad.toml:1:5:", "not a valid hexadecimal integer");
+    bad("toml_error_hex_no_digits", "a = 0x\n", "bad.toml:1:5:", "no digits");
+    bad("toml_error_hex_leading_underscore", "a = 0x_5\n", "bad.toml:1:7:", "misplaced '_'");
+    bad("toml_error_hex_double_underscore", "a = 0xde__ad\n", "bad.toml:1:9:", "misplaced '_'");
+    bad("toml_error_octal_digit", "a = 0o78\n", "bad.toml:1:5:", "not a valid octal integer");
+    bad("toml_error_binary_digit", "a = 0b12\n", "bad.toml:1:5:", "not a valid binary integer");
+    bad("toml_error_signed_hex", "a = -0x5\n", "bad.toml:1:5:", "sign is not allowed");
+    bad("toml_error_hex_too_big", "a = 0x8000_0000_0000_0000\n", "bad.toml:1:5:", "64-bit");
+    bad("toml_error_underscore_before_exponent", "a = 1_e5\n", "bad.toml:1:6:", "misplaced '_'");
+    /* a table that dotted keys defined cannot be reopened by a header, and back */
+    bad("toml_error_header_reopens_dotted_table", "a.b = 1\n[a]\n", "bad.toml:2:1:", "table [a] is already defined by dotted keys");
+    bad("toml_error_header_reopens_nested_dotted", "[fruit]\napple.color = 1\n[fruit.apple]\n", "bad.toml:3:1:",
+        "table [fruit.apple] is already defined by dotted keys (line 2)");
+    bad("toml_error_dotted_key_into_header_table", "[a.b]\nx = 1\n[a]\nb.y = 2\n", "bad.toml:4:1:",
+        "table [a.b] is defined by its header (line 1); a dotted key cannot add to it");
+    /* dates and times: not in the case-file subset, and the message says so */
+    bad("toml_error_date", "d = 1979-05-27\n", "bad.toml:1:5:", "d = 1979-05-27: dates and times are not supported");
+    bad("toml_error_time", "[t]\nd = 07:32:00\n", "bad.toml:2:5:", "t.d = 07:32:00: dates and times are not supported");
+    bad("toml_error_datetime", "d = 1979-05-27T07:32:00Z\n", "bad.toml:1:5:", "1979-05-27T07:32:00Z: dates and times");
+    bad("toml_error_datetime_offset_in_array", "[t]\nd = [1, 1979-05-27T00:32:00.999-07:00]\n", "bad.toml:2:9:",
+        "t.d = 1979-05-27T00:32:00.999-07:00: dates and times");
+    /* a name defined twice is named in full */
+    bad("toml_error_table_twice_full_name", "[a.b]\n[a.b]\n", "bad.toml:2:1:", "table [a.b] is defined twice (first at line 1)");
+    bad("toml_error_key_twice_full_name", "[hoist]\nm1 = 1\nm1 = 2\n", "bad.toml:3:1:", "duplicate key 'hoist.m1' (first at line 2)");
+    bad("toml_error_dotted_key_twice_full_name", "hoist.m1 = 1\nhoist . m1 = 2\n", "bad.toml:2:9:", "duplicate key 'hoist.m1'");
+    bad("toml_error_quoted_key_twice_full_name", "[a]\n\"b c\" = 1\n'b c' = 2\n", "bad.toml:3:1:", "duplicate key 'a.\"b c\"'");
 }
 
 static void test_override(void)
@@ -160,7 +239,9 @@ static void test_robust(void)
 
 int main(void)
 {
+    test_plan(72);
     test_good();
+    test_good2();
     test_bad();
     test_robust();
     test_override();

@@ -1,5 +1,6 @@
 /* The strict TOML reader (see toml.h): a hand-written recursive-descent parser over the
- * whole text in memory, tracking line and column, building a tree of toml_value. */
+ * whole text in memory, tracking line, column and byte offset, building a tree of
+ * toml_value. */
 #include "case/toml.h"
 #include <ctype.h>
 #include <errno.h>
@@ -16,6 +17,7 @@ typedef struct parser {
     int line, col;
     fh_error *err;
     int failed;
+    const char *key;    /* full name of the key whose value is being read, for messages */
 } parser;
 
 static int perr(parser *p, int line, int col, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
@@ -127,6 +129,47 @@ const char *toml_type_name(toml_type t)
     case TOML_BOOL: return "a boolean";
     }
     return "?";
+}
+
+int toml_key_is_bare(const char *key)
+{
+    if (!key[0]) return 0;
+    for (const char *c = key; *c; c++)
+        if (!isalnum((unsigned char)*c) && *c != '_' && *c != '-') return 0;
+    return 1;
+}
+
+/* Appends one key part to buf (quoted when it is not bare). */
+static void append_part(char *buf, size_t n, const char *key)
+{
+    size_t l = strlen(buf);
+    if (l && l + 1 < n) { buf[l++] = '.'; buf[l] = '\0'; }
+    if (toml_key_is_bare(key)) { snprintf(buf + l, n - l, "%s", key); return; }
+    if (l + 1 < n) buf[l++] = '"';
+    for (const char *c = key; *c && l + 2 < n; c++) {
+        if (*c == '"' || *c == '\\') buf[l++] = '\\';
+        buf[l++] = *c;
+    }
+    if (l + 1 < n) buf[l++] = '"';
+    buf[l < n ? l : n - 1] = '\0';
+}
+
+const char *toml_full_name(const toml_value *v, char *buf, size_t n)
+{
+    const toml_value *chain[64];
+    int depth = 0;
+    for (const toml_value *x = v; x && x->key && depth < 64; x = x->parent) chain[depth++] = x;
+    buf[0] = '\0';
+    while (depth > 0) append_part(buf, n, chain[--depth]->key);
+    return buf;
+}
+
+/* The full name key would have in table t. */
+static const char *name_in(const toml_value *t, const char *key, char *buf, size_t n)
+{
+    toml_full_name(t, buf, n);
+    append_part(buf, n, key);
+    return buf;
 }
 
 int toml_is_number(const toml_value *v) { return v && (v->type == TOML_INT || v->type == TOML_FLOAT); }
@@ -245,76 +288,139 @@ static int parse_string_body(parser *p, char **out)
     return 0;
 }
 
-/* Copies the number's text without '_' (each '_' must sit between two digits). */
+/* Copies the number's text as written: signs, letters, digits, '.', '_'. */
 static int number_text(parser *p, char *buf, size_t cap, int line, int col)
 {
     size_t n = 0;
-    int prev = 0;
     while (peek(p) != -1 && (isalnum(peek(p)) || strchr("+-._", peek(p)))) {
-        int c = peek(p);
-        if (c == '_') {
-            if (!isdigit(prev) || !isdigit(peek2(p))) return perr(p, p->line, p->col, "misplaced '_' in a number");
-        } else {
-            if (n + 1 >= cap) return perr(p, line, col, "number too long");
-            buf[n++] = (char)c;
-        }
-        prev = c;
+        if (n + 1 >= cap) return perr(p, line, col, "number too long");
+        buf[n++] = (char)peek(p);
         advance(p);
     }
     buf[n] = '\0';
     return 0;
 }
 
-/* Integers: [+-]digits, no leading zeros (0x/0o/0b too). Floats: need digits both sides
- * of '.', an optional exponent; inf and nan. */
+static int is_digit_of(int c, int base)
+{
+    if (base == 16) return isxdigit(c);
+    return c >= '0' && c < '0' + (base < 10 ? base : 10);
+}
+
+/* Copies digits (of base) from text into out without the '_' separators, each of
+ * which must sit between two digits. Returns the offset of the first fault (a
+ * misplaced '_' or a character that is no digit of base), or -1 when all is well. */
+static long strip_separators(const char *text, int base, char *out, size_t cap, int stop_at_other)
+{
+    size_t n = 0;
+    for (size_t k = 0; text[k]; k++) {
+        int c = (unsigned char)text[k];
+        if (c == '_') {
+            if (k == 0 || !is_digit_of((unsigned char)text[k - 1], base) || !is_digit_of((unsigned char)text[k + 1], base))
+                return (long)k;
+            continue;
+        }
+        if (!is_digit_of(c, base) && !stop_at_other) return (long)k;
+        if (n + 1 < cap) out[n++] = (char)c;
+    }
+    out[n] = '\0';
+    return -1;
+}
+
+/* 0x, 0o, 0b integers (TOML 1.0): no sign, at least one digit of the base after the
+ * prefix, '_' only between two digits; they must fit a signed 64-bit integer. */
+static int parse_based(parser *p, toml_value *v, const char *buf, int line, int col)
+{
+    int base = buf[1] == 'x' ? 16 : buf[1] == 'o' ? 8 : 2;
+    const char *what = base == 16 ? "hexadecimal" : base == 8 ? "octal" : "binary";
+    char clean[128];
+    if (!buf[2]) return perr(p, line, col, "'%s': no digits after the prefix", buf);
+    long bad = strip_separators(buf + 2, base, clean, sizeof clean, 0);
+    if (bad >= 0 && buf[2 + bad] == '_') return perr(p, line, col + 2 + (int)bad, "misplaced '_' in a number");
+    if (bad >= 0) return perr(p, line, col, "'%s' is not a valid %s integer ('%c' is not one of its digits)", buf, what, buf[2 + bad]);
+    errno = 0;
+    long long x = strtoll(clean, NULL, base);
+    if (errno == ERANGE) return perr(p, line, col, "'%s' does not fit a 64-bit integer", buf);
+    v->type = TOML_INT; v->i = x;
+    return 0;
+}
+
+/* Integers: [+-]digits, no leading zeros; 0x/0o/0b (parse_based). Floats: need digits
+ * both sides of '.', an optional exponent; inf and nan. '_' only between two digits. */
 static int parse_number(parser *p, toml_value *v)
 {
-    char buf[128];
+    char raw[128], buf[128];
     int line = p->line, col = p->col;
-    if (number_text(p, buf, sizeof buf, line, col)) return -1;
-    const char *b = buf + (buf[0] == '+' || buf[0] == '-');
+    if (number_text(p, raw, sizeof raw, line, col)) return -1;
+    const char *b = raw + (raw[0] == '+' || raw[0] == '-');
     if (!strcmp(b, "inf") || !strcmp(b, "nan")) {
         v->type = TOML_FLOAT;
-        v->f = b[0] == 'i' ? (buf[0] == '-' ? -INFINITY : INFINITY) : NAN;
+        v->f = b[0] == 'i' ? (raw[0] == '-' ? -INFINITY : INFINITY) : NAN;
         return 0;
     }
     if (b[0] == '0' && (b[1] == 'x' || b[1] == 'o' || b[1] == 'b')) {
-        if (b != buf) return perr(p, line, col, "a sign is not allowed on '%s'", buf);
-        char *end;
-        errno = 0;
-        long long x = strtoll(b + 2, &end, b[1] == 'x' ? 16 : b[1] == 'o' ? 8 : 2);
-        if (end == b + 2 || *end || errno) return perr(p, line, col, "'%s' is not a valid number", buf);
-        v->type = TOML_INT; v->i = x;
-        return 0;
+        if (b != raw) return perr(p, line, col, "a sign is not allowed on '%s'", raw);
+        return parse_based(p, v, raw, line, col);
     }
+    long bad = strip_separators(raw, 10, buf, sizeof buf, 1);
+    if (bad >= 0) return perr(p, line, col + (int)bad, "misplaced '_' in a number");
+    b = buf + (buf[0] == '+' || buf[0] == '-');
     int is_float = strpbrk(b, ".eE") != NULL;
     const char *q = b;
-    if (!isdigit((unsigned char)*q)) return perr(p, line, col, "'%s' is not a valid number", buf);
-    if (q[0] == '0' && isdigit((unsigned char)q[1])) return perr(p, line, col, "leading zeros are not allowed in '%s'", buf);
+    if (!isdigit((unsigned char)*q)) return perr(p, line, col, "'%s' is not a valid number", raw);
+    if (q[0] == '0' && isdigit((unsigned char)q[1])) return perr(p, line, col, "leading zeros are not allowed in '%s'", raw);
     while (isdigit((unsigned char)*q)) q++;
     if (*q == '.') {
         q++;
-        if (!isdigit((unsigned char)*q)) return perr(p, line, col, "'%s': a '.' needs digits on both sides", buf);
+        if (!isdigit((unsigned char)*q)) return perr(p, line, col, "'%s': a '.' needs digits on both sides", raw);
         while (isdigit((unsigned char)*q)) q++;
     }
     if (*q == 'e' || *q == 'E') {
         q++;
         if (*q == '+' || *q == '-') q++;
-        if (!isdigit((unsigned char)*q)) return perr(p, line, col, "'%s': the exponent has no digits", buf);
+        if (!isdigit((unsigned char)*q)) return perr(p, line, col, "'%s': the exponent has no digits", raw);
         while (isdigit((unsigned char)*q)) q++;
     }
-    if (*q) return perr(p, line, col, "'%s' is not a valid number", buf);
+    if (*q) return perr(p, line, col, "'%s' is not a valid number", raw);
     errno = 0;
     if (is_float) {
         v->type = TOML_FLOAT;
         v->f = strtod(buf, NULL);
-        if (errno == ERANGE && isinf(v->f)) return perr(p, line, col, "'%s' is out of range", buf);
+        if (errno == ERANGE && isinf(v->f)) return perr(p, line, col, "'%s' is out of range", raw);
     } else {
         v->type = TOML_INT;
         v->i = strtoll(buf, NULL, 10);
-        if (errno == ERANGE) return perr(p, line, col, "'%s' does not fit a 64-bit integer", buf);
+        if (errno == ERANGE) return perr(p, line, col, "'%s' does not fit a 64-bit integer", raw);
     }
     return 0;
+}
+
+/* Offset of the first byte after n digits at pos, or 0 if they are not all digits. */
+static size_t digits_at(const parser *p, size_t pos, int n)
+{
+    for (int k = 0; k < n; k++, pos++)
+        if (pos >= p->len || !isdigit((unsigned char)p->s[pos])) return 0;
+    return pos;
+}
+
+/* A date (1979-05-27, also with a time) or a time of day (07:32:00) starts here. */
+static int date_ahead(const parser *p)
+{
+    size_t q = digits_at(p, p->pos, 4);
+    if (q && q < p->len && p->s[q] == '-' && (q = digits_at(p, q + 1, 2)) && q < p->len && p->s[q] == '-'
+        && digits_at(p, q + 1, 2))
+        return 1;
+    q = digits_at(p, p->pos, 2);
+    return q && q < p->len && p->s[q] == ':' && digits_at(p, q + 1, 2);
+}
+
+/* TOML dates and times are not part of the case-file subset: say so, naming the key. */
+static int reject_date(parser *p, int line, int col)
+{
+    size_t q = p->pos;
+    while (q < p->len && q - p->pos < 40 && (isalnum((unsigned char)p->s[q]) || strchr(":.+-", p->s[q]))) q++;
+    return perr(p, line, col, "%s%s%.*s: dates and times are not supported in case files (write a number or a string)",
+                p->key ? p->key : "", p->key ? " = " : "", (int)(q - p->pos), p->s + p->pos);
 }
 
 static int parse_value(parser *p, toml_value **out, int depth);
@@ -329,6 +435,7 @@ static int parse_array(parser *p, toml_value *v, int depth)
         toml_value *item;
         if (parse_value(p, &item, depth + 1)) return -1;
         if (add_item(v, item)) { free_value(item); return perr(p, p->line, p->col, "out of memory"); }
+        item->parent = v;
         skip_ws_nl(p);
         if (peek(p) == ',') { advance(p); continue; }
         if (peek(p) == ']') { advance(p); return 0; }
@@ -344,6 +451,7 @@ static int parse_value(parser *p, toml_value **out, int depth)
     if (depth > 32) return perr(p, line, col, "arrays nested too deeply");
     toml_value *v = new_value(TOML_STRING, line, col);
     if (!v) return perr(p, line, col, "out of memory");
+    v->start = p->pos;
     int rc = 0;
     if (c == -1 || c == '\n' || c == '\r' || c == '#') {
         rc = perr(p, line, col, "missing value");
@@ -360,25 +468,30 @@ static int parse_value(parser *p, toml_value **out, int depth)
     } else if (!strncmp(p->s + p->pos, "false", 5) && !is_bare(p->pos + 5 < p->len ? (unsigned char)p->s[p->pos + 5] : -1)) {
         v->type = TOML_BOOL; v->i = 0;
         for (int k = 0; k < 5; k++) advance(p);
+    } else if (isdigit(c) && date_ahead(p)) {
+        rc = reject_date(p, line, col);
     } else if (isdigit(c) || c == '+' || c == '-' || c == 'i' || c == 'n') {
         rc = parse_number(p, v);
     } else {
         rc = perr(p, line, col, "expected a value (string, number, boolean or array), found '%c'", c);
     }
     if (rc) { free_value(v); return -1; }
+    v->end = p->pos;
     *out = v;
     return 0;
 }
 
 /* ---- tables and key/value lines ---- */
 
-/* Finds or creates the sub-table name in t. */
+/* Finds or creates the sub-table name in t (a new one is TOML_IMPLICIT). */
 static toml_value *subtable(parser *p, toml_value *t, const char *name, int line, int col)
 {
     const toml_value *found = toml_get(t, name);
     if (found) {
         if (found->type != TOML_TABLE) {
-            perr(p, line, col, "'%s' is already a value (line %d), not a table", name, found->key_line);
+            char full[512];
+            perr(p, line, col, "'%s' is already a value (line %d), not a table", name_in(t, name, full, sizeof full),
+                 found->key_line);
             return NULL;
         }
         return (toml_value *)found;
@@ -390,12 +503,14 @@ static toml_value *subtable(parser *p, toml_value *t, const char *name, int line
         return NULL;
     }
     n->key_line = line; n->key_col = col;
+    n->parent = t;
     return n;
 }
 
 static int parse_header(parser *p, toml_value *root, toml_value **cur)
 {
     int line = p->line, col = p->col;
+    size_t start = p->pos;
     advance(p);   /* [ */
     if (peek(p) == '[') return perr(p, line, col, "arrays of tables ([[...]]) are not supported in case files");
     toml_value *t = root;
@@ -412,59 +527,86 @@ static int parse_header(parser *p, toml_value *root, toml_value **cur)
         if (peek(p) == ']') { advance(p); break; }
         return perr(p, p->line, p->col, "expected ']' to close the table header");
     }
-    if (t->defined) return perr(p, line, col, "table [%s] is defined twice (first at line %d)", t->key, t->line);
-    t->defined = 1;
+    char full[512];
+    if (t->defined == TOML_BY_HEADER)
+        return perr(p, line, col, "table [%s] is defined twice (first at line %d)", toml_full_name(t, full, sizeof full), t->line);
+    if (t->defined == TOML_BY_DOTTED)
+        return perr(p, line, col, "table [%s] is already defined by dotted keys (line %d); a [header] cannot reopen it",
+                    toml_full_name(t, full, sizeof full), t->key_line);
+    t->defined = TOML_BY_HEADER;
     t->line = line; t->col = col;
+    t->start = start; t->end = p->pos;
     *cur = t;
     return end_of_line(p);
+}
+
+/* One part of a dotted key a.b.c = 1 before the last: the table it names defined by
+ * dotted keys (TOML 1.0: never one that a [header] defined). */
+static toml_value *dotted_table(parser *p, toml_value *t, const char *name, int line, int col)
+{
+    toml_value *d = subtable(p, t, name, line, col);
+    if (!d) return NULL;
+    if (d->defined == TOML_BY_HEADER) {
+        char full[512];
+        perr(p, line, col, "table [%s] is defined by its header (line %d); a dotted key cannot add to it",
+             toml_full_name(d, full, sizeof full), d->line);
+        return NULL;
+    }
+    d->defined = TOML_BY_DOTTED;
+    return d;
 }
 
 static int parse_keyval(parser *p, toml_value *cur)
 {
     int kl = p->line, kc = p->col;
-    char *key;
+    char *key, full[512];
     if (parse_key_part(p, &key)) return -1;
     skip_ws(p);
     toml_value *t = cur;
     while (peek(p) == '.') {          /* dotted key: a.b = 1 */
         advance(p);
         skip_ws(p);
-        t = subtable(p, t, key, kl, kc);
+        t = dotted_table(p, t, key, kl, kc);
         free(key);
         if (!t) return -1;
         kl = p->line; kc = p->col;
         if (parse_key_part(p, &key)) return -1;
         skip_ws(p);
     }
+    name_in(t, key, full, sizeof full);
     const toml_value *old = toml_get(t, key);
     if (old) {
-        int r = perr(p, kl, kc, "duplicate key '%s' (first at line %d)", key, old->key_line);
+        int r = perr(p, kl, kc, "duplicate key '%s' (first at line %d)", full, old->key_line);
         free(key);
         return r;
     }
     if (peek(p) != '=') {
-        int r = perr(p, p->line, p->col, "expected '=' after the key '%s'", key);
+        int r = perr(p, p->line, p->col, "expected '=' after the key '%s'", full);
         free(key);
         return r;
     }
     advance(p);
     skip_ws(p);
     if (peek(p) == -1 || peek(p) == '\n' || peek(p) == '\r' || peek(p) == '#') {
-        int r = perr(p, p->line, p->col, "missing value for the key '%s'", key);
+        int r = perr(p, p->line, p->col, "missing value for the key '%s'", full);
         free(key);
         return r;
     }
     toml_value *v;
-    if (parse_value(p, &v, 0)) { free(key); return -1; }
+    p->key = full;
+    int rc = parse_value(p, &v, 0);
+    p->key = NULL;
+    if (rc) { free(key); return -1; }
     v->key = key;
     v->key_line = kl; v->key_col = kc;
+    v->parent = t;
     if (add_item(t, v)) { free_value(v); return perr(p, kl, kc, "out of memory"); }
     return end_of_line(p);
 }
 
 int toml_parse_string(const char *name, const char *text, toml_doc **out, fh_error *err)
 {
-    parser p = { name, text, 0, strlen(text), 1, 1, err, 0 };
+    parser p = { name, text, 0, strlen(text), 1, 1, err, 0, NULL };
     toml_doc *d = calloc(1, sizeof *d);
     *out = NULL;
     if (!d || !(d->root = new_value(TOML_TABLE, 1, 1))) {
@@ -486,13 +628,15 @@ int toml_parse_string(const char *name, const char *text, toml_doc **out, fh_err
     return 0;
 }
 
-int toml_parse_file(const char *path, toml_doc **out, fh_error *err)
+int toml_read_file(const char *path, char **text, size_t *len, fh_error *err)
 {
-    *out = NULL;
+    *text = NULL;
     FILE *f = fopen(path, "rb");
     if (!f) return fh_fail(err, FH_EXIT_BADINPUT, "%s: cannot open: %s", path, strerror(errno));
     size_t cap = 4096, n = 0;
     char *buf = malloc(cap);
+    int bad = 0;
+    errno = 0;
     while (buf) {
         if (n + 1 >= cap) {
             if (cap > (64u << 20)) { free(buf); fclose(f); return fh_fail(err, FH_EXIT_BADINPUT, "%s: file too large", path); }
@@ -504,10 +648,10 @@ int toml_parse_file(const char *path, toml_doc **out, fh_error *err)
         n += got;
         if (got == 0) break;
     }
-    int bad = ferror(f);
+    if (ferror(f)) bad = errno ? errno : EIO;
     fclose(f);
     if (!buf) return fh_fail(err, FH_EXIT_FAILED, "%s: out of memory", path);
-    if (bad) { free(buf); return fh_fail(err, FH_EXIT_BADINPUT, "%s: read error", path); }
+    if (bad) { free(buf); return fh_fail(err, FH_EXIT_BADINPUT, "%s: cannot read: %s", path, strerror(bad)); }
     buf[n] = '\0';
     if (strlen(buf) != n) {
         int line = 1;
@@ -515,7 +659,19 @@ int toml_parse_file(const char *path, toml_doc **out, fh_error *err)
         free(buf);
         return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d: a NUL byte in the file", path, line);
     }
-    int rc = toml_parse_string(path, buf, out, err);
+    *text = buf;
+    *len = n;
+    return 0;
+}
+
+int toml_parse_file(const char *path, toml_doc **out, fh_error *err)
+{
+    char *buf;
+    size_t n;
+    *out = NULL;
+    int rc = toml_read_file(path, &buf, &n, err);
+    if (rc) return rc;
+    rc = toml_parse_string(path, buf, out, err);
     free(buf);
     return rc;
 }
