@@ -1,19 +1,20 @@
 /* `fehybrid reduce MODEL.inp --at NSET [--dir x|y|z] [--zeta Z] [--nev N] [--json]
  *  [--write-case CASE.toml]`: the structure reduced to one DOF at a node set (c1, m1, b1
  * of the lumped hoist model, fem_reduce.h). --write-case puts m1, c1 and b1 into the
- * [hoist] table of a case file: keys already there are replaced in place (the rest of the
- * file is kept byte for byte), missing keys are added under [hoist], a missing [hoist]
- * table is appended, and a file that does not exist is created with just that table. */
+ * [hoist] table of a case file through fh_case_set_numbers (case/case_edit.h): values
+ * already there are replaced in place and the rest of the file is kept byte for byte,
+ * missing keys are added to [hoist], a missing [hoist] table is appended, a file that
+ * does not exist is created with just that table, and one that exists but cannot be read
+ * or parsed is refused (exit 2) and left alone. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <ctype.h>
+#include "case/case_edit.h"
 #include "cli/commands.h"
 #include "cli/cli_util.h"
 #include "fem/reader/fem_inp.h"
 #include "fem/fem_reduce.h"
 #include "util/json.h"
-#include "util/outfile.h"
 
 static const char *usage =
     "fehybrid reduce MODEL.inp --at NSET [--dir x|y|z] [--zeta Z] [--nev N] [--json] [--write-case CASE.toml]";
@@ -22,101 +23,13 @@ static const char *usage =
  * c1 = 4.6e6 N/m is zeta = b1 / (2 sqrt(c1 m1)) = 0.076. */
 #define REDUCE_DEFAULT_ZETA 0.076
 
-static char *read_all(const char *path, long *len)
+/* x to 9 significant digits, as the case file will hold it (more than the reduction's
+ * accuracy, and readable). */
+static double sig9(double x)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    char *buf = NULL;
-    if (fseek(f, 0, SEEK_END) == 0) {
-        long n = ftell(f);
-        if (n >= 0 && fseek(f, 0, SEEK_SET) == 0 && (buf = malloc((size_t)n + 1))) {
-            if (fread(buf, 1, (size_t)n, f) != (size_t)n) { free(buf); buf = NULL; }
-            else { buf[n] = '\0'; *len = n; }
-        }
-    }
-    fclose(f);
-    return buf;
-}
-
-/* The key of a "key = value" line ("" if none) and the table of a "[table]" line. */
-static void line_key(const char *s, const char *e, char *key, size_t n)
-{
-    key[0] = '\0';
-    while (s < e && (*s == ' ' || *s == '\t')) s++;
-    size_t k = 0;
-    while (s < e && (isalnum((unsigned char)*s) || *s == '_') && k + 1 < n) key[k++] = *s++;
-    key[k] = '\0';
-    while (s < e && (*s == ' ' || *s == '\t')) s++;
-    if (s >= e || *s != '=') key[0] = '\0';
-}
-
-static int line_table(const char *s, const char *e, char *table, size_t n)
-{
-    while (s < e && (*s == ' ' || *s == '\t')) s++;
-    if (s >= e || *s != '[') return 0;
-    s++;
-    size_t k = 0;
-    while (s < e && *s != ']' && k + 1 < n) { if (*s != ' ') table[k++] = *s; s++; }
-    table[k] = '\0';
-    return 1;
-}
-
-static int write_case(const char *path, const char *keys[3], const double vals[3], const char *why, fh_error *err)
-{
-    long len = 0;
-    char *text = read_all(path, &len);
-    if (!text) { text = calloc(1, 2); len = 0; }
-    if (!text) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
-    if (len && text[len - 1] != '\n') {          /* every line ends with a newline */
-        char *t = realloc(text, (size_t)len + 2);
-        if (!t) { free(text); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
-        text = t;
-        text[len++] = '\n';
-        text[len] = '\0';
-    }
-    fh_outfile o;
-    int rc = fh_outfile_open(&o, path, err);
-    if (rc) { free(text); return rc; }
-    int in_hoist = 0, had_hoist = 0;
-    char table[128] = "", key[64];
-    for (const char *s = text; s < text + len;) {
-        const char *e = memchr(s, '\n', (size_t)(text + len - s));
-        const char *next = e + 1;
-        if (line_table(s, e, table, sizeof table)) {
-            in_hoist = !strcmp(table, "hoist");
-            fwrite(s, 1, (size_t)(next - s), o.f);
-            if (in_hoist) {
-                had_hoist = 1;
-                /* keys missing from the table go right under its header */
-                for (int k = 0; k < 3; k++) {
-                    int present = 0;
-                    for (const char *t = next; t < text + len;) {
-                        const char *te = memchr(t, '\n', (size_t)(text + len - t));
-                        char tb[128];
-                        if (line_table(t, te, tb, sizeof tb)) break;
-                        line_key(t, te, key, sizeof key);
-                        if (!strcmp(key, keys[k])) present = 1;
-                        t = te + 1;
-                    }
-                    if (!present) { fprintf(o.f, "%s = %.9g   # %s\n", keys[k], vals[k], why); }
-                }
-            }
-            s = next;
-            continue;
-        }
-        line_key(s, e, key, sizeof key);
-        int k = -1;
-        if (in_hoist) for (int i = 0; i < 3; i++) if (!strcmp(key, keys[i])) k = i;
-        if (k >= 0) { fprintf(o.f, "%s = %.9g   # %s\n", keys[k], vals[k], why); }
-        else fwrite(s, 1, (size_t)(next - s), o.f);
-        s = next;
-    }
-    if (!had_hoist) {
-        fprintf(o.f, "%s[hoist]\n", len ? "\n" : "");
-        for (int k = 0; k < 3; k++) fprintf(o.f, "%s = %.9g   # %s\n", keys[k], vals[k], why);
-    }
-    free(text);
-    return fh_outfile_commit(&o, err);
+    char buf[40];
+    snprintf(buf, sizeof buf, "%.9g", x);
+    return strtod(buf, NULL);
 }
 
 static void print_json(const char *model, const fem_reduce_opts *o, const fem_reduce_result *r)
@@ -210,10 +123,10 @@ int cmd_reduce(int argc, char **argv)
     if (rc) { fh_error_prefix(&err, "%s: ", model); return cli_report(&err); }
     if (casefile) {
         const char *keys[3] = { "m1", "c1", "b1" };
-        double vals[3] = { r.m1, r.c1, r.b1 };
+        double vals[3] = { sig9(r.m1), sig9(r.c1), sig9(r.b1) };
         char why[512];
-        snprintf(why, sizeof why, "fehybrid reduce %s --at %s", model, o.nset);
-        if (write_case(casefile, keys, vals, why, &err)) return cli_report(&err);
+        snprintf(why, sizeof why, FH_CASE_NOTE_MARK "reduce %s --at %s", model, o.nset);
+        if (fh_case_set_numbers(casefile, "hoist", keys, vals, 3, why, &err)) return cli_report(&err);
         fprintf(stderr, "fehybrid reduce: wrote m1, c1, b1 into [hoist] of %s\n", casefile);
     }
     if (json) print_json(model, &o, &r);
