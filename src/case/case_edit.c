@@ -351,7 +351,11 @@ int fh_case_set_numbers(const char *path, const char *table, const char *const *
     }
     rc = fh_case_edit_text(path, text ? text : "", table, keys, vals, n, note, &out, err);
     free(text);
-    if (rc) return rc;
+    if (rc) {
+        size_t l = strlen(err->msg);
+        snprintf(err->msg + l, sizeof err->msg - l, " (%s is left as it was)", path);
+        return rc;
+    }
     remove_stale_temporaries(target);
     fh_outfile o;
     if ((rc = fh_outfile_open(&o, target, err))) { free(out); return rc; }
