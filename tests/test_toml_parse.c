@@ -132,7 +132,7 @@ static void bad(const char *name, const char *text, const char *where, const cha
 static void test_bad(void)
 {
     bad("toml_error_unterminated_string", "a = \"abc\n", "bad.toml:1:5:", "unterminated string");
-    bad("toml_error_missing_value", "[x]\n\nkey =   \n", "bad.toml:3:9:", "missing value for the key 'x.key'");
+    bad("toml_error_missing_value", "[x]\n\nkey =   \n", "bad.toml:3:9:", "missing value for the key 'key'");
     bad("toml_error_missing_equals", "key 5\n", "bad.toml:1:5:", "expected '='");
     bad("toml_error_duplicate_key", "a = 1\nb = 2\na = 3\n", "bad.toml:3:1:", "duplicate key 'a'");
     bad("toml_error_table_twice", "[t]\na = 1\n[t]\n", "bad.toml:3:1:", "defined twice");

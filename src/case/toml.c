@@ -581,14 +581,14 @@ static int parse_keyval(parser *p, toml_value *cur)
         return r;
     }
     if (peek(p) != '=') {
-        int r = perr(p, p->line, p->col, "expected '=' after the key '%s'", full);
+        int r = perr(p, p->line, p->col, "expected '=' after the key '%s'", key);
         free(key);
         return r;
     }
     advance(p);
     skip_ws(p);
     if (peek(p) == -1 || peek(p) == '\n' || peek(p) == '\r' || peek(p) == '#') {
-        int r = perr(p, p->line, p->col, "missing value for the key '%s'", full);
+        int r = perr(p, p->line, p->col, "missing value for the key '%s'", key);
         free(key);
         return r;
     }
