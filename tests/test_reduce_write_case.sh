@@ -7,7 +7,7 @@
 # text written out below by hand; the values are the closed form of a spring k = 4e5 N/m
 # and a mass m = 250 kg: c1 = k, m1 = m, b1 = 2 zeta sqrt(k m) = 2 * 0.076 * 1e4 = 1520.
 source tests/lib.sh
-plan 30
+plan 28
 out="$TESTS_OUT/reduce_write_case"; rm -rf "$out"; mkdir -p "$out"
 F="$FEHYBRID"; case "$F" in /*) ;; *) F="$PWD/$F" ;; esac
 cat > "$out/sdof.inp" <<'INP'
@@ -105,7 +105,7 @@ else
 fi
 chmod 644 locked/case.toml
 
-# 6. killed at random moments (SIGKILL, within the length of a whole run) the case is
+# 6. killed at random moments (SIGKILL, from 1 ms to 2.5 times a whole run) the case is
 #    always the old text or the new one, whole; a big case makes the write take a while
 pad=$(awk 'BEGIN { for (i = 1; i <= 3000; i++) printf "# padding line %d, so that writing the case takes a while\\n", i }')
 printf '%b' "$pad[hoist]\nm1 = 1\nc1 = 2\nb1 = 3\n\n[startup]\nmode = \"loose\"\n" > big.old
@@ -117,7 +117,8 @@ run_s=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.4f", (b - a) / 1e9 }')
 n_old=0; n_new=0; n_bad=0; stray=""
 for i in $(seq 20); do
   cp big.old kill/case.toml
-  d=$(awk -v s="$run_s" -v i="$i" 'BEGIN { srand(i * 7919 + 1); printf "%.4f", 0.001 + 1.3 * s * rand() }')
+  # spread from 1 ms (before anything is written) to 2.5 whole runs, jittered
+  d=$(awk -v s="$run_s" -v i="$i" 'BEGIN { srand(i * 7919 + 1); printf "%.4f", 0.001 + 2.5 * s * (i - 1 + rand()) / 20 }')
   { timeout -s KILL "$d" "$F" reduce sdof.inp --at TIP --nev 1 --write-case kill/case.toml > /dev/null; } 2> /dev/null
   if cmp -s kill/case.toml big.old; then n_old=$((n_old + 1))
   elif cmp -s kill/case.toml big.new; then n_new=$((n_new + 1))
