@@ -299,14 +299,11 @@ static void name_case_in(fh_error *err, const char *tmp, const char *path)
 }
 
 /* Writes text to the temporary, flushes it to disk, reads it back and loads it as a
- * case; any fault leaves the temporary to the caller to abort. */
+ * case, then gives it the old file's mode and owner; any fault leaves the temporary to
+ * the caller to abort. */
 static int write_and_check(fh_outfile *o, const char *path, const char *text, const struct stat *old, fh_error *err)
 {
     size_t len = strlen(text);
-    if (old) {
-        if (fchmod(fileno(o->f), old->st_mode & 07777) != 0) { /* keep 0644 */ }
-        if (fchown(fileno(o->f), old->st_uid, old->st_gid) != 0) { /* not ours to give away */ }
-    }
     if (fwrite(text, 1, len, o->f) != len || fflush(o->f) != 0 || fsync(fileno(o->f)) != 0)
         return fh_fail(err, FH_EXIT_FAILED, "%s: cannot write %s: %s (the case is left as it was)", path, o->tmp,
                        strerror(errno));
@@ -322,6 +319,11 @@ static int write_and_check(fh_outfile *o, const char *path, const char *text, co
         name_case_in(err, o->tmp, path);
         fh_error_prefix(err, "%s: not written, the edited case would not load: ", path);
         return FH_EXIT_BADINPUT;
+    }
+    /* the case's mode and owner, set last so that the checks above can read it back */
+    if (old) {
+        if (fchmod(fileno(o->f), old->st_mode & 07777) != 0) { /* keeps 0644 */ }
+        if (fchown(fileno(o->f), old->st_uid, old->st_gid) != 0) { /* not ours to give away */ }
     }
     return 0;
 }
