@@ -307,10 +307,10 @@ static int is_digit_of(int c, int base)
     return c >= '0' && c < '0' + (base < 10 ? base : 10);
 }
 
-/* Copies digits (of base) from text into out without the '_' separators, each of
- * which must sit between two digits. Returns the offset of the first fault (a
- * misplaced '_' or a character that is no digit of base), or -1 when all is well. */
-static long strip_separators(const char *text, int base, char *out, size_t cap, int stop_at_other)
+/* Copies text into out without the '_' separators, each of which must sit between two
+ * digits of base. Returns the offset of the first fault (a misplaced '_' or, unless
+ * keep_others, a character that is no digit of base), or -1 when all is well. */
+static long strip_separators(const char *text, int base, char *out, size_t cap, int keep_others)
 {
     size_t n = 0;
     for (size_t k = 0; text[k]; k++) {
@@ -320,7 +320,7 @@ static long strip_separators(const char *text, int base, char *out, size_t cap, 
                 return (long)k;
             continue;
         }
-        if (!is_digit_of(c, base) && !stop_at_other) return (long)k;
+        if (!is_digit_of(c, base) && !keep_others) return (long)k;
         if (n + 1 < cap) out[n++] = (char)c;
     }
     out[n] = '\0';
