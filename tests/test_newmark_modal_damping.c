@@ -5,7 +5,9 @@
  *  - all 40 modes with zeta_j = (ar + br w_j^2) / (2 w_j) are Rayleigh damping exactly
  *    (Phi complete: M Phi diag(ar + br w^2) Phi^T M = ar M + br K): the tip history under a
  *    harmonic tip force equals that of the Rayleigh run to 1e-8 of its largest value, for
- *    Newmark and HHT-alpha -0.05;
+ *    Newmark and HHT-alpha -0.05; likewise an explicit C = ar M + br K (K_eff formed with
+ *    fem_csc_add) against Rayleigh, both runs halving dt a third of the way through
+ *    (fem_newmark_set_dt: K_eff refactorised on the same ordering), to 1e-9;
  *  - modes 1 and 2 at zeta = 5 % plus a light stiffness-proportional br for the rest: the
  *    steady tip amplitude and phase at W = 2.5 w1 against the dense complex solve of
  *    (K - W^2 M + i W (br K + M Phi_2 D Phi_2^T M)) u = f (LAPACK zgesv), 0.5 % and
@@ -50,15 +52,17 @@ static int dense_modes(const fem_system *s, fem_modes *md, double *Kd, double *M
 
 /* Tip history (nstep) under P sin(W t) at the tip, from rest. */
 static int tip_history(const fem_system *s, const fem_newmark_opts *o, double W, int nstep, double *tip,
-                       nt_fit *fit, int nfit)
+                       nt_fit *fit, int nfit, int halve_at)
 {
     fem_newmark *nm = NULL;
     int n = s->neq, te = s->eq_of_dof[6 * NEL + 2];
     double *f = calloc((size_t)n, sizeof *f);
     int rc = fem_newmark_new(s->K, s->M, NULL, o, &nm, &err);
     if (!rc) rc = fem_newmark_init(nm, 0, NULL, NULL, NULL, NULL, NULL, NULL, NULL, &err);
+    double t = 0;
     for (int k = 1; k <= nstep && !rc; k++) {
-        double t = k * o->dt;
+        if (k == halve_at) rc = fem_newmark_set_dt(nm, o->dt / 2, &err);
+        t += k >= halve_at && halve_at > 0 ? o->dt / 2 : o->dt;
         f[te] = P * sin(W * t);
         rc = fem_newmark_step(nm, f, NULL, NULL, NULL, &err);
         if (tip) tip[k - 1] = fem_newmark_u(nm)[te];
@@ -71,7 +75,7 @@ static int tip_history(const fem_system *s, const fem_newmark_opts *o, double W,
 
 int main(void)
 {
-    test_plan(1 + 2 + 3);
+    test_plan(1 + 2 + 2 + 3);
     fem_model *m = nt_cantilever(NEL, L, A_SIDE, E, NU, RHO, &err);
     fem_system *s = NULL;
     fem_assembly_opts ao = { .want_mass = 1 };
@@ -94,8 +98,8 @@ int main(void)
     for (int a = 0; a < 2; a++) {
         fem_newmark_opts ray = { .dt = T / 100, .hht_alpha = alphas[a], .rayleigh_alpha = ar, .rayleigh_beta = br };
         fem_newmark_opts mod = { .dt = T / 100, .hht_alpha = alphas[a], .modes = &md, .modal_zeta = zeta };
-        rc = tip_history(s, &ray, W, nstep, h1, NULL, 0);
-        if (!rc) rc = tip_history(s, &mod, W, nstep, h2, NULL, 0);
+        rc = tip_history(s, &ray, W, nstep, h1, NULL, 0, 0);
+        if (!rc) rc = tip_history(s, &mod, W, nstep, h2, NULL, 0, 0);
         double d = 0, mx = 0;
         for (int k = 0; k < nstep; k++) {
             if (fabs(h1[k] - h2[k]) > d) d = fabs(h1[k] - h2[k]);
@@ -107,13 +111,33 @@ int main(void)
                    rc ? ": " : "", rc ? err.msg : "");
     }
 
+    /* 1b. an explicit C = ar M + br K against Rayleigh, both through a halving of dt mid-run */
+    fem_csc *C = fem_csc_add(s->M, br / ar, s->K);
+    for (size_t p = 0; C && p < fem_csc_nnz(C); p++) C->val[p] *= ar;
+    for (int a = 0; a < 2; a++) {
+        fem_newmark_opts ray = { .dt = T / 100, .hht_alpha = alphas[a], .rayleigh_alpha = ar, .rayleigh_beta = br };
+        fem_newmark_opts exp = { .dt = T / 100, .hht_alpha = alphas[a], .C = C };
+        rc = C ? tip_history(s, &ray, W, nstep, h1, NULL, 0, nstep / 3) : 1;
+        if (!rc) rc = tip_history(s, &exp, W, nstep, h2, NULL, 0, nstep / 3);
+        double d = 0, mx = 0;
+        for (int k = 0; k < nstep; k++) {
+            if (fabs(h1[k] - h2[k]) > d) d = fabs(h1[k] - h2[k]);
+            if (fabs(h1[k]) > mx) mx = fabs(h1[k]);
+        }
+        char name[96];
+        snprintf(name, sizeof name, "explicit_C_equals_rayleigh_through_dt_change_alpha_%.2f", alphas[a]);
+        test_check(!rc && mx > 0 && d / mx < 1e-9, name, "worst |difference| / max |u_tip| = %.3g%s%s", d / mx,
+                   rc ? ": " : "", rc ? err.msg : "");
+    }
+    fem_csc_free(C);
+
     /* 2. two damped modes + light br, steady state vs the dense complex solve */
     double br2 = 2 * 0.005 / w2;   /* 0.5 % at w2, less below, more above */
     for (int j = 0; j < n; j++) zeta[j] = j < 2 ? 0.05 : 0.0;
     fem_newmark_opts o = { .dt = T / 100, .rayleigh_beta = br2, .modes = &md, .modal_zeta = zeta };
     int nper = (int)ceil(14.0 / (0.05 * w1) / T), nfit = 1000;
     nt_fit fit = { 0 };
-    rc = tip_history(s, &o, W, 100 * nper, NULL, &fit, nfit);
+    rc = tip_history(s, &o, W, 100 * nper, NULL, &fit, nfit, 0);
     test_check(rc == 0, "modal_damping_two_modes_runs", "%s", rc ? err.msg : "");
     double R = 0, phi = 0;
     if (!rc) nt_fit_get(&fit, &R, &phi);

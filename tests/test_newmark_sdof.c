@@ -19,6 +19,7 @@
  *    Hughes & Taylor 1977) within 0.1 % for alpha = -0.05, -0.1, -1/3, and 1 for Newmark
  *    (eigenvalues of the black-box step's 3 x 3 amplification matrix by LAPACK dgeev), while
  *    at w dt = 0.1 it stays within 1e-5 of 1 (low modes nearly undamped);
+ *  - a halving of dt mid-run keeps to that closed form, segment by segment;
  *  - bad input (a free DOF or one named twice as prescribed, dt <= 0, alpha < -1/3) is
  *    FH_EXIT_BADINPUT. */
 #include "testlib.h"
@@ -217,6 +218,37 @@ static void test_spectral_radius(void)
     }
 }
 
+/* Halving dt mid-run (fem_newmark_set_dt): the trapezoidal rule turns the state (u, v/w) by
+ * theta(dt) = 2 atan(w dt/2) a step whatever dt was before, so after N steps of dt and N of
+ * dt/2 from u0 = 1, u = cos(N theta(dt) + N theta(dt/2)); a shape added before the change
+ * must have its response recomputed: (1 + alpha) g = 1 / (k + 4 m / (dt/2)^2). */
+static void test_set_dt(void)
+{
+    double w = WN, dt = 2 * NT_PI / w / 30, worst = 0;
+    fem_csc *K = nt_scalar(w * w), *M = nt_scalar(1.0);
+    fem_newmark *nm = NULL;
+    fem_newmark_opts o = { .dt = dt };
+    int rc = fem_newmark_new(K, M, NULL, &o, &nm, &err), N = 200;
+    double u0 = 1.0, a0 = -w * w, b = 1.0;
+    if (!rc && fem_newmark_add_shape(nm, &b, &err) < 0) rc = 1;
+    if (!rc) rc = fem_newmark_init(nm, 0.0, &u0, NULL, &a0, NULL, NULL, NULL, NULL, &err);
+    double th1 = 2 * atan(w * dt / 2), th2 = 2 * atan(w * dt / 4);
+    for (int n = 1; n <= 2 * N && !rc; n++) {
+        if (n == N + 1) rc = fem_newmark_set_dt(nm, dt / 2, &err);
+        if (!rc) rc = fem_newmark_step(nm, NULL, NULL, NULL, NULL, &err);
+        double want = cos(n <= N ? n * th1 : N * th1 + (n - N) * th2);
+        if (!rc && fabs(fem_newmark_u(nm)[0] - want) > worst) worst = fabs(fem_newmark_u(nm)[0] - want);
+    }
+    double g_ratio = rc ? 0 : fem_newmark_shape_response(nm, 0, 0) * (w * w + 4 / (dt * dt / 4));
+    double t_end = rc ? 0 : fem_newmark_time(nm);
+    test_check(!rc && worst < 1e-9, "set_dt_halving_follows_newmark_closed_form", "worst |u_n - cos| = %.3g%s%s", worst,
+               rc ? ": " : "", rc ? err.msg : "");
+    test_check(!rc && fabs(g_ratio - 1) < 1e-12 && fabs(t_end - 1.5 * N * dt) < 1e-12,
+               "set_dt_recomputes_shapes_and_time", "g K_eff(dt/2) = %.15g, t = %.15g", g_ratio, t_end);
+    fem_newmark_free(nm);
+    fem_csc_free(K); fem_csc_free(M);
+}
+
 /* Bad input comes back as FH_EXIT_BADINPUT with a message, not a crash. */
 static void test_errors(void)
 {
@@ -239,11 +271,12 @@ static void test_errors(void)
 
 int main(void)
 {
-    test_plan(4 + 5 + 3 + 4 + 3 + 3);
+    test_plan(4 + 5 + 3 + 4 + 3 + 2 + 3);
     test_harmonic_force();
     test_base_motion();
     test_free_vibration();
     test_spectral_radius();
+    test_set_dt();
     test_errors();
     return test_summary();
 }

@@ -115,28 +115,34 @@ static int check_opts(const fem_newmark_opts *o, double *beta, double *gamma, fh
     return 0;
 }
 
-/* Factorises K_eff once: a shifted K (Rayleigh) or an explicitly formed matrix (explicit C). */
+/* Factorises K_eff: a shifted K (Rayleigh) or an explicitly formed matrix (explicit C). Once
+ * in fem_newmark_new; again, keeping the ordering, only when fem_newmark_set_dt changes dt. */
 static int factorise(fem_newmark *nm, fh_error *err)
 {
     double op = 1 + nm->alpha;
     double cK = op * (1 + nm->a1 * nm->br), cM = nm->a0 + op * nm->a1 * nm->ar;
     double t0 = fh_now();
     int bad = -1, rc;
+    const fem_csc *A = nm->K, *B = nm->M;
+    fem_csc *prev = NULL;            /* explicit C: the previous K_eff, which the factor reads until refactored */
+    double sigma = -cM / cK;
     nm->cK = cK;
     if (nm->C) {
-        fem_csc *T = fem_csc_add(nm->K, cM / cK, nm->M);
-        nm->owned = T ? fem_csc_add(T, op * nm->a1 / cK, nm->C) : NULL;
+        fem_csc *T = fem_csc_add(nm->K, cM / cK, nm->M), *next = T ? fem_csc_add(T, op * nm->a1 / cK, nm->C) : NULL;
         fem_csc_free(T);
-        if (!nm->owned) return fh_fail(err, FH_EXIT_FAILED, "out of memory forming the effective matrix");
-        rc = fem_factor_new(nm->owned, NULL, 0.0, FEM_FACTOR_LLT, &nm->F, &bad, err);
-    } else {
-        rc = fem_factor_new(nm->K, nm->M, -cM / cK, FEM_FACTOR_LLT, &nm->F, &bad, err);
+        if (!next) return fh_fail(err, FH_EXIT_FAILED, "out of memory forming the effective matrix");
+        prev = nm->owned;
+        nm->owned = next;
+        A = next; B = NULL; sigma = 0.0;
     }
+    rc = nm->F ? fem_factor_refactor(nm->F, A, B, sigma, &bad, err)
+               : fem_factor_new(A, B, sigma, FEM_FACTOR_LLT, &nm->F, &bad, err);
+    fem_csc_free(prev);
     if (rc) {
         if (bad >= 0) fh_error_prefix(err, "effective matrix of the time integration (equation %d): ", bad);
         return rc;
     }
-    nm->st.factor_s = fh_now() - t0;
+    nm->st.factor_s += fh_now() - t0;
     nm->st.nnz_factor = fem_factor_get_stats(nm->F)->nnz_factor;
     return 0;
 }
@@ -229,6 +235,8 @@ static void modal_damping_times(fem_newmark *nm, const double *w, double *y)
     }
 }
 
+static int modal_factor(fem_newmark *nm, fh_error *err);
+
 /* U = M phi_j and D for the modes with zeta_j > 0; Z = A^-1 U; S = D'^-1 + U^T Z, factorised. */
 static int modal_setup(fem_newmark *nm, const fem_modes *md, const double *zeta, fh_error *err)
 {
@@ -253,8 +261,18 @@ static int modal_setup(fem_newmark *nm, const fem_modes *md, const double *zeta,
         fem_csc_symv(nm->M, md->phi + (size_t)n * j, nm->U + (size_t)n * c);
         nm->dmd[c++] = 2 * zeta[j] * sqrt(md->omega2[j]);
     }
+    nm->nmd = k;
+    return modal_factor(nm, err);
+}
+
+/* Z = A^-1 U and the Cholesky factor of S = D'^-1 + U^T Z (again after a change of dt). */
+static int modal_factor(fem_newmark *nm, fh_error *err)
+{
+    int n = nm->n, k = nm->nmd;
+    if (!k) return 0;
     int rc = solve_base(nm, nm->U, nm->Z, k, err);
     if (rc) return rc;
+    memset(nm->S, 0, sizeof(double) * (size_t)k * k);
     double op = (1 + nm->alpha) * nm->a1;
     for (int q = 0; q < k; q++)
         for (int p = q; p < k; p++) {
@@ -265,7 +283,6 @@ static int modal_setup(fem_newmark *nm, const fem_modes *md, const double *zeta,
         }
     if (LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', k, nm->S, k))
         return fh_fail(err, FH_EXIT_FAILED, "modal damping: the k x k Woodbury matrix is not positive definite");
-    nm->nmd = k;
     return 0;
 }
 
@@ -467,6 +484,29 @@ int fem_newmark_step(fem_newmark *nm, const double *f_next, const double *up_nex
     return rc ? rc : fem_newmark_commit(nm, NULL, err);
 }
 
+int fem_newmark_set_dt(fem_newmark *nm, double dt, fh_error *err)
+{
+    if (!(dt > 0) || !isfinite(dt)) return fh_fail(err, FH_EXIT_BADINPUT, "time step dt = %g must be > 0", dt);
+    if (nm->predicted) return fh_fail(err, FH_EXIT_FAILED, "fem_newmark_set_dt between predict and commit");
+    if (dt == nm->dt) return 0;
+    nm->dt = dt;
+    nm->a0 = 1 / (nm->beta * dt * dt);
+    nm->a1 = nm->gamma / (nm->beta * dt);
+    int rc = factorise(nm, err);
+    if (!rc) {
+        double t0 = fh_now();
+        rc = modal_factor(nm, err);
+        nm->st.factor_s += fh_now() - t0;
+    }
+    for (int k = 0; k < nm->nshape && !rc; k++) rc = solve(nm, nm->b[k], nm->g[k], 1, err);
+    /* the u_p difference formulas restart from the current state */
+    nm->steps0 = nm->st.steps;
+    memcpy(nm->up_init, nm->up, sizeof(double) * (size_t)nm->np);
+    memcpy(nm->vp_init, nm->vp, sizeof(double) * (size_t)nm->np);
+    return rc;
+}
+
+double fem_newmark_dt(const fem_newmark *nm) { return nm->dt; }
 double fem_newmark_time(const fem_newmark *nm) { return nm->t; }
 const double *fem_newmark_u(const fem_newmark *nm) { return nm->u; }
 const double *fem_newmark_v(const fem_newmark *nm) { return nm->v; }

@@ -6,7 +6,8 @@
  * which acts on the free equations only: it has no coupling part to prescribed coordinates).
  *
  * The effective matrix K_eff = (1 + alpha)(K + a1 C) + a0 M (alpha = 0 for Newmark,
- * a0 = 1/(beta dt^2), a1 = gamma/(beta dt)) is factorised ONCE, in fem_newmark_new; a step is
+ * a0 = 1/(beta dt^2), a1 = gamma/(beta dt)) is factorised ONCE, in fem_newmark_new (and again
+ * only if the caller changes dt, fem_newmark_set_dt); a step is
  * one solve with that factor plus symmetric sparse mat-vecs, nothing refactorised, nothing
  * dense of size n.
  *
@@ -94,6 +95,11 @@ int fem_newmark_commit(fem_newmark *nm, const double *amp, fh_error *err);
 int fem_newmark_step(fem_newmark *nm, const double *f_next, const double *up_next, const double *vp_next,
                      const double *ap_next, fh_error *err);
 
+/* A new constant step from now on (e.g. halved around an event the caller locates): K_eff is
+ * factorised again on the same ordering (fem_factor_refactor), the shapes' g_k and the modal
+ * damping's Woodbury terms recomputed; the state is kept. Not between predict and commit. */
+int fem_newmark_set_dt(fem_newmark *nm, double dt, fh_error *err);
+double fem_newmark_dt(const fem_newmark *nm);
 double fem_newmark_time(const fem_newmark *nm);
 const double *fem_newmark_u(const fem_newmark *nm);
 const double *fem_newmark_v(const fem_newmark *nm);
