@@ -543,6 +543,14 @@ static int couple_step(run *r, double t_next, double *amp, fh_error *err)
     }
     if (r->nm)
         for (int i = 0; i < n; i++) vt[i] = fem_newmark_trial_v(r->nm, r->couple_eq[i]);
+    /* From a static start the shapes carry the increment over force0, which u0 holds: the
+     * state with the coupling forces at zero, as solve() is told, is one flexibility away. */
+    if (r->o.start == FEM_TR_START_STATIC && cu->force0)
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j < n; j++) {
+                ut[i] -= Gu[i + n * j] * cu->force0[j];
+                vt[i] -= Gv[i + n * j] * cu->force0[j];
+            }
     int rc = cu->solve(cu->ctx, t_next, ut, vt, Gu, Gv, F, err);
     if (rc) return rc;
     for (int i = 0; i < n; i++) {
