@@ -3,7 +3,8 @@
  * override it); DIR (default out/CASENAME/transient) gets probe_SET.csv for every probe
  * set, hoist.csv, peak.vtu, snapshots/ with transient.pvd, and transient.json (the same JSON
  * as --json). --check-direct runs a modal case again by the direct method and reports how
- * far the two are apart at every probe. For an .inp: the deck's own *DYNAMIC or
+ * far the two are apart at every probe, as computed and low-passed to --band HZ (default
+ * 50 Hz: above it the modal method has no modes and the direct one only its numerics). For an .inp: the deck's own *DYNAMIC or
  * *MODAL DYNAMIC step, from rest, with the node sets of its *NODE PRINT / *NODE OUTPUT as
  * probes. Nothing is computed here: src/pipeline and src/fem do the work. */
 #include "case/case.h"
@@ -22,11 +23,12 @@
 
 static const char *usage =
     "fehybrid transient CASE.toml|MODEL.inp [-o DIR] [--json] [--drive displacement|force|coupled]\n"
-    "                   [--method direct|modal] [--check-direct] [--all-nodes] [--set TABLE.KEY=VALUE ...]";
+    "                   [--method direct|modal] [--check-direct [--band HZ]] [--all-nodes] [--set TABLE.KEY=VALUE ...]";
 
 typedef struct args {
     const char *model, *dir;
     int json, drive, method, check_direct, all_nodes;
+    double band_hz;
     const char *sets[64];
     int nset;
 } args;
@@ -43,15 +45,21 @@ static int parse_args(int argc, char **argv, args *a)
     static const char *const methods[] = { "direct", "modal", NULL };
     memset(a, 0, sizeof *a);
     a->drive = a->method = -1;
+    a->band_hz = 50;
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
         if (!strcmp(s, "--json")) a->json = 1;
         else if (!strcmp(s, "--check-direct")) a->check_direct = 1;
         else if (!strcmp(s, "--all-nodes")) a->all_nodes = 1;
-        else if (!strcmp(s, "-o") || !strcmp(s, "--drive") || !strcmp(s, "--method") || !strcmp(s, "--set")) {
+        else if (!strcmp(s, "-o") || !strcmp(s, "--drive") || !strcmp(s, "--method") || !strcmp(s, "--set")
+                 || !strcmp(s, "--band")) {
             if (i + 1 >= argc) return cli_usage(usage, "transient: %s needs a value", s);
             const char *v = argv[++i];
             if (!strcmp(s, "-o")) a->dir = v;
+            else if (!strcmp(s, "--band")) {
+                if (cli_parse_double(v, &a->band_hz) || !(a->band_hz > 0))
+                    return cli_usage(usage, "transient: --band '%s': a frequency in Hz > 0 expected", v);
+            }
             else if (!strcmp(s, "--drive")) {
                 if (pick(v, drives, &a->drive)) return cli_usage(usage, "transient: --drive '%s': displacement, force or coupled", v);
             } else if (!strcmp(s, "--method")) {
@@ -90,20 +98,37 @@ static void print_probes(const fem_transient_result *fe)
 
 /* --check-direct: the same case by the direct method; per probe the relative difference of
  * the peak vertical acceleration and the correlation of the two az histories. */
-typedef struct check { int done; pipeline_transient_result direct; } check;
+typedef struct check {
+    int done;
+    pipeline_transient_result direct;
+    double band_hz;                       /* the band of the second comparison */
+    double peak[16], corr[16], peak_band[16], corr_band[16];
+} check;
+
+static int compare_methods(const pipeline_transient_result *modal, check *ck, fh_error *err)
+{
+    for (int i = 0; i < modal->fe->nprobe; i++) {
+        const fem_tr_probe *a = &modal->fe->probe[i], *b = &ck->direct.fe->probe[i];
+        int rc = pipeline_probe_difference(a, b, 2, 0, &ck->peak[i], &ck->corr[i], err);
+        if (!rc) rc = pipeline_probe_difference(a, b, 2, ck->band_hz, &ck->peak_band[i], &ck->corr_band[i], err);
+        if (rc) return rc;
+    }
+    return 0;
+}
 
 static void check_json(json_writer *w, const pipeline_transient_result *modal, const check *ck)
 {
     json_key(w, "check_direct");
     json_begin_object(w);
+    json_kv_num(w, "band_hz", ck->band_hz);
     for (int i = 0; i < modal->fe->nprobe; i++) {
         const fem_tr_probe *a = &modal->fe->probe[i], *b = &ck->direct.fe->probe[i];
-        double peak_rel, corr;
-        pipeline_probe_difference(a, b, 2, &peak_rel, &corr);
         json_key(w, a->name);
         json_begin_object(w);
-        json_kv_num(w, "peak_accel_rel_diff", peak_rel);
-        json_kv_num(w, "accel_correlation", corr);
+        json_kv_num(w, "peak_accel_rel_diff", ck->peak[i]);
+        json_kv_num(w, "accel_correlation", ck->corr[i]);
+        json_kv_num(w, "peak_accel_rel_diff_band", ck->peak_band[i]);
+        json_kv_num(w, "accel_correlation_band", ck->corr_band[i]);
         json_kv_num(w, "peak_accel_direct_m_s2", b->peak_a[2]);
         json_kv_num(w, "peak_accel_modal_m_s2", a->peak_a[2]);
         json_end_object(w);
@@ -162,6 +187,8 @@ static int run_case(const args *a, fh_error *err)
         od.out_dir = NULL;
         od.method = 0;
         rc = pipeline_transient(&c, &od, &ck.direct, err);
+        ck.band_hz = a->band_hz;
+        if (!rc) rc = compare_methods(&r, &ck, err);
         if (!rc) ck.done = 1;
     }
     if (!rc) rc = pipeline_write_probes(dir, r.model, r.fe, err);
@@ -180,11 +207,10 @@ static int run_case(const args *a, fh_error *err)
                1e3 * r.defl_hanging_m, 1e3 * r.defl_unloaded_m);
         printf("  peak rope force %.1f N at %.3f s; lift-off %.4f s\n", r.max_rope_force_n, r.t_max_rope_force, r.liftoff_s);
         if (ck.done) {
-            for (int i = 0; i < r.fe->nprobe; i++) {
-                double pr, co;
-                pipeline_probe_difference(&r.fe->probe[i], &ck.direct.fe->probe[i], 2, &pr, &co);
-                printf("  modal vs direct at %s: peak az %+.3f %%, correlation %.6f\n", r.fe->probe[i].name, 100 * pr, co);
-            }
+            for (int i = 0; i < r.fe->nprobe; i++)
+                printf("  modal vs direct at %s: peak az %+.3f %%, correlation %.6f; below %g Hz: %+.3f %%, %.6f\n",
+                       r.fe->probe[i].name, 100 * ck.peak[i], ck.corr[i], ck.band_hz, 100 * ck.peak_band[i],
+                       ck.corr_band[i]);
         }
         printf("wrote %s/transient.json, probe_*.csv, hoist.csv, peak.vtu%s\n", dir, r.nsnapshot ? ", transient.pvd" : "");
     }

@@ -15,6 +15,7 @@
 #include "fem/solvers/fem_solver.h"
 #include "pipeline/case_model.h"
 #include "pipeline/girder.h"
+#include "signal/sig_filter.h"
 #include "util/outfile.h"
 #include "util/progress.h"
 #include <math.h>
@@ -603,18 +604,33 @@ void pipeline_transient_result_free(pipeline_transient_result *r)
     memset(r, 0, sizeof *r);
 }
 
-void pipeline_probe_difference(const fem_tr_probe *a, const fem_tr_probe *b, int d, double *peak_rel, double *corr)
+int pipeline_probe_difference(const fem_tr_probe *a, const fem_tr_probe *b, int d, double f_cut, double *peak_rel,
+                              double *corr, fh_error *err)
 {
-    *peak_rel = fabs(b->peak_a[d]) > 0 ? (fabs(a->peak_a[d]) - fabs(b->peak_a[d])) / fabs(b->peak_a[d]) : 0;
     int n = a->nrow < b->nrow ? a->nrow : b->nrow;
-    double ma = 0, mb = 0;
-    for (int i = 0; i < n; i++) { ma += a->a[3 * i + d]; mb += b->a[3 * i + d]; }
-    ma /= n > 0 ? n : 1;
-    mb /= n > 0 ? n : 1;
-    double sab = 0, saa = 0, sbb = 0;
-    for (int i = 0; i < n; i++) {
-        double x = a->a[3 * i + d] - ma, y = b->a[3 * i + d] - mb;
-        sab += x * y; saa += x * x; sbb += y * y;
+    *peak_rel = *corr = 0;
+    if (n < 2) return 0;
+    double *x = malloc(sizeof(double) * 2 * (size_t)n), *y = x ? x + n : NULL;
+    if (!x) return oom(err);
+    for (int i = 0; i < n; i++) { x[i] = a->a[3 * i + d]; y[i] = b->a[3 * i + d]; }
+    int rc = 0;
+    if (f_cut > 0) {
+        double dt = (a->t[n - 1] - a->t[0]) / (n - 1);
+        rc = sig_lowpass(x, n, dt, f_cut, 1.25 * f_cut, x, err);
+        if (!rc) rc = sig_lowpass(y, n, dt, f_cut, 1.25 * f_cut, y, err);
     }
-    *corr = saa > 0 && sbb > 0 ? sab / sqrt(saa * sbb) : (saa == sbb ? 1 : 0);
+    double px = 0, py = 0, mx = 0, my = 0;
+    for (int i = 0; i < n; i++) {
+        if (fabs(x[i]) > px) px = fabs(x[i]);
+        if (fabs(y[i]) > py) py = fabs(y[i]);
+        mx += x[i] / n; my += y[i] / n;
+    }
+    double sxy = 0, sxx = 0, syy = 0;
+    for (int i = 0; i < n; i++) {
+        sxy += (x[i] - mx) * (y[i] - my); sxx += (x[i] - mx) * (x[i] - mx); syy += (y[i] - my) * (y[i] - my);
+    }
+    *peak_rel = py > 0 ? (px - py) / py : 0;
+    *corr = sxx > 0 && syy > 0 ? sxy / sqrt(sxx * syy) : (sxx == syy ? 1 : 0);
+    free(x);
+    return rc;
 }

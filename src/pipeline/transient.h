@@ -49,6 +49,9 @@ int pipeline_transient(const fh_case *c, const pipeline_transient_opts *o, pipel
 void pipeline_transient_result_free(pipeline_transient_result *r);
 /* How far two histories of the same probe are apart in direction d (0..2): the relative
  * difference of their peak accelerations (a against b) and the correlation coefficient of
- * the two acceleration histories (rows matched by index; the shorter length counts). */
-void pipeline_probe_difference(const fem_tr_probe *a, const fem_tr_probe *b, int d, double *peak_rel, double *corr);
+ * the two acceleration histories (rows matched by index; the shorter length counts). With
+ * f_cut > 0 both are first low-passed (zero phase, pass to f_cut, zero from 1.25 f_cut):
+ * the band an accelerometer record keeps. */
+int pipeline_probe_difference(const fem_tr_probe *a, const fem_tr_probe *b, int d, double f_cut, double *peak_rel,
+                              double *corr, fh_error *err);
 #endif
