@@ -24,7 +24,9 @@ struct fem_factor {
     cholmod_dense *X, *Y, *E;/* solve workspaces reused across solves */
     fem_mumps *mu;           /* LDLT: the indefinite factorisation */
     fem_factor_stats st;
-    int ok;                  /* the last numeric factorisation succeeded */
+    int n;                   /* equations, fixed for the factor's life */
+    int analysed;            /* the analysis (L's symbolic part, or MUMPS') is that of A's pattern */
+    int ok;                  /* the last (re)factorisation succeeded: solves are allowed */
 };
 
 static void set_view(fem_factor *F)
@@ -44,21 +46,29 @@ static void set_view(fem_factor *F)
     v->packed = 1;
 }
 
-/* Builds the matrix to factorise: K itself when there is no shift, else K - sigma*M. */
-static int build_matrix(fem_factor *F, const fem_csc *K, const fem_csc *M, double sigma, fh_error *err)
+/* The matrix to factorise: K itself when there is no shift, else a new K - sigma*M in
+ * *owned. Touches nothing of the factor, so a failure leaves it as it was. */
+static int form_matrix(const fem_csc *K, const fem_csc *M, double sigma, fem_csc **owned,
+                       const fem_csc **A, fh_error *err)
+{
+    *owned = NULL;
+    *A = K;
+    if (!M || sigma == 0.0) return 0;
+    if (M->n != K->n) return fh_fail(err, FH_EXIT_FAILED, "K and M differ in size (%d, %d)", K->n, M->n);
+    *owned = fem_csc_add(K, -sigma, M);
+    if (!*owned) return fh_fail(err, FH_EXIT_FAILED, "out of memory forming K - sigma*M");
+    *A = *owned;
+    return 0;
+}
+
+/* Makes A (and owned, which the factor now keeps) the factor's matrix, freeing the
+ * previous copy only now that nothing points at it. */
+static void adopt_matrix(fem_factor *F, fem_csc *owned, const fem_csc *A)
 {
     fem_csc_free(F->owned);
-    F->owned = NULL;
-    if (!M || sigma == 0.0) {
-        F->A = K;
-    } else {
-        if (M->n != K->n) return fh_fail(err, FH_EXIT_FAILED, "K and M differ in size (%d, %d)", K->n, M->n);
-        F->owned = fem_csc_add(K, -sigma, M);
-        if (!F->owned) return fh_fail(err, FH_EXIT_FAILED, "out of memory forming K - sigma*M");
-        F->A = F->owned;
-    }
+    F->owned = owned;
+    F->A = A;
     set_view(F);
-    return 0;
 }
 
 static double diag_of(const fem_csc *A, int j)
@@ -115,6 +125,20 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     return 0;
 }
 
+/* The ordering and symbolic factorisation of A's pattern (replacing any earlier one). */
+static int analyse(fem_factor *F, fh_error *err)
+{
+    F->analysed = 0;
+    if (F->L) cholmod_free_factor(&F->L, &F->c);
+    double t0 = fh_now();
+    F->L = cholmod_analyze(&F->view, &F->c);
+    F->st.analyse_s = fh_now() - t0;
+    if (!F->L) return fh_fail(err, FH_EXIT_FAILED, "sparse analysis (ordering) failed for n = %d", F->n);
+    F->st.ordering = F->c.method[F->c.selected].ordering;
+    F->analysed = 1;
+    return 0;
+}
+
 int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_kind kind,
                    fem_factor **out, int *bad_col, fh_error *err)
 {
@@ -129,23 +153,20 @@ int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_
     F->c.supernodal = CHOLMOD_SUPERNODAL;
     F->c.final_ll = 1;
     F->c.quick_return_if_not_posdef = 1;
-    int rc = build_matrix(F, K, M, sigma, err);
-    if (!rc && kind == FEM_FACTOR_LDLT) {
+    F->n = K->n;
+    fem_csc *owned;
+    const fem_csc *A;
+    int rc = form_matrix(K, M, sigma, &owned, &A, err);
+    if (rc) { fem_factor_free(F); return rc; }
+    adopt_matrix(F, owned, A);
+    if (kind == FEM_FACTOR_LDLT) {
         rc = fem_mumps_new(F->A, &F->mu, &F->st, err);
-        F->ok = rc == 0;
-        if (!rc) { *out = F; return 0; }
+        if (rc) { fem_factor_free(F); return rc; }
+        F->analysed = F->ok = 1;
+        *out = F;
+        return 0;
     }
-    if (rc) { fem_factor_free(F); return rc; }
-    double t0 = fh_now();
-    F->L = cholmod_analyze(&F->view, &F->c);
-    F->st.analyse_s = fh_now() - t0;
-    if (!F->L) {
-        fem_factor_free(F);
-        return fh_fail(err, FH_EXIT_FAILED, "sparse analysis (ordering) failed for n = %d", K->n);
-    }
-    F->st.ordering = F->c.method[F->c.selected].ordering;
-    rc = numeric(F, bad_col, err);
-    if (rc) { fem_factor_free(F); return rc; }
+    if ((rc = analyse(F, err)) || (rc = numeric(F, bad_col, err))) { fem_factor_free(F); return rc; }
     *out = F;
     return 0;
 }
@@ -157,33 +178,35 @@ static int same_pattern(const fem_csc *a, const fem_csc *b)
            !memcmp(a->rowind, b->rowind, fem_csc_nnz(a) * sizeof *a->rowind);
 }
 
+/* See fem_solver.h for what a failure leaves. The previous matrix is compared with the
+ * new one before it is let go, and let go only once the factor points at the new one. */
 int fem_factor_refactor(fem_factor *F, const fem_csc *K, const fem_csc *M, double sigma,
                         int *bad_col, fh_error *err)
 {
     if (bad_col) *bad_col = -1;
-    fem_csc *prev_owned = F->owned;
-    const fem_csc *prev = F->A;
-    F->owned = NULL;                  /* keep the previous matrix alive for the comparison */
-    int rc = build_matrix(F, K, M, sigma, err);
-    int keep = !rc && same_pattern(prev, F->A);
-    fem_csc_free(prev_owned);
+    F->ok = 0;                        /* until this factorisation succeeds */
+    if (K->n != F->n)
+        return fh_fail(err, FH_EXIT_FAILED, "re-factorisation: %d equations, the factorisation has %d", K->n, F->n);
+    fem_csc *owned;
+    const fem_csc *A;
+    int rc = form_matrix(K, M, sigma, &owned, &A, err);
     if (rc) return rc;
+    int keep = F->analysed && same_pattern(F->A, A);
+    adopt_matrix(F, owned, A);
     if (F->mu) {
+        F->analysed = 0;              /* MUMPS re-analyses when the pattern changed */
         rc = fem_mumps_refactor(F->mu, F->A, keep, &F->st, err);
-        F->ok = rc == 0;
+        F->analysed = F->ok = rc == 0;
         return rc;
     }
-    if (!keep) {
-        cholmod_free_factor(&F->L, &F->c);
-        F->L = cholmod_analyze(&F->view, &F->c);
-        if (!F->L) return fh_fail(err, FH_EXIT_FAILED, "sparse analysis failed");
-    }
+    if (!keep && (rc = analyse(F, err))) return rc;
     return numeric(F, bad_col, err);
 }
 
 int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err)
 {
-    if (!F->ok) return fh_fail(err, FH_EXIT_FAILED, "solve with a factorisation that failed");
+    if (!F->ok)
+        return fh_fail(err, FH_EXIT_FAILED, "solve refused: the last factorisation of this matrix failed");
     if (F->mu) return fem_mumps_solve(F->mu, B, X, nrhs, err);
     cholmod_dense b;
     memset(&b, 0, sizeof b);
@@ -201,7 +224,8 @@ int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_err
 }
 
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F) { return &F->st; }
-int fem_factor_n(const fem_factor *F) { return F->A->n; }
+int fem_factor_n(const fem_factor *F) { return F->n; }
+int fem_factor_usable(const fem_factor *F) { return F->ok; }
 
 void fem_factor_free(fem_factor *F)
 {

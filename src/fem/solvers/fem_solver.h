@@ -1,7 +1,11 @@
-/* Sparse symmetric factorisation on CHOLMOD. One factorisation of A = K - sigma*M serves
- * many solves (a static step's load cases, every Lanczos iteration, a whole constant-step
- * transient). LLT is CHOLMOD's supernodal Cholesky; LDLT is MUMPS' multifrontal LDL^T. The ordering (METIS or AMD, CHOLMOD's best) is analysed once per pattern
- * and can be reused for another shift through fem_factor_refactor(). */
+/* Sparse symmetric factorisation of A = K - sigma*M. One factorisation serves many solves
+ * (a static step's load cases, every Lanczos iteration, a whole constant-step transient).
+ * LLT is CHOLMOD's supernodal Cholesky (its ordering, METIS or AMD, analysed once per
+ * pattern); LDLT is MUMPS' multifrontal LDL^T with pivoting. fem_factor_refactor() takes
+ * a new shift (or new values) and keeps the analysis when the pattern is the same.
+ *
+ * When there is no shift (M NULL or sigma 0) K itself is factorised in place: it must
+ * stay alive, unchanged, until the factor is freed or re-factorised with another matrix. */
 #ifndef FEM_SOLVER_H
 #define FEM_SOLVER_H
 #include "fem/solvers/fem_sparse.h"
@@ -32,10 +36,20 @@ typedef struct fem_factor_stats {
  * *bad_col (if bad_col is not NULL) so the caller can name the node and DOF. */
 int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_kind kind,
                    fem_factor **out, int *bad_col, fh_error *err);
-/* Re-factorises with a new shift, same pattern, keeping the analysis. */
+/* Re-factorises K - sigma*M (a new shift, or new values of K and M), keeping the analysis
+ * when the pattern is the previous one's, re-analysing otherwise; K must have the
+ * factor's number of equations. Failure (err and, for a matrix that is not positive
+ * definite under LLT, *bad_col as in fem_factor_new) leaves the factor UNUSABLE, never
+ * dangling: fem_factor_solve refuses (FH_EXIT_FAILED, nothing written to X) until a later
+ * fem_factor_refactor succeeds, which makes it usable again (a failed refactor is a
+ * clean state to retry from, e.g. with another shift); fem_factor_n, fem_factor_usable,
+ * fem_factor_get_stats (where it broke down) and fem_factor_free always work. */
 int fem_factor_refactor(fem_factor *F, const fem_csc *K, const fem_csc *M, double sigma,
                         int *bad_col, fh_error *err);
-/* Solves A X = B for nrhs right-hand sides stored column after column (n*nrhs). X may be B. */
+/* 1 when the last (re)factorisation succeeded and solves are allowed. */
+int fem_factor_usable(const fem_factor *F);
+/* Solves A X = B for nrhs right-hand sides stored column after column (n*nrhs). X may be B.
+ * Refused (FH_EXIT_FAILED) on a factor whose last factorisation failed. */
 int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
 int fem_factor_n(const fem_factor *F);
