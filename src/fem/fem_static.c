@@ -60,9 +60,9 @@ int fem_static_factorise(const fem_model *m, const fem_system *s, fem_factor **F
         if (err) *err = ferr;
         return rc;
     }
-    const fem_factor_stats *st = fem_factor_get_stats(*F);
-    if (st->min_pivot_col >= 0 && st->min_pivot_ratio < FEM_STATIC_MECHANISM_RATIO) {
-        rc = mechanism(m, s, st->min_pivot_col, err);
+    int col = fem_factor_mechanism_col(*F);
+    if (col >= 0) {
+        rc = mechanism(m, s, col, err);
         fem_factor_free(*F);
         *F = NULL;
         return rc;

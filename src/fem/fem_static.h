@@ -8,15 +8,13 @@
  * A model that is not fully supported is reported as an error that names a node and DOF
  * ("the structure is not fully supported: node 17 DOF 2 (uy) is free to move (a
  * mechanism)"), found from the column where Cholesky broke down or from the smallest
- * pivot relative to its diagonal entry, never as a solver code. */
+ * pivot relative to its diagonal entry (the rule of fem_solver.h, FEM_MECHANISM_PIVOT_RATIO,
+ * which the modes share), never as a solver code. */
 #ifndef FEM_STATIC_H
 #define FEM_STATIC_H
 #include "fem/fem_assembly.h"
 #include "fem/fem_model.h"
 #include "fem/solvers/fem_solver.h"
-
-/* Pivot ratio |pivot| / |K_jj| below which a column counts as a mechanism. */
-#define FEM_STATIC_MECHANISM_RATIO 1e-10
 
 /* The LL^T of s->K (free DOFs of a supported structure). A breakdown, an empty diagonal
  * or a vanishing pivot is FH_EXIT_BADINPUT naming the node and DOF that can move. */

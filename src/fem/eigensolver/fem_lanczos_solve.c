@@ -25,7 +25,6 @@
 #define ORTH_TOL 1e-10
 #define LZ_TOL   1e-11
 #define TWO_PI   6.283185307179586
-#define MECH_RATIO 1e-12   /* |pivot| / A_jj below this: a mechanism */
 
 static int validate(const fem_csc *K, const fem_csc *M, const fem_modes_opts *o, fh_error *err)
 {
@@ -77,16 +76,21 @@ static int factor_main(const fem_csc *K, const fem_csc *M, double sigma, fem_fac
     int rc = fem_factor_new(K, M, sigma, kind, F, &bad, err);
     if (rc == 0) {
         /* A massless mechanism need not break the LL^T down in floating point: its pivot
-         * comes out as rounding. A rigid motion with mass keeps a pivot of the order
-         * c * (its mass) / K_jj, many orders above this. (The LDL^T of a positive shift
-         * reports no pivot survey, ratio +inf; there an exactly singular matrix is an
-         * error and a near-singular one is caught by the residual checks.) */
-        const fem_factor_stats *fs = fem_factor_get_stats(*F);
-        if (fs->min_pivot_ratio < MECH_RATIO) {
-            bad = fs->min_pivot_col;
+         * comes out as rounding. A rigid motion with mass keeps a pivot ratio of the order
+         * c * (its mass) / K_jj, above the threshold (the rule and its figures are in
+         * fem_solver.h, shared with the static solve). The LDL^T of a positive shift is not
+         * surveyed; there an exactly singular matrix is an error and a near-singular one is
+         * caught by the residual checks. */
+        int col = fem_factor_mechanism_col(*F);
+        if (col >= 0) {
+            double ratio = fem_factor_get_stats(*F)->min_pivot_ratio;
             fem_factor_free(*F);
             *F = NULL;
-            rc = FH_EXIT_BADINPUT;
+            if (bad_eq) *bad_eq = col;
+            return fh_fail(err, FH_EXIT_BADINPUT, "modes: K - sigma M (sigma = %.6g) is singular to "
+                           "working precision at equation %d (pivot ratio %.2g): a mechanism (a motion "
+                           "with neither stiffness nor mass; check the boundary conditions and "
+                           "connections)", sigma, col, ratio);
         }
     }
     if (rc == 0) return 0;

@@ -227,6 +227,12 @@ const fem_factor_stats *fem_factor_get_stats(const fem_factor *F) { return &F->s
 int fem_factor_n(const fem_factor *F) { return F->n; }
 int fem_factor_usable(const fem_factor *F) { return F->ok; }
 
+int fem_factor_mechanism_col(const fem_factor *F)
+{
+    if (!F->ok || F->mu || F->st.min_pivot_col < 0) return -1;
+    return F->st.min_pivot_ratio < FEM_MECHANISM_PIVOT_RATIO ? F->st.min_pivot_col : -1;
+}
+
 void fem_factor_free(fem_factor *F)
 {
     if (!F) return;

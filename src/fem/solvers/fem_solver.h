@@ -31,6 +31,36 @@ typedef struct fem_factor_stats {
     int min_pivot_col;            /* the column (original numbering) where that minimum is */
 } fem_factor_stats;
 
+/* The one rule for "the factorised matrix is (numerically) singular: a mechanism", used by
+ * the static solve (K) and the modes' Cholesky (K + c M), on the pivot ratio
+ * r_j = L_jj^2 / |A_jj| of the LL^T.
+ *
+ * Why that quantity: r_j is the j-th pivot of the Jacobi-scaled matrix D^-1/2 A D^-1/2
+ * (D = diag A), so it depends neither on the units nor on how stiff one part is beside
+ * another (1e9 N/m wheels beside a 3 mm plate), only on how nearly singular the model is.
+ *  - A supported model: every pivot of a positive definite matrix is at least its lowest
+ *    eigenvalue, and the scaled matrix has trace n, so its highest eigenvalue is >= 1:
+ *    r_min >= 1/cond. Conversely r_min < RATIO proves that the scaled condition number
+ *    exceeds 1/RATIO, i.e. that the answers have lost more than log10(1/RATIO) of their 16
+ *    digits, in any units (van der Sluis: no other diagonal scaling is better by more than
+ *    a factor n).
+ *  - A mechanism: the exact pivot is 0 and the computed one is round-off, about
+ *    n_j * eps * (the stiffness disparity along the free motion): measured 7e-15 to
+ *    6.5e-13 on S4 plates of 2 to 5 mm on 1e9 to 3.3e9 N/m wheels, most breaking down
+ *    outright (a negative pivot); only disparities of 1e12 (1e12 N/m on a 1 mm plate)
+ *    reached 2e-9.
+ *  - What legitimate models reach: r_min = 8e-5 for the bridge meshes (coarse and medium,
+ *    static and modes), 2e-6 to 4e-5 for wheel-supported plates of 1 to 5 mm. The modes'
+ *    K + c M of a model with a free rigid motion carrying mass m has r ~ c m / K_jj, for a
+ *    free steel plate about 1.6e-8 per square metre of plate (any thickness).
+ * 1e-10 sits four orders below the stiff crane models, two below a free 1 m^2 plate's rigid
+ * modes, and two to three above the round-off of mechanisms in models whose stiffnesses span
+ * ~1e4. It leans towards calling a mechanism: one that slips through gives a static answer
+ * that is silently wrong, while a false alarm is loud. What it refuses that might be meant:
+ * models with a scaled condition above 1e10 (fewer than 6 digits left), and, in a modes
+ * analysis, free-floating steel plates smaller than about 70 cm^2. */
+#define FEM_MECHANISM_PIVOT_RATIO 1e-10
+
 /* Factorises K - sigma*M (M may be NULL: factorises K). On failure, err says so and, for
  * a matrix that is not positive definite under LLT, the column where it broke down is in
  * *bad_col (if bad_col is not NULL) so the caller can name the node and DOF. */
@@ -48,6 +78,10 @@ int fem_factor_refactor(fem_factor *F, const fem_csc *K, const fem_csc *M, doubl
                         int *bad_col, fh_error *err);
 /* 1 when the last (re)factorisation succeeded and solves are allowed. */
 int fem_factor_usable(const fem_factor *F);
+/* The column (original numbering) of a mechanism by that rule, or -1: the smallest pivot
+ * ratio of a successful LL^T when it is below FEM_MECHANISM_PIVOT_RATIO. An LDL^T is not
+ * surveyed (-1): there an exactly singular matrix is already an error. */
+int fem_factor_mechanism_col(const fem_factor *F);
 /* Solves A X = B for nrhs right-hand sides stored column after column (n*nrhs). X may be B.
  * Refused (FH_EXIT_FAILED) on a factor whose last factorisation failed. */
 int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err);
