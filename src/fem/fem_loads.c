@@ -2,7 +2,9 @@
  * with each element's consistent mass, which gives shells, beams and point masses their
  * true self-weight) and P (consistent shell pressure loads), the right-hand side effect
  * of prescribed displacements (f - K_fp u_p, element by element), and reactions
- * r = K u - f at the fixed DOFs, also element by element so no full matrix is stored. */
+ * r = K u - f at the fixed DOFs, also element by element so no full matrix is stored.
+ * Errors name the step as FILE:LINE: step 'NAME' (fem_model_step_where), and an element
+ * by its own FILE:LINE (fem_model_element_where), so an *INCLUDE'd deck is found. */
 #include "fem/fem_assembly.h"
 #include "fem/fem_assembly_internal.h"
 #include "fem/elements/fem_element.h"
@@ -41,15 +43,17 @@ static int pressure_element(const fem_model *m, const fem_step *st, int e, doubl
 {
     const fem_element *el = &m->elem[e];
     double x[4][3], fe[24];
+    char sw[400], ew[400];
     if (el->type != FEM_EL_S4 && el->type != FEM_EL_S3)
-        return fh_fail(err, FH_EXIT_BADINPUT, "line %d: *DLOAD P on element %d, which is not a shell",
-                       st->line, el->id);
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: *DLOAD P on %s, which is not a shell",
+                       fem_model_step_where(m, st, sw, sizeof sw), fem_model_element_where(m, e, ew, sizeof ew));
     for (int a = 0; a < el->nn; a++)
         for (int k = 0; k < 3; k++) x[a][k] = m->xyz[3 * el->node[a] + k];
     int rc = el->type == FEM_EL_S4 ? fem_s4_pressure_load((const double (*)[3])x, p, fe, err)
                                    : fem_s3_pressure_load((const double (*)[3])x, p, fe, err);
     if (rc) {
-        fh_error_prefix(err, "element %d: ", el->id);
+        fh_error_prefix(err, "%s: *DLOAD P on %s: ", fem_model_step_where(m, st, sw, sizeof sw),
+                        fem_model_element_where(m, e, ew, sizeof ew));
         return err && err->code ? err->code : FH_EXIT_BADINPUT;
     }
     for (int a = 0; a < el->nn; a++)
@@ -62,9 +66,11 @@ static int dload(const fem_model *m, const fem_step *st, const fem_dload *d, dou
 {
     int n, single = -1;
     const int *items = NULL;
+    char sw[400];
     if (d->elset >= 0) {
         if (d->elset >= m->nset)
-            return fh_fail(err, FH_EXIT_BADINPUT, "line %d: *DLOAD names an unknown element set", st->line);
+            return fh_fail(err, FH_EXIT_BADINPUT, "%s: *DLOAD names an unknown element set",
+                           fem_model_step_where(m, st, sw, sizeof sw));
         n = m->set[d->elset].n; items = m->set[d->elset].items;
     } else if (d->element >= 0) {
         n = 1; single = d->element;
@@ -73,7 +79,8 @@ static int dload(const fem_model *m, const fem_step *st, const fem_dload *d, dou
     if (d->kind == FEM_DLOAD_GRAV) {
         double len = sqrt(d->dir[0] * d->dir[0] + d->dir[1] * d->dir[1] + d->dir[2] * d->dir[2]);
         if (!(len > 0) || !isfinite(d->value))
-            return fh_fail(err, FH_EXIT_BADINPUT, "line %d: *DLOAD GRAV needs a non-zero direction", st->line);
+            return fh_fail(err, FH_EXIT_BADINPUT, "%s: *DLOAD GRAV needs a non-zero direction",
+                           fem_model_step_where(m, st, sw, sizeof sw));
         for (int k = 0; k < 3; k++) acc[k] = d->value * d->dir[k] / len;
     }
     for (int q = 0; q < n; q++) {
@@ -96,8 +103,10 @@ int fem_loads_full(const fem_model *m, const fem_step *step, double *f_full, fh_
     if (!step) return 0;
     for (int i = 0; i < step->ncload; i++) {
         const fem_cload *c = &step->cload[i];
+        char sw[400];
         if (c->node < 0 || c->node >= m->nnode || c->dof < 1 || c->dof > 6)
-            return fh_fail(err, FH_EXIT_BADINPUT, "line %d: *CLOAD on an unknown node or DOF", step->line);
+            return fh_fail(err, FH_EXIT_BADINPUT, "%s: *CLOAD on an unknown node or DOF",
+                           fem_model_step_where(m, step, sw, sizeof sw));
         f_full[6 * c->node + c->dof - 1] += c->value;
     }
     fem_elmat *em = malloc(sizeof *em);
@@ -150,10 +159,10 @@ int fem_system_load(const fem_model *m, const fem_system *s, const fem_step *ste
     for (int g = 0; g < n6; g++) {
         if (full[g] == 0.0) continue;
         if (!s->active[g]) {
-            rc = fh_fail(err, FH_EXIT_BADINPUT,
-                         "line %d: step '%s' loads node %d DOF %d (%s), which no element gives stiffness",
-                         step ? step->line : 0, step ? step->name : "", m->node_id[g / 6], g % 6 + 1,
-                         dof_label[g % 6]);
+            char sw[400];
+            rc = fh_fail(err, FH_EXIT_BADINPUT, "%s loads node %d DOF %d (%s), which no element gives stiffness",
+                         step ? fem_model_step_where(m, step, sw, sizeof sw) : "the step", m->node_id[g / 6],
+                         g % 6 + 1, dof_label[g % 6]);
             free(full);
             return rc;
         }

@@ -81,6 +81,15 @@ const char *fem_model_element_where(const fem_model *m, int e, char *buf, int n)
     return buf;
 }
 
+const char *fem_model_step_where(const fem_model *m, const fem_step *st, char *buf, int n)
+{
+    if (st->line > 0 && st->file >= 0 && st->file < m->nfile)
+        snprintf(buf, (size_t)n, "%s:%d: step '%s'", m->files[st->file], st->line, st->name);
+    else if (st->line > 0) snprintf(buf, (size_t)n, "line %d: step '%s'", st->line, st->name);
+    else snprintf(buf, (size_t)n, "step '%s'", st->name);
+    return buf;
+}
+
 static int oom(fh_error *err) { fh_fail(err, FH_EXIT_FAILED, "out of memory"); return -1; }
 
 int fem_model_add_node(fem_model *m, int id, double x, double y, double z, fh_error *err)
@@ -208,6 +217,7 @@ int fem_model_add_step(fem_model *m, const char *name, fem_steptype type)
     if (name && name[0]) snprintf(s->name, sizeof s->name, "%s", name);
     else snprintf(s->name, sizeof s->name, "Step-%d", m->nstep + 1);
     s->type = type;
+    s->file = -1;
     return m->nstep++;
 }
 

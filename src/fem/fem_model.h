@@ -134,7 +134,8 @@ typedef struct fem_step {
     fem_bc *bc;                /* step-level boundary conditions (added to the model's) */
     fem_cload *cload;
     fem_dload *dload;
-    int line;
+    int line;                  /* line of the *STEP keyword, for messages (0: built in code) */
+    int file;                  /* index into fem_model.files of that line's file, -1 if none */
 } fem_step;
 
 typedef struct fem_model {
@@ -194,6 +195,8 @@ int fem_model_find_material(const fem_model *m, const char *name);
 
 /* "FILE:LINE: element ID" (or "element ID" when built in code) for messages. */
 const char *fem_model_element_where(const fem_model *m, int e, char *buf, int n);
+/* "FILE:LINE: step 'NAME'" (or "step 'NAME'" when built in code) for messages. */
+const char *fem_model_step_where(const fem_model *m, const fem_step *st, char *buf, int n);
 
 /* Total mass of the model's elements (shells and beams from density, point masses). */
 double fem_model_total_mass(const fem_model *m);

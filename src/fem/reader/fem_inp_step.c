@@ -102,6 +102,7 @@ int fem_inp_kw_step(fem_inp_reader *r)
     int k = fem_model_add_step(r->m, name, FEM_STEP_STATIC);
     if (k < 0) return fh_fail(r->err, FH_EXIT_FAILED, "out of memory");
     r->m->step[k].line = r->kw_line;
+    r->m->step[k].file = r->kw_file;
     r->cur_step = k;
     r->step_file = r->kw_file;
     r->step_has_proc = 0;
