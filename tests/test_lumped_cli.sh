@@ -49,9 +49,9 @@ done
 "$FEHYBRID" lumped cases/case_tensioned.toml -o "$D/tens" >"$D/tens.out" 2>&1
 check lumped_o_writes_csv test -s "$D/tens/lumped.csv"
 check lumped_o_writes_summary grep -q '"dynamic_factor":' "$D/tens/summary.json"
-check lumped_csv_header bash -c "head -n 1 '$D/tens/lumped.csv' | grep -q '^t_s,q1_m,q2_m,q3_m,phi3_rad,v1_m_s,v2_m_s,v3_m_s,w3_rad_s,rope_force_n,ground_force_n,drum_speed_rad_s'"
+check lumped_csv_header bash -c "head -n 1 '$D/tens/lumped.csv' | grep -qx 't_s,q1_m,q2_m,q3_m,phi3_rad,v1_m_s,v2_m_s,v3_m_s,w3_rad_s,rope_force_n,ground_force_n,drive_torque_nm'"
 # 2 s at h = 1e-4 s keeping every 10th step: 2001 rows and the header, 13 columns each
-check lumped_csv_rows_and_columns awk -F, 'END { exit !(NR == 2002 && bad == 0) } NF != 13 { bad++ }' "$D/tens/lumped.csv"
+check lumped_csv_rows_and_columns awk -F, 'END { exit !(NR == 2002 && bad == 0) } NF != 12 { bad++ }' "$D/tens/lumped.csv"
 check lumped_csv_ends_at_duration awk -F, 'END { exit !($1 > 1.999999 && $1 < 2.000001) }' "$D/tens/lumped.csv"
 check lumped_o_leaves_no_temporaries bash -c "! ls '$D/tens' | grep -q tmp"
 check lumped_human_summary grep -q 'dynamic factor' "$D/tens.out"

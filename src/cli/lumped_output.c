@@ -140,12 +140,13 @@ int lumped_report_write_csv(const char *path, const lumped_report *r, fh_error *
 {
     fh_outfile o;
     if (fh_outfile_open(&o, path, err)) return FH_EXIT_FAILED;
+    /* w3 = phi3' is the drum speed: one column (it was written twice, as drum_speed_rad_s too) */
     fprintf(o.f, "t_s,q1_m,q2_m,q3_m,phi3_rad,v1_m_s,v2_m_s,v3_m_s,w3_rad_s,rope_force_n,ground_force_n,"
-                 "drum_speed_rad_s,drive_torque_nm\n");
+                 "drive_torque_nm\n");
     for (int i = 0; i < r->res.nrows; i++) {
         const lumped_sample *s = &r->res.rows[i];
-        fprintf(o.f, "%.9g,%.12g,%.12g,%.12g,%.12g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", s->t, s->q1,
-                s->q2, s->q3, s->phi3, s->v1, s->v2, s->v3, s->w3, s->rope_force, s->ground_force, s->w3,
+        fprintf(o.f, "%.9g,%.12g,%.12g,%.12g,%.12g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", s->t, s->q1,
+                s->q2, s->q3, s->phi3, s->v1, s->v2, s->v3, s->w3, s->rope_force, s->ground_force,
                 s->drive_torque);
     }
     if (fh_outfile_commit(&o, err)) return FH_EXIT_FAILED;

@@ -26,7 +26,8 @@ void lumped_report_free(lumped_report *r);
 void lumped_report_json(json_writer *w, const fh_case *c, const lumped_report *r);
 /* A few human-readable lines (stdout of `fehybrid lumped` / `run`). */
 void lumped_report_print(FILE *f, const fh_case *c, const lumped_report *r);
-/* The time history as CSV: t, q1, q2, q3, phi3, their rates, forces, drum speed, torque. */
+/* The time history as CSV: t, q1, q2, q3, phi3, their rates (w3 = phi3', the drum speed),
+ * rope and ground forces, drive torque: 12 columns. */
 int lumped_report_write_csv(const char *path, const lumped_report *r, fh_error *err);
 /* DIR/lumped.csv and DIR/summary.json (the same JSON as --json), written atomically. */
 int lumped_report_write_dir(const char *dir, const fh_case *c, const lumped_report *r, fh_error *err);
