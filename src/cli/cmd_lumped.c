@@ -6,7 +6,7 @@
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "cli/lumped_output.h"
-#include "pipeline/girder.h"
+#include "pipeline/hoist.h"
 
 static const char *usage = "fehybrid lumped CASE.toml [-o DIR] [--json] [--set TABLE.KEY=VALUE ...]";
 
@@ -32,19 +32,10 @@ int cmd_lumped(int argc, char **argv)
     if (fh_case_load(case_path, &c, &err)) return cli_report(&err);
     for (int k = 0; k < nsets; k++)
         if (fh_case_override(&c, sets[k], &err)) return cli_report(&err);
-    if (c.structure.girder_from_mesh) {
-        fem_model *bare = NULL;
-        fem_reduce_opts ro;
-        fem_reduce_result red;
-        int rrc = pipeline_reduce_girder(&c, json, &cli_warn_stderr, &bare, &ro, &red, &err);
-        fem_model_free(bare);
-        if (rrc) return cli_report(&err);
-        pipeline_girder_into_hoist(&c, &red);
-    }
-    lumped_report r;
-    int rc = lumped_report_compute(&c, &r, &err);
-    if (rc) { lumped_report_free(&r); return cli_report(&err); }
-    if (dir && lumped_report_write_dir(dir, &c, &r, &err)) { lumped_report_free(&r); return cli_report(&err); }
+    pipeline_hoist r;
+    int rc = pipeline_hoist_stage(&c, json, &cli_warn_stderr, &r, &err);
+    if (rc) { pipeline_hoist_free(&r); return cli_report(&err); }
+    if (dir && lumped_report_write_dir(dir, &c, &r, &err)) { pipeline_hoist_free(&r); return cli_report(&err); }
     if (json) {
         json_writer w;
         json_init(&w, stdout);
@@ -57,6 +48,6 @@ int cmd_lumped(int argc, char **argv)
         lumped_report_print(stdout, &c, &r);
         if (dir) printf("lumped: wrote %s/lumped.csv and %s/summary.json\n", dir, dir);
     }
-    lumped_report_free(&r);
+    pipeline_hoist_free(&r);
     return 0;
 }

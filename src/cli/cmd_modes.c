@@ -16,6 +16,7 @@
 #include "cli/modes_output.h"
 #include "fem/reader/fem_inp.h"
 #include "pipeline/case_model.h"
+#include "pipeline/modes.h"
 #include "util/json.h"
 #include "util/outfile.h"
 #include "util/progress.h"
@@ -84,16 +85,11 @@ int cmd_modes(int argc, char **argv)
     int case_nev = 0;
     rc = load_model(&a, &m, &case_nev, &err);
     if (rc) return cli_report(&err);
-    modes_request req = { .nev = a.nev, .has_shift = a.has_shift, .shift_hz2 = a.shift_hz2, .lumped_mass = a.lumped_mass, .quiet = a.json };
-    int nfreq = 0;
-    for (int i = 0; i < m->nstep; i++) if (m->step[i].type == FEM_STEP_FREQUENCY) nfreq++;
-    int nan = nfreq ? nfreq : 1;
-    if (case_nev > 0 && nan > 1) nan = 1;           /* a case: one analysis */
-    modes_analysis *an = calloc((size_t)nan, sizeof *an);
-    if (!an) { fem_model_free(m); fprintf(stderr, "fehybrid: out of memory\n"); return 1; }
-    for (int i = 0, k = 0; i < m->nstep && k < nan; i++)
-        if (m->step[i].type == FEM_STEP_FREQUENCY) an[k++].step = &m->step[i];
-    for (int i = 0; !rc && i < nan; i++) rc = modes_analysis_solve(m, &req, case_nev, &an[i], &err);
+    pipeline_modes_request req = { .nev = a.nev, .has_shift = a.has_shift, .shift_hz2 = a.shift_hz2,
+                                   .lumped_mass = a.lumped_mass, .quiet = a.json };
+    pipeline_modes *an = NULL;
+    int nan = 0;
+    rc = pipeline_modes_of_model(m, &req, case_nev, &an, &nan, &err);
     if (!rc && a.dir) rc = modes_write_outputs(a.dir, m, an, nan, &err);
     if (!rc && a.json) {
         char *buf = NULL;
@@ -112,7 +108,7 @@ int cmd_modes(int argc, char **argv)
         for (int i = 0; i < nan; i++) modes_print_text(stdout, &an[i]);
         if (a.dir) printf("wrote %s/modes.csv, modes.vtu, summary.json\n", a.dir);
     }
-    modes_analyses_free(an, nan);
+    pipeline_modes_free(an, nan);
     fem_model_free(m);
     return rc ? cli_report(&err) : 0;
 }

@@ -1,41 +1,14 @@
-/* Running, summarising and writing the hoist stage (see lumped_output.h). */
+/* Summarising and writing the hoist stage (see lumped_output.h). */
 #include "cli/lumped_output.h"
 #include "util/json_file.h"
 #include "util/outfile.h"
-#include "util/progress.h"
 #include <math.h>
 #include <string.h>
-
-int lumped_report_compute(const fh_case *c, lumped_report *r, fh_error *err)
-{
-    memset(r, 0, sizeof *r);
-    fh_case_lumped_problem(c, &r->pb);
-    if (lumped_static_state(&r->pb.p, &r->pb.start, &r->st, err)) return FH_EXIT_BADINPUT;
-    r->nlocked = lumped_modes(&r->pb.p, 1, r->freq_locked, err);
-    if (r->nlocked < 0) return FH_EXIT_FAILED;
-    r->nfree = lumped_modes(&r->pb.p, 0, r->freq_free, err);
-    if (r->nfree < 0) return FH_EXIT_FAILED;
-    r->en = c->en13001;
-    if (lumped_en13001_phi2(&r->en, err)) return FH_EXIT_BADINPUT;
-    double t0 = fh_now();
-    int rc = lumped_simulate(&r->pb, &r->res, err);
-    r->wall_s = fh_now() - t0;
-    if (rc == FH_EXIT_BADINPUT) fh_error_prefix(err, "%s: ", c->path);
-    if (rc) return rc;
-    r->dynamic_factor = lumped_dynamic_factor(&r->st, r->res.max_q1);
-    r->dynamic_factor_total = lumped_dynamic_factor_total(&r->st, r->res.max_q1);
-    return 0;
-}
-
-void lumped_report_free(lumped_report *r)
-{
-    lumped_result_free(&r->res);
-}
 
 static const char *hc_name(int i) { static const char *n[] = { "?", "HC1", "HC2", "HC3", "HC4" }; return i >= 1 && i <= 4 ? n[i] : "?"; }
 static const char *hd_name(int i) { static const char *n[] = { "?", "HD1", "HD2", "HD3", "HD4", "HD5" }; return i >= 1 && i <= 5 ? n[i] : "?"; }
 
-void lumped_report_json(json_writer *w, const fh_case *c, const lumped_report *r)
+void lumped_report_json(json_writer *w, const fh_case *c, const pipeline_hoist *r)
 {
     const lumped_result *s = &r->res;
     json_kv_str(w, "case", c->path);
@@ -54,13 +27,13 @@ void lumped_report_json(json_writer *w, const fh_case *c, const lumped_report *r
     json_kv_num(w, "t_max_rope_force_s", s->t_max_rope_force);
     json_kv_num(w, "rope_stiffness_n_per_m", lumped_rope_stiffness(&r->pb.p, 0));
     json_kv_num(w, "holding_torque_nm", lumped_holding_torque(&r->pb.p));
-    /* the paper's "+52.2 %" read two ways, on the total deflection and on the load's part */
+    /* the paper's "+52.2 %" read two ways (pipeline/hoist.h) */
     json_key(w, "paper_readings");
     json_begin_object(w);
-    json_kv_num(w, "total_max_over_static_minus_1", r->dynamic_factor_total - 1);
-    json_kv_num(w, "total_max_minus_static_over_max", 1 - 1 / r->dynamic_factor_total);
-    json_kv_num(w, "load_max_over_static_minus_1", r->dynamic_factor - 1);
-    json_kv_num(w, "load_max_minus_static_over_max", 1 - 1 / r->dynamic_factor);
+    json_kv_num(w, "total_max_over_static_minus_1", r->total_over_static_minus_1);
+    json_kv_num(w, "total_max_minus_static_over_max", r->total_minus_static_over_max);
+    json_kv_num(w, "load_max_over_static_minus_1", r->load_over_static_minus_1);
+    json_kv_num(w, "load_max_minus_static_over_max", r->load_minus_static_over_max);
     json_end_object(w);
     json_key(w, "en13001");
     json_begin_object(w);
@@ -85,7 +58,7 @@ void lumped_report_json(json_writer *w, const fh_case *c, const lumped_report *r
     json_kv_num(w, "max_torque_nm", s->max_drive_torque);
     if (r->pb.drive.kind == LUMPED_DRIVE_SPEED_LIMITED) {
         json_kv_num(w, "limit_reached_s", s->limit_switch_s);
-        json_kv_bool(w, "limit_torque_exceeds_drive", s->max_drive_torque > r->pb.drive.torque_nm * (1 + 1e-12));
+        json_kv_bool(w, "limit_torque_exceeds_drive", r->limit_torque_exceeds_drive);
     }
     json_end_object(w);
     json_key(w, "integrator");
@@ -109,7 +82,7 @@ void lumped_report_json(json_writer *w, const fh_case *c, const lumped_report *r
     json_end_object(w);
 }
 
-void lumped_report_print(FILE *f, const fh_case *c, const lumped_report *r)
+void lumped_report_print(FILE *f, const fh_case *c, const pipeline_hoist *r)
 {
     const lumped_result *s = &r->res;
     const lumped_problem *pb = &r->pb;
@@ -136,7 +109,7 @@ void lumped_report_print(FILE *f, const fh_case *c, const lumped_report *r)
     fprintf(f, "lumped: %ld steps, %ld events, %.1f ms\n", s->steps, s->events, 1e3 * r->wall_s);
 }
 
-int lumped_report_write_csv(const char *path, const lumped_report *r, fh_error *err)
+int lumped_report_write_csv(const char *path, const pipeline_hoist *r, fh_error *err)
 {
     fh_outfile o;
     if (fh_outfile_open(&o, path, err)) return FH_EXIT_FAILED;
@@ -154,7 +127,7 @@ int lumped_report_write_csv(const char *path, const lumped_report *r, fh_error *
 }
 
 /* summary.json of `fehybrid lumped -o DIR`: the lumped members at the top level. */
-typedef struct lumped_doc { const fh_case *c; const lumped_report *r; } lumped_doc;
+typedef struct lumped_doc { const fh_case *c; const pipeline_hoist *r; } lumped_doc;
 
 static void lumped_doc_members(json_writer *w, const void *ctx)
 {
@@ -162,7 +135,7 @@ static void lumped_doc_members(json_writer *w, const void *ctx)
     lumped_report_json(w, d->c, d->r);
 }
 
-int lumped_report_write_dir(const char *dir, const fh_case *c, const lumped_report *r, fh_error *err)
+int lumped_report_write_dir(const char *dir, const fh_case *c, const pipeline_hoist *r, fh_error *err)
 {
     char path[4200];
     if (fh_mkdir_p(dir, err)) return FH_EXIT_FAILED;

@@ -1,5 +1,5 @@
-/* The modes stage's analysis and outputs, shared by `fehybrid modes` and `fehybrid run`
- * (see modes_output.h). */
+/* The modes stage's outputs, shared by `fehybrid modes` and `fehybrid run` (see
+ * modes_output.h). */
 #include "cli/modes_output.h"
 #include "fem/fem_vtu.h"
 #include "util/json_file.h"
@@ -8,41 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-int modes_analysis_solve(const fem_model *m, const modes_request *a, int case_nev, modes_analysis *an, fh_error *err)
-{
-    const fem_step *st = an->step;
-    fem_assembly_opts ao = { .lumped_mass = a->lumped_mass, .want_mass = 1 };
-    int rc = fem_system_new(m, st, &ao, &an->sys, err);
-    if (rc) return rc;
-    fem_modes_opts o = { .nev = 10, .quiet = a->quiet };
-    if (case_nev > 0) o.nev = case_nev;
-    if (st && st->nev > 0) o.nev = st->nev;
-    if (a->nev > 0) o.nev = a->nev;
-    if (st) { o.fmin_hz = st->fmin; o.fmax_hz = st->fmax; }
-    an->shift = NAN;
-    double two_pi2 = 4.0 * 3.14159265358979323846 * 3.14159265358979323846;
-    if (a->has_shift) { o.has_sigma = 1; o.sigma = two_pi2 * a->shift_hz2; }
-    else if (st && st->has_shift) { o.has_sigma = 1; o.sigma = two_pi2 * st->shift; }
-    if (o.has_sigma) an->shift = o.sigma;
-    /* *FREQUENCY with no number of eigenvalues but a highest frequency: every mode up to
-     * it, found by asking for more until fewer than asked lie in the range. */
-    int all_below = st && st->nev == 0 && st->fmax > 0 && a->nev == 0;
-    if (all_below) o.nev = 20;
-    for (;;) {
-        rc = fem_modal_solve(m, an->sys, &o, &an->md, err);
-        if (rc || !all_below || an->md->nev < o.nev || o.nev >= an->sys->neq) break;
-        fem_modes_free(an->md);
-        an->md = NULL;
-        o.nev = 2 * o.nev < an->sys->neq ? 2 * o.nev : an->sys->neq;
-    }
-    if (rc) {
-        if (st) fh_error_prefix(err, "step '%s' (line %d): ", st->name, st->line);
-        return rc;
-    }
-    return fem_modal_mass_new(an->sys, an->md, &an->mm, err);
-}
-
-void modes_analysis_json(json_writer *w, const fem_model *m, const modes_analysis *an)
+void modes_analysis_json(json_writer *w, const fem_model *m, const pipeline_modes *an)
 {
     const fem_modes *md = an->md;
     const fem_modal_mass *mm = an->mm;
@@ -68,9 +34,7 @@ void modes_analysis_json(json_writer *w, const fem_model *m, const modes_analysi
     json_kv_num(w, "model_mass_kg", fem_model_total_mass(m));
     json_key(w, "checks");
     json_begin_object(w);
-    double maxres = 0;
-    for (int j = 0; j < md->nev; j++) if (md->residual[j] > maxres) maxres = md->residual[j];
-    json_kv_num(w, "max_residual", maxres);
+    json_kv_num(w, "max_residual", an->max_residual);
     json_kv_num(w, "max_orth_error", md->max_orth_err);
     json_kv_int(w, "sturm_count", md->sturm_count);
     json_kv_num(w, "sturm_shift", md->sturm_shift);
@@ -88,7 +52,7 @@ void modes_analysis_json(json_writer *w, const fem_model *m, const modes_analysi
 }
 
 /* The document's members: the first analysis at the top level, "steps" lists all. */
-typedef struct modes_doc { const fem_model *m; const modes_analysis *an; int nan; } modes_doc;
+typedef struct modes_doc { const fem_model *m; const pipeline_modes *an; int nan; } modes_doc;
 
 static void modes_doc_members(json_writer *w, const void *ctx)
 {
@@ -105,7 +69,7 @@ static void modes_doc_members(json_writer *w, const void *ctx)
     json_end_array(w);
 }
 
-void modes_json_doc(FILE *f, const fem_model *m, const modes_analysis *an, int nan, int *nonfinite)
+void modes_json_doc(FILE *f, const fem_model *m, const pipeline_modes *an, int nan, int *nonfinite)
 {
     modes_doc d = { m, an, nan };
     json_writer w;
@@ -117,7 +81,7 @@ void modes_json_doc(FILE *f, const fem_model *m, const modes_analysis *an, int n
     *nonfinite = w.nonfinite;
 }
 
-int modes_write_csv(const char *path, const modes_analysis *an, fh_error *err)
+int modes_write_csv(const char *path, const pipeline_modes *an, fh_error *err)
 {
     fh_outfile o;
     if (fh_outfile_open(&o, path, err)) return FH_EXIT_FAILED;
@@ -136,7 +100,7 @@ int modes_write_csv(const char *path, const modes_analysis *an, fh_error *err)
 }
 
 /* Every mode's translations as a point field mode_001, mode_002, ... */
-int modes_write_vtu(const char *path, const fem_model *m, const modes_analysis *an, fh_error *err)
+int modes_write_vtu(const char *path, const fem_model *m, const pipeline_modes *an, fh_error *err)
 {
     int k = an->md->nev, nn = m->nnode;
     double *full = malloc((size_t)6 * (nn ? nn : 1) * sizeof *full);
@@ -160,7 +124,7 @@ int modes_write_vtu(const char *path, const fem_model *m, const modes_analysis *
     return rc;
 }
 
-int modes_write_outputs(const char *dir, const fem_model *m, const modes_analysis *an, int nan, fh_error *err)
+int modes_write_outputs(const char *dir, const fem_model *m, const pipeline_modes *an, int nan, fh_error *err)
 {
     if (fh_mkdir_p(dir, err)) return FH_EXIT_FAILED;
     char path[4096], name[64];
@@ -174,7 +138,7 @@ int modes_write_outputs(const char *dir, const fem_model *m, const modes_analysi
     return fh_json_write_file(fh_path_join(path, sizeof path, dir, "summary.json"), modes_doc_members, &d, err);
 }
 
-void modes_print_text(FILE *out, const modes_analysis *an)
+void modes_print_text(FILE *out, const pipeline_modes *an)
 {
     const fem_modes *md = an->md;
     const fem_modal_mass *mm = an->mm;
@@ -187,20 +151,7 @@ void modes_print_text(FILE *out, const modes_analysis *an)
         fprintf(out, "  %4d %12.6g  %12.5g %12.5g %12.5g    %6.3f %6.3f %6.3f\n", j + 1, md->freq_hz[j],
                e[0], e[1], e[2], c[0], c[1], c[2]);
     }
-    double maxres = 0;
-    for (int j = 0; j < md->nev; j++) if (md->residual[j] > maxres) maxres = md->residual[j];
-    fprintf(out, "  checks: max residual %.2e, M-orthonormality %.2e\n", maxres, md->max_orth_err);
+    fprintf(out, "  checks: max residual %.2e, M-orthonormality %.2e\n", an->max_residual, md->max_orth_err);
     fprintf(out, "  timings: assemble %.3f s, factorise %.3f s, Lanczos %.3f s (%d solves), checks %.3f s\n",
            an->sys->assemble_s, md->factor_s, md->lanczos_s, md->nsolves, md->check_s);
 }
-
-void modes_analyses_free(modes_analysis *an, int n)
-{
-    for (int i = 0; an && i < n; i++) {
-        fem_modal_mass_free(an[i].mm);
-        fem_modes_free(an[i].md);
-        fem_system_free(an[i].sys);
-    }
-    free(an);
-}
-

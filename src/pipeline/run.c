@@ -1,0 +1,64 @@
+/* See run.h: the stages of a run, computed here and handed on as values. */
+#include "pipeline/run.h"
+#include <string.h>
+#include "pipeline/case_model.h"
+#include "pipeline/girder.h"
+
+/* The coupled girder-load modes are the ones that move mass vertically: take the two
+ * with the largest effective mass in z, in order of frequency. */
+static void find_vertical_modes(pipeline_structure *s)
+{
+    const fem_modal_mass *mm = s->an.mm;
+    s->nvertical = 0;
+    int best[2] = { -1, -1 };
+    for (int j = 0; j < mm->nev; j++) {
+        double e = mm->eff_mass[3 * j + 2];
+        if (best[0] < 0 || e > mm->eff_mass[3 * best[0] + 2]) { best[1] = best[0]; best[0] = j; }
+        else if (best[1] < 0 || e > mm->eff_mass[3 * best[1] + 2]) best[1] = j;
+    }
+    for (int k = 0; k < 2; k++) if (best[k] >= 0) s->vertical[s->nvertical++] = best[k];
+    if (s->nvertical == 2 && s->vertical[0] > s->vertical[1]) {
+        int t = s->vertical[0]; s->vertical[0] = s->vertical[1]; s->vertical[1] = t;
+    }
+    for (int k = 0; k < s->nvertical; k++) s->vertical_hz[k] = s->an.md->freq_hz[s->vertical[k]];
+}
+
+/* Runs before the hoist stage, so that with girder_from_mesh the hoist uses the girder
+ * the structure gives (c is updated then). */
+static int structure_stage(fh_case *c, int quiet, const fh_warn_sink *warn, pipeline_structure *s, fh_error *err)
+{
+    if (!c->structure.mesh[0] && !c->structure.girder_from_mesh) return 0;
+    s->present = 1;
+    s->case_m1 = c->hoist.m1;
+    s->case_c1 = c->hoist.c1;
+    int rc = pipeline_reduce_girder(c, quiet, warn, &s->model, &s->ro, &s->red, err);
+    if (rc) return rc;
+    s->m1_change = s->red.m1 / s->case_m1 - 1;
+    s->c1_change = s->red.c1 / s->case_c1 - 1;
+    if (c->structure.girder_from_mesh) pipeline_girder_into_hoist(c, &s->red);
+    s->bare_nodes = s->model->nnode;
+    s->bare_elements = s->model->nelem;
+    rc = pipeline_hang_hoist(s->model, c, err);     /* the same mesh, read once */
+    if (rc) return rc;
+    pipeline_modes_request req = { .quiet = quiet };
+    rc = pipeline_modes_solve(s->model, &req, c->structure.nev, &s->an, err);
+    if (rc) return rc;
+    find_vertical_modes(s);
+    return 0;
+}
+
+int pipeline_run_stages(fh_case *c, int quiet, const fh_warn_sink *warn, pipeline_run *r, fh_error *err)
+{
+    memset(r, 0, sizeof *r);
+    int rc = structure_stage(c, quiet, warn, &r->structure, err);
+    if (rc) return rc;
+    return pipeline_hoist_run(c, &r->hoist, err);
+}
+
+void pipeline_run_free(pipeline_run *r)
+{
+    pipeline_modes_release(&r->structure.an);
+    fem_model_free(r->structure.model);
+    r->structure.model = NULL;
+    pipeline_hoist_free(&r->hoist);
+}
