@@ -58,7 +58,10 @@ typedef struct fem_factor_stats {
  * ~1e4. It leans towards calling a mechanism: one that slips through gives a static answer
  * that is silently wrong, while a false alarm is loud. What it refuses that might be meant:
  * models with a scaled condition above 1e10 (fewer than 6 digits left), and, in a modes
- * analysis, free-floating steel plates smaller than about 70 cm^2. */
+ * analysis, free-floating steel plates smaller than about 70 cm^2.
+ * tests/test_mechanism_stiff_wheels.c holds the rule to a 3 mm plate on 1e9 N/m wheels,
+ * supported, with supports removed, and with a massless wheel bracket held by 0.01 N/m
+ * (r = 1e-11: refused by both analyses). */
 #define FEM_MECHANISM_PIVOT_RATIO 1e-10
 
 /* Factorises K - sigma*M (M may be NULL: factorises K). On failure, err says so and, for
