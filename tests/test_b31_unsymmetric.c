@@ -32,7 +32,7 @@ int main(void)
 {
     const int ne = 10;
     const double L = 100, E = 2.1e11;
-    fem_material mat = {"steel", E, 0.3, 7850, 1, 1};
+    fem_material mat = { .name = "steel", .E = E, .nu = 0.3, .rho = 7850, .has_elastic = 1, .has_density = 1 };
     fem_beam_props bp;
     fh_error err = {0};
     int rc = fem_beam_section_props(FEM_BEAM_BOX, dims, 6, mat.nu, &bp, &err);

@@ -159,7 +159,7 @@ int main(void)
     }
 
     double xb[2][3] = {{0.2, -0.1, 0.3}, {1.7, 0.9, 1.1}}, n1[3] = {0, 0, -1};
-    fem_material mat = {"steel", 2.1e11, 0.3, 7850, 1, 1};
+    fem_material mat = { .name = "steel", .E = 2.1e11, .nu = 0.3, .rho = 7850, .has_elastic = 1, .has_density = 1 };
     fem_beam_props bp;
     double dims[2] = {0.05, 0.08};
     rc = fem_beam_section_props(FEM_BEAM_RECT, dims, 2, mat.nu, &bp, &err);
