@@ -7,8 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-#define MT_PI 3.14159265358979323846
+#include "util/fh_math.h"
 
 typedef struct mt_buf { char *s; size_t n, cap; } mt_buf;
 

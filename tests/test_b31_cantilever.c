@@ -11,9 +11,9 @@
 #include "fem/elements/fem_element.h"
 #include "fem/fem_model.h"
 #include "fem/fem_static.h"
+#include "util/fh_math.h"
 #include <string.h>
 
-static const double PI = 3.14159265358979323846;
 static const double E = 2.1e11, NU = 0.3;
 static fh_error err;
 
@@ -27,8 +27,8 @@ static textbook rect_props(double a, double b)
     t.I_n1 = a * b * b * b / 12.0;
     t.I_n2 = b * a * a * a / 12.0;
     double lo = a < b ? a : b, hi = a < b ? b : a, sum = 0;
-    for (int n = 1; n < 200; n += 2) sum += tanh(n * PI * hi / (2 * lo)) / pow(n, 5);
-    t.J = hi * lo * lo * lo / 3.0 * (1.0 - 192.0 / pow(PI, 5) * (lo / hi) * sum);
+    for (int n = 1; n < 200; n += 2) sum += tanh(n * FH_PI * hi / (2 * lo)) / pow(n, 5);
+    t.J = hi * lo * lo * lo / 3.0 * (1.0 - 192.0 / pow(FH_PI, 5) * (lo / hi) * sum);
     t.kappa = 10.0 * (1 + NU) / (12.0 + 11.0 * NU);          /* Cowper 1966, rectangle */
     return t;
 }
@@ -38,9 +38,9 @@ static textbook pipe_props(double ro, double t)
 {
     textbook p;
     double ri = ro - t, m = ri / ro;
-    p.A = PI * (ro * ro - ri * ri);
-    p.I_n1 = p.I_n2 = PI / 4.0 * (pow(ro, 4) - pow(ri, 4));
-    p.J = PI / 2.0 * (pow(ro, 4) - pow(ri, 4));
+    p.A = FH_PI * (ro * ro - ri * ri);
+    p.I_n1 = p.I_n2 = FH_PI / 4.0 * (pow(ro, 4) - pow(ri, 4));
+    p.J = FH_PI / 2.0 * (pow(ro, 4) - pow(ri, 4));
     double q = (1 + m * m) * (1 + m * m);                     /* Cowper 1966, hollow circle */
     p.kappa = 6.0 * (1 + NU) * q / ((7.0 + 6.0 * NU) * q + (20.0 + 12.0 * NU) * m * m);
     return p;

@@ -46,7 +46,7 @@ static void euler_bernoulli(const char *bc, const double *betaL)
     test_check(rc == 0, name, "");
     if (rc) return;
     for (int n = 0; n < 5; n++) {
-        want = betaL[n] * betaL[n] / (2 * MT_PI * L * L) * sqrt(E * I / (RHO * A));
+        want = betaL[n] * betaL[n] / (2 * FH_PI * L * L) * sqrt(E * I / (RHO * A));
         snprintf(name, sizeof name, "B31 %s slender beam: mode %d within 0.5%% of Euler-Bernoulli", bc, n + 1);
         test_close(name, f[n], want, 5e-3);
     }
@@ -54,13 +54,13 @@ static void euler_bernoulli(const char *bc, const double *betaL)
 
 static double timoshenko_ss(int n, double L, double a, double kappa)
 {
-    double A = a * a, I = a * a * a * a / 12, G = E / (2 * (1 + NU)), k = n * MT_PI / L, kGA = kappa * G * A;
+    double A = a * a, I = a * a * a * a / 12, G = E / (2 * (1 + NU)), k = n * FH_PI / L, kGA = kappa * G * A;
     /* c2 w^4 - c1 w^2 + c0 = 0 */
     double c2 = RHO * A * RHO * I;
     double c1 = RHO * A * (E * I * k * k + kGA) + RHO * I * kGA * k * k;
     double c0 = kGA * k * k * (E * I * k * k + kGA) - kGA * kGA * k * k;
     double w2 = (c1 - sqrt(c1 * c1 - 4 * c2 * c0)) / (2 * c2);
-    return sqrt(w2) / (2 * MT_PI);
+    return sqrt(w2) / (2 * FH_PI);
 }
 
 static void timoshenko(void)
@@ -73,7 +73,7 @@ static void timoshenko(void)
     if (rc) return;
     for (int n = 1; n <= 5; n++) {
         double want = timoshenko_ss(n, L, a, kappa);
-        double eb = n * n * MT_PI / (2 * L * L) * sqrt(E * a * a / 12 / RHO);
+        double eb = n * n * FH_PI / (2 * L * L) * sqrt(E * a * a / 12 / RHO);
         char name[120];
         snprintf(name, sizeof name, "B31 SS stocky beam: mode %d within 0.5%% of Timoshenko", n);
         test_close(name, f[n - 1], want, 5e-3);
@@ -86,7 +86,7 @@ static void timoshenko(void)
 
 int main(void)
 {
-    const double ss[5] = { MT_PI, 2 * MT_PI, 3 * MT_PI, 4 * MT_PI, 5 * MT_PI };
+    const double ss[5] = { FH_PI, 2 * FH_PI, 3 * FH_PI, 4 * FH_PI, 5 * FH_PI };
     const double cf[5] = { 1.875104, 4.694091, 7.854757, 10.995541, 14.137168 };
     euler_bernoulli("SS", ss);
     euler_bernoulli("CF", cf);

@@ -5,8 +5,9 @@
  * moments over a fine raster of the cross-section drawn here. Bad dimensions are errors. */
 #include "testlib.h"
 #include "fem/elements/fem_element.h"
+#include "util/fh_math.h"
 
-static const double PI = 3.14159265358979323846, NU = 0.3;
+static const double NU = 0.3;
 
 /* Raster integration of A, int y^2 (I11), int x^2 (I22) about the centroid; inside(x, y)
  * says whether a point is in the section, over the box [x0,x1] x [y0,y1]. */
@@ -63,30 +64,30 @@ int main(void)
     double rect[2] = {0.05, 0.08};
     props("RECT", FEM_BEAM_RECT, rect, 2, &p);
     double a = rect[0], b = rect[1], sum = 0;
-    for (int n = 1; n < 99; n += 2) sum += tanh(n * PI * b / (2 * a)) / pow(n, 5);   /* a is the short side */
+    for (int n = 1; n < 99; n += 2) sum += tanh(n * FH_PI * b / (2 * a)) / pow(n, 5);   /* a is the short side */
     test_close("RECT area a b", p.A, a * b, 1e-12);
     test_close("RECT I11 = a b^3/12 (b along n2)", p.I11, a * b * b * b / 12, 1e-12);
     test_close("RECT I22 = b a^3/12", p.I22, b * a * a * a / 12, 1e-12);
     test_close("RECT torsion constant against Saint-Venant's series", p.J,
-               b * a * a * a / 3 * (1 - 192 / pow(PI, 5) * (a / b) * sum), 0.005);
+               b * a * a * a / 3 * (1 - 192 / pow(FH_PI, 5) * (a / b) * sum), 0.005);
     test_close("RECT shear factor (Cowper)", p.k1, 10 * (1 + NU) / (12 + 11 * NU), 1e-12);
 
     double circ[1] = {0.03};
     props("CIRC", FEM_BEAM_CIRC, circ, 1, &p);
-    test_close("CIRC I = pi r^4/4", p.I11, PI * pow(0.03, 4) / 4, 1e-12);
-    test_close("CIRC J = pi r^4/2", p.J, PI * pow(0.03, 4) / 2, 1e-12);
+    test_close("CIRC I = pi r^4/4", p.I11, FH_PI * pow(0.03, 4) / 4, 1e-12);
+    test_close("CIRC J = pi r^4/2", p.J, FH_PI * pow(0.03, 4) / 2, 1e-12);
     test_close("CIRC shear factor (Cowper)", p.k2, 6 * (1 + NU) / (7 + 6 * NU), 1e-12);
 
     double pipe[2] = {0.1, 0.0001};   /* thin: r/t = 1000 */
     props("PIPE", FEM_BEAM_PIPE, pipe, 2, &p);
     double rm = 0.1 - 0.00005;
-    test_close("thin PIPE area 2 pi r_m t", p.A, 2 * PI * rm * 0.0001, 1e-6);
-    test_close("thin PIPE I = pi r_m^3 t", p.I11, PI * rm * rm * rm * 0.0001, 1e-6);
-    test_close("thin PIPE J = 2 pi r_m^3 t", p.J, 2 * PI * rm * rm * rm * 0.0001, 1e-6);
+    test_close("thin PIPE area 2 pi r_m t", p.A, 2 * FH_PI * rm * 0.0001, 1e-6);
+    test_close("thin PIPE I = pi r_m^3 t", p.I11, FH_PI * rm * rm * rm * 0.0001, 1e-6);
+    test_close("thin PIPE J = 2 pi r_m^3 t", p.J, 2 * FH_PI * rm * rm * rm * 0.0001, 1e-6);
     test_close("thin PIPE shear factor tends to 2(1+nu)/(4+3nu)", p.k1, 2 * (1 + NU) / (4 + 3 * NU), 1e-3);
     double thick[2] = {0.1, 0.1};     /* a solid circle written as a pipe */
     props("PIPE", FEM_BEAM_PIPE, thick, 2, &p);
-    test_close("PIPE with t = r is the solid circle", p.I22, PI * 1e-4 / 4, 1e-12);
+    test_close("PIPE with t = r is the solid circle", p.I22, FH_PI * 1e-4 / 4, 1e-12);
     test_close("PIPE with t = r has the circle's shear factor", p.k2, 6 * (1 + NU) / (7 + 6 * NU), 1e-12);
 
     double box[6] = {0.3, 0.5, 0.01, 0.03, 0.012, 0.02}, r[4];

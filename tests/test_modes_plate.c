@@ -45,7 +45,7 @@ static const int MN[6][2] = { { 1, 1 }, { 1, 2 }, { 2, 1 }, { 2, 2 }, { 1, 3 }, 
 static double kirchhoff(int i)
 {
     double D = E * T * T * T / (12 * (1 - NU * NU));
-    return MT_PI / 2 * (pow(MN[i][0] / A, 2) + pow(MN[i][1] / A, 2)) * sqrt(D / (RHO * T));
+    return FH_PI / 2 * (pow(MN[i][0] / A, 2) + pow(MN[i][1] / A, 2)) * sqrt(D / (RHO * T));
 }
 
 /* The six SS modes on ne x ne; returns the relative error of mode 5, or -1. */

@@ -5,11 +5,11 @@
  * displacement under the load, 164.24 P/(E t) = 1.8248e-5; 32 x 32 S4 within 3 %. */
 #include "testlib.h"
 #include "elem_cylinder.h"
+#include "util/fh_math.h"
 
 static double pinched(int n, int tri)
 {
-    const double pi = 3.14159265358979323846;
-    cyl_mesh c = {n, n, 300.0, 300.0, pi / 2};
+    cyl_mesh c = {n, n, 300.0, 300.0, FH_PI / 2};
     fh_error err = {0};
     fem_model *m = cyl_model(&c, tri, 3e6, 0.3, 0.0, 3.0, &err);
     if (!m) { printf("# model: %s\n", err.msg); return NAN; }

@@ -7,12 +7,12 @@
  * (ratio near 4), which shows convergence to the closed form, not mere closeness. */
 #include "elem_dense_fe.h"
 #include "testlib.h"
+#include "util/fh_math.h"
 
 /* Relative error of f11 on an NE x NE mesh; checks f11 and f12 against tol1, tol2
  * unless tol1 is 0. */
 static double run(const char *name, int NE, int tri, int lumped, double tol1, double tol2)
 {
-    const double pi = 3.14159265358979323846;
     fem_shell_props p = {2.1e11, 0.3, 7850, 0.01};
     double (*x)[3] = malloc(sizeof(double[3]) * (NE + 1) * (NE + 1)), ferr = NAN;
     for (int i = 0; i <= NE; i++)
@@ -43,13 +43,13 @@ static double run(const char *name, int NE, int tri, int lumped, double tol1, do
     int rc = d.failed || dfe_eigen(&d, 3, lam);
     snprintf(label, sizeof label, "%s eigenproblem solves", name);
     test_check(rc == 0, label, "%s", d.failed ? d.msg : "");
-    if (!rc) ferr = sqrt(lam[0]) / (2 * pi) / (pi * c) - 1;
+    if (!rc) ferr = sqrt(lam[0]) / (2 * FH_PI) / (FH_PI * c) - 1;
     if (!rc && tol1 > 0) {
         snprintf(label, sizeof label, "%s f11 of the simply supported plate", name);
-        test_close(label, sqrt(lam[0]) / (2 * pi), pi / 2 * 2 * c, tol1);
+        test_close(label, sqrt(lam[0]) / (2 * FH_PI), FH_PI / 2 * 2 * c, tol1);
         snprintf(label, sizeof label, "%s f12 = f21 of the simply supported plate", name);
-        test_close(label, sqrt(lam[1]) / (2 * pi), pi / 2 * 5 * c, tol2);
-        test_close(label, sqrt(lam[2]) / (2 * pi), pi / 2 * 5 * c, tol2);
+        test_close(label, sqrt(lam[1]) / (2 * FH_PI), FH_PI / 2 * 5 * c, tol2);
+        test_close(label, sqrt(lam[2]) / (2 * FH_PI), FH_PI / 2 * 5 * c, tol2);
     }
     dfe_free(&d);
     free(x);

@@ -6,14 +6,14 @@
  * 16 x 16 S4 within 1.5 %, the same mesh of S3 (each quad split in two) within 3 %. */
 #include "testlib.h"
 #include "elem_cylinder.h"
+#include "util/fh_math.h"
 
 #define TARGET 0.3024
 
 /* Vertical displacement at the free-edge mid-point, or NAN with a message. */
 static double roof(int n, int tri)
 {
-    const double pi = 3.14159265358979323846;
-    cyl_mesh c = {n, n, 25.0, 25.0, 40.0 * pi / 180.0};
+    cyl_mesh c = {n, n, 25.0, 25.0, 40.0 * FH_PI / 180.0};
     fh_error err = {0};
     fem_model *m = cyl_model(&c, tri, 4.32e8, 0.0, 360.0, 0.25, &err);
     if (!m) { printf("# model: %s\n", err.msg); return NAN; }

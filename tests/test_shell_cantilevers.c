@@ -12,6 +12,7 @@
  * (a constant-strain or Allman membrane gives a few to 22 % of the in-plane answer). */
 #include "elem_dense_fe.h"
 #include "testlib.h"
+#include "util/fh_math.h"
 
 /* Average tip displacement along dir of a clamped nx x ny strip; geometry from pos(). */
 typedef void (*strip_pos)(int i, int j, int nx, int ny, double x[3]);
@@ -60,8 +61,7 @@ static void trapezoid(int i, int j, int nx, int ny, double x[3])
 }
 static void twisted(int i, int j, int nx, int ny, double x[3])
 {
-    const double pi = 3.14159265358979323846;
-    double X = 12.0 * i / nx, s = -0.55 + 1.1 * j / ny, th = pi / 2 * X / 12;
+    double X = 12.0 * i / nx, s = -0.55 + 1.1 * j / ny, th = FH_PI / 2 * X / 12;
     x[0] = X; x[1] = s * cos(th); x[2] = s * sin(th);
 }
 

@@ -2,12 +2,11 @@
  * defaults, the rope laws, the static states at t = 0, the linear modes of the lifted
  * state (LAPACKE_dsygv), the dynamic factors and EN 13001-2's phi2. */
 #include "lumped/lumped.h"
+#include "util/fh_math.h"
 #include <lapacke.h>
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
-
-#define LUMPED_PI 3.14159265358979323846
 
 void lumped_params_default(lumped_params *p)
 {
@@ -114,7 +113,7 @@ int lumped_modes(const lumped_params *p, int drum_locked, double *freq_hz, fh_er
     if (info != 0) return fh_fail(err, FH_EXIT_FAILED, "lumped modes: LAPACKE_dsygv failed (info %d)", info), -1;
     /* the free drum's rigid rotation comes out as a tiny (possibly negative) eigenvalue */
     if (!drum_locked && fabs(w[0]) < 1e-8 * w[1]) w[0] = 0;
-    for (int i = 0; i < n; i++) freq_hz[i] = sqrt(w[i] > 0 ? w[i] : 0) / (2 * LUMPED_PI);
+    for (int i = 0; i < n; i++) freq_hz[i] = sqrt(w[i] > 0 ? w[i] : 0) / (2 * FH_PI);
     return n;
 }
 

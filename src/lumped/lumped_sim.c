@@ -13,6 +13,7 @@
  * Delta^2 dt (c_L depends on phi3, so the rope's strain energy alone is not conserved), and
  * the energy the dampers dissipate. */
 #include "lumped/lumped.h"
+#include "util/fh_math.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -43,7 +44,7 @@ void lumped_drive_default(lumped_drive *d, const lumped_params *p)
     d->kind = LUMPED_DRIVE_SPEED_LIMITED;
     d->torque_nm = 2 * lumped_holding_torque(p);
     d->ramp_s = 0.5;
-    d->motor_sync_rad_s = 2 * 3.14159265358979323846 * 1000 / 60;   /* 6 poles, 50 Hz */
+    d->motor_sync_rad_s = 2 * FH_PI * 1000 / 60;   /* 6 poles, 50 Hz */
     d->motor_breakdown_nm = 100;
     d->motor_breakdown_slip = 0.25;
     d->motor_inertia = 0.02;

@@ -20,11 +20,12 @@
 #include <stdlib.h>
 #include <string.h>
 #include "util/progress.h"
+#include "util/fh_math.h"
 
 #define RES_TOL  1e-8
 #define ORTH_TOL 1e-10
 #define LZ_TOL   1e-11
-#define TWO_PI   6.283185307179586
+#define TWO_PI   (2 * FH_PI)
 #define MECH_RATIO 1e-12   /* |pivot| / A_jj below this: a mechanism */
 
 static int validate(const fem_csc *K, const fem_csc *M, const fem_modes_opts *o, fh_error *err)

@@ -28,6 +28,7 @@
  *   2(1+nu)/(4+3nu)); for BOX and I the ratio of the walls parallel to the shear (webs for
  *   shear along n2, flanges for n1) to the whole area, a common engineering estimate. */
 #include "fem/elements/fem_element.h"
+#include "util/fh_math.h"
 #include <math.h>
 
 static int need(fem_beam_shape shape, const char *name, int ndims, int want, const double *dims,
@@ -113,7 +114,6 @@ static int i_props(const double *d, fem_beam_props *out, fh_error *err)
 int fem_beam_section_props(fem_beam_shape shape, const double *dims, int ndims, double nu,
                            fem_beam_props *out, fh_error *err)
 {
-    const double pi = 3.14159265358979323846;
     int rc;
     *out = (fem_beam_props){0};
     if (!(nu > -1.0 && nu < 0.5))
@@ -132,8 +132,8 @@ int fem_beam_section_props(fem_beam_shape shape, const double *dims, int ndims, 
     case FEM_BEAM_CIRC: {
         if ((rc = need(shape, "CIRC", ndims, 1, dims, err))) return rc;
         double r = dims[0];
-        out->A = pi * r * r;
-        out->I11 = out->I22 = pi * r * r * r * r / 4.0;
+        out->A = FH_PI * r * r;
+        out->I11 = out->I22 = FH_PI * r * r * r * r / 4.0;
         out->J = 2.0 * out->I11;
         out->k1 = out->k2 = 6.0 * (1 + nu) / (7.0 + 6.0 * nu);
         return 0;
@@ -144,8 +144,8 @@ int fem_beam_section_props(fem_beam_shape shape, const double *dims, int ndims, 
         if (t > ro)
             return fh_fail(err, FH_EXIT_BADINPUT, "PIPE beam section: wall %g thicker than radius %g", t, ro);
         double ri = ro - t, m = ri / ro, m2 = m * m, q = (1 + m2) * (1 + m2);
-        out->A = pi * (ro * ro - ri * ri);
-        out->I11 = out->I22 = pi * (ro * ro * ro * ro - ri * ri * ri * ri) / 4.0;
+        out->A = FH_PI * (ro * ro - ri * ri);
+        out->I11 = out->I22 = FH_PI * (ro * ro * ro * ro - ri * ri * ri * ri) / 4.0;
         out->J = 2.0 * out->I11;
         out->k1 = out->k2 = 6.0 * (1 + nu) * q / ((7.0 + 6.0 * nu) * q + (20.0 + 12.0 * nu) * m2);
         return 0;
