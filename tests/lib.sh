@@ -1,5 +1,6 @@
-# Helpers for shell tests (sourced). Each check prints "PASS: name" or "FAIL: name".
-# $FEHYBRID is the binary under test, $TESTS_OUT a scratch folder.
+# Helpers for shell tests (sourced). A script calls `plan N` first; then each check prints
+# "PASS: name", "FAIL: name" or "SKIP: name (why)", which tests/run.sh counts against the
+# plan. $FEHYBRID is the binary under test, $TESTS_OUT a scratch folder.
 pass() { echo "PASS: $*"; }
 fail() { echo "FAIL: $*"; }
 check() { local name="$1"; shift; if "$@"; then pass "$name"; else fail "$name"; fi; }
@@ -13,4 +14,4 @@ expect_exit() {
 # plan N: this script runs N checks (PASS, FAIL or SKIP lines); fewer or more fails it.
 plan() { echo "PLAN: $1"; }
 # skip NAME WHY: a check that cannot run here, counted as skipped.
-skip() { echo "SKIP: $*"; }
+skip() { local name="$1"; shift; echo "SKIP: $name ($*)"; }

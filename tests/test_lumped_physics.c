@@ -4,10 +4,9 @@
  * the ground never pulls). */
 #include "lumped/lumped.h"
 #include "testlib.h"
+#include "util/fh_math.h"
 #include <math.h>
 #include <string.h>
-
-#define PI 3.14159265358979323846
 
 static void reference(lumped_problem *pb, lumped_start_mode mode)
 {
@@ -19,13 +18,23 @@ static void reference(lumped_problem *pb, lumped_start_mode mode)
     pb->start.pretension = 1;
 }
 
+/* The message of the last failed simulation, for the checks that depended on it. */
+static char run_error[sizeof ((fh_error *)0)->msg];
+
 static int run(const lumped_problem *pb, lumped_result *r)
 {
     fh_error err = { 0, "" };
     memset(r, 0, sizeof *r);
     int rc = lumped_simulate(pb, r, &err);
-    if (rc) printf("lumped_simulate: %s\n", err.msg);
+    if (rc) snprintf(run_error, sizeof run_error, "%s", err.msg);
     return rc;
+}
+
+/* A check whose simulation failed still prints, as a FAIL under its own name with the
+ * reason: a check must never vanish behind an early return. */
+static void fail_unrun(const char *name)
+{
+    test_check(0, name, "not run: the simulation failed: %s", run_error);
 }
 
 /* Residual forces of DESIGN.md's equations at rest, relative to the load's weight. */
@@ -68,16 +77,19 @@ static void test_static(void)
         pb.drive.kind = LUMPED_DRIVE_CONSTANT_TORQUE;
         pb.drive.torque_nm = F * pb.p.R3 / pb.p.i_w;
         pb.sim.duration_s = 0.5;
-        if (run(&pb, &r)) { test_check(0, "static_held_run", "simulation failed"); continue; }
-        double dev = 0;
-        for (int i = 0; i < r.nrows; i++) {
-            const lumped_sample *s = &r.rows[i];
-            dev = fmax(dev, fmax(fabs(s->q1 - st.q1), fmax(fabs(s->q2 - st.q2), fabs(s->q3 - st.q3))));
-            dev = fmax(dev, fabs(s->phi3) * pb.p.R3);
-        }
         snprintf(name, sizeof name, "static_tensioned_p%.1f_stays_at_rest", pb.start.pretension);
-        test_check(dev < 1e-9 * st.q1, name, "max drift %.3g m", dev);
-        lumped_result_free(&r);
+        if (run(&pb, &r)) {
+            fail_unrun(name);
+        } else {
+            double dev = 0;
+            for (int i = 0; i < r.nrows; i++) {
+                const lumped_sample *s = &r.rows[i];
+                dev = fmax(dev, fmax(fabs(s->q1 - st.q1), fmax(fabs(s->q2 - st.q2), fabs(s->q3 - st.q3))));
+                dev = fmax(dev, fabs(s->phi3) * pb.p.R3);
+            }
+            test_check(dev < 1e-9 * st.q1, name, "max drift %.3g m", dev);
+            lumped_result_free(&r);
+        }
         lumped_drive_default(&pb.drive, &pb.p);
         pb.sim.duration_s = 2;
     }
@@ -108,16 +120,16 @@ static void test_energy(void)
         pb.sim.duration_s = 1;
         if (k & 2) pb.drive.kind = LUMPED_DRIVE_CONSTANT_TORQUE;
         lumped_static_state(&pb.p, &pb.start, &st, &err);
-        if (run(&pb, &r)) { test_check(0, "energy_run", "simulation failed"); continue; }
+        char name[96];
+        snprintf(name, sizeof name, "energy_balance_no_damping_%s_%s", k & 1 ? "tensioned" : "loose",
+                 k & 2 ? "constant_torque" : "speed_limited");
+        if (run(&pb, &r)) { fail_unrun(name); continue; }
         double e0 = energy(&pb.p, &st, &r.rows[0]), dev = 0, scale = 0, ke = 0;
         for (int i = 0; i < r.nrows; i++) {
             dev = fmax(dev, fabs(energy(&pb.p, &st, &r.rows[i]) - e0));
             scale = fmax(scale, fabs(r.rows[i].work_drive));
             ke = fmax(ke, fabs(r.rows[i].work_stiffness));
         }
-        char name[96];
-        snprintf(name, sizeof name, "energy_balance_no_damping_%s_%s", k & 1 ? "tensioned" : "loose",
-                 k & 2 ? "constant_torque" : "speed_limited");
         test_check(dev <= 1e-6 * scale && r.rows[r.nrows - 1].dissipated == 0 && ke > 0, name,
                    "max |dE| %.3g J of drive work %.4g J (rel %.3g); stiffness work %.3g J", dev, scale, dev / scale, ke);
         lumped_result_free(&r);
@@ -139,6 +151,21 @@ static int final_state(lumped_problem *pb, double h, double *v, long *events)
     return 0;
 }
 
+/* Richardson's ratio for each state component j = 0, step, 2 step, ... below 8; ok = 0
+ * (a run failed) fails each of them by name. */
+static void check_order(const char *prefix, int ok, const double *ref, const double *a, const double *b, int step,
+                        double lo, double hi)
+{
+    static const char *names[8] = { "q1", "q2", "q3", "phi3", "v1", "v2", "v3", "w3" };
+    for (int j = 0; j < 8; j += step) {
+        char name[64];
+        snprintf(name, sizeof name, "%s%s", prefix, names[j]);
+        if (!ok) { fail_unrun(name); continue; }
+        double ratio = fabs(a[j] - ref[j]) / fabs(b[j] - ref[j]);
+        test_check(ratio > lo && ratio < hi, name, "error ratio %.3f (16 expected)", ratio);
+    }
+}
+
 static void test_rk4_order(void)
 {
     lumped_problem pb;
@@ -150,31 +177,22 @@ static void test_rk4_order(void)
     pb.p.c3 = 1.8e6;
     double ref[8], a[8], b[8];
     long events = 0;
-    if (final_state(&pb, 2.5e-5, ref, &events) || final_state(&pb, 1e-3, a, &events)
-        || final_state(&pb, 5e-4, b, &events)) return;
-    test_check(events == 0, "rk4_order_stretch_has_no_events", "%ld events", events);
-    const char *names[8] = { "q1", "q2", "q3", "phi3", "v1", "v2", "v3", "w3" };
-    for (int j = 0; j < 8; j++) {
-        double ratio = fabs(a[j] - ref[j]) / fabs(b[j] - ref[j]);
-        char name[64];
-        snprintf(name, sizeof name, "rk4_fourth_order_%s", names[j]);
-        test_check(ratio > 13 && ratio < 19, name, "error ratio %.3f (16 expected)", ratio);
-    }
+    int ok = !final_state(&pb, 2.5e-5, ref, &events) && !final_state(&pb, 1e-3, a, &events)
+          && !final_state(&pb, 5e-4, b, &events);
+    if (ok) test_check(events == 0, "rk4_order_stretch_has_no_events", "%ld events", events);
+    else fail_unrun("rk4_order_stretch_has_no_events");
+    check_order("rk4_fourth_order_", ok, ref, a, b, 1, 13, 19);
     /* through the events of the loose start-up (rope taut, lift-off, speed limit): landing
      * on each switch keeps the order; stepping over them would fall to first order */
     reference(&pb, LUMPED_START_LOOSE);
     pb.sim.duration_s = 0.4;
     pb.p.c3 = 1.8e6;
     events = 0;
-    if (final_state(&pb, 2.5e-5, ref, &events) || final_state(&pb, 1e-3, a, &events)
-        || final_state(&pb, 5e-4, b, &events)) return;
-    test_check(events == 9, "rk4_order_events_met", "%ld events in three runs", events);
-    for (int j = 0; j < 8; j += 4) {
-        double ratio = fabs(a[j] - ref[j]) / fabs(b[j] - ref[j]);
-        char name[64];
-        snprintf(name, sizeof name, "rk4_fourth_order_through_events_%s", names[j]);
-        test_check(ratio > 12 && ratio < 20, name, "error ratio %.3f (16 expected)", ratio);
-    }
+    ok = !final_state(&pb, 2.5e-5, ref, &events) && !final_state(&pb, 1e-3, a, &events)
+      && !final_state(&pb, 5e-4, b, &events);
+    if (ok) test_check(events == 9, "rk4_order_events_met", "%ld events in three runs", events);
+    else fail_unrun("rk4_order_events_met");
+    check_order("rk4_fourth_order_through_events_", ok, ref, a, b, 4, 12, 20);
 }
 
 static void test_adaptive_agrees(void)
@@ -183,25 +201,32 @@ static void test_adaptive_agrees(void)
         lumped_problem pb;
         lumped_result a, b;
         reference(&pb, k ? LUMPED_START_TENSIONED : LUMPED_START_LOOSE);
-        if (run(&pb, &a)) continue;
-        pb.sim.integrator = LUMPED_ADAPTIVE;
-        if (run(&pb, &b)) { lumped_result_free(&a); continue; }
         const char *sc = k ? "tensioned" : "loose";
-        char name[96];
-        snprintf(name, sizeof name, "adaptive_vs_rk4_%s_max_q1", sc);
-        test_close(name, b.max_q1, a.max_q1, 1e-3);
+        char name[5][96];
+        snprintf(name[0], sizeof name[0], "adaptive_vs_rk4_%s_max_q1", sc);
+        snprintf(name[1], sizeof name[1], "adaptive_vs_rk4_%s_dynamic_factor", sc);
+        snprintf(name[2], sizeof name[2], "adaptive_vs_rk4_%s_max_rope_force", sc);
+        snprintf(name[3], sizeof name[3], "adaptive_vs_rk4_%s_liftoff", sc);
+        snprintf(name[4], sizeof name[4], "adaptive_fewer_steps_%s", sc);
+        memset(&b, 0, sizeof b);
+        int failed = run(&pb, &a);
+        pb.sim.integrator = LUMPED_ADAPTIVE;
+        failed = failed || run(&pb, &b);
+        if (failed) {
+            for (int j = 0; j < 5; j++) fail_unrun(name[j]);
+            lumped_result_free(&a);
+            lumped_result_free(&b);
+            continue;
+        }
+        test_close(name[0], b.max_q1, a.max_q1, 1e-3);
         lumped_static st;
         fh_error err;
         lumped_static_state(&pb.p, &pb.start, &st, &err);
-        snprintf(name, sizeof name, "adaptive_vs_rk4_%s_dynamic_factor", sc);
-        test_close(name, lumped_dynamic_factor(&st, b.max_q1), lumped_dynamic_factor(&st, a.max_q1), 1e-3);
-        snprintf(name, sizeof name, "adaptive_vs_rk4_%s_max_rope_force", sc);
-        test_close(name, b.max_rope_force, a.max_rope_force, 1e-3);
-        snprintf(name, sizeof name, "adaptive_vs_rk4_%s_liftoff", sc);
-        if (k) test_check(a.liftoff_s == 0 && b.liftoff_s == 0, name, "rk4 %g adaptive %g", a.liftoff_s, b.liftoff_s);
-        else test_close(name, b.liftoff_s, a.liftoff_s, 1e-3);
-        snprintf(name, sizeof name, "adaptive_fewer_steps_%s", sc);
-        test_check(b.steps < a.steps, name, "adaptive %ld, rk4 %ld steps", b.steps, a.steps);
+        test_close(name[1], lumped_dynamic_factor(&st, b.max_q1), lumped_dynamic_factor(&st, a.max_q1), 1e-3);
+        test_close(name[2], b.max_rope_force, a.max_rope_force, 1e-3);
+        if (k) test_check(a.liftoff_s == 0 && b.liftoff_s == 0, name[3], "rk4 %g adaptive %g", a.liftoff_s, b.liftoff_s);
+        else test_close(name[3], b.liftoff_s, a.liftoff_s, 1e-3);
+        test_check(b.steps < a.steps, name[4], "adaptive %ld, rk4 %ld steps", b.steps, a.steps);
         lumped_result_free(&a);
         lumped_result_free(&b);
     }
@@ -212,8 +237,8 @@ static void two_mass(double m1, double c1, double m2, double cL, double f[2])
 {
     double a = m1 * m2, b = -(m1 * cL + m2 * (c1 + cL)), c = c1 * cL;
     double disc = sqrt(b * b - 4 * a * c);
-    f[0] = sqrt((-b - disc) / (2 * a)) / (2 * PI);
-    f[1] = sqrt((-b + disc) / (2 * a)) / (2 * PI);
+    f[0] = sqrt((-b - disc) / (2 * a)) / (2 * FH_PI);
+    f[1] = sqrt((-b + disc) / (2 * a)) / (2 * FH_PI);
 }
 
 static void test_modes(void)
@@ -261,7 +286,13 @@ static void test_one_sided(void)
     pb.sim.duration_s = 1;
     pb.sim.output_every = 1;
     lumped_static_state(&pb.p, &pb.start, &st, &err);
-    if (run(&pb, &r)) return;
+    if (run(&pb, &r)) {
+        fail_unrun("slack_rope_scenario_goes_slack");
+        fail_unrun("slack_rope_never_pushes");
+        fail_unrun("ground_never_pulls");
+        fail_unrun("slack_rope_never_pushes_adaptive");
+        return;
+    }
     int bad_rope = 0, bad_ground = 0, slack_rows = 0;
     for (int i = 0; i < r.nrows; i++) {
         const lumped_sample *s = &r.rows[i];
@@ -278,7 +309,7 @@ static void test_one_sided(void)
     /* the same with the adaptive integrator, which must land on each event */
     pb.sim.integrator = LUMPED_ADAPTIVE;
     lumped_result b;
-    if (run(&pb, &b)) return;
+    if (run(&pb, &b)) { fail_unrun("slack_rope_never_pushes_adaptive"); return; }
     bad_rope = 0;
     for (int i = 0; i < b.nrows; i++) {
         const lumped_sample *s = &b.rows[i];
@@ -288,6 +319,41 @@ static void test_one_sided(void)
     test_check(bad_rope == 0 && b.n_slack > 0, "slack_rope_never_pushes_adaptive", "%d bad rows, %d slackenings",
                bad_rope, b.n_slack);
     lumped_result_free(&b);
+}
+
+/* The ramp drive: the drum speed follows the ramp, the torque is inertia plus rope. */
+static void test_drive_ramp(const lumped_problem *pb, const lumped_result *r)
+{
+    double dev = 0, tdev = 0;
+    for (int i = 0; i < r->nrows; i++) {
+        const lumped_sample *s = &r->rows[i];
+        double w = pb->p.omega_b * fmin(s->t / pb->drive.ramp_s, 1);
+        dev = fmax(dev, fabs(s->w3 - w));
+        double a = s->t < pb->drive.ramp_s ? pb->p.omega_b / pb->drive.ramp_s : 0;
+        if (fabs(s->t - pb->drive.ramp_s) > 1e-9)
+            tdev = fmax(tdev, fabs(s->drive_torque - (pb->p.J3 * a + s->rope_force * pb->p.R3 / pb->p.i_w)));
+    }
+    test_check(dev < 1e-9, "drive_ramp_speed_follows_ramp", "max speed error %.3g rad/s", dev);
+    test_check(tdev < 1e-6 * lumped_holding_torque(&pb->p), "drive_ramp_torque_is_inertia_plus_rope", "max error %.3g N m", tdev);
+}
+
+/* The speed limit: reached when the free drum's acceleration says, then held, with the
+ * rope's torque as the constraint torque. */
+static void test_drive_speed_limit(const lumped_problem *pb, const lumped_result *r)
+{
+    double dev = 0, tdev = 0;
+    int locked_rows = 0;
+    for (int i = 0; i < r->nrows; i++) {
+        const lumped_sample *s = &r->rows[i];
+        if (s->t <= r->limit_switch_s) continue;
+        locked_rows++;
+        dev = fmax(dev, fabs(s->w3 - pb->p.omega_b));
+        tdev = fmax(tdev, fabs(s->drive_torque - s->rope_force * pb->p.R3 / pb->p.i_w));
+    }
+    /* before the switch: phi3'' = M / J3 with the rope slack, so the limit comes at J3 omega_b / M */
+    test_close("drive_speed_limit_reached_at_J3_wb_over_M", r->limit_switch_s, pb->p.J3 * pb->p.omega_b / pb->drive.torque_nm, 1e-9);
+    test_check(locked_rows > 0 && dev < 1e-12, "drive_speed_limit_holds_speed", "max error %.3g rad/s", dev);
+    test_check(tdev < 1e-9 * pb->drive.torque_nm, "drive_speed_limit_torque_is_rope_torque", "max error %.3g N m", tdev);
 }
 
 /* The drives against their definitions: the ramp's drum speed, the speed limit's held
@@ -301,50 +367,39 @@ static void test_drives(void)
     pb.drive.kind = LUMPED_DRIVE_RAMP;
     pb.drive.ramp_s = 0.5;
     pb.sim.duration_s = 1;
-    if (run(&pb, &r)) return;
-    double dev = 0, tdev = 0;
-    for (int i = 0; i < r.nrows; i++) {
-        const lumped_sample *s = &r.rows[i];
-        double w = pb.p.omega_b * fmin(s->t / pb.drive.ramp_s, 1);
-        dev = fmax(dev, fabs(s->w3 - w));
-        double a = s->t < pb.drive.ramp_s ? pb.p.omega_b / pb.drive.ramp_s : 0;
-        if (fabs(s->t - pb.drive.ramp_s) > 1e-9)
-            tdev = fmax(tdev, fabs(s->drive_torque - (pb.p.J3 * a + s->rope_force * pb.p.R3 / pb.p.i_w)));
+    if (run(&pb, &r)) {
+        fail_unrun("drive_ramp_speed_follows_ramp");
+        fail_unrun("drive_ramp_torque_is_inertia_plus_rope");
+    } else {
+        test_drive_ramp(&pb, &r);
+        lumped_result_free(&r);
     }
-    test_check(dev < 1e-9, "drive_ramp_speed_follows_ramp", "max speed error %.3g rad/s", dev);
-    test_check(tdev < 1e-6 * lumped_holding_torque(&pb.p), "drive_ramp_torque_is_inertia_plus_rope", "max error %.3g N m", tdev);
-    lumped_result_free(&r);
 
     reference(&pb, LUMPED_START_LOOSE);
     pb.sim.duration_s = 1;
-    if (run(&pb, &r)) return;
-    dev = 0; tdev = 0;
-    int locked_rows = 0;
-    for (int i = 0; i < r.nrows; i++) {
-        const lumped_sample *s = &r.rows[i];
-        if (s->t <= r.limit_switch_s) continue;
-        locked_rows++;
-        dev = fmax(dev, fabs(s->w3 - pb.p.omega_b));
-        tdev = fmax(tdev, fabs(s->drive_torque - s->rope_force * pb.p.R3 / pb.p.i_w));
+    if (run(&pb, &r)) {
+        fail_unrun("drive_speed_limit_reached_at_J3_wb_over_M");
+        fail_unrun("drive_speed_limit_holds_speed");
+        fail_unrun("drive_speed_limit_torque_is_rope_torque");
+    } else {
+        test_drive_speed_limit(&pb, &r);
+        lumped_result_free(&r);
     }
-    /* before the switch: phi3'' = M / J3 with the rope slack, so the limit comes at J3 omega_b / M */
-    test_close("drive_speed_limit_reached_at_J3_wb_over_M", r.limit_switch_s, pb.p.J3 * pb.p.omega_b / pb.drive.torque_nm, 1e-9);
-    test_check(locked_rows > 0 && dev < 1e-12, "drive_speed_limit_holds_speed", "max error %.3g rad/s", dev);
-    test_check(tdev < 1e-9 * pb.drive.torque_nm, "drive_speed_limit_torque_is_rope_torque", "max error %.3g N m", tdev);
-    lumped_result_free(&r);
 
     reference(&pb, LUMPED_START_TENSIONED);
     pb.drive.kind = LUMPED_DRIVE_INDUCTION;
     pb.sim.duration_s = 4;
-    if (run(&pb, &r)) return;
     double Ml = lumped_holding_torque(&pb.p) / pb.p.i_p, Mb = pb.drive.motor_breakdown_nm, sb = pb.drive.motor_breakdown_slip;
-    double slip = sb * (Mb / Ml - sqrt((Mb / Ml) * (Mb / Ml) - 1));
-    double w_steady = (1 - slip) * pb.drive.motor_sync_rad_s / pb.p.i_p;
-    test_close("drive_induction_steady_speed_from_kloss", r.rows[r.nrows - 1].w3, w_steady, 1e-4);
+    if (run(&pb, &r)) {
+        fail_unrun("drive_induction_steady_speed_from_kloss");
+    } else {
+        double slip = sb * (Mb / Ml - sqrt((Mb / Ml) * (Mb / Ml) - 1));
+        double w_steady = (1 - slip) * pb.drive.motor_sync_rad_s / pb.p.i_p;
+        test_close("drive_induction_steady_speed_from_kloss", r.rows[r.nrows - 1].w3, w_steady, 1e-4);
+        lumped_result_free(&r);
+    }
     test_close("drive_kloss_breakdown_torque", lumped_kloss_torque(&pb.drive, sb), Mb, 1e-14);
-    lumped_result_free(&r);
 }
-
 static void test_en13001(void)
 {
     lumped_en13001 e = { 3, 1, 0, 0.5, 0, 0, 0, 0 };
@@ -366,6 +421,7 @@ static void test_en13001(void)
 
 int main(void)
 {
+    test_plan(62);
     test_static();
     test_energy();
     test_rk4_order();

@@ -1,5 +1,6 @@
-/* Minimal test helpers: every check prints one "PASS: name" or "FAIL: name" line, which
- * tests/run.sh counts. A test program returns test_summary() from main. */
+/* Minimal test helpers: a program calls test_plan(n) first, then every check prints one
+ * "PASS: name", "FAIL: name" or "SKIP: name (why)" line, which tests/run.sh counts against
+ * the plan. A test program returns test_summary() from main. */
 #ifndef FEHYBRID_TESTLIB_H
 #define FEHYBRID_TESTLIB_H
 #include <math.h>
@@ -7,6 +8,8 @@
 #include <stdio.h>
 
 static int test_failures_ __attribute__((unused));
+static int test_planned_ __attribute__((unused)) = -1;  /* -1: no plan declared */
+static int test_run_ __attribute__((unused));          /* PASS, FAIL and SKIP lines printed */
 
 static inline void test_check(int ok, const char *name, const char *fmt, ...)
 {
@@ -21,6 +24,7 @@ static inline void test_check(int ok, const char *name, const char *fmt, ...)
     }
     printf("\n");
     fflush(stdout);
+    test_run_++;
     if (!ok) test_failures_++;
 }
 
@@ -35,14 +39,29 @@ static inline void test_close(const char *name, double got, double want, double 
 /* A test program declares at its start how many checks it will run ("PLAN: n"); the
  * runner counts a program that prints fewer (or more) PASS/FAIL/SKIP lines as failed, so a
  * check cannot vanish behind an early return. */
-static inline void test_plan(int n) { printf("PLAN: %d\n", n); fflush(stdout); }
+static inline void test_plan(int n)
+{
+    test_planned_ = n;
+    printf("PLAN: %d\n", n);
+    fflush(stdout);
+}
 
 /* A check that cannot run here (a missing optional tool): counted and shown as skipped. */
 static inline void test_skip(const char *name, const char *why)
 {
     printf("SKIP: %s (%s)\n", name, why);
     fflush(stdout);
+    test_run_++;
 }
 
-static inline int test_summary(void) { return test_failures_ ? 1 : 0; }
+/* Non-zero when a check failed or the plan was not kept (the runner says so too; this
+ * makes a program run by hand tell the same). */
+static inline int test_summary(void)
+{
+    if (test_planned_ >= 0 && test_run_ != test_planned_) {
+        printf("plan not kept: %d checks planned, %d run\n", test_planned_, test_run_);
+        return 1;
+    }
+    return test_failures_ ? 1 : 0;
+}
 #endif
