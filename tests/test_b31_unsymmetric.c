@@ -30,6 +30,7 @@ static void raster_box(double Iv[3])   /* I22, I12, I11 */
 
 int main(void)
 {
+    test_plan(4);
     const int ne = 10;
     const double L = 100, E = 2.1e11;
     fem_material mat = { .name = "steel", .E = E, .nu = 0.3, .rho = 7850, .has_elastic = 1, .has_density = 1 };

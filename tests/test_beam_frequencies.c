@@ -86,6 +86,7 @@ static void timoshenko(void)
 
 int main(void)
 {
+    test_plan(19);
     const double ss[5] = { FH_PI, 2 * FH_PI, 3 * FH_PI, 4 * FH_PI, 5 * FH_PI };
     const double cf[5] = { 1.875104, 4.694091, 7.854757, 10.995541, 14.137168 };
     euler_bernoulli("SS", ss);

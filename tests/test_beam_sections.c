@@ -60,6 +60,7 @@ static void props(const char *name, fem_beam_shape s, const double *d, int nd, f
 
 int main(void)
 {
+    test_plan(34);
     fem_beam_props p;
     double rect[2] = {0.05, 0.08};
     props("RECT", FEM_BEAM_RECT, rect, 2, &p);

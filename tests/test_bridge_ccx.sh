@@ -4,9 +4,16 @@
 # frequencies agree with ours, mode by mode: every one within 6 %, and all but one within
 # 3 %. The one allowed more is the trolley frame swaying on the girder, where CalculiX's
 # expanded beams are stiffer (it comes down as the trolley's members are cut finer,
-# towards ours; meshes/README.md). Skipped, without a PASS, only when ccx is missing.
+# towards ours; meshes/README.md). Its nine checks are skipped only when ccx is missing.
 source tests/lib.sh
-if ! command -v ccx > /dev/null 2>&1; then echo "SKIP: ccx (calculix-ccx) is not installed"; exit 0; fi
+plan 9
+if ! command -v ccx > /dev/null 2>&1; then
+  for c in "ccx runs the coarse bridge unchanged" "six frequencies from each" "mode 1" "mode 2" "mode 3" \
+           "mode 4" "mode 5" "mode 6" "all but at most one of the six within 3 %"; do
+    skip "$c" "ccx (calculix-ccx) is not installed"
+  done
+  exit 0
+fi
 out="$TESTS_OUT/bridge_ccx"; rm -rf "$out"; mkdir -p "$out"
 cp meshes/bridge_coarse.inp "$out/bridge.inp"
 if ! (cd "$out" && OMP_NUM_THREADS=1 ccx bridge > ccx.log 2>&1) || grep -q '\*ERROR' "$out/ccx.log"; then

@@ -5,6 +5,7 @@
 # those of Fig. 3, the full preset has about the paper's 138,155 elements, and bad
 # parameters are refused with exit status 2 and no file left behind.
 source tests/lib.sh
+plan 28
 out="$TESTS_OUT/bridge_mesh"; rm -rf "$out"; mkdir -p "$out"
 inp="$out/coarse.inp"
 check "mesh bridge --preset coarse writes a file" "$FEHYBRID" mesh bridge --preset coarse -o "$inp"

@@ -6,6 +6,7 @@
 # (the load node moves vertically and the girder at TROLLEY moves with it), not by their
 # index: the pendulum, horizontal and torsion modes come in between.
 source tests/lib.sh
+plan 10
 out="$TESTS_OUT/bridge_modes"; rm -rf "$out"; mkdir -p "$out"
 mesh="$PWD/meshes/bridge_coarse.inp"
 # the shipped case, pointed at the coarse mesh whatever mesh it names

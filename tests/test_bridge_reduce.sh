@@ -7,6 +7,7 @@
 # theory for the girder (48EI/L^3 with shear, which the FE model must not beat by much:
 # the end carriages and the girder's ends only make it softer).
 source tests/lib.sh
+plan 21
 out="$TESTS_OUT/bridge_reduce"; rm -rf "$out"; mkdir -p "$out"
 num() { awk -v k="\"$1\"" -F': *' '$1 ~ k { gsub(/[ ,]/, "", $2); print $2; exit }' "$2"; }
 within() { awk -v a="$1" -v b="$2" -v tol="$3" 'BEGIN { exit !(a == a + 0 && (a - b < 0 ? b - a : a - b) <= tol * (b < 0 ? -b : b)) }'; }

@@ -2,6 +2,7 @@
 # Bad case files through the command line: every kind of error exits 2 and names
 # file:line:column and the key; a failed run writes no output file.
 source tests/lib.sh
+plan 23
 D="$TESTS_OUT/case_errors"
 rm -rf "$D"; mkdir -p "$D"
 

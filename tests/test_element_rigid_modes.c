@@ -133,6 +133,7 @@ static void test_s4(const char *name, const double x[4][3], int warp)
 
 int main(void)
 {
+    test_plan(53);
     double flat[4][3] = {{0, 0, 0}, {2.0, 0.1, 0}, {2.3, 1.7, 0}, {-0.2, 1.2, 0}};
     /* The same quad tilted in space and warped: node 3 lifted out of the plane. */
     double warped[4][3] = {{0, 0, 0}, {1.5, 1.0, 0.4}, {1.9, 2.3, 1.6}, {-0.3, 1.0, 0.9}};

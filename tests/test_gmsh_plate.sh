@@ -8,6 +8,7 @@
 # more precise coefficient from the series solution). Quads (CPS4 -> S4) and
 # unstructured triangles (CPS3 -> S3). Each comparison within 2 %.
 source tests/lib.sh
+plan 22
 T="$TESTS_OUT/gmsh_plate"
 rm -rf "$T"; mkdir -p "$T"
 cp tests/data/inp/gmsh_plate_static/plate.geo tests/data/inp/gmsh_plate_static/plate.inp "$T/"

@@ -7,6 +7,7 @@
 # deflection of the 2 m cantilever lies between cylindrical bending (D = E t^3 / 12(1-nu^2))
 # and beam theory (E I, I = W t^3 / 12); bad wrapper decks exit 2 naming file:line.
 source tests/lib.sh
+plan 18
 D="$TESTS_OUT/gmsh_read"
 rm -rf "$D"; mkdir -p "$D"
 

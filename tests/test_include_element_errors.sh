@@ -3,6 +3,7 @@
 # quad with two nodes at one place) is reported with the included file's name and its
 # line, by `static` and `modes` alike, with exit status 2 — not with the top file's name.
 source tests/lib.sh
+plan 2
 d="$TESTS_OUT/include_element_errors"; rm -rf "$d"; mkdir -p "$d/parts"
 cat > "$d/parts/mesh.inp" <<'INP'
 ** a quad whose corners 2 and 3 coincide

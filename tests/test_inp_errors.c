@@ -131,6 +131,7 @@ static void file_case(const char *name, const char *path, const char *where, con
 
 int main(void)
 {
+    test_plan((int)(sizeof cases / sizeof *cases) + 4);   /* a check per case, then 4 file cases */
     for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) run_case(&cases[i]);
     file_case("include_missing_file_on_disk", "tests/data/inp/missing_include.inp", "tests/data/inp/missing_include.inp:3:", "no_such_file.inp");
     file_case("include_recursion", "tests/data/inp/recursive_a.inp", "tests/data/inp/recursive_b.inp:3:", "include recursion");

@@ -92,6 +92,7 @@ static void one_mesh(const char *dir, int tri)
 
 int main(void)
 {
+    test_plan(17);
     const char *out = getenv("TESTS_OUT");
     char dir[1024];
     snprintf(dir, sizeof dir, "%s/inp_gmsh_quad", out && out[0] ? out : "/tmp");

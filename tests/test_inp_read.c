@@ -172,7 +172,7 @@ static void case_and_spacing(void)
     int rc = fem_inp_read_string(deck, "case.inp", NULL, &m, &err);
     test_check(rc == 0 && m && m->nnode == 2 && m->nelem == 1 && m->nstep == 1 && m->step[0].ncload == 1 && m->nbc == 2,
                "keywords_any_case_crlf_comments", "%s", err.msg);
-    if (m) test_close("circ_section_area_pi_r2", m->sec[0].props.A, FH_PI * 0.05 * 0.05, 1e-12);
+    test_close("circ_section_area_pi_r2", m ? m->sec[0].props.A : NAN, FH_PI * 0.05 * 0.05, 1e-12);
     fem_model_free(m);
     m = NULL;
     rc = fem_inp_read_string("\xEF\xBB\xBF*NODE\r\n1, 0, 0, 0\r\n", "bom.inp", NULL, &m, &err);
@@ -259,6 +259,7 @@ static void data_only_include(void)
 
 int main(void)
 {
+    test_plan(48);
     data_only_include();
     cae_single_part();
     all_keywords();

@@ -55,6 +55,7 @@ static void try_text(tally *t, const char *text)
 
 int main(void)
 {
+    test_plan(4);
     char *deck = slurp(deck_path);
     test_check(deck != NULL, "robust_deck_found", "%s", deck_path);
     if (!deck) return test_summary();

@@ -108,6 +108,7 @@ static void dense_case(const char *name, double *K, double *M, int n, int nev, d
 
 int main(void)
 {
+    test_plan(16);
     int n = 150;
     double *K = calloc((size_t)n * n, 8), *M = calloc((size_t)n * n, 8);
     tm_chain(K, M, n, 1, 0, n, 1e4);

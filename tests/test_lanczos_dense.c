@@ -255,6 +255,7 @@ static void case_inp(const char *name, char *text, int nev, int rigid)
 
 int main(void)
 {
+    test_plan(59);
     case_chain();
     case_random(0);
     case_random(1);

@@ -3,6 +3,7 @@
 # DESIGN.md, --json printing only JSON, the files -o writes, and the two integrators
 # agreeing through the command line.
 source tests/lib.sh
+plan 40
 D="$TESTS_OUT/lumped_cli"
 rm -rf "$D"; mkdir -p "$D"
 

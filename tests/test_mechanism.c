@@ -50,6 +50,7 @@ static void expect_mechanism(const char *name, fem_model *m, const char *must_na
 
 int main(void)
 {
+    test_plan(6);
     expect_mechanism("free_floating_beam_names_a_dof", beam(6, 3.0, 0.1, 0.2), NULL);
 
     fem_model *m = beam(6, 3.0, 0.1, 0.2);

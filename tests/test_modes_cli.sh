@@ -6,13 +6,14 @@
 # writes modes.csv (a row a mode), modes.vtu (a field per mode) and summary.json; bad
 # input (a mechanism, no mass, a bad option, a missing file) exits 2 naming the problem.
 source tests/lib.sh
+plan 16
 D="$TESTS_OUT/modes_cli"
 rm -rf "$D"; mkdir -p "$D"
 
 # 40 B31 elements, L = 1 m, 20 x 10 mm, clamped at node 1.
 {
   echo "*NODE"
-  for i in $(seq 0 40); do echo "$((i + 1)), $(echo "scale=6; $i / 40" | bc), 0, 0"; done
+  for i in $(seq 0 40); do echo "$((i + 1)), $(awk -v i="$i" 'BEGIN { printf "%.6f", i / 40 }'), 0, 0"; done
   echo "*ELEMENT, TYPE=B31, ELSET=BEAM"
   for i in $(seq 1 40); do echo "$i, $i, $((i + 1))"; done
   cat <<'INP'

@@ -49,6 +49,7 @@ static int csc_modes(const double *K, const double *M, int n, int nev, fh_error 
 
 int main(void)
 {
+    test_plan(7);
     fh_error err = { 0 };
     int rc = inp_modes(mechanism_inp, 1, &err);
     test_check(rc == FH_EXIT_BADINPUT && strstr(err.msg, "mechanism") && strstr(err.msg, "node 2 DOF"),

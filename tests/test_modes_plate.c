@@ -71,6 +71,7 @@ static double ss_plate(int ne, int lumped, const double *tol)
 
 int main(void)
 {
+    test_plan(28);
     const double tol20[6] = { 0.01, 0.01, 0.01, 0.01, 0.03, 0.03 }, tol40[6] = { 0.01, 0.01, 0.01, 0.01, 0.01, 0.01 };
     double e20 = ss_plate(20, 0, tol20), e40 = ss_plate(40, 0, tol40);
     ss_plate(20, 1, tol40);

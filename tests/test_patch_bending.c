@@ -41,6 +41,7 @@ static void run(int tri, int tilt)
 
 int main(void)
 {
+    test_plan(12);
     for (int tri = 0; tri < 2; tri++)
         for (int tilt = 0; tilt < 2; tilt++) run(tri, tilt);
     return test_summary();

@@ -35,6 +35,7 @@ static double pinched(int n, int tri)
 
 int main(void)
 {
+    test_plan(1);
     double w = pinched(32, 0);
     test_close("pinched cylinder 32x32 S4: radial displacement under the load within 3 % of 1.8248e-5", w, 1.8248e-5, 0.03);
     return test_summary();

@@ -58,6 +58,7 @@ static double run(const char *name, int NE, int tri, int lumped, double tol1, do
 
 int main(void)
 {
+    test_plan(20);
     const char *names[4] = {"S4 consistent mass", "S4 lumped mass", "S3 consistent mass", "S3 lumped mass"};
     for (int k = 0; k < 4; k++) {
         int tri = k / 2, lumped = k % 2;

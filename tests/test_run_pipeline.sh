@@ -6,6 +6,7 @@
 # the paper's Table 2 (c1 4.6e6 N/m within 5 %, m1 5000 kg within 10 %) and its coupled
 # modes (3.8 and 7.5 Hz within 5 %). A failing stage leaves no summary behind.
 source tests/lib.sh
+plan 13
 out="$TESTS_OUT/run_pipeline"; rm -rf "$out"; mkdir -p "$out"
 if ! "$FEHYBRID" cases/case_loose.toml -o "$out/run" > "$out/stdout.txt" 2> "$out/err.txt"; then
   fail "fehybrid cases/case_loose.toml ran ($(head -c 300 "$out/err.txt"))"; exit 0

@@ -36,6 +36,7 @@ static double roof(int n, int tri)
 
 int main(void)
 {
+    test_plan(2);
     double w4 = roof(16, 0), w3 = roof(16, 1);
     test_close("Scordelis-Lo roof 16x16 S4: free-edge mid-point deflection within 1.5 % of 0.3024", w4, TARGET, 0.015);
     test_close("Scordelis-Lo roof 16x16x2 S3: free-edge mid-point deflection within 3 % of 0.3024", w3, TARGET, 0.03);

@@ -67,6 +67,7 @@ static void twisted(int i, int j, int nx, int ny, double x[3])
 
 int main(void)
 {
+    test_plan(9);
     char msg[256] = "";
     fem_shell_props cant = {1e7, 0.3, 0, 0.1}, tw = {29e6, 0.22, 0, 0.32};
     test_close("straight cantilever 6x1 S4, in-plane tip load: 0.1081", strip(straight, 6, 1, &cant, 1, 0, msg), 0.1081, 0.02);

@@ -120,6 +120,7 @@ static void plate(int tri)
 
 int main(void)
 {
+    test_plan(12);
     vector_area_checks();
     plate(0);
     plate(1);

@@ -44,6 +44,7 @@ static fem_csc *to_csc(int n, const double *D)
 
 int main(void)
 {
+    test_plan(9);
     enum { N = 60 };
     static double Kd[N * N], Md[N * N], A[N * N], B[N * N], w[N];
     random_spd(N, Kd, 10.0);

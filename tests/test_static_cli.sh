@@ -6,6 +6,7 @@
 # per step, and bad input (a mechanism, no *STATIC step, a load on a DOF nothing holds,
 # a reader error, usage) exiting 2 with the file and line or the node and DOF named.
 source tests/lib.sh
+plan 43
 T="$TESTS_OUT/static_cli"
 rm -rf "$T"; mkdir -p "$T"
 
@@ -107,7 +108,7 @@ check "static_cli_corner_moves_down" awk -v z="$uz" 'BEGIN{exit !(z+0 < 0)}'
 
 # the .vtu of each step: well-formed, counts consistent with the model
 vtu1="$T/out/step1_LOADS.vtu"; vtu2="$T/out/step2_SIDE_PUSH.vtu"
-check "static_cli_vtu_per_step" [ -s "$vtu1" ] && [ -s "$vtu2" ]
+check "static_cli_vtu_per_step" bash -c '[ -s "$1" ] && [ -s "$2" ]' _ "$vtu1" "$vtu2"
 check "static_cli_json_names_vtu" grep -q "\"vtu\": \"$vtu1\"" "$T/out.json"
 vtu_ok() {   # FILE NPOINTS NCELLS
   awk -v np="$2" -v nc="$3" '
@@ -126,7 +127,8 @@ vtu_ok() {   # FILE NPOINTS NCELLS
 }
 check "static_cli_vtu_well_formed_step1" vtu_ok "$vtu1" 25 22
 check "static_cli_vtu_well_formed_step2" vtu_ok "$vtu2" 25 22
-if command -v xmllint >/dev/null; then check "static_cli_vtu_is_xml" xmllint --noout "$vtu1"; fi
+if command -v xmllint >/dev/null; then check "static_cli_vtu_is_xml" xmllint --noout "$vtu1"
+else skip "static_cli_vtu_is_xml" "xmllint is not installed"; fi
 # where VTK's own Python bindings are installed (Debian python3-vtk9; not required), its
 # XML reader, the one ParaView uses, must read the file with the same counts
 if /usr/bin/python3 -c 'import vtk' 2>/dev/null; then
@@ -136,6 +138,8 @@ r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(sys.argv[1]); r.Update(); 
 ok = r.GetErrorCode() == 0 and g.GetNumberOfPoints() == 25 and g.GetNumberOfCells() == 22
 ok = ok and g.GetPointData().GetArray("displacement") is not None and g.GetCellData().GetArray("von_mises_top") is not None
 sys.exit(0 if ok else 1)' "$vtu1"
+else
+  skip "static_cli_vtk_reader_opens_vtu" "python3 has no vtk module"
 fi
 check "static_cli_vtu_has_nonzero_von_mises" awk '/Name="von_mises_top"/{f=1;next} f&&/<\/DataArray>/{exit !m} f&&$1+0>0{m=1}' "$vtu1"
 check "static_cli_no_temporary_files_left" bash -c '! ls "$1" | grep -q tmp' _ "$T/out"

@@ -304,6 +304,7 @@ static void test_no_static_step(void)
 
 int main(void)
 {
+    test_plan(47);
     test_inclined_chain();
     test_prescribed_and_grav();
     test_spring2_and_mechanisms();

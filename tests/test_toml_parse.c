@@ -160,6 +160,7 @@ static void test_robust(void)
 
 int main(void)
 {
+    test_plan(42);
     test_good();
     test_bad();
     test_robust();
