@@ -1,10 +1,13 @@
 /* Membrane patch test (MacNeal & Harder 1985) on the distorted five-element patch, for
- * S4 (MITC4) and S3 (Allman membrane), flat in the x-y plane and tilted into space: the
- * constant strain state eps_x = eps_y = gamma_xy = 1e-3 (plus a rigid in-plane rotation,
- * which the drilling DOFs must follow) prescribed at the boundary nodes must be
- * reproduced exactly at the interior nodes, and the stresses must be the constant
- * sigma_x = sigma_y = 1333.3, tau_xy = 400 (von Mises 1502.6) everywhere. Oracle: the
- * closed-form state. */
+ * S4 (MITC4: a bilinear membrane enriched by four incompatible modes, condensed, with
+ * Taylor's centre-Jacobian correction, and a drilling penalty tying the drilling rotation
+ * to the membrane's) and S3 (the ANDES OPT membrane with drilling rotations, Felippa
+ * 2003, whose basic stiffness uses an Allman-type boundary field), flat in the x-y plane
+ * and tilted into space: the constant strain state eps_x = eps_y = gamma_xy = 1e-3 (plus
+ * a rigid in-plane rotation, which the drilling DOFs must follow) prescribed at the
+ * boundary nodes must be reproduced exactly at the interior nodes, and the stresses
+ * must be the constant sigma_x = sigma_y = 1333.3, tau_xy = 400 (von Mises 1502.6)
+ * everywhere. Oracle: the closed-form state. */
 #include "elem_patch.h"
 
 #define ROT 2e-4   /* rigid in-plane rotation added to the strain state */

@@ -1,7 +1,11 @@
 /* Reduction to one DOF at a node set: c1 by a static solve, m1 from the mode that
  * dominates the set's flexibility, b1 from a damping ratio (see fem_reduce.h for the
- * definitions). One assembly; K is factorised once for the static solve and the
- * eigensolver factorises its own shifted matrix. */
+ * definitions). One assembly and one factorisation of K: fem_static_factorise's LL^T
+ * (CHOLMOD, with the static solver's mechanism checks) gives the static solve, and the
+ * eigensolver is handed the same factor as its shift-invert operator at sigma = 0
+ * (fem_modes_opts.factor) instead of factorising K - sigma M itself. The only other
+ * factorisations are the eigensolver's Sturm checks (MUMPS LDL^T of K - s M, fem_inertia,
+ * at a shift s just above the modes it accepts). */
 #include "fem/fem_static.h"
 #include "fem/fem_reduce.h"
 #include <math.h>

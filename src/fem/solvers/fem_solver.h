@@ -1,7 +1,10 @@
-/* Sparse symmetric factorisation on CHOLMOD. One factorisation of A = K - sigma*M serves
- * many solves (a static step's load cases, every Lanczos iteration, a whole constant-step
- * transient). LLT is CHOLMOD's supernodal Cholesky; LDLT is MUMPS' multifrontal LDL^T. The ordering (METIS or AMD, CHOLMOD's best) is analysed once per pattern
- * and can be reused for another shift through fem_factor_refactor(). */
+/* Sparse symmetric factorisation of A = K - sigma*M, one interface over two libraries:
+ * LLT is CHOLMOD's supernodal Cholesky (A positive definite), LDLT is MUMPS' multifrontal
+ * LDL^T with pivoting (A may be indefinite; it gives the inertia). One factorisation
+ * serves many solves (a static step's load cases, every Lanczos iteration, a whole
+ * constant-step transient). The ordering is analysed once per pattern (LLT: CHOLMOD's
+ * best of AMD and METIS; LDLT: MUMPS' automatic choice, ICNTL(7) = 7) and
+ * fem_factor_refactor() keeps that analysis for another shift of the same pattern. */
 #ifndef FEM_SOLVER_H
 #define FEM_SOLVER_H
 #include "fem/solvers/fem_sparse.h"

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# The test runner itself: tests/run.sh on fake test programs and scripts in a scratch
+# folder (TESTS_SCRIPTS_DIR points it there, so it runs neither the real scripts nor this
+# one). A program that prints nothing, stops after 2 of 5 planned checks, crashes, exits
+# non-zero without a FAIL, runs more checks than planned or plans after its first check
+# counts as failed, with a line saying why; SKIPs are counted and shown; the last line is
+# exactly "N passed, N failed, N skipped" with the sums worked out here by hand.
+source tests/lib.sh
+# run by the runner under test: it ignored TESTS_SCRIPTS_DIR; stop here, not recurse
+if [ -n "${TESTS_RUNNER_NESTED:-}" ]; then plan 1; fail "runner_keeps_to_TESTS_SCRIPTS_DIR"; exit 1; fi
+export TESTS_RUNNER_NESTED=1
+plan 26
+R="$TESTS_OUT/runner"; rm -rf "$R"; mkdir -p "$R/scripts" "$R/bin" "$R/empty" "$R/good"
+fake() { printf '%s\n' "source tests/lib.sh" "$2" > "$R/scripts/test_$1.sh"; }
+fake silent  ':'
+fake early   'plan 5; pass a; pass b; exit 0'
+fake skip    'plan 3; pass a; skip b "no such tool"; pass c'
+fake crash   'plan 1; pass a; kill -SEGV $$'
+fake full    'plan 3; pass a; pass b; pass c'
+fake exit3   'plan 1; pass a; exit 3'
+fake over    'plan 1; pass a; pass b'
+fake late    'pass a; plan 1'
+fake onefail 'plan 2; pass a; fail b'
+cp "$R/scripts/test_full.sh" "$R/scripts/test_skip.sh" "$R/good/"
+# C programs through testlib.h, given on the command line as make test gives them
+cprog() {
+  printf '#include "testlib.h"\n#include <signal.h>\nint main(void)\n{\n%s\n}\n' "$2" > "$R/bin/$1.c"
+  ${CC:-cc} -std=c11 -Wall -Itests "$R/bin/$1.c" -o "$R/bin/$1" -lm 2> "$R/bin/$1.err"
+}
+cprog test_c_ok    'test_plan(4); test_check(1, "a", NULL); test_close("b", 1.0, 1.0, 0); test_skip("c", "why"); test_check(1, "d", ""); return test_summary();'
+cprog test_c_early 'test_plan(3); test_check(1, "a", NULL); return test_summary();'
+cprog test_c_crash 'test_plan(2); test_check(1, "a", NULL); raise(SIGSEGV); test_check(1, "b", NULL); return test_summary();'
+
+TESTS_SCRIPTS_DIR="$R/scripts" TESTS_OUT="$R/out" bash tests/run.sh \
+  "$R/bin/test_c_ok" "$R/bin/test_c_early" "$R/bin/test_c_crash" > "$R/run.txt" 2>&1
+rc=$?
+sed 's/^/    | /' "$R/run.txt"
+check "runner_exits_nonzero_when_a_program_fails (status $rc)" test "$rc" -ne 0
+# 18 PASS lines in all; 9 programs failed (one each, whatever the number of reasons);
+# a SKIP from test_skip.sh and one from test_c_ok
+check "runner_summary_is_the_last_line_with_hand_counted_sums" test "$(tail -n 1 "$R/run.txt")" = "18 passed, 9 failed, 2 skipped"
+# NAME PASSED FAILED SKIPPED as the runner's table must show them
+while read -r name p f s; do
+  got=$(awk -v n="$name" '$1 == n { print $2, $4, $6 }' "$R/run.txt")
+  listed=no; grep -Eq "^failed:.* $name( |\$)" "$R/run.txt" && listed=yes
+  want_listed=no; [ "$f" -gt 0 ] && want_listed=yes
+  check "runner_counts_$name ($p passed $f failed $s skipped; got '$got', in failed list: $listed)" \
+    test "$got" = "$p $f $s" -a "$listed" = "$want_listed"
+done <<'TABLE'
+test_c_ok 3 0 1
+test_c_early 1 1 0
+test_c_crash 1 1 0
+test_silent.sh 0 1 0
+test_early.sh 2 1 0
+test_skip.sh 2 0 1
+test_crash.sh 1 1 0
+test_full.sh 3 0 0
+test_exit3.sh 1 1 0
+test_over.sh 2 1 0
+test_late.sh 1 1 0
+test_onefail.sh 1 1 0
+TABLE
+says() { grep -Fq "RUNNER: $1: $2" "$R/run.txt"; }
+check "runner_says_no_plan" says test_silent.sh "no PLAN line (0 checks run)"
+check "runner_says_2_of_5" says test_early.sh "ran 2 checks of 5 planned"
+check "runner_says_killed_by_signal" says test_crash.sh "killed by signal 11 (SEGV)"
+check "runner_says_exit_status_without_fail" says test_exit3.sh "exited with status 3 and no FAIL line"
+check "runner_says_more_than_planned" says test_over.sh "ran 2 checks of 1 planned"
+check "runner_says_plan_after_first_check" says test_late.sh "PLAN line after its first check"
+check "runner_says_c_program_stopped_short" says test_c_early "ran 1 checks of 3 planned"
+check "runner_says_c_program_crashed" says test_c_crash "killed by signal 11 (SEGV)"
+check "runner_shows_skips" grep -Fq "    SKIP: b (no such tool)" "$R/run.txt"
+check "runner_ran_only_the_fakes ($(grep -Ec ' passed +[0-9]+ failed' "$R/run.txt") programs)" \
+  bash -c '[ "$(grep -Ec " passed +[0-9]+ failed" "$1")" -eq 12 ] && ! grep -Eq "test_runner|test_bridge" "$1"' _ "$R/run.txt"
+TESTS_SCRIPTS_DIR="$R/empty" TESTS_OUT="$R/out_empty" bash tests/run.sh > "$R/empty.txt" 2>&1
+check "runner_on_nothing_is_0_0_0_and_succeeds" test $? -eq 0 -a "$(tail -n 1 "$R/empty.txt")" = "0 passed, 0 failed, 0 skipped"
+TESTS_SCRIPTS_DIR="$R/good" TESTS_OUT="$R/out_good" bash tests/run.sh "$R/bin/test_c_ok" > "$R/good.txt" 2>&1
+check "runner_succeeds_when_all_pass_or_skip" test $? -eq 0 -a "$(tail -n 1 "$R/good.txt")" = "8 passed, 0 failed, 2 skipped"
