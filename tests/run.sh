@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Test runner: runs every compiled test program given on the command line and every
-# test_*.sh script of the scripts folder (tests/, or $TESTS_SCRIPTS_DIR: test_runner.sh
-# points it at a scratch folder of fake tests, so the runner under test does not run
-# itself). Each program prints "PLAN: n" before its checks, then one line per check:
-# "PASS: name", "FAIL: name ..." or "SKIP: name (why)".
+# test_*.sh script of the scripts folder: tests/, or $TESTS_SCRIPTS_DIR (absolute, or from
+# the repository root), which only the tests that run the runner itself set (to a scratch
+# folder of fake tests, so that the runner under test does not run them again). Each
+# program prints "PLAN: n" before its checks, then one line per check: "PASS: name",
+# "FAIL: name ..." or "SKIP: name (why)".
 #
 # A program breaks its contract, and counts as one more failure with a line saying why,
 # when it prints no plan (or a second one, or one after its first check), runs fewer or
@@ -21,22 +22,24 @@ scripts_dir="${TESTS_SCRIPTS_DIR:-tests}"
 mkdir -p "$TESTS_OUT"
 passed=0; failed=0; skipped=0; failures=""
 
-# contract LOG RC: print one reason per breach of the plan/exit contract (none if kept).
+# tally LOG: "PASS FAIL SKIP PLANS FIRST_PLAN_LINE FIRST_CHECK_LINE PLANNED" (one pass)
+tally() {
+  awk '/^(PASS|FAIL|SKIP): / { if (!fc) fc = NR } /^PASS: / { p++ } /^FAIL: / { f++ } /^SKIP: / { s++ }
+       /^PLAN: / { if (!plans++) { fp = NR; want = substr($0, 7) } }
+       END { printf "%d %d %d %d %d %d %s\n", p, f, s, plans, fp, fc, want }' "$1"
+}
+
+# contract RC PASS FAIL SKIP PLANS FIRST_PLAN FIRST_CHECK PLANNED: one line per breach of
+# the plan/exit contract (none if kept).
 contract() {
-  local log="$1" rc="$2" plans first_plan first_check n f want
-  plans=$(grep -c '^PLAN: ' "$log")
-  first_plan=$(grep -n -m1 '^PLAN: ' "$log" | cut -d: -f1)
-  first_check=$(grep -n -m1 -E '^(PASS|FAIL|SKIP): ' "$log" | cut -d: -f1)
-  n=$(grep -c -E '^(PASS|FAIL|SKIP): ' "$log")
-  f=$(grep -c '^FAIL: ' "$log")
-  want=$(grep -m1 '^PLAN: ' "$log" | sed 's/^PLAN: //')
+  local rc="$1" f="$3" plans="$5" fp="$6" fc="$7" want="$8" n=$(($2 + $3 + $4))
   if [ "$plans" -eq 0 ]; then
     echo "no PLAN line ($n checks run)"
   elif ! [[ "$want" =~ ^[0-9]+$ ]]; then
     echo "PLAN line is not a number: '$want'"
   elif [ "$plans" -gt 1 ]; then
     echo "$plans PLAN lines (one expected)"
-  elif [ -n "$first_check" ] && [ "$first_check" -lt "$first_plan" ]; then
+  elif [ "$fc" -gt 0 ] && [ "$fc" -lt "$fp" ]; then
     echo "PLAN line after its first check"
   elif [ "$n" -ne "$want" ]; then
     echo "ran $n checks of $want planned"
@@ -51,22 +54,22 @@ contract() {
 run_one() {
   local name; name=$(basename "$1"); shift
   local log="$TESTS_OUT/$name.log"
-  local t0; t0=$(date +%s.%N)
+  local t0=${EPOCHREALTIME/./}
   # bash's own "Segmentation fault" notice goes into the log too, not onto the terminal
   { "$@" >"$log" 2>&1; } 2>>"$log"
   local rc=$?
-  local t1; t1=$(date +%s.%N)
-  local p f s why
-  p=$(grep -c '^PASS: ' "$log"); f=$(grep -c '^FAIL: ' "$log"); s=$(grep -c '^SKIP: ' "$log")
-  why=$(contract "$log" "$rc")
+  local us=$(( ${EPOCHREALTIME/./} - t0 ))
+  local p f s plans fp fc want why
+  read -r p f s plans fp fc want < <(tally "$log")
+  why=$(contract "$rc" "$p" "$f" "$s" "$plans" "$fp" "$fc" "$want")
   if [ -n "$why" ]; then
     f=$((f + 1))
     printf '%s\n' "$why" | sed "s/^/RUNNER: $name: /" >>"$log"
   fi
   passed=$((passed + p)); failed=$((failed + f)); skipped=$((skipped + s))
-  printf '%-40s %4d passed %3d failed %3d skipped  %6.2fs\n' "$name" "$p" "$f" "$s" \
-    "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')"
-  grep '^SKIP: ' "$log" | sed 's/^/    /'
+  printf '%-40s %4d passed %3d failed %3d skipped  %3d.%02ds\n' "$name" "$p" "$f" "$s" \
+    $((us / 1000000)) $((us % 1000000 / 10000))
+  [ "$s" -eq 0 ] || grep '^SKIP: ' "$log" | sed 's/^/    /'
   if [ "$f" -ne 0 ]; then
     grep -E '^(FAIL|RUNNER): ' "$log" | sed 's/^/    /'
     tail -n 15 "$log" | sed 's/^/    | /'

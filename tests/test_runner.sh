@@ -22,14 +22,36 @@ fake over    'plan 1; pass a; pass b'
 fake late    'pass a; plan 1'
 fake onefail 'plan 2; pass a; fail b'
 cp "$R/scripts/test_full.sh" "$R/scripts/test_skip.sh" "$R/good/"
-# C programs through testlib.h, given on the command line as make test gives them
-cprog() {
-  printf '#include "testlib.h"\n#include <signal.h>\nint main(void)\n{\n%s\n}\n' "$2" > "$R/bin/$1.c"
-  ${CC:-cc} -std=c11 -Wall -Itests "$R/bin/$1.c" -o "$R/bin/$1" -lm 2> "$R/bin/$1.err"
+# C programs through testlib.h, given on the command line as make test gives them: one
+# binary (one compile), linked under three names, each name a behaviour
+cat > "$R/bin/fake.c" <<'C'
+#include "testlib.h"
+#include <signal.h>
+#include <string.h>
+int main(int argc, char **argv)
+{
+    const char *me = strrchr(argv[0], '/') ? strrchr(argv[0], '/') + 1 : argv[0];
+    (void)argc;
+    if (!strcmp(me, "test_c_ok")) {
+        test_plan(4);
+        test_check(1, "a", NULL);
+        test_close("b", 1.0, 1.0, 0);
+        test_skip("c", "why");
+        test_check(1, "d", "");
+    } else if (!strcmp(me, "test_c_early")) {
+        test_plan(3);
+        test_check(1, "a", NULL);
+    } else {
+        test_plan(2);
+        test_check(1, "a", NULL);
+        raise(SIGSEGV);
+        test_check(1, "b", NULL);
+    }
+    return test_summary();
 }
-cprog test_c_ok    'test_plan(4); test_check(1, "a", NULL); test_close("b", 1.0, 1.0, 0); test_skip("c", "why"); test_check(1, "d", ""); return test_summary();'
-cprog test_c_early 'test_plan(3); test_check(1, "a", NULL); return test_summary();'
-cprog test_c_crash 'test_plan(2); test_check(1, "a", NULL); raise(SIGSEGV); test_check(1, "b", NULL); return test_summary();'
+C
+${CC:-cc} -std=c11 -Wall -Itests "$R/bin/fake.c" -o "$R/bin/fake" -lm 2> "$R/bin/fake.err"
+for c in test_c_ok test_c_early test_c_crash; do ln -s fake "$R/bin/$c"; done
 
 TESTS_SCRIPTS_DIR="$R/scripts" TESTS_OUT="$R/out" bash tests/run.sh \
   "$R/bin/test_c_ok" "$R/bin/test_c_early" "$R/bin/test_c_crash" > "$R/run.txt" 2>&1
