@@ -141,7 +141,7 @@ static void cantilever(const char *tag, fem_beam_shape shape, const double *dims
 
 int main(void)
 {
-    test_plan(33);
+    test_plan(33);   /* 12 per cantilever with a prescribed step (rect, pipe), 9 for the inclined one */
     const double x[3] = { 1, 0, 0 }, n1x[3] = { 0, 0, -1 };
     const double rect[2] = { 0.1, 0.2 }, pipe[2] = { 0.1, 0.01 };
     cantilever("rect", FEM_BEAM_RECT, rect, 2, rect_props(0.1, 0.2), x, n1x, 1);

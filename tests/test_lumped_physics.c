@@ -421,7 +421,7 @@ static void test_en13001(void)
 
 int main(void)
 {
-    test_plan(62);
+    test_plan(62);   /* static 10, energy 4, rk4 12, adaptive 10, modes 9, one-sided 4, drives 7, EN 13001 6 */
     test_static();
     test_energy();
     test_rk4_order();
