@@ -45,7 +45,7 @@ static const int MN[6][2] = { { 1, 1 }, { 1, 2 }, { 2, 1 }, { 2, 2 }, { 1, 3 }, 
 static double kirchhoff(int i)
 {
     double D = E * T * T * T / (12 * (1 - NU * NU));
-    return MT_PI / 2 * (pow(MN[i][0] / A, 2) + pow(MN[i][1] / A, 2)) * sqrt(D / (RHO * T));
+    return FH_PI / 2 * (pow(MN[i][0] / A, 2) + pow(MN[i][1] / A, 2)) * sqrt(D / (RHO * T));
 }
 
 /* The six SS modes on ne x ne; returns the relative error of mode 5, or -1. */
@@ -71,6 +71,7 @@ static double ss_plate(int ne, int lumped, const double *tol)
 
 int main(void)
 {
+    test_plan(28);
     const double tol20[6] = { 0.01, 0.01, 0.01, 0.01, 0.03, 0.03 }, tol40[6] = { 0.01, 0.01, 0.01, 0.01, 0.01, 0.01 };
     double e20 = ss_plate(20, 0, tol20), e40 = ss_plate(40, 0, tol40);
     ss_plate(20, 1, tol40);

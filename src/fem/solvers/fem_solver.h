@@ -1,8 +1,10 @@
-/* Sparse symmetric factorisation of A = K - sigma*M. One factorisation serves many solves
- * (a static step's load cases, every Lanczos iteration, a whole constant-step transient).
- * LLT is CHOLMOD's supernodal Cholesky (its ordering, METIS or AMD, analysed once per
- * pattern); LDLT is MUMPS' multifrontal LDL^T with pivoting. fem_factor_refactor() takes
- * a new shift (or new values) and keeps the analysis when the pattern is the same.
+/* Sparse symmetric factorisation of A = K - sigma*M, one interface over two libraries:
+ * LLT is CHOLMOD's supernodal Cholesky (A positive definite), LDLT is MUMPS' multifrontal
+ * LDL^T with pivoting (A may be indefinite; it gives the inertia). One factorisation
+ * serves many solves (a static step's load cases, every Lanczos iteration, a whole
+ * constant-step transient). The ordering is analysed once per pattern (LLT: CHOLMOD's
+ * best of AMD and METIS; LDLT: MUMPS' automatic choice, ICNTL(7) = 7) and
+ * fem_factor_refactor() keeps that analysis for another shift of the same pattern.
  *
  * When there is no shift (M NULL or sigma 0) K itself is factorised in place: it must
  * stay alive, unchanged, until the factor is freed or re-factorised with another matrix. */
