@@ -287,6 +287,23 @@ def print_table(runs, stats, out):
                          main[0][0], main[1][0], umax))
 
 
+def print_deflections(runs, out):
+    """The deflection at S against the static ones, as transient.json gives it (Fig. 6)."""
+    out.write("\n| start-up | drive | max −u_z at S [mm] | at t [s] | hanging [mm] | unloaded [mm] | "
+              "max/hanging − 1 | (max − hanging)/max | dynamic factor (load part) | "
+              "max rope force [kN] |\n")
+    out.write("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n")
+    for r in ordered(runs):
+        d = r.meta.get("deflection_at_s")
+        if not d:
+            continue
+        out.write("| %s | %s | %.3f | %.3f | %.3f | %.3f | %+.1f %% | %+.1f %% | %.3f | %.2f |\n"
+                  % (r.case, r.drive, d["max_m"] * 1e3, d["t_max_s"], d["static_hanging_m"] * 1e3,
+                     d["static_unloaded_m"] * 1e3, d["reading_a_total_pct"], d["reading_b_total_pct"],
+                     r.meta.get("dynamic_factor", float("nan")),
+                     r.meta.get("max_rope_force_n", float("nan")) / 1e3))
+
+
 def group(runs, attr):
     g = {}
     for r in runs:
@@ -325,6 +342,7 @@ def main(argv):
         if len({r.drive for r in rs}) > 1:
             save(fig_drives(rs, case), "drives_%s.svg" % case)
     print_table(runs, stats, sys.stdout)
+    print_deflections(runs, sys.stdout)
     for w in written:
         sys.stderr.write("wrote %s (%d bytes)\n" % (w, os.path.getsize(w)))
     return 0
