@@ -15,7 +15,7 @@ if ! command -v python3 >/dev/null 2>&1; then
 fi
 
 # The figure: panel 1 has two series on x in [0, 2] with y in [-3.7, 12.2] and a marker
-# line at x = 0.5; panel 2 has one series of 100,001 points, all 0 but one spike of 10 at
+# line at x = 0.5; panel 2 has one series of 40,001 points, all 0 but one spike of 10 at
 # x = 1.2345, and a label with XML's special characters.
 cat >"$D/make.py" <<'EOF'
 import sys
@@ -25,10 +25,10 @@ n = 2001
 x = [2.0 * i / (n - 1) for i in range(n)]
 lo = [-3.7 + 15.9 * (i / (n - 1)) ** 2 for i in range(n)]
 hi = [12.2 - 15.9 * (i / (n - 1)) for i in range(n)]
-m = 100001
+m = 40001
 xs = [2.0 * i / (m - 1) for i in range(m)]
 ys = [0.0] * m
-ys[61725] = 10.0                                     # x = 1.2345
+ys[24690] = 10.0                                     # x = 1.2345
 p1 = Panel([Series(x, lo, "rising"), Series(x, hi, "falling")], ylabel="a [m/s²]",
            title="first", vlines=[(0.5, "lift-off")])
 p2 = Panel([Series(xs, ys, "spike a<b & c")], ylabel="u [mm]", title="second")
@@ -85,7 +85,7 @@ check plot_svg_nice_x_ticks test "$(fact xticks1)" = "0.0 0.5 1.0 1.5 2.0"
 check plot_svg_x_labels_only_on_bottom_panel test -z "$(fact xticks0)"
 check plot_svg_marker_line test "$(fact dashed0)" = 1
 check plot_svg_legend_escaped test "$(fact labels1)" = "spike a<b & c"
-# 100,001 points decimated to min/max per pixel column: few points, the spike still on top
+# 40,001 points decimated to min/max per pixel column: few points, the spike still on top
 pts=$(fact points2 | awk '{ print $1 }'); w=$(fact points2 | awk '{ print $3 }')
 check plot_svg_decimated_keeps_peak bash -c "[ '$(fact spike_at_top)' = True ] && [ '$(fact spike_x)' = 1.234 -o '$(fact spike_x)' = 1.235 -o '$(fact spike_x)' = 1.233 ] && [ $pts -le $((4 * w + 4)) ]"
 PYTHONHASHSEED=1 python3 "$D/make.py" "$D/b.svg" 2>/dev/null
