@@ -232,7 +232,9 @@ def fig_hoist(runs, case):
             q1.append(Series(h["t"], [v * 1e3 for v in h["q1"]], r.drive, c, 1.2, dash))
     panels = [Panel(force, ylabel="rope force [kN]", title="Rope force",
                     vlines=rs[0].markers())]
-    if ground:
+    # the ground panel only where the load rests on the ground at all (>1 % of the rope's peak)
+    peak_rope = max((max(r.hoist["rope_force"]) for r in rs if r.hoist), default=0.0)
+    if ground and max(max(s.y) for s in ground) * 1e3 > 0.01 * peak_rope:
         panels.append(Panel(ground, ylabel="ground force [kN]", title="Ground force on the load"))
     if q1:
         panels.append(Panel(q1, ylabel="q1 [mm]", title="Lumped girder deflection q1 (down +)"))
