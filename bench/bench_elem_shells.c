@@ -3,12 +3,13 @@
  * S4 and S3 (each quad split in two) on 4x4 ... 32x32 meshes, through the real global
  * path (the same model builder as tests/test_scordelis_lo.c and test_pinched_cylinder.c).
  * Prints the table that goes into the README; a few seconds in all. */
+#include "util/fh_math.h"
 #include "../tests/elem_cylinder.h"
 #include <time.h>
 
 static double roof(int n, int tri)
 {
-    const double pi = 3.14159265358979323846;
+    const double pi = FH_PI;
     cyl_mesh c = {n, n, 25.0, 25.0, 40.0 * pi / 180.0};
     fh_error err = {0};
     fem_model *m = cyl_model(&c, tri, 4.32e8, 0.0, 360.0, 0.25, &err);
@@ -31,7 +32,7 @@ static double roof(int n, int tri)
 
 static double pinched(int n, int tri)
 {
-    const double pi = 3.14159265358979323846;
+    const double pi = FH_PI;
     cyl_mesh c = {n, n, 300.0, 300.0, pi / 2};
     fh_error err = {0};
     fem_model *m = cyl_model(&c, tri, 3e6, 0.3, 0.0, 3.0, &err);

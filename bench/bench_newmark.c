@@ -7,6 +7,7 @@
  * shared: medians of interleaved timings), their ratio (the issue's aim: <= 1.3), and the
  * mean solve and mat-vec shares of a step from the integrator's stats.
  * Usage: bench_newmark [MESH.inp] [STEPS] (default 100). */
+#include "util/fh_math.h"
 #include "fem/fem_assembly.h"
 #include "fem/fem_coupling.h"
 #include "fem/integrators/fem_newmark.h"
@@ -58,7 +59,7 @@ static int run(fem_model *m, int enforced, int nstep, fh_error *err)
     if (!f || !x || !tstep || !tsolve) { rc = fh_fail(err, FH_EXIT_FAILED, "out of memory"); goto done; }
     double tall = fh_now();
     for (int n = 1; n <= nstep && !rc; n++) {
-        double amp = sin(2 * 3.14159265358979 * 5.0 * n * o.dt);
+        double amp = sin(2 * FH_PI * 5.0 * n * o.dt);
         if (enforced) {
             for (int i = 0; i < tr->n; i++) up[i] = -1e-3 * amp;
         } else {

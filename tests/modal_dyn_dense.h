@@ -5,6 +5,7 @@
  * the textbook form and independent of src/fem. */
 #ifndef MODAL_DYN_DENSE_H
 #define MODAL_DYN_DENSE_H
+#include "util/fh_math.h"
 #include "fem/eigensolver/fem_modes.h"
 #include "fem/fem_coupling.h"
 #include "fem/solvers/fem_sparse.h"
@@ -13,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define DD_PI 3.14159265358979323846
+#define DD_PI FH_PI
 
 __attribute__((unused)) static double *dd_zeros(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
 

@@ -3,6 +3,7 @@
  * code, and a 1 x 1 fem_csc. */
 #ifndef NEWMARK_TESTLIB_H
 #define NEWMARK_TESTLIB_H
+#include "util/fh_math.h"
 #include "fem/elements/fem_element.h"
 #include "fem/fem_model.h"
 #include "fem/solvers/fem_sparse.h"
@@ -10,7 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#define NT_PI 3.14159265358979323846
+#define NT_PI FH_PI
 
 /* Accumulates x(t) samples over whole periods of w: x ~ A sin(w t) + B cos(w t). With an
  * integer number of samples per period and whole periods the sums are orthogonal exactly. */

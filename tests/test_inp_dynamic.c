@@ -5,6 +5,7 @@
  * modal damping carried to later steps, which output requests become probe sets and
  * which warn). Expected values are read off the decks by hand; amplitude values between
  * points are the linear interpolation computed here from the two points. */
+#include "util/fh_math.h"
 #include "testlib.h"
 #include "fem/reader/fem_inp.h"
 #include <math.h>
@@ -100,7 +101,7 @@ static void beam_deck(void)
     test_check(force >= 0 && m->amp[force].n == 101 && base >= 0 && m->amp[base].n == 101, "amplitude_tables_four_pairs_a_line",
                "%d %d", force >= 0 ? m->amp[force].n : -1, base >= 0 ? m->amp[base].n : -1);
     /* halfway between the table's first two points, 0 and sin(2 pi 8 0.005) */
-    double want = 0.5 * sin(2 * acos(-1.0) * 8 * 0.005);
+    double want = 0.5 * sin(2 * FH_PI * 8 * 0.005);
     test_close("force_amplitude_between_points", fem_amplitude_value(force >= 0 ? &m->amp[force] : NULL, 0.0025), want, 1e-5);
     test_close("base_amplitude_back_to_zero", fem_amplitude_value(base >= 0 ? &m->amp[base] : NULL, 0.9), 0.0, 1e-12);
     fem_model_free(m);

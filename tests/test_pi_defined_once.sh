@@ -1,12 +1,9 @@
 # pi is written once, in src/util/fh_math.h (FH_PI): no other literal, macro or constant
 # for it in the C sources of src/ and tests/, and FH_PI's digits round to acos(-1).
-# src/cli/modes_output.c and src/cli/lumped_output.c are left out while their computation
-# moves out of src/cli (issue 8); what they become must use FH_PI.
 source tests/lib.sh
 plan 3
 sources() {
-  find src tests -name '*.[ch]' ! -path src/util/fh_math.h \
-    ! -path src/cli/modes_output.c ! -path src/cli/lumped_output.c | sort
+  find src tests bench -name '*.[ch]' ! -path src/util/fh_math.h | sort
 }
 literals=$(sources | xargs grep -nE '3\.14159|6\.28318|1\.57079|\bM_PI\b|acos *\( *-1' )
 check "pi_no_literal_outside_fh_math" test -z "$literals"

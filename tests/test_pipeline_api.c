@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "util/fh_math.h"
 #include "fem/reader/fem_inp.h"
 #include "pipeline/hoist.h"
 #include "pipeline/modes.h"
@@ -87,7 +88,7 @@ static void modes_checks(void)
     int rc = fem_inp_read_string(inp, "sm.inp", NULL, &m, &err);
     pipeline_modes_request rq = { .quiet = 1 };
     if (!rc) rc = pipeline_modes_of_model(m, &rq, 0, &an, &n, &err);
-    double f = sqrt(800.0 / 2.0) / (2 * acos(-1.0));
+    double f = sqrt(800.0 / 2.0) / (2 * FH_PI);
     int ok = rc == 0 && n == 2 && an[0].step == &m->step[0] && an[1].step == &m->step[1];
     for (int i = 0; ok && i < 2; i++)
         ok = an[i].md->nev == 1 && fabs(an[i].md->freq_hz[0] - f) < 1e-9 * f && an[i].mm && an[i].max_residual < 1e-8;

@@ -8,7 +8,7 @@
 # the force drive the same; the displacement drive moves the girder node as -q1(t) exactly
 # (enforced motion, to round-off). The static deflections are closed forms of Table 2.
 source tests/lib.sh
-plan 27
+plan 25
 D=tests/data/transient
 OUT="$TESTS_OUT/transient_girder"; rm -rf "$OUT"; mkdir -p "$OUT"
 num() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }

@@ -1,10 +1,11 @@
 /* See modes.h: the modes stage computed once, for every command and later stage. */
 #include "pipeline/modes.h"
+#include "util/fh_math.h"
 #include <math.h>
 #include <stdlib.h>
 
 /* 4 pi^2: Hz^2 to rad^2/s^2 (FH_PI once src/util/fh_math.h is in) */
-#define TWO_PI_SQUARED (4.0 * 3.14159265358979323846 * 3.14159265358979323846)
+#define TWO_PI_SQUARED (4.0 * FH_PI * FH_PI)
 
 int pipeline_modes_solve(const fem_model *m, const pipeline_modes_request *a, int case_nev,
                          pipeline_modes *an, fh_error *err)

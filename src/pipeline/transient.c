@@ -16,6 +16,7 @@
 #include "pipeline/case_model.h"
 #include "pipeline/girder.h"
 #include "signal/sig_filter.h"
+#include "util/fh_math.h"
 #include "util/outfile.h"
 #include "util/progress.h"
 #include <math.h>
@@ -53,8 +54,7 @@ static int find_probes(const fem_model *m, const fh_case *c, int *sets, int *s_p
 static void rayleigh(const fh_case *c, double *al, double *be)
 {
     if (c->transient.has_alpha_beta) { *al = c->transient.rayleigh_alpha; *be = c->transient.rayleigh_beta; return; }
-    const double two_pi = 6.283185307179586;
-    double w1 = two_pi * c->transient.f1_hz, w2 = two_pi * c->transient.f2_hz, z = c->transient.zeta;
+    double w1 = 2 * FH_PI * c->transient.f1_hz, w2 = 2 * FH_PI * c->transient.f2_hz, z = c->transient.zeta;
     *al = 2 * z * w1 * w2 / (w1 + w2);
     *be = 2 * z / (w1 + w2);
 }

@@ -1,5 +1,6 @@
 /* See sig_filter.h. */
 #include "signal/sig_filter.h"
+#include "util/fh_math.h"
 #include <fftw3.h>
 #include <math.h>
 #include <stdlib.h>
@@ -25,7 +26,7 @@ int sig_lowpass(const double *x, int n, double dt, double f_pass, double f_stop,
         double f = k * df, w;
         if (f <= f_pass) w = 1;
         else if (f >= f_stop) w = 0;
-        else w = 0.5 * (1 + cos(3.14159265358979323846 * (f - f_pass) / (f_stop - f_pass)));
+        else w = 0.5 * (1 + cos(FH_PI * (f - f_pass) / (f_stop - f_pass)));
         spec[k][0] *= w / m;
         spec[k][1] *= w / m;
     }
