@@ -16,6 +16,8 @@
 #include "pipeline/run.h"
 #include "util/json_file.h"
 #include "util/outfile.h"
+#include "pipeline/transient.h"
+#include "pipeline/transient_output.h"
 
 static const char *usage = "fehybrid [run] CASE.toml [-o DIR]";
 
@@ -54,7 +56,13 @@ static void json_structure(json_writer *w, const fh_case *c, const pipeline_stru
 }
 
 /* summary.json: one member per stage. */
-typedef struct run_doc { const fh_case *c; const pipeline_hoist *r; const pipeline_structure *s; } run_doc;
+typedef struct run_doc {
+    const fh_case *c;
+    const pipeline_hoist *r;
+    const pipeline_structure *s;
+    const pipeline_transient_result *tr;   /* NULL without a mesh */
+    const char *tr_dir;
+} run_doc;
 
 static void run_doc_members(json_writer *w, const void *ctx)
 {
@@ -70,10 +78,17 @@ static void run_doc_members(json_writer *w, const void *ctx)
         json_structure(w, d->c, d->s);
         json_end_object(w);
     }
+    if (d->tr) {
+        json_key(w, "transient");
+        json_begin_object(w);
+        pipeline_transient_json(w, d->c, d->tr, d->tr_dir);
+        json_end_object(w);
+    }
 }
 
 static int write_outputs(const char *dir, const fh_case *c, const pipeline_hoist *r,
-                         const pipeline_structure *s, fh_error *err)
+                         const pipeline_structure *s, const pipeline_transient_result *tr, const char *tr_dir,
+                         fh_error *err)
 {
     char path[4200];
     if (fh_mkdir_p(dir, err)) return FH_EXIT_FAILED;
@@ -83,7 +98,12 @@ static int write_outputs(const char *dir, const fh_case *c, const pipeline_hoist
         if (modes_write_vtu(fh_path_join(path, sizeof path, dir, "modes.vtu"), s->model, &s->an, err))
             return FH_EXIT_FAILED;
     }
-    run_doc d = { c, r, s };
+    if (tr) {
+        if (pipeline_write_probes(tr_dir, tr->model, tr->fe, err) || pipeline_write_hoist_csv(tr_dir, tr, err)
+            || pipeline_write_transient_json(tr_dir, c, tr, err))
+            return FH_EXIT_FAILED;
+    }
+    run_doc d = { c, r, s, tr, tr_dir };
     return fh_json_write_file(fh_path_join(path, sizeof path, dir, "summary.json"), run_doc_members, &d, err);
 }
 
@@ -100,6 +120,19 @@ static void print_structure(const fh_case *c, const pipeline_structure *s)
     printf("structure: coupled vertical girder-load modes:");
     for (int k = 0; k < s->nvertical; k++) printf(" %.3f Hz", s->vertical_hz[k]);
     printf(" (the paper measured 3.8 and 7.5 Hz)\n");
+}
+
+static void print_transient(const fh_case *c, const pipeline_transient_result *r)
+{
+    const fem_transient_result *fe = r->fe;
+    printf("transient: drive %s, method %s, dt %g s, %ld steps, %d equations, %.2f s\n",
+           fh_case_tr_drive_name(r->drive), fh_case_tr_method_name(r->method), fe->dt, fe->steps, fe->neq, r->total_s);
+    for (int i = 0; i < fe->nprobe; i++)
+        printf("transient: %-4s peak az %+.3f m/s^2 at %.3f s, peak uz %+.3f mm (static %+.3f mm)\n", fe->probe[i].name,
+               fe->probe[i].peak_a[2], fe->probe[i].t_peak_a[2], 1e3 * fe->probe[i].peak_u[2], 1e3 * fe->probe[i].u0[2]);
+    printf("transient: dynamic factor at %s %.4f (load part), %.4f (total); peak rope force %.1f N; lift-off %.4f s\n",
+           fe->probe[r->s_probe].name, r->dynamic_factor, r->dynamic_factor_total, r->max_rope_force_n, r->liftoff_s);
+    (void)c;
 }
 
 int cmd_run(int argc, char **argv)
@@ -122,13 +155,26 @@ int cmd_run(int argc, char **argv)
     pipeline_run run;
     int rc = pipeline_run_stages(&c, 0, &cli_warn_stderr, &run, &err);
     const pipeline_structure *s = &run.structure;
-    if (!rc) rc = write_outputs(dir, &c, &run.hoist, s, &err);
+    /* the hybrid step: the bridge's response to the hoist, by the case's [transient] */
+    pipeline_transient_result tr;
+    int have_tr = 0;
+    char tr_dir[4300];
+    fh_path_join(tr_dir, sizeof tr_dir, dir, "transient");
+    if (!rc && s->present) {
+        pipeline_transient_opts to = { 0, tr_dir, -1, -1, 0, &cli_warn_stderr };
+        rc = fh_mkdir_p(tr_dir, &err);
+        if (!rc) rc = pipeline_transient(&c, &to, &tr, &err);
+        have_tr = !rc;
+    }
+    if (!rc) rc = write_outputs(dir, &c, &run.hoist, s, have_tr ? &tr : NULL, tr_dir, &err);
     if (!rc) {
         lumped_report_print(stdout, &c, &run.hoist);
         if (s->present) print_structure(&c, s);
+        if (have_tr) print_transient(&c, &tr);
         printf("run: wrote %s/lumped.csv%s and %s/summary.json\n", dir,
-               s->present ? ", modes.csv, modes.vtu" : "", dir);
+               s->present ? ", modes.csv, modes.vtu, transient/" : "", dir);
     }
+    if (have_tr) pipeline_transient_result_free(&tr);
     pipeline_run_free(&run);
     return rc ? cli_report(&err) : 0;
 }
