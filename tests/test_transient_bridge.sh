@@ -6,7 +6,7 @@
 # displacement histories agree as computed; the outputs follow the contract (probe CSVs,
 # JSON members, a ParaView series that parses).
 source tests/lib.sh
-plan 16
+plan 15
 OUT="$TESTS_OUT/transient_bridge"; rm -rf "$OUT"; mkdir -p "$OUT"
 C=cases/case_loose.toml
 j="$OUT/modal.json"
