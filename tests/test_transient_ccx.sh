@@ -22,7 +22,8 @@ ta, ua = load(a); tb, ub = load(b)
 pa, pb = max(abs(x) for x in ua), max(abs(x) for x in ub)
 def freq(t, u):
     k = [i for i, x in enumerate(t) if x > after]
-    return P.dft_peak([t[i] for i in k], [u[i] for i in k])
+    m = sum(u[i] for i in k) / len(k)          # the transform of the mean-free signal
+    return P.dft_peak([t[i] for i in k], [u[i] - m for i in k])
 fa, fb = freq(ta, ua), freq(tb, ub)
 fa = fa[0] if isinstance(fa, tuple) else fa
 fb = fb[0] if isinstance(fb, tuple) else fb

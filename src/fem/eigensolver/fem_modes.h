@@ -1,5 +1,5 @@
 /* Natural modes: the lowest eigenpairs of K phi = omega^2 M phi by shift-invert Lanczos
- * on one CHOLMOD factorisation of K - sigma*M, with every reported pair checked
+ * on one factorisation of K - sigma*M (CHOLMOD LL^T, or MUMPS LDL^T for an indefinite shift), with every reported pair checked
  * (residual, M-orthonormality, and a Sturm count that nothing below was missed). */
 #ifndef FEM_MODES_H
 #define FEM_MODES_H
