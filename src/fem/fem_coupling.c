@@ -96,7 +96,7 @@ static int pack(fem_coupling *c, cp_col *col)
     c->colptr[0] = 0;
     for (int j = 0; j < c->np; j++) {
         cp_col *cl = &col[j];
-        qsort(cl->e, (size_t)cl->n, sizeof *cl->e, cmp_entry);
+        if (cl->n > 1) qsort(cl->e, (size_t)cl->n, sizeof *cl->e, cmp_entry);   /* a column may be empty */
         for (int i = 0; i < cl->n; i++) {
             if (q > (size_t)c->colptr[j] && c->rowind[q - 1] == cl->e[i].row) {
                 c->kval[q - 1] += cl->e[i].k;

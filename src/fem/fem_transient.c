@@ -977,7 +977,7 @@ int fem_transient_opts_for_step(const fem_model *m, int step, fem_transient_opts
     }
     *probes = malloc(sizeof(int) * (size_t)(st->nprint + 1));
     if (!*probes) return oom(err);
-    memcpy(*probes, st->print_sets, sizeof(int) * (size_t)st->nprint);
+    if (st->nprint > 0) memcpy(*probes, st->print_sets, sizeof(int) * (size_t)st->nprint);
     o->nprobe = st->nprint;
     o->probe_set = *probes;
     return 0;

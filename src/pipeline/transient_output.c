@@ -6,6 +6,9 @@
 #include <stdio.h>
 #include <string.h>
 
+/* -0 (a value that crossed zero from below) is written as 0. */
+static double nz(double x) { return x == 0 ? 0.0 : x; }
+
 static void probe_csv_name(char *buf, size_t n, const char *dir, const char *set, const char *suffix)
 {
     char name[160];
@@ -20,9 +23,9 @@ static int write_probe(const char *path, const fem_tr_probe *p, fh_error *err)
     fprintf(o.f, "t,ux,uy,uz,vx,vy,vz,ax,ay,az\n");
     for (int i = 0; i < p->nrow; i++) {
         fprintf(o.f, "%.9g", p->t[i]);
-        for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", p->u[3 * i + d]);
-        for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", p->v[3 * i + d]);
-        for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", p->a[3 * i + d]);
+        for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", nz(p->u[3 * i + d]));
+        for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", nz(p->v[3 * i + d]));
+        for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", nz(p->a[3 * i + d]));
         fputc('\n', o.f);
     }
     return fh_outfile_commit(&o, err) ? FH_EXIT_FAILED : 0;
@@ -37,9 +40,9 @@ static int write_probe_nodes(const char *path, const fem_model *m, const fem_tr_
         for (int k = 0; k < p->nnode; k++) {
             size_t at = ((size_t)i * (size_t)p->nnode + (size_t)k) * 3;
             fprintf(o.f, "%.9g,%d", p->t[i], m->node_id[p->node[k]]);
-            for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", p->node_u[at + (size_t)d]);
-            for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", p->node_v[at + (size_t)d]);
-            for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", p->node_a[at + (size_t)d]);
+            for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", nz(p->node_u[at + (size_t)d]));
+            for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", nz(p->node_v[at + (size_t)d]));
+            for (int d = 0; d < 3; d++) fprintf(o.f, ",%.9g", nz(p->node_a[at + (size_t)d]));
             fputc('\n', o.f);
         }
     return fh_outfile_commit(&o, err) ? FH_EXIT_FAILED : 0;
@@ -73,11 +76,11 @@ int pipeline_write_hoist_csv(const char *dir, const pipeline_transient_result *r
     for (int i = 0; i < r->nhoist; i++) {
         const lumped_sample *s = &r->hoist[i];
         fprintf(o.f, "%.9g", s->t);
-        if (girder) fprintf(o.f, ",%.9g", s->q1);
-        fprintf(o.f, ",%.9g,%.9g,%.9g", s->q2, s->q3, s->phi3);
-        if (girder) fprintf(o.f, ",%.9g", s->v1);
-        fprintf(o.f, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", s->v2, s->v3, s->w3, s->rope_force, s->ground_force,
-                s->drive_torque);
+        if (girder) fprintf(o.f, ",%.9g", nz(s->q1));
+        fprintf(o.f, ",%.9g,%.9g,%.9g", nz(s->q2), nz(s->q3), nz(s->phi3));
+        if (girder) fprintf(o.f, ",%.9g", nz(s->v1));
+        fprintf(o.f, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", nz(s->v2), nz(s->v3), nz(s->w3), nz(s->rope_force),
+                nz(s->ground_force), nz(s->drive_torque));
     }
     return fh_outfile_commit(&o, err) ? FH_EXIT_FAILED : 0;
 }
