@@ -90,6 +90,24 @@ static void pivot_survey(fem_factor *F)
     }
 }
 
+/* What one forward (or back) substitution of the supernodal solve reads: per supernode the
+ * lower triangle of its diagonal block (dtrsv) and the rows below it (dgemv) with their row
+ * indices (the gather/scatter), and the three nsuper+1 arrays that locate supernodes. */
+static void solve_survey(fem_factor *F)
+{
+    const cholmod_factor *L = F->L;
+    const int *super = L->super, *pi = L->pi;
+    double e = 0, idx = 3.0 * sizeof(int) * ((double)L->nsuper + 1);
+    for (size_t s = 0; s < L->nsuper; s++) {
+        double ncol = super[s + 1] - super[s], nrow = pi[s + 1] - pi[s];
+        e += ncol * (ncol + 1) / 2 + (nrow - ncol) * ncol;
+        idx += sizeof(int) * (nrow - ncol);
+    }
+    F->st.solve_entries = e;
+    F->st.solve_index_bytes = idx;
+    F->st.nsuper = (int)L->nsuper;
+}
+
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
     double t0 = fh_now();
@@ -112,6 +130,7 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     F->ok = 1;
     F->st.flops = F->c.fl;
     F->st.nnz_factor = F->c.lnz;
+    if (F->L->is_super) solve_survey(F);
     return 0;
 }
 

@@ -25,6 +25,12 @@ typedef struct fem_factor_stats {
     double min_pivot_ratio;       /* LLT: min over columns of L_jj^2 / |A_jj|; a value near machine
                                      precision means a (near-)mechanism. LDLT: +inf (not surveyed) */
     int min_pivot_col;            /* the column (original numbering) where that minimum is */
+    /* LLT, for the bandwidth bound of a solve (bench/): the entries one triangular solve reads
+       (each supernode's lower trapezoid, amalgamation zeros included), the bytes of index
+       structure it reads (row indices of the rows below each diagonal block, and the
+       supernode, row-pointer and value-pointer arrays), the number of supernodes */
+    double solve_entries, solve_index_bytes;
+    int nsuper;
 } fem_factor_stats;
 
 /* Factorises K - sigma*M (M may be NULL: factorises K). On failure, err says so and, for
