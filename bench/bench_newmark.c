@@ -30,6 +30,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <time.h>
 
 /* OpenBLAS' own thread control (the library CHOLMOD's BLAS calls bind to). */
 int openblas_get_num_threads(void);
@@ -129,6 +130,15 @@ static double bandwidth(void)
 
 /* ---- the steps ---- */
 
+/* CPU seconds of the calling thread: against the wall time it shows how long the shared
+ * machine kept a one-thread solve off the CPU. */
+static double thread_cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 static double peak_rss_mb(void)
 {
     struct rusage ru;
@@ -167,7 +177,7 @@ static int run(fem_model *m, int enforced, int nstep, double bw, fh_error *err)
     fem_newmark *nm = NULL;
     fem_assembly_opts ao = { .want_mass = 1 };
     int *pdof = malloc(sizeof(int) * (size_t)tr->n), rc = 0;
-    double *f = NULL, *up = calloc((size_t)tr->n, sizeof *up), *x = NULL, *tstep = NULL, *tsolve = NULL, *tsolve1 = NULL;
+    double *f = NULL, *up = calloc((size_t)tr->n, sizeof *up), *x = NULL, *tstep = NULL, *tsolve = NULL, *tsolve1 = NULL, *tcpu1 = NULL;
     for (int i = 0; i < tr->n; i++) pdof[i] = 6 * tr->items[i] + 2;
     double t0 = fh_now();
     if ((rc = fem_system_new(m, NULL, &ao, &s, err))) goto done;
@@ -181,7 +191,8 @@ static int run(fem_model *m, int enforced, int nstep, double bw, fh_error *err)
     tstep = calloc((size_t)nstep, sizeof *tstep);
     tsolve = calloc((size_t)nstep, sizeof *tsolve);
     tsolve1 = calloc((size_t)nstep, sizeof *tsolve1);
-    if (!f || !x || !tstep || !tsolve || !tsolve1) { rc = fh_fail(err, FH_EXIT_FAILED, "out of memory"); goto done; }
+    tcpu1 = calloc((size_t)nstep, sizeof *tcpu1);
+    if (!f || !x || !tstep || !tsolve || !tsolve1 || !tcpu1) { rc = fh_fail(err, FH_EXIT_FAILED, "out of memory"); goto done; }
     double tall = fh_now();
     for (int n = 1; n <= nstep && !rc; n++) {
         double amp = sin(2 * 3.14159265358979 * 5.0 * n * o.dt);
@@ -204,24 +215,33 @@ static int run(fem_model *m, int enforced, int nstep, double bw, fh_error *err)
         tsolve[n - 1] = fh_now() - t0;
         for (int q = 0; q < s->neq && !rc; q++) x[q] = fem_newmark_u(nm)[q];
         openblas_set_num_threads(1);
+        double c0 = thread_cpu();
         t0 = fh_now();
         if (!rc) rc = fem_factor_solve(fem_newmark_factor(nm), x, x, 1, err);
         tsolve1[n - 1] = fh_now() - t0;
+        tcpu1[n - 1] = thread_cpu() - c0;
         openblas_set_num_threads(nthr);
     }
     tall = fh_now() - tall;
     if (rc) goto done;
     const fem_newmark_stats *st = fem_newmark_get_stats(nm);
     double step1 = median(tstep, nstep), solve1 = median(tsolve, nstep), solve1t = median(tsolve1, nstep);
+    double cpu1t = median(tcpu1, nstep);
     double in_solve = st->solve_s / st->solves, mv = st->matvec_s / st->steps;
     printf("bench_newmark: %s drive, %d equations, %d steps of %g s\n", enforced ? "enforced-motion" : "force",
            s->neq, nstep, o.dt);
-    printf("  assembly %.3f s; K_eff analyse + factorise %.3f s, %.4g entries in the factor\n", asm_s, st->factor_s,
-           st->nnz_factor);
+    const fem_factor_stats *fs = fem_factor_get_stats(fem_newmark_factor(nm));
+    printf("  assembly %.3f s; K_eff analyse + factorise %.3f s (ordering %.3f s, numeric %.3f s), %.4g entries in "
+           "the factor\n", asm_s, st->factor_s, fs->analyse_s, fs->factor_s, st->nnz_factor);
+    put_kv(pre, "analyse_s", fs->analyse_s);
+    double kmb = (double)fem_csc_nnz(s->K) * (8 + 8 + 4) / 1e6;
+    printf("  K and M: %zu entries each (upper triangle, one pattern): the fused mat-vec reads %.1f MB a step\n",
+           fem_csc_nnz(s->K), kmb);
+    put_kv(pre, "matvec_mb", kmb);
     printf("  one step (median) %.3f ms; means over the run: solve %.3f ms, mat-vecs and coupling %.3f ms\n",
            1e3 * step1, 1e3 * in_solve, 1e3 * mv);
-    printf("  one bare solve with the same factor (median) %.3f ms (%d BLAS threads), %.3f ms (1 BLAS thread); "
-           "step / solve = %.3f\n", 1e3 * solve1, nthr, 1e3 * solve1t, step1 / solve1);
+    printf("  one bare solve with the same factor (median) %.3f ms (%d BLAS threads), %.3f ms (1 BLAS thread, of which "
+           "%.3f ms on the CPU); step / solve = %.3f\n", 1e3 * solve1, nthr, 1e3 * solve1t, 1e3 * cpu1t, step1 / solve1);
     report_bound(fem_newmark_factor(nm), solve1, bw, pre);
     printf("  whole loop %.2f s (steps and the interleaved bare solves); peak RSS so far %.0f MB\n", tall,
            peak_rss_mb());
@@ -233,6 +253,7 @@ static int run(fem_model *m, int enforced, int nstep, double bw, fh_error *err)
     put_kv(pre, "step_ms", 1e3 * step1);
     put_kv(pre, "solve_ms", 1e3 * solve1);
     put_kv(pre, "solve_1thread_ms", 1e3 * solve1t);
+    put_kv(pre, "solve_1thread_cpu_ms", 1e3 * cpu1t);
     put_kv(pre, "matvec_ms", 1e3 * mv);
     put_kv(pre, "blas_threads", nthr);
     put_kv(pre, "peak_rss_mb", peak_rss_mb());
@@ -240,7 +261,7 @@ done:
     fem_newmark_free(nm);
     fem_coupling_free(cp);
     fem_system_free(s);
-    free(pdof); free(f); free(up); free(x); free(tstep); free(tsolve); free(tsolve1);
+    free(pdof); free(f); free(up); free(x); free(tstep); free(tsolve); free(tsolve1); free(tcpu1);
     m->nbc = nbc0;
     return rc;
 }

@@ -82,13 +82,13 @@ load1=$(load)
 # 5: the table
 neq=$(kv force_neq); step=$(kv force_step_ms); solve=$(kv force_solve_ms); solve1=$(kv force_solve_1thread_ms)
 bound=$(kv force_bound_ms); bytes=$(kv force_solve_bytes); bw=$(kv bw_best_triad_gb_s); nnz=$(kv force_nnz_factor)
-thr=$(kv force_blas_threads)
+thr=$(kv force_blas_threads); cpu1=$(kv force_solve_1thread_cpu_ms); mv=$(kv force_matvec_ms); mvmb=$(kv force_matvec_mb)
 if [ "$end" = 2 ] || [ "$end" = 2.0 ]; then
   dline=$(printf '%.1f s measured (%s drive)' "$d_wall" "$direct_drive")
 else
   dline=$(printf '%.0f s EXTRAPOLATED to 2 s from %s s (%s steps: %.1f s measured; %s drive)' "$d_2s" "$end" "$d_steps" "$d_wall" "$direct_drive")
 fi
-awk -v neq="$neq" -v nnz="$nnz" -v step="$step" -v solve="$solve" -v solve1="$solve1" -v thr="$thr" \
+awk -v neq="$neq" -v nnz="$nnz" -v step="$step" -v solve="$solve" -v solve1="$solve1" -v thr="$thr" -v cpu1="$cpu1" -v mv="$mv" -v mvmb="$mvmb" \
     -v bound="$bound" -v bytes="$bytes" -v bw="$bw" -v steps="$steps" -v dline="$dline" -v drss="$d_rss" \
     -v dstep="$d_step_ms" -v mwall="$m_wall" -v mrss="$m_rss" -v mdrive="$modal_drive" -v nmrss="$nm_rss" \
     -v mesh="$(basename "$full")" -v load0="$load0" -v load1="$load1" 'BEGIN {
@@ -98,7 +98,9 @@ awk -v neq="$neq" -v nnz="$nnz" -v step="$step" -v solve="$solve" -v solve1="$so
   printf "  %-52s %11.1f ms   step / solve = %.2f (aim <= 1.3)\n", "one direct step, median of " steps " (bench_newmark)", step, step / solve
   printf "  %-52s %11.1f ms\n", "one bare CHOLMOD solve, same factor, " thr " BLAS threads", solve
   printf "  %-52s %11.1f ms   step / this = %.2f\n", "the same solve on 1 BLAS thread", solve1, step / solve1
-  printf "  %-52s %11.1f ms   solve / bound = %.2f (1 thread: %.2f)\n", sprintf("bandwidth bound: %.0f MB read at %.1f GB/s", bytes / 1e6, bw), bound, solve / bound, solve1 / bound
+  printf "  %-52s %11.1f ms   (the rest: the machine kept it waiting)\n", "  of which on the CPU", cpu1
+  printf "  %-52s %11.1f ms   (%.0f MB of K and M read: %.1f GB/s)\n", "the fused K, M mat-vec of a step (mean)", mv, mvmb, mvmb / mv
+  printf "  %-52s %11.1f ms   solve / bound = %.2f (1 thread: %.2f, its CPU time: %.2f)\n", sprintf("bandwidth bound: %.0f MB read at %.1f GB/s", bytes / 1e6, bw), bound, solve / bound, solve1 / bound, cpu1 / bound
   printf "  %-52s %11.1f ms   (integrate_s / steps)\n", "one step of the direct run itself", dstep
   printf "  %-52s %s\n", "whole direct run", dline
   printf "  %-52s %11.0f MB\n", "  its peak RSS", drss
