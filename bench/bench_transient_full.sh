@@ -10,14 +10,17 @@
 #      and prints the 2 s time extrapolated (labelled so); BENCH_DIRECT_END=2 runs it whole;
 #   4. the whole modal run, its 30 modes included (`--method modal`; coupled, else force):
 #      wall time and peak RSS (aim: under 30 s);
+#   (BENCH_DRIVES="force" skips the coupled drive, e.g. while the modal coupled drive fails);
 # then a table of the figures. Peak RSS is getrusage(RUSAGE_CHILDREN) of each run. The machine
 # is shared: the table gives the load average (uptime) at the start and the end.
-# Usage: bench_transient_full.sh FEHYBRID   (`make bench` runs it)
+# Usage: bench_transient_full.sh FEHYBRID   (`make bench` runs it; BENCH_STEPS (30), BENCH_DIRECT_END
+# (0.2), BENCH_DRIVES, BENCH_MESH and TMPDIR (where its outputs go) tune it)
 set -eu
 exe="$1"
 bn="$(dirname "$exe")/bench/bench_newmark"
 steps="${BENCH_STEPS:-30}"
 end="${BENCH_DIRECT_END:-0.2}"
+drives="${BENCH_DRIVES:-coupled force}"   # tried in turn, for the direct and for the modal run
 dir="${TMPDIR:-/tmp}/fehybrid_bench_transient"
 mkdir -p "$dir"
 full="${BENCH_MESH:-$PWD/meshes/bridge_full.inp}"   # BENCH_MESH: another mesh, to try the bench out
@@ -50,7 +53,7 @@ cat "$dir/newmark.out"
 set_end=()
 [ "$end" = 2 ] || [ "$end" = 2.0 ] || set_end=(--set "transient.end_s=$end")
 direct_drive=""
-for drive in coupled force; do
+for drive in $drives; do
   echo "bench_transient_full: fehybrid transient cases/bench_full.toml --drive $drive --method direct ${set_end[*]}"
   read -r d_wall d_rss d_rc < <(timed "$dir/direct.json" "$dir/direct.err" "$exe" transient cases/bench_full.toml \
     --drive "$drive" --method direct "${mesh_set[@]}" "${set_end[@]}" -o "$dir/direct_out" --json)
@@ -67,7 +70,7 @@ d_2s=$(js "$d_wall + (d['timing']['integrate_s'] + d['hoist_s']) * (2000.0 / d['
 
 # 4: the modal run, its modes included (coupled drive; force if coupled fails)
 modal_drive=""
-for drive in coupled force; do
+for drive in $drives; do
   echo "bench_transient_full: fehybrid transient cases/bench_full.toml --drive $drive --method modal"
   read -r m_wall m_rss m_rc < <(timed "$dir/modal.json" "$dir/modal.err" "$exe" transient cases/bench_full.toml \
     --drive "$drive" --method modal "${mesh_set[@]}" -o "$dir/modal_out" --json)
