@@ -23,6 +23,7 @@
 #include "fem/fem_coupling.h"
 #include "fem/integrators/fem_newmark.h"
 #include "fem/reader/fem_inp.h"
+#include "util/fh_math.h"
 #include "util/progress.h"
 #include <math.h>
 #include <pthread.h>
@@ -195,7 +196,7 @@ static int run(fem_model *m, int enforced, int nstep, double bw, fh_error *err)
     if (!f || !x || !tstep || !tsolve || !tsolve1 || !tcpu1) { rc = fh_fail(err, FH_EXIT_FAILED, "out of memory"); goto done; }
     double tall = fh_now();
     for (int n = 1; n <= nstep && !rc; n++) {
-        double amp = sin(2 * 3.14159265358979 * 5.0 * n * o.dt);
+        double amp = sin(2 * FH_PI * 5.0 * n * o.dt);
         if (enforced) {
             for (int i = 0; i < tr->n; i++) up[i] = -1e-3 * amp;
         } else {
