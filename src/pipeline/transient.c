@@ -272,32 +272,50 @@ static int coupled_residual(coupled_ctx *c, double X, double ut, double vt, doub
     return 0;
 }
 
-/* Secant iteration on the scalar force; the last residual evaluated is at the answer, so
- * the hoist side's trial state is the one that goes with it. */
+/* The scalar force balance at D, R(X) = X + F_rope(X), is increasing in X with a slope of
+ * at least 1 (a force up on D lifts the axle, which stretches the rope: dF/dX >= 0), so
+ * the fixed-point step X1 = X0 - R(X0) lands on the other side of the root or on it:
+ * [X0, X1] brackets it, and the Illinois variant of regula falsi inside the bracket
+ * converges whatever the rope does. F_rope(X) jumps where the rope goes taut exactly at the
+ * step's end (F = b_L Delta' there), so the bracket's width ends the search too. The last
+ * residual evaluated is at the answer, so the hoist side's trial state goes with it. */
 static int coupled_solve(void *vctx, double t_next, const double *u_trial, const double *v_trial, const double *G_u,
                          const double *G_v, double *force, fh_error *err)
 {
     coupled_ctx *c = vctx;
     double ut = u_trial[0], vt = v_trial[0], Gu = G_u[0], Gv = G_v[0];
-    double scale = fmax(c->pb.p.m2 * c->pb.p.g, fabs(c->X)), tol = 1e-10 * scale;
-    double x0 = c->X, r0, x1, r1;
-    int rc = coupled_residual(c, x0, ut, vt, Gu, Gv, &r0, err);
+    double scale = fmax(c->pb.p.m2 * c->pb.p.g, fabs(c->X)), tol = 1e-10 * scale, width = 1e-12 * scale;
+    double a = c->X, fa, b, fb;
+    int rc = coupled_residual(c, a, ut, vt, Gu, Gv, &fa, err);
     if (rc) return rc;
-    if (fabs(r0) <= tol) { force[0] = x0; c->X = x0; return 0; }
-    x1 = x0 - r0;                               /* the fixed-point step X = -F(X) */
-    rc = coupled_residual(c, x1, ut, vt, Gu, Gv, &r1, err);
-    for (int it = 0; !rc && fabs(r1) > tol; it++) {
-        if (it >= 60)
-            return fh_fail(err, FH_EXIT_FAILED, "coupled drive: the rope force did not converge at t = %.6g s "
-                           "(residual %.3g N); a smaller transient.dt_s may help", t_next, r1);
-        double x2 = r1 != r0 ? x1 - r1 * (x1 - x0) / (r1 - r0) : x1 - r1;
-        if (!isfinite(x2)) x2 = x1 - r1;
-        x0 = x1; r0 = r1; x1 = x2;
-        rc = coupled_residual(c, x1, ut, vt, Gu, Gv, &r1, err);
+    if (fabs(fa) <= tol) { force[0] = c->X = a; return 0; }
+    b = a - fa;
+    rc = coupled_residual(c, b, ut, vt, Gu, Gv, &fb, err);
+    if (rc) return rc;
+    for (int expand = 0; fa * fb > 0 && fabs(fb) > tol; expand++) {   /* not bracketed: step on */
+        if (expand >= 40)
+            return fh_fail(err, FH_EXIT_FAILED, "coupled drive: no bracket for the rope force at t = %.6g s "
+                           "(residual %.3g N); a smaller transient.dt_s may help", t_next, fb);
+        double step = 2 * (b - a);
+        a = b; fa = fb; b = a + step;
+        rc = coupled_residual(c, b, ut, vt, Gu, Gv, &fb, err);
+        if (rc) return rc;
     }
-    if (rc) return rc;
-    force[0] = x1;
-    c->X = x1;
+    double x = b, fx = fb;
+    for (int it = 0; fabs(fx) > tol && fabs(b - a) > width; it++) {
+        if (it >= 200)
+            return fh_fail(err, FH_EXIT_FAILED, "coupled drive: the rope force did not converge at t = %.6g s "
+                           "(residual %.3g N)", t_next, fx);
+        x = b - fb * (b - a) / (fb - fa);
+        if (!(x > fmin(a, b) && x < fmax(a, b))) x = 0.5 * (a + b);
+        rc = coupled_residual(c, x, ut, vt, Gu, Gv, &fx, err);
+        if (rc) return rc;
+        if (fx * fb < 0) { a = b; fa = fb; }
+        else fa *= 0.5;                            /* Illinois: the end kept twice is halved */
+        b = x; fb = fx;
+    }
+    force[0] = x;
+    c->X = x;
     return 0;
 }
 
