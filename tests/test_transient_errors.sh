@@ -2,7 +2,7 @@
 # Bad input to `fehybrid transient` is exit status 2 with a message that names the key,
 # the file or the option, and leaves no output folder behind it half-written.
 source tests/lib.sh
-plan 12
+plan 13
 OUT="$TESTS_OUT/transient_errors"; rm -rf "$OUT"; mkdir -p "$OUT"
 C=cases/case_loose.toml
 expect_exit "a probe set the mesh lacks names the key and the set" 2 'transient.probes.*"NOPE"' -- \
@@ -47,3 +47,5 @@ INP
 expect_exit "a deck that prints no node set" 2 'no \*NODE PRINT or \*NODE OUTPUT' -- "$FEHYBRID" transient "$OUT/noprint.inp" -o "$OUT/f"
 expect_exit "--drive is for a case file" 2 'are for a case file' -- "$FEHYBRID" transient "$OUT/noprint.inp" --drive force
 check "no output folder was left by the refused runs" bash -c "! ls '$OUT'/a/*.csv '$OUT'/b/*.csv '$OUT'/c/*.csv '$OUT'/d/*.csv 2>/dev/null | grep -q ."
+check "a run shorter than the lift-off still writes its JSON (no infinite reading)" bash -c "
+  '$FEHYBRID' transient $C --drive force --set transient.end_s=0.02 -o '$OUT/short' >/dev/null 2>&1 && test -s '$OUT/short/transient.json'"

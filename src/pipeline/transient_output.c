@@ -142,10 +142,13 @@ void pipeline_transient_json(json_writer *w, const fh_case *c, const pipeline_tr
     json_kv_num(w, "max_m", r->defl_max_m);
     json_kv_num(w, "t_max_s", r->t_defl_max);
     /* the paper's "+52.2 %" read two ways (docs/hoist.md) */
+    /* reading B divides by the maximum: before the load lifts (a short run) the load's part
+       of it is still 0, and the reading is left out rather than written as infinite */
     json_kv_num(w, "reading_a_total_pct", 100 * (r->defl_max_m / r->defl_hanging_m - 1));
-    json_kv_num(w, "reading_b_total_pct", 100 * (r->defl_max_m - r->defl_hanging_m) / r->defl_max_m);
+    if (r->defl_max_m > 0) json_kv_num(w, "reading_b_total_pct", 100 * (r->defl_max_m - r->defl_hanging_m) / r->defl_max_m);
     json_kv_num(w, "reading_a_load_pct", 100 * (r->dynamic_factor - 1));
-    json_kv_num(w, "reading_b_load_pct", 100 * (r->dynamic_factor - 1) / r->dynamic_factor);
+    if (r->dynamic_factor > 0)
+        json_kv_num(w, "reading_b_load_pct", 100 * (r->dynamic_factor - 1) / r->dynamic_factor);
     json_end_object(w);
     json_kv_num(w, "max_rope_force_n", r->max_rope_force_n);
     json_kv_num(w, "t_max_rope_force_s", r->t_max_rope_force);
