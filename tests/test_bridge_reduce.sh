@@ -13,25 +13,7 @@ num() { awk -v k="\"$1\"" -F': *' '$1 ~ k { gsub(/[ ,]/, "", $2); print $2; exit
 within() { awk -v a="$1" -v b="$2" -v tol="$3" 'BEGIN { exit !(a == a + 0 && (a - b < 0 ? b - a : a - b) <= tol * (b < 0 ? -b : b)) }'; }
 
 # 1. a spring k = 4e5 N/m and a mass m = 250 kg: c1 = k, m1 = m exactly
-cat > "$out/sdof.inp" <<'INP'
-*NODE
-1, 0, 0, 0
-2, 0, 0, 1
-*ELEMENT, TYPE=SPRING2, ELSET=K
-1, 1, 2
-*ELEMENT, TYPE=MASS, ELSET=M
-2, 2
-*NSET, NSET=TIP
-2
-*SPRING, ELSET=K
-3, 3
-4.0E5
-*MASS, ELSET=M
-250.
-*BOUNDARY
-1, 1, 6
-2, 1, 2
-INP
+cp tests/data/inp/sdof_tip.inp "$out/sdof.inp"   # 250 kg on 4e5 N/m in z at TIP
 if "$FEHYBRID" reduce "$out/sdof.inp" --at TIP --nev 1 --json > "$out/sdof.json" 2> "$out/sdof.err"; then
   check "spring-mass: c1 = k" within "$(num c1_n_per_m "$out/sdof.json")" 4e5 1e-9
   check "spring-mass: m1 = m" within "$(num m1_kg "$out/sdof.json")" 250 1e-9

@@ -10,25 +10,7 @@ source tests/lib.sh
 plan 28
 out="$TESTS_OUT/reduce_write_case"; rm -rf "$out"; mkdir -p "$out"
 F="$FEHYBRID"; case "$F" in /*) ;; *) F="$PWD/$F" ;; esac
-cat > "$out/sdof.inp" <<'INP'
-*NODE
-1, 0, 0, 0
-2, 0, 0, 1
-*ELEMENT, TYPE=SPRING2, ELSET=K
-1, 1, 2
-*ELEMENT, TYPE=MASS, ELSET=M
-2, 2
-*NSET, NSET=TIP
-2
-*SPRING, ELSET=K
-3, 3
-4.0E5
-*MASS, ELSET=M
-250.
-*BOUNDARY
-1, 1, 6
-2, 1, 2
-INP
+cp tests/data/inp/sdof_tip.inp "$out/sdof.inp"   # 250 kg on 4e5 N/m in z at TIP
 cd "$out" || exit 1
 note='# fehybrid reduce sdof.inp --at TIP'
 write_case() { "$F" reduce sdof.inp --at TIP --nev 1 --write-case "$@"; }
