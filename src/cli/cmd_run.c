@@ -161,7 +161,7 @@ int cmd_run(int argc, char **argv)
     char tr_dir[4300];
     fh_path_join(tr_dir, sizeof tr_dir, dir, "transient");
     if (!rc && s->present) {
-        pipeline_transient_opts to = { 0, tr_dir, -1, -1, 0, &cli_warn_stderr };
+        pipeline_transient_opts to = { 0, tr_dir, -1, -1, 0, c.structure.girder_from_mesh, &cli_warn_stderr };
         rc = fh_mkdir_p(tr_dir, &err);
         if (!rc) rc = pipeline_transient(&c, &to, &tr, &err);
         have_tr = !rc;

@@ -177,7 +177,7 @@ static int run_case(const args *a, fh_error *err)
     if (a->dir) snprintf(dir, sizeof dir, "%s", a->dir);
     else default_dir(dir, sizeof dir, a->model, 1);
     if (fh_mkdir_p(dir, err)) return FH_EXIT_FAILED;
-    pipeline_transient_opts o = { a->json, dir, a->drive, a->method, a->all_nodes, &cli_warn_stderr };
+    pipeline_transient_opts o = { a->json, dir, a->drive, a->method, a->all_nodes, 0, &cli_warn_stderr };
     pipeline_transient_result r;
     rc = pipeline_transient(&c, &o, &r, err);
     if (rc) return rc;
@@ -261,9 +261,9 @@ static int run_inp(const args *a, fh_error *err)
     if (!rc) rc = fh_json_write_file(fh_path_join(path, sizeof path, dir, "transient.json"), inp_members, &d, err);
     if (!rc && a->json) rc = emit_json(inp_members, &d, err);
     else if (!rc) {
-        printf("transient of %s, step '%s': %s, dt %g s, %ld steps, %d equations%s, %.2f s\n", a->model,
+        printf("transient of %s, step '%s': %s, dt %g s, %ld steps, %d equations, %.2f s\n", a->model,
                m->step[step].name, fe->method == FEM_TR_MODAL ? "modal" : "direct", fe->dt, fe->steps, fe->neq,
-               fe->method == FEM_TR_MODAL ? "" : "", fe->total_s);
+               fe->total_s);
         print_probes(fe);
         printf("wrote %s/transient.json, probe_*.csv\n", dir);
     }

@@ -292,36 +292,36 @@ static int initial_state(run *r, fh_error *err)
     double t0 = 0;
     for (int k = 0; k < r->nshape; k++) r->shape0[k] = amp_at(r, r->shape_amp[k], t0);
     for (int j = 0; j < r->np; j++) r->up0[j] = r->p[j].scale * amp_at(r, r->p[j].amp, t0);
-    int need_K = r->o.start == FEM_TR_START_STATIC || r->o.method == FEM_TR_MODAL;
-    if (need_K) {
-        double t1 = fh_now();
-        int rc = fem_static_factorise(r->m, s, &r->Kfac, err);
-        if (rc) return rc;
-        r->res->factor_s += fh_now() - t1;
-    }
     if (r->o.ncase > 4 || (r->o.ncase > 0 && r->o.start != FEM_TR_START_STATIC))
         return fh_fail(err, FH_EXIT_BADINPUT, "extra static cases: at most 4, and only from a static start");
     if (r->o.ncase && !(r->case_full = calloc((size_t)r->o.ncase * (size_t)n6 + 1, sizeof(double)))) return oom(err);
-    if (r->o.start != FEM_TR_START_STATIC) {
-        fem_system_expand(s, r->w, r->u0_full);   /* w = 0: fixed values only */
-        for (int j = 0; j < r->np; j++) r->u0_full[r->p[j].dof] = 0;
-        return 0;
-    }
     double t1 = fh_now();
-    double *f0 = malloc(sizeof(double) * (size_t)(n + 1));
-    if (!f0) return oom(err);
-    memcpy(f0, r->fc, sizeof(double) * (size_t)n);
-    for (int k = 0; k < r->nshape; k++)
-        for (int i = 0; i < n; i++) f0[i] += r->shape0[k] * r->shape[k][i];
-    const fem_tr_couple *cu = &r->o.couple;
-    for (int i = 0; i < cu->n; i++) if (cu->force0) f0[r->couple_eq[i]] += cu->force0[i];
-    if (r->cp) fem_coupling_kfp(r->cp, -1.0, r->up0, f0);
-    double *u0 = malloc(sizeof(double) * (size_t)(n + 1));
-    if (!u0) { free(f0); return oom(err); }
-    int rc = fem_factor_solve(r->Kfac, f0, u0, 1, err);
+    double *f0 = calloc((size_t)n + 1, sizeof(double)), *u0 = calloc((size_t)n + 1, sizeof(double));
+    if (!f0 || !u0) { free(f0); free(u0); return oom(err); }
+    int loaded = 0;
+    if (r->o.start == FEM_TR_START_STATIC) {
+        memcpy(f0, r->fc, sizeof(double) * (size_t)n);
+        for (int k = 0; k < r->nshape; k++)
+            for (int i = 0; i < n; i++) f0[i] += r->shape0[k] * r->shape[k][i];
+        const fem_tr_couple *cu = &r->o.couple;
+        for (int i = 0; i < cu->n; i++) if (cu->force0) f0[r->couple_eq[i]] += cu->force0[i];
+        if (r->cp) fem_coupling_kfp(r->cp, -1.0, r->up0, f0);
+        for (int i = 0; i < n && !loaded; i++) loaded = f0[i] != 0;
+    }
+    /* The LL^T of K serves the static state, the extra cases and the modal method's
+     * correction; a direct run from an unloaded state (the displacement drive's motion
+     * starts at zero) needs none, only K_eff's. */
+    int rc = 0;
+    if (loaded || r->o.ncase > 0 || r->o.method == FEM_TR_MODAL) {
+        double t2 = fh_now();
+        rc = fem_static_factorise(r->m, s, &r->Kfac, err);
+        r->res->factor_s += fh_now() - t2;
+    }
+    if (!rc && loaded) rc = fem_factor_solve(r->Kfac, f0, u0, 1, err);
     if (!rc) {
-        fem_system_expand(s, u0, r->u0_full);
-        for (int j = 0; j < r->np; j++) r->u0_full[r->p[j].dof] = r->up0[j];
+        fem_system_expand(s, u0, r->u0_full);   /* from rest u0 = 0: the fixed values only */
+        for (int j = 0; j < r->np; j++)
+            r->u0_full[r->p[j].dof] = r->o.start == FEM_TR_START_STATIC ? r->up0[j] : 0;
     }
     for (int c = 0; c < r->o.ncase && !rc; c++) rc = static_case(r, &r->o.cases[c], f0, u0, c, err);
     free(f0);
@@ -499,18 +499,17 @@ static int snapshot(run *r, int index, double t, const double *w, const double *
 }
 
 /* Current increments as neq vectors (direct: the integrator's; modal: reconstructed). */
-static int current_state(run *r, double **w, double **v, double **a, double *scratch)
+static void current_state(run *r, double **w, double **v, double **a, double *scratch)
 {
     int n = r->s->neq;
     if (r->nm) {
         *w = (double *)fem_newmark_u(r->nm);
         *v = (double *)fem_newmark_v(r->nm);
         *a = (double *)fem_newmark_a(r->nm);
-        return 0;
+        return;
     }
     *w = scratch; *v = scratch + n; *a = scratch + 2 * n;
     fem_modal_dyn_full(r->mdyn, *w, *v, *a);
-    return 0;
 }
 
 /* ---- the coupled step ---- */

@@ -155,6 +155,10 @@ void lumped_side_free(lumped_side *s);
  * drum's rigid rotation, 0 Hz). freq_hz sorted ascending; returns the count or -1. */
 int lumped_modes(const lumped_params *p, int drum_locked, double *freq_hz, fh_error *err);
 
+/* The girder's equation of motion solved for q1'' (DESIGN.md: m1 q1'' = m1 g - c1 q1 - b1 q1'
+ * - c3 (q1 - q3)), for the integrators and for a caller that needs a sample's q1''. */
+double lumped_girder_acceleration(const lumped_params *p, double q1, double v1, double q3);
+
 /* ---- dynamic factors ---- */
 /* (max q1 - q1_unloaded) / (q1_hanging - q1_unloaded) and max q1 / q1_hanging. */
 double lumped_dynamic_factor(const lumped_static *st, double max_q1);

@@ -117,6 +117,11 @@ int lumped_modes(const lumped_params *p, int drum_locked, double *freq_hz, fh_er
     return n;
 }
 
+double lumped_girder_acceleration(const lumped_params *p, double q1, double v1, double q3)
+{
+    return (p->m1 * p->g - p->c1 * q1 - p->b1 * v1 - p->c3 * (q1 - q3)) / p->m1;
+}
+
 double lumped_dynamic_factor(const lumped_static *st, double max_q1)
 {
     return (max_q1 - st->q1_unloaded) / (st->q1_hanging - st->q1_unloaded);

@@ -134,7 +134,7 @@ static void rhs(sim_ctx *c, double t, const double *y, double *dy)
     forces(c, t, y, &f);
     double q1 = y[0], q3 = y[2];
     for (int i = 0; i < 4; i++) dy[i] = y[4 + i];
-    dy[4] = (p->m1 * p->g - p->c1 * q1 - p->b1 * y[4] - p->c3 * (q1 - q3)) / p->m1;
+    dy[4] = lumped_girder_acceleration(p, q1, y[4], q3);
     dy[5] = (f.F - p->m2 * p->g + f.N) / p->m2;
     dy[6] = (p->m3 * p->g + p->c3 * (q1 - q3) + f.F) / p->m3;
     dy[7] = f.acc3;
@@ -626,7 +626,8 @@ void lumped_side_sample(const lumped_side *s, lumped_sample *out)
     sim_forces f;
     forces(&c, s->t, s->y, &f);
     double q3, v3;
-    s->fn.motion ? s->fn.motion(s->fn.ctx, s->t, &q3, &v3) : (void)(q3 = s->y[2], v3 = s->y[6]);
+    if (s->fn.motion) s->fn.motion(s->fn.ctx, s->t, &q3, &v3);
+    else { q3 = s->y[2]; v3 = s->y[6]; }
     lumped_sample r = { s->t, NAN, s->y[1], q3, s->y[3], NAN, s->y[5], v3, s->y[7], f.F, f.N, f.M,
                         s->y[8], s->y[9], s->y[10] };
     *out = r;

@@ -72,11 +72,6 @@ static int run_hoist(const fh_case *c, double t_end, lumped_problem *pb, lumped_
     return lumped_static_state(&pb->p, &pb->start, st, err);
 }
 
-static double girder_accel(const lumped_params *p, const lumped_sample *s)
-{
-    return (p->m1 * p->g - p->c1 * s->q1 - p->b1 * s->v1 - p->c3 * (s->q1 - s->q3)) / p->m1;
-}
-
 /* Keeps the hoist's rows as the result's history. */
 static int keep_hoist(pipeline_transient_result *r, const lumped_result *lr, fh_error *err)
 {
@@ -237,7 +232,6 @@ typedef struct coupled_ctx {
     lumped_sample *rows;
     int nrows, cap;
     double max_F, t_max_F;
-    fh_error *err;
 } coupled_ctx;
 
 /* The drum axle over the interval: cubic Hermite through (u_n, v_n) and (u1, v1); the
@@ -398,7 +392,7 @@ static int build_displacement(build *b, const fh_case *c, double t_end, fh_error
         t[i] = s->t;
         u[i] = -(s->q1 - q10);
         v[i] = -s->v1;
-        a[i] = -girder_accel(&b->pb.p, s);
+        a[i] = -lumped_girder_acceleration(&b->pb.p, s->q1, s->v1, s->q3);
     }
     int ku = add_amplitude(b->m, "HOIST_Q1", n, t, u, err);
     int kv = ku < 0 ? -1 : add_amplitude(b->m, "HOIST_Q1_V", n, t, v, err);
@@ -447,7 +441,6 @@ static int build_coupled(build *b, const fh_case *c, fh_error *err)
     b->cc.pb = b->pb;
     b->cc.dt = c->transient.dt_s;
     b->cc.X = -b->st.rope_force;
-    b->cc.err = err;
     return add_grav(b->m, b->step, c->hoist.g) ? oom(err) : 0;
 }
 
@@ -515,7 +508,7 @@ int pipeline_transient(const fh_case *c_in, const pipeline_transient_opts *o, pi
     if (c->transient.dt_s > t_end)
         return fh_fail(err, FH_EXIT_BADINPUT, "%s: transient.dt_s = %g is longer than the run (%g s)", c->path,
                        c->transient.dt_s, t_end);
-    if (c->structure.girder_from_mesh && r->drive != FH_TR_DRIVE_COUPLED) {
+    if (c->structure.girder_from_mesh && !o->girder_applied && r->drive != FH_TR_DRIVE_COUPLED) {
         fem_model *bare = NULL;
         fem_reduce_opts ro;
         fem_reduce_result red;
@@ -572,7 +565,6 @@ int pipeline_transient(const fh_case *c_in, const pipeline_transient_opts *o, pi
         }
         if (r->drive == FH_TR_DRIVE_COUPLED) {
             static const int dof3 = 3;
-            b.cc.err = err;
             to.couple = (fem_tr_couple){ 1, &b.drum, &dof3, coupled_solve, coupled_commit, &b.cc, NULL };
             double f0 = -b.st.rope_force;
             to.couple.force0 = &f0;

@@ -22,6 +22,9 @@ typedef struct pipeline_transient_opts {
     const char *out_dir;      /* snapshots (.vtu, .pvd) go here when the case asks; NULL: none */
     int drive, method;        /* -1: the case's */
     int all_nodes;            /* 1: also each node's history */
+    int girder_applied;       /* 1: the caller has already put the mesh's girder into the case
+                                 (girder_from_mesh; `run` does it before the hoist), so it is
+                                 not reduced again */
     const fh_warn_sink *warn;
 } pipeline_transient_opts;
 
