@@ -397,21 +397,29 @@ void fem_inp_warn_at(fem_inp_reader *r, int file, int line, const char *fmt, ...
 
 int fem_inp_fld_empty(const fem_inp_reader *r, int k) { return k >= r->nfld || !r->fld[k].s[0]; }
 
-/* Strict: the whole field must be a finite number; Fortran exponents (1.5D3) accepted. */
-int fem_inp_fld_double(fem_inp_reader *r, int k, const char *what, double *v)
+/* Strict: the whole of s must be a finite number; Fortran exponents (1.5D3) accepted.
+ * 0 on success; -1 for a string too long to be a number, 1 for anything else. */
+static int strict_double(const char *s, double *v)
 {
-    if (fem_inp_fld_empty(r, k)) return fem_inp_fail_fld(r, k, "expected %s, found nothing", what);
     char buf[128];
-    const char *s = r->fld[k].s;
-    if (strlen(s) >= sizeof buf) return fem_inp_fail_fld(r, k, "expected %s, found '%.40s...'", what, s);
+    if (strlen(s) >= sizeof buf) return -1;
     strcpy(buf, s);
     for (char *p = buf; *p; p++) if (*p == 'd' || *p == 'D') *p = 'e';
     char *end;
     errno = 0;
     double x = strtod(buf, &end);
-    if (end == buf || *end || !isfinite(x) || errno == ERANGE)
-        return fem_inp_fail_fld(r, k, "expected %s, found '%s'", what, s);
+    if (end == buf || *end || !isfinite(x) || errno == ERANGE) return 1;
     *v = x;
+    return 0;
+}
+
+int fem_inp_fld_double(fem_inp_reader *r, int k, const char *what, double *v)
+{
+    if (fem_inp_fld_empty(r, k)) return fem_inp_fail_fld(r, k, "expected %s, found nothing", what);
+    const char *s = r->fld[k].s;
+    int bad = strict_double(s, v);
+    if (bad < 0) return fem_inp_fail_fld(r, k, "expected %s, found '%.40s...'", what, s);
+    if (bad) return fem_inp_fail_fld(r, k, "expected %s, found '%s'", what, s);
     return 0;
 }
 
@@ -445,15 +453,8 @@ int fem_inp_param_double(fem_inp_reader *r, const char *key, double *v, int *giv
     const char *s = fem_inp_param_get(r, key);
     if (given) *given = s != NULL;
     if (!s) return 0;
-    char buf[128];
-    if (!s[0] || strlen(s) >= sizeof buf) return fem_inp_fail_kw(r, "%s, %s= expects a number, found '%.40s'", r->kw, key, s);
-    strcpy(buf, s);
-    for (char *p = buf; *p; p++) if (*p == 'd' || *p == 'D') *p = 'e';
-    char *end;
-    errno = 0;
-    double x = strtod(buf, &end);
-    if (end == buf || *end || !isfinite(x) || errno == ERANGE)
-        return fem_inp_fail_kw(r, "%s, %s= expects a number, found '%s'", r->kw, key, s);
-    *v = x;
+    int bad = s[0] ? strict_double(s, v) : 1;
+    if (bad < 0) return fem_inp_fail_kw(r, "%s, %s= expects a number, found '%.40s'", r->kw, key, s);
+    if (bad) return fem_inp_fail_kw(r, "%s, %s= expects a number, found '%s'", r->kw, key, s);
     return 0;
 }
