@@ -75,17 +75,28 @@ printf 'a.b = 1\n[a]\n' > reopen.toml
 expect_exit "a case the TOML reader refuses (a table reopened): exit 2" 2 "reopen.toml:2:1:.*dotted keys" -- write_case reopen.toml
 # a file without read permission; as root permissions do not stop reading, so the run
 # drops to the nobody user (setpriv), in a folder anyone may write to (where the old
-# code replaced the unreadable case with one holding only [hoist])
-mkdir -m 777 locked; printf '# precious\n[hoist]\nm1 = 1\n' > locked/case.toml; cp locked/case.toml locked.orig; chmod 000 locked/case.toml
-as=""; [ "$(id -u)" -eq 0 ] && as="setpriv --reuid=65534 --regid=65534 --clear-groups"
-if [ -n "$as" ] && ! { command -v setpriv > /dev/null && $as test -r sdof.inp && $as test -x "$F"; }; then
-  skip "an unreadable case: exit 2" "running as root without setpriv or a nobody who can reach $out"
+# code replaced the unreadable case with one holding only [hoist]). nobody may not reach
+# the checkout (a clone under a private folder): that run works in a public scratch
+# folder of its own, with a copy of the binary and the model.
+pub=.
+as=""
+if [ "$(id -u)" -eq 0 ] && command -v setpriv > /dev/null; then
+  as="setpriv --reuid=65534 --regid=65534 --clear-groups"
+  pub=$(mktemp -d /tmp/fehybrid_unreadable.XXXXXX); chmod 755 "$pub"; cp "$F" "$pub/fehybrid"; cp sdof.inp "$pub/"
+fi
+Fl="$F"; [ "$pub" != . ] && Fl="$pub/fehybrid"
+mkdir -m 777 "$pub/locked"; printf '# precious\n[hoist]\nm1 = 1\n' > "$pub/locked/case.toml"; cp "$pub/locked/case.toml" locked.orig
+chmod 000 "$pub/locked/case.toml"
+if [ "$(id -u)" -eq 0 ] && ! { [ -n "$as" ] && $as test -r "$pub/sdof.inp" && $as test -x "$Fl"; }; then
+  skip "an unreadable case: exit 2" "running as root without setpriv"
   skip "the unreadable case is left as it was" "as above"
 else
-  expect_exit "an unreadable case (mode 000): exit 2 naming it" 2 "locked/case.toml.*ermission" -- $as "$F" reduce sdof.inp --at TIP --nev 1 --write-case locked/case.toml
-  check "the unreadable case is left as it was" eval 'cmp -s locked/case.toml locked.orig && no_temporaries locked'
+  expect_exit "an unreadable case (mode 000): exit 2 naming it" 2 "locked/case.toml.*ermission" -- \
+    bash -c "cd '$pub' && $as '$Fl' reduce sdof.inp --at TIP --nev 1 --write-case locked/case.toml"
+  check "the unreadable case is left as it was" eval 'cmp -s "$pub/locked/case.toml" locked.orig && no_temporaries "$pub/locked"'
 fi
-chmod 644 locked/case.toml
+chmod 644 "$pub/locked/case.toml"
+[ "$pub" != . ] && rm -rf "$pub"
 
 # 6. killed at random moments (SIGKILL, from 1 ms to 2.5 times a whole run) the case is
 #    always the old text or the new one, whole; a big case makes the write take a while
