@@ -14,7 +14,9 @@ static const char *usage_text =
     "  fehybrid transient CASE.toml|MODEL.inp [-o DIR] [--json] [--drive displacement|force|coupled]\n"
     "                     [--method direct|modal] [--check-direct] [--all-nodes] [--set TABLE.KEY=VALUE ...]\n"
     "  fehybrid reduce MODEL.inp --at NSET [--dir x|y|z] [--zeta Z] [--nev N] [--json] [--write-case CASE.toml]\n"
-    "  fehybrid spectrum FILE.csv [--column NAME] [--json]\n"
+    "  fehybrid spectrum FILE.csv|FILE.uff [--column NAME] [--window rect|hann|flattop] [--detrend none|mean|linear]\n"
+    "                    [--pad K] [--fmax HZ] [--unit ms2|g] [--sample-rate HZ] [--prominence R] [--npeaks N]\n"
+    "                    [-o OUT.csv] [--json]\n"
     "  fehybrid compare SIMULATED.csv MEASURED.csv [--json]\n"
     "  fehybrid sweep SWEEP.toml [-j N] [--resume]\n"
     "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n";
