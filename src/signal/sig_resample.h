@@ -20,7 +20,7 @@
 #define SIG_SINC_HALF 32
 
 /* y[j] = x evaluated at the fractional sample position pos[j] (0 = x[0], n-1 = x[n-1]),
- * j < m, by the windowed-sinc kernel. Every pos must lie in [0, n-1]; n >= 2. */
+ * j < m, by the windowed-sinc kernel. Every pos must lie in [0, n-1]; n >= 2. y may be pos. */
 int sig_interp(const double *x, int n, const double *pos, int m, double *y, fh_error *err);
 
 /* The record x (n samples, interval dt_in, first sample at time 0) on the grid
