@@ -17,7 +17,9 @@ static const char *usage_text =
     "  fehybrid spectrum FILE.csv|FILE.uff [--column NAME] [--window rect|hann|flattop] [--detrend none|mean|linear]\n"
     "                    [--pad K] [--fmax HZ] [--unit ms2|g] [--sample-rate HZ] [--prominence R] [--npeaks N]\n"
     "                    [-o OUT.csv] [--json]\n"
-    "  fehybrid compare SIMULATED.csv MEASURED.csv [--json]\n"
+    "  fehybrid compare SIMULATED MEASURED [--column-sim NAME] [--column-meas NAME] [--rate HZ] [--band HZ]\n"
+    "                   [--window rect|hann|flattop] [--max-lag S] [--unit-sim ms2|g] [--unit-meas ms2|g]\n"
+    "                   [--npeaks N] [--json] [-o DIR]\n"
     "  fehybrid sweep SWEEP.toml [-j N] [--resume]\n"
     "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n";
 
