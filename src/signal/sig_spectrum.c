@@ -3,8 +3,9 @@
  * maximum of the bins that stands out by its prominence; its place between the bins comes
  * from a parabola through the log amplitudes of three bins, and is then refined on the
  * record's windowed Fourier transform X(f) = sum_i y_i exp(-2 pi j f i dt), evaluated at
- * any f, by Newton steps on |X(f)|^2: the maximum of |X| is where a sine's amplitude shows
- * whole, whatever the window and wherever the sine falls between bins. */
+ * any f: Newton steps on |X(f)|^2 of the Hann-windowed record find the frequency, and the
+ * spectrum's own window, evaluated there, gives the amplitude whole, wherever the sine
+ * falls between bins. */
 #include "signal/sig_spectrum.h"
 #include "util/fh_math.h"
 #include <fftw3.h>
@@ -82,6 +83,7 @@ void sig_spectrum_free(sig_spectrum *s)
     if (!s) return;
     free(s->f);
     free(s->amp);
+    if (s->xh != s->xw) free(s->xh);
     free(s->xw);
     free(s);
 }
@@ -130,15 +132,22 @@ int sig_spectrum_new(const double *x, int n, double dt, const sig_spectrum_opts 
     s->f = malloc(sizeof(double) * (size_t)s->nf);
     s->amp = malloc(sizeof(double) * (size_t)s->nf);
     s->xw = malloc(sizeof(double) * (size_t)n);
+    s->xh = o->window == SIG_WIN_HANN ? s->xw : malloc(sizeof(double) * (size_t)n);
     double *w = malloc(sizeof(double) * (size_t)n);
     int rc = 0;
-    if (!s->f || !s->amp || !s->xw || !w) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    if (!s->f || !s->amp || !s->xw || !s->xh || !w) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    for (int i = 0; !rc && i < n; i++)
+        if (!isfinite(x[i])) rc = fh_fail(err, FH_EXIT_BADINPUT, "spectrum: sample %d is not finite", i + 1);
+    if (!rc && s->xh != s->xw) {
+        detrend(x, n, o->detrend, s->xh);
+        if (!(rc = sig_window(SIG_WIN_HANN, n, w, err)))
+            for (int i = 0; i < n; i++) s->xh[i] *= w[i];
+    }
     if (!rc) rc = sig_window(o->window, n, w, err);
     if (!rc) {
         double sw = 0;
         detrend(x, n, o->detrend, s->xw);
         for (int i = 0; i < n; i++) {
-            if (!isfinite(x[i])) { rc = fh_fail(err, FH_EXIT_BADINPUT, "spectrum: sample %d is not finite", i + 1); break; }
             s->xw[i] *= w[i];
             sw += w[i];
         }
@@ -176,7 +185,8 @@ static void dtft(const double *y, int n, double th, double *p, double *dp, doubl
     *ddp = 2 * (d1r * d1r + d1i * d1i + xr * d2r + xi * d2i);
 }
 
-/* The peak near bin k: parabola on log amplitudes, then Newton on |X(f)|^2 within a bin. */
+/* The peak near bin k: parabola on log amplitudes, then Newton on |X_hann(f)|^2 within one
+ * natural bin (1/(n dt)) of that; the amplitude from the spectrum's window there. */
 static sig_peak refine(const sig_spectrum *s, int k)
 {
     double a = s->amp[k - 1], b = s->amp[k], c = s->amp[k + 1], d = 0;
@@ -186,20 +196,19 @@ static sig_peak refine(const sig_spectrum *s, int k)
         if (d > 0.5) d = 0.5;
         if (d < -0.5) d = -0.5;
     }
-    double bin = 2 * FH_PI / s->nfft, th0 = k * bin, th = (k + d) * bin, p, dp, ddp;
-    for (int it = 0; it < 8; it++) {
-        dtft(s->xw, s->n, th, &p, &dp, &ddp);
-        if (!(ddp < 0)) break;
-        double step = -dp / ddp;
-        if (fabs(step) > 0.5 * bin) step = step > 0 ? 0.5 * bin : -0.5 * bin;
+    double nat = 2 * FH_PI / s->n, th0 = (k + d) * 2 * FH_PI / s->nfft, th = th0, p, dp, ddp;
+    for (int it = 0; it < 12; it++) {
+        dtft(s->xh, s->n, th, &p, &dp, &ddp);
+        double step = ddp < 0 ? -dp / ddp : (dp > 0 ? 0.1 : -0.1) * nat;
+        if (fabs(step) > 0.25 * nat) step = step > 0 ? 0.25 * nat : -0.25 * nat;
         th += step;
-        if (th < th0 - bin) th = th0 - bin;
-        if (th > th0 + bin) th = th0 + bin;
-        if (fabs(step) < 1e-9 * bin) break;
+        if (th < th0 - nat) th = th0 - nat;
+        if (th > th0 + nat) th = th0 + nat;
+        if (th < 0) th = 0;
+        if (fabs(step) < 1e-10 * nat) break;
     }
     dtft(s->xw, s->n, th, &p, &dp, &ddp);
-    sig_peak pk = { th / (2 * FH_PI * s->dt), s->scale * sqrt(p) };
-    if (pk.amplitude < b) pk = (sig_peak){ k * s->df, b };   /* never worse than the bin */
+    sig_peak pk = { th / (2 * FH_PI * s->dt), fmax(s->scale * sqrt(p), b) };
     return pk;
 }
 

@@ -8,8 +8,11 @@
  * coefficients of Matlab's flattopwin (ANSI S1.11 / ISO 18431-1; docs/signal.md). Their
  * coherent gain is a_0 exactly. Peaks: local maxima whose prominence passes a threshold,
  * placed between bins by a parabola through the log amplitudes of three bins, then refined
- * to the maximum of the record's windowed Fourier transform in the continuous frequency
- * (Newton on |X(f)|^2), so the amplitude is free of the window's scalloping loss; strongest
+ * in the continuous frequency: the frequency is where the Hann-windowed Fourier transform
+ * of the record, X_hann(f), is largest (Newton on |X_hann(f)|^2; Hann's main lobe is narrow
+ * and its side lobes fall fast, so neighbours and noise move it little, even when the
+ * spectrum's own window is the broad flat-top), and the amplitude is the spectrum's window
+ * evaluated there, scale |X_w(f)|, free of the scalloping loss between bins. Strongest
  * first. */
 #ifndef SIG_SPECTRUM_H
 #define SIG_SPECTRUM_H
@@ -34,6 +37,7 @@ typedef struct sig_spectrum {
     double dt;                    /* sample interval [s] */
     double *xw;                   /* the detrended, windowed record (n), for sig_find_peaks */
     double scale;                 /* amp = scale * |X|: 2 / sum(w) */
+    double *xh;                   /* the detrended record, Hann-windowed (n; may be xw) */
 } sig_spectrum;
 
 typedef struct sig_peak { double f_hz, amplitude; } sig_peak;
