@@ -99,6 +99,19 @@ int sig_parse_number(const char *b, const char *e, double *v)
     return SIG_NUM_OK;
 }
 
+/* Half a unit in the last printed digit of a number written as [b, e). */
+double sig_printed_ulp(const char *b, const char *e)
+{
+    const char *dot = NULL, *ex = b;
+    while (ex < e && *ex != 'e' && *ex != 'E' && *ex != 'D' && *ex != 'd') {
+        if (*ex == '.') dot = ex;
+        ex++;
+    }
+    int dec = dot ? (int)(ex - dot - 1) : 0, x = 0;
+    if (ex < e) x = atoi(ex + 1);
+    return 0.5 * pow(10.0, x - dec);
+}
+
 /* A unit label, blanks and case ignored: g; m/s^2 in its usual spellings. */
 int sig_unit_parse(const char *b, const char *e)
 {
@@ -353,16 +366,6 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Half a unit in the last printed digit of a number written as [b, e). */
-static double printed_ulp(const char *b, const char *e)
-{
-    const char *dot = memchr(b, '.', (size_t)(e - b)), *ex = b;
-    while (ex < e && *ex != 'e' && *ex != 'E') ex++;
-    int dec = dot && dot < ex ? (int)(ex - dot - 1) : 0, x = 0;
-    if (ex < e) x = atoi(ex + 1);
-    return 0.5 * pow(10.0, x - dec);
-}
-
 static int csv_check_times(csv_reader *r, const csv_times *tm, int n, sig_series *s, fh_error *err)
 {
     double *d = malloc(sizeof(double) * (size_t)(n - 1));
@@ -425,7 +428,7 @@ static int csv_row(csv_reader *r, const csv_header *h, sig_series *s, csv_times 
                            r->lineno, r->fld[k].col, (int)(r->fld[k].e - r->fld[k].b), r->fld[k].b, name);
         if (k == h->tcol) {
             tm->t[n] = v * h->tscale;
-            tm->ulp[n] = printed_ulp(b, e) * h->tscale;
+            tm->ulp[n] = sig_printed_ulp(b, e) * h->tscale;
             tm->line[n] = r->lineno;
             tm->col = r->fld[k].col;
         } else s->col[j++][n] = v;

@@ -16,6 +16,8 @@ int sig_series_set_name(sig_series *s, int j, const char *name, size_t len);
  * 0: ok; 1: empty; 2: not a number; 3: NaN or Inf. Fortran D exponents are read. */
 enum { SIG_NUM_OK = 0, SIG_NUM_EMPTY = 1, SIG_NUM_TEXT = 2, SIG_NUM_NONFINITE = 3 };
 int sig_parse_number(const char *b, const char *e, double *v);
+/* Half a unit in the last digit of a number as printed in [b, e) ("1.25E-03": 5e-6). */
+double sig_printed_ulp(const char *b, const char *e);
 /* SIG_UNIT_G, SIG_UNIT_MS2 or SIG_UNIT_UNKNOWN for a unit label ("g", "m/s^2", "m/s²"...). */
 int sig_unit_parse(const char *b, const char *e);
 

@@ -18,7 +18,9 @@
  * One block is one column of the series; every block must have the same sampling. The
  * column is named by ID line 1 when that is set and unique in the file, else by the
  * response node and direction ("3:+Z"). The units label of record 9 gives the unit (g or
- * m/s^2). Only real time histories are read; an uneven abscissa must still be even. */
+ * m/s^2). Only real time histories are read; an uneven abscissa must still be even.
+ * Record 7's E13.5 holds 6 digits of the increment: when 1/increment rounds to a whole
+ * sample rate in Hz within that precision, the increment is taken as 1/rate exactly. */
 #include "signal/sig_series_internal.h"
 #include <ctype.h>
 #include <math.h>
@@ -104,7 +106,7 @@ static int field_int(uff_reader *r, int c0, int c1, const char *what, int *v, fh
 /* Record 7 is read by blank-separated tokens (writers do not all keep its widths). */
 static int record7(uff_reader *r, int *type, int *n, int *even, double *x0, double *dx, fh_error *err)
 {
-    double v[6];
+    double v[6], ulp_dx = 0;
     const char *p = r->line;
     int k = 0;
     for (; k < 6; k++) {
@@ -112,6 +114,7 @@ static int record7(uff_reader *r, int *type, int *n, int *even, double *x0, doub
         if (!*p) break;
         const char *b = p;
         while (*p && !isspace((unsigned char)*p)) p++;
+        if (k == 4) ulp_dx = sig_printed_ulp(b, p);
         if (sig_parse_number(b, p, &v[k]))
             return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:%d: UFF 58 record 7: '%.*s' is not a number", r->path,
                            r->lineno, (int)(b - r->line) + 1, (int)(p - b), b);
@@ -137,6 +140,10 @@ static int record7(uff_reader *r, int *type, int *n, int *even, double *x0, doub
     if (*even && !(*dx > 0))
         return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:44: UFF 58 record 7: abscissa increment %g must be > 0",
                        r->path, r->lineno, *dx);
+    /* E13.5 keeps 6 digits of the increment (1/512 s prints as 1.95312E-03): a whole sample
+     * rate in Hz that the printed increment stands for, within its last digit, is taken */
+    double fs = *even && *dx > 0 ? floor(1 / *dx + 0.5) : 0;
+    if (fs >= 1 && fabs(*dx - 1 / fs) <= ulp_dx) *dx = 1 / fs;
     return 0;
 }
 
