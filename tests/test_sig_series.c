@@ -9,7 +9,7 @@
  *   abscissa double pairs): names from ID line 1, dt, units, values, and its rect spectrum
  *   at 2 Hz = 1 g = 9.80665 m/s^2 and 0.5 m/s^2;
  * - CSV spellings: ';' with decimal commas and a '# sample_rate_hz' line, tab with
- *   '# unit = g', "time [ms]", and a column looked up case-insensitively. */
+ *   '# unit = g', "time [ms]", quoted fields; options over the file's rate and unit. */
 #include "testlib.h"
 #include "signal/sig_series.h"
 #include "signal/sig_spectrum.h"
@@ -193,6 +193,12 @@ static void test_csv_spellings(void)
                    fabs(s->col[0][7] - 8 * SIG_G0) < 1e-12,
                "CSV tab-separated, 'time [ms]', '# unit = g'", "%s", err.msg);
     sig_series_free(s);
+    s = read_text("quoted.csv", "\"t\",\"a, vertical [m/s2]\"\n\"0.0\",\"1\"\n\"0.5\", \"2\"\n1,3\n1.5,4\n2,5\n2.5,6\n3,7\n3.5,8\n",
+                  NULL, &err);
+    test_check(s && s->ncol == 1 && s->n == 8 && s->dt == 0.5 && !strcmp(s->names[0], "a, vertical") &&
+                   s->unit[0] == SIG_UNIT_MS2 && s->col[0][1] == 2,
+               "CSV with quoted fields (a separator inside a quoted name)", "%s", err.msg);
+    sig_series_free(s);
     sig_read_opts o = { 50, SIG_UNIT_MS2 };
     s = read_text("opt.csv", "a (g)\n1\n2\n3\n4\n5\n6\n7\n8\n", &o, &err);
     test_check(s && s->dt == 0.02 && s->unit[0] == SIG_UNIT_MS2 && s->col[0][7] == 8,
@@ -202,7 +208,7 @@ static void test_csv_spellings(void)
 
 int main(void)
 {
-    test_plan(8 + 4 + 3);
+    test_plan(8 + 4 + 4);
     const char *base = getenv("TESTS_OUT");
     snprintf(dir, sizeof dir, "%s/sig_series", base ? base : "/tmp");
     char cmd[1100];

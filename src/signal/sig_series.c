@@ -82,6 +82,7 @@ int sig_parse_number(const char *b, const char *e, double *v)
     if (len >= sizeof buf - 2) return SIG_NUM_TEXT;
     for (size_t i = 0; i < len; i++) {
         char c = b[i];
+        if (c == 'x' || c == 'X') return SIG_NUM_TEXT;         /* no hexadecimal */
         if (c == 'D' || c == 'd') c = 'E';                    /* Fortran double exponent */
         /* Fortran drops the E of a three-digit exponent: 1.23457-100 */
         if ((c == '+' || c == '-') && k > 0 && isdigit((unsigned char)buf[k - 1]) && !memchr(buf, 'E', k) &&
@@ -405,6 +406,7 @@ static int csv_row(csv_reader *r, const csv_header *h, sig_series *s, csv_times 
     for (int k = 0, j = 0; k < nf; k++) {
         const char *b = r->fld[k].b, *e = r->fld[k].e;
         char tmp[64];
+        trim(&b, &e);                                        /* blanks, "quotes" */
         /* a decimal comma, where the separator is not the comma */
         if (r->sep != ',' && memchr(b, ',', (size_t)(e - b)) && !memchr(b, '.', (size_t)(e - b)) &&
             e - b < (long)sizeof tmp) {
