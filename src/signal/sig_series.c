@@ -82,6 +82,7 @@ int sig_parse_number(const char *b, const char *e, double *v)
     if (len >= sizeof buf - 2) return SIG_NUM_TEXT;
     for (size_t i = 0; i < len; i++) {
         char c = b[i];
+        if (c == 'x' || c == 'X') return SIG_NUM_TEXT;         /* no hexadecimal */
         if (c == 'D' || c == 'd') c = 'E';                    /* Fortran double exponent */
         /* Fortran drops the E of a three-digit exponent: 1.23457-100 */
         if ((c == '+' || c == '-') && k > 0 && isdigit((unsigned char)buf[k - 1]) && !memchr(buf, 'E', k) &&
@@ -97,6 +98,19 @@ int sig_parse_number(const char *b, const char *e, double *v)
     if (!isfinite(d)) return SIG_NUM_NONFINITE;
     *v = d;
     return SIG_NUM_OK;
+}
+
+/* Half a unit in the last printed digit of a number written as [b, e). */
+double sig_printed_ulp(const char *b, const char *e)
+{
+    const char *dot = NULL, *ex = b;
+    while (ex < e && *ex != 'e' && *ex != 'E' && *ex != 'D' && *ex != 'd') {
+        if (*ex == '.') dot = ex;
+        ex++;
+    }
+    int dec = dot ? (int)(ex - dot - 1) : 0, x = 0;
+    if (ex < e) x = atoi(ex + 1);
+    return 0.5 * pow(10.0, x - dec);
 }
 
 /* A unit label, blanks and case ignored: g; m/s^2 in its usual spellings. */
@@ -353,16 +367,6 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Half a unit in the last printed digit of a number written as [b, e). */
-static double printed_ulp(const char *b, const char *e)
-{
-    const char *dot = memchr(b, '.', (size_t)(e - b)), *ex = b;
-    while (ex < e && *ex != 'e' && *ex != 'E') ex++;
-    int dec = dot && dot < ex ? (int)(ex - dot - 1) : 0, x = 0;
-    if (ex < e) x = atoi(ex + 1);
-    return 0.5 * pow(10.0, x - dec);
-}
-
 static int csv_check_times(csv_reader *r, const csv_times *tm, int n, sig_series *s, fh_error *err)
 {
     double *d = malloc(sizeof(double) * (size_t)(n - 1));
@@ -402,6 +406,7 @@ static int csv_row(csv_reader *r, const csv_header *h, sig_series *s, csv_times 
     for (int k = 0, j = 0; k < nf; k++) {
         const char *b = r->fld[k].b, *e = r->fld[k].e;
         char tmp[64];
+        trim(&b, &e);                                        /* blanks, "quotes" */
         /* a decimal comma, where the separator is not the comma */
         if (r->sep != ',' && memchr(b, ',', (size_t)(e - b)) && !memchr(b, '.', (size_t)(e - b)) &&
             e - b < (long)sizeof tmp) {
@@ -425,7 +430,7 @@ static int csv_row(csv_reader *r, const csv_header *h, sig_series *s, csv_times 
                            r->lineno, r->fld[k].col, (int)(r->fld[k].e - r->fld[k].b), r->fld[k].b, name);
         if (k == h->tcol) {
             tm->t[n] = v * h->tscale;
-            tm->ulp[n] = printed_ulp(b, e) * h->tscale;
+            tm->ulp[n] = sig_printed_ulp(b, e) * h->tscale;
             tm->line[n] = r->lineno;
             tm->col = r->fld[k].col;
         } else s->col[j++][n] = v;
