@@ -4,6 +4,8 @@
 set -eu
 pkgs="build-essential pkg-config libsuitesparse-dev libopenblas-dev liblapacke-dev
       libfftw3-dev libsqlite3-dev libarpack2-dev libmumps-seq-dev calculix-ccx gmsh python3"
+# tools a single target needs on top (make fuzz: FUZZ_PKGS=clang)
+pkgs="$pkgs ${FUZZ_PKGS:-}"
 missing=""
 for p in $pkgs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
