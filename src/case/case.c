@@ -449,3 +449,14 @@ void fh_case_lumped_problem(const fh_case *c, lumped_problem *pb)
     pb->drive = c->drive;
     pb->sim = c->sim;
 }
+
+void fh_case_warn(const fh_case *c, const fh_warn_sink *warn)
+{
+    lumped_problem pb;
+    double f, h;
+    fh_case_lumped_problem(c, &pb);
+    if (lumped_step_too_coarse(&pb, &f, &h))
+        fh_warn(warn, "%s: simulation.h_s = %g s takes %.1f steps a period of the hoist's highest natural frequency, "
+                "%.2f Hz: that motion (the rope's axial vibration) is smeared; h_s <= %.3g s resolves it", c->path,
+                c->sim.h, 1 / (f * c->sim.h), f, h);
+}

@@ -57,6 +57,9 @@ int fh_case_load(const char *path, fh_case *c, fh_error *err);
  * "drive.torque_nm=5000", "startup.mode=\"loose\"") with the same checks as the file,
  * then re-derives the dependent values. */
 int fh_case_override(fh_case *c, const char *assignment, fh_error *err);
+/* Warnings about a case that loads but may not give what its author wants (a hoist step
+ * that takes too few steps a period of the rope's frequency), through the sink. */
+void fh_case_warn(const fh_case *c, const fh_warn_sink *warn);
 /* The lumped problem the case describes. */
 void fh_case_lumped_problem(const fh_case *c, lumped_problem *pb);
 /* Names for printing: "loose"/"tensioned", "speed_limited", ..., "rk4"/"adaptive". */

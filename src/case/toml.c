@@ -604,8 +604,36 @@ static int parse_keyval(parser *p, toml_value *cur)
     return end_of_line(p);
 }
 
+/* TOML is UTF-8 by definition. A case saved by an editor in Latin-1 or Windows-1252 (a
+ * "\xe9" in a title or comment) would otherwise pass as bytes and reach a report or a
+ * JSON file as invalid text; say where the first bad byte is instead. Overlong forms,
+ * surrogates and code points above U+10FFFF are refused as the standard asks. */
+static int check_utf8(const char *name, const char *text, fh_error *err)
+{
+    const unsigned char *s = (const unsigned char *)text;
+    int line = 1, col = 1;
+    for (size_t i = 0; s[i];) {
+        unsigned c = s[i];
+        int len = c < 0x80 ? 1 : (c & 0xE0) == 0xC0 ? 2 : (c & 0xF0) == 0xE0 ? 3 : (c & 0xF8) == 0xF0 ? 4 : 0;
+        unsigned cp = len == 1 ? c : len == 2 ? c & 0x1F : len == 3 ? c & 0x0F : c & 0x07;
+        for (int k = 1; k < len; k++) {
+            if ((s[i + k] & 0xC0) != 0x80) { len = 0; break; }
+            cp = cp << 6 | (s[i + k] & 0x3F);
+        }
+        static const unsigned min_cp[5] = { 0, 0, 0x80, 0x800, 0x10000 };
+        if (!len || cp < min_cp[len] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+            return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:%d: the file is not valid UTF-8 (byte 0x%02X); TOML files "
+                           "are UTF-8: save it in that encoding", name, line, col, c);
+        if (c == '\n') { line++; col = 1; } else col++;
+        i += (size_t)len;
+    }
+    return 0;
+}
+
 int toml_parse_string(const char *name, const char *text, toml_doc **out, fh_error *err)
 {
+    *out = NULL;
+    if (check_utf8(name, text, err)) return FH_EXIT_BADINPUT;
     parser p = { name, text, 0, strlen(text), 1, 1, err, 0, NULL };
     toml_doc *d = calloc(1, sizeof *d);
     *out = NULL;

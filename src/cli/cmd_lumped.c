@@ -32,6 +32,7 @@ int cmd_lumped(int argc, char **argv)
     if (fh_case_load(case_path, &c, &err)) return cli_report(&err);
     for (int k = 0; k < nsets; k++)
         if (fh_case_override(&c, sets[k], &err)) return cli_report(&err);
+    fh_case_warn(&c, &cli_warn_stderr);
     pipeline_hoist r;
     int rc = pipeline_hoist_stage(&c, json, &cli_warn_stderr, &r, &err);
     if (rc) { pipeline_hoist_free(&r); return cli_report(&err); }

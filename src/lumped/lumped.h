@@ -155,6 +155,21 @@ void lumped_side_free(lumped_side *s);
  * drum's rigid rotation, 0 Hz). freq_hz sorted ascending; returns the count or -1. */
 int lumped_modes(const lumped_params *p, int drum_locked, double *freq_hz, fh_error *err);
 
+/* The highest natural frequency the hoist's integration meets [Hz]: the largest of the
+ * lifted modes (drum free or locked: the rope's axial mode, ~132 Hz for Table 2) and of the
+ * load sitting on the ground on its rope, sqrt((c_p + c_L)/m2)/2pi. -1 if the modes fail. */
+double lumped_highest_frequency(const lumped_params *p);
+/* Fixed-step RK4 is stable for undamped oscillation while omega h <= 2 sqrt 2; the limit
+ * used is omega h <= LUMPED_RK4_STABLE (a little inside), and a step resolves a frequency
+ * when it takes at least LUMPED_STEPS_PER_PERIOD steps per period. */
+#define LUMPED_RK4_STABLE 2.8
+#define LUMPED_STEPS_PER_PERIOD 20
+/* 1 when the problem's fixed RK4 step h takes fewer than LUMPED_STEPS_PER_PERIOD steps per
+ * period of its highest frequency (a warning: stable, but that motion is smeared), with
+ * that frequency in *f_hz and the step that would resolve it in *h_resolve; 0 otherwise
+ * (also for the adaptive integrator, which sizes its own steps). */
+int lumped_step_too_coarse(const lumped_problem *pb, double *f_hz, double *h_resolve);
+
 /* The girder's equation of motion solved for q1'' (DESIGN.md: m1 q1'' = m1 g - c1 q1 - b1 q1'
  * - c3 (q1 - q3)), for the integrators and for a caller that needs a sample's q1''. */
 double lumped_girder_acceleration(const lumped_params *p, double q1, double v1, double q3);

@@ -157,3 +157,16 @@ int lumped_en13001_phi2(lumped_en13001 *e, fh_error *err)
     e->phi2 = e->phi2min + e->beta2 * e->vh;
     return 0;
 }
+
+double lumped_highest_frequency(const lumped_params *p)
+{
+    double f[4], fmax = 0;
+    fh_error e = { 0, "" };
+    for (int locked = 0; locked <= 1; locked++) {
+        int n = lumped_modes(p, locked, f, &e);
+        if (n < 0) return -1;
+        for (int k = 0; k < n; k++) fmax = fmax > f[k] ? fmax : f[k];
+    }
+    double grounded = sqrt((p->c_p + lumped_rope_stiffness(p, 0)) / p->m2) / (2 * FH_PI);
+    return fmax > grounded ? fmax : grounded;
+}

@@ -371,6 +371,16 @@ static int check_problem(const lumped_problem *pb, fh_error *err)
         return fh_fail(err, FH_EXIT_BADINPUT, "simulation: need duration_s > 0, 0 < h <= duration_s, output_every >= 1");
     if (s->integrator == LUMPED_ADAPTIVE && (!(s->rtol > 0) || !(s->atol > 0) || !(s->h_max > 0)))
         return fh_fail(err, FH_EXIT_BADINPUT, "simulation: adaptive needs rtol > 0, atol > 0, h_max > 0");
+    if (s->integrator == LUMPED_RK4) {
+        /* a step past RK4's stability limit does not fail: it grows the rope's mode by a
+         * factor each step and returns astronomically large but finite "results" */
+        double f = lumped_highest_frequency(&pb->p), w = 2 * FH_PI * f;
+        if (f > 0 && w * s->h > LUMPED_RK4_STABLE)
+            return fh_fail(err, FH_EXIT_BADINPUT, "simulation.h_s = %g s is too long for the hoist's highest natural "
+                           "frequency, %.2f Hz (period %.3g ms): fixed-step RK4 is unstable above h = %.3g s; take "
+                           "h_s <= %.3g s (%d steps a period) or integrator = \"adaptive\"", s->h, f, 1e3 / f,
+                           LUMPED_RK4_STABLE / w, 1 / (f * LUMPED_STEPS_PER_PERIOD), LUMPED_STEPS_PER_PERIOD);
+    }
     if (s->duration_s / s->h > 1e9)
         return fh_fail(err, FH_EXIT_BADINPUT, "simulation: duration_s / h = %g steps is too many", s->duration_s / s->h);
     if (pb->p.R3 * pb->p.omega_b * s->duration_s >= pb->p.L0 && d->kind != LUMPED_DRIVE_CONSTANT_TORQUE
@@ -634,3 +644,14 @@ void lumped_side_sample(const lumped_side *s, lumped_sample *out)
 }
 
 const lumped_result *lumped_side_events(const lumped_side *s) { return &s->res; }
+
+int lumped_step_too_coarse(const lumped_problem *pb, double *f_hz, double *h_resolve)
+{
+    if (pb->sim.integrator != LUMPED_RK4) return 0;
+    double f = lumped_highest_frequency(&pb->p);
+    if (!(f > 0)) return 0;
+    *f_hz = f;
+    *h_resolve = 1 / (f * LUMPED_STEPS_PER_PERIOD);
+    /* past the stability limit the problem is refused (check_problem): no warning too */
+    return pb->sim.h > *h_resolve && 2 * FH_PI * f * pb->sim.h <= LUMPED_RK4_STABLE;
+}

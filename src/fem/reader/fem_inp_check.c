@@ -4,6 +4,8 @@
  * covered, and the gmsh warnings (CPS read as shells, T3D2 skipped). */
 #include "fem/reader/fem_inp_priv.h"
 #include "fem/elements/fem_element.h"
+#include "util/fh_math.h"
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -132,11 +134,57 @@ static void gmsh_warnings(fem_inp_reader *r)
     }
 }
 
+/* Warp of an S4: the quad split into two triangles along one diagonal, the angle between
+ * their normals, the larger over the two diagonals (the warp angle of OptiStruct's CQUAD4
+ * check). A flat quad has 0. The bilinear MITC4 tolerates mild warp, but its mid-surface is
+ * then a twisted (hyperbolic) patch that no flat plate of the real structure has, and a node
+ * typed with a wrong coordinate shows up exactly like this. Warned above 30 degrees and
+ * refused above 60 (the same tool's warning and error bounds). */
+#define S4_WARP_WARN_DEG 30.0
+#define S4_WARP_ERROR_DEG 60.0
+
+static double tri_normal_angle(const double *a, const double *b, const double *c, const double *d)
+{
+    /* triangles (a, b, c) and (a, c, d) */
+    double u[3], v[3], w[3], n1[3], n2[3];
+    for (int k = 0; k < 3; k++) { u[k] = b[k] - a[k]; v[k] = c[k] - a[k]; w[k] = d[k] - a[k]; }
+    n1[0] = u[1] * v[2] - u[2] * v[1]; n1[1] = u[2] * v[0] - u[0] * v[2]; n1[2] = u[0] * v[1] - u[1] * v[0];
+    n2[0] = v[1] * w[2] - v[2] * w[1]; n2[1] = v[2] * w[0] - v[0] * w[2]; n2[2] = v[0] * w[1] - v[1] * w[0];
+    double l1 = sqrt(n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2]);
+    double l2 = sqrt(n2[0] * n2[0] + n2[1] * n2[1] + n2[2] * n2[2]);
+    if (!(l1 > 0) || !(l2 > 0)) return 0;   /* degenerate: the element routine says so */
+    double c12 = (n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2]) / (l1 * l2);
+    return acos(c12 > 1 ? 1 : c12 < -1 ? -1 : c12) * 180 / FH_PI;
+}
+
+static int check_warp(fem_inp_reader *r)
+{
+    const fem_model *m = r->m;
+    int nwarn = 0;
+    for (int e = 0; e < m->nelem; e++) {
+        const fem_element *el = &m->elem[e];
+        if (el->type != FEM_EL_S4) continue;
+        const double *x[4];
+        for (int k = 0; k < 4; k++) x[k] = &m->xyz[3 * el->node[k]];
+        double w1 = tri_normal_angle(x[0], x[1], x[2], x[3]), w2 = tri_normal_angle(x[1], x[2], x[3], x[0]);
+        double warp = w1 > w2 ? w1 : w2;
+        if (warp > S4_WARP_ERROR_DEG)
+            return fem_inp_fail_at(r, elem_file(r, e), el->line, "element %d: S4 element is warped by %.1f degrees "
+                                   "(the angle between its two triangles' normals; at most %g allowed): check its "
+                                   "nodes' coordinates", el->id, warp, S4_WARP_ERROR_DEG);
+        if (warp > S4_WARP_WARN_DEG && nwarn++ < 10)
+            fem_inp_warn_at(r, elem_file(r, e), el->line, "element %d: S4 element is warped by %.1f degrees (above %g "
+                            "the twisted element is stiffer than the plate it stands for)", el->id, warp, S4_WARP_WARN_DEG);
+    }
+    return 0;
+}
+
 int fem_inp_finish(fem_inp_reader *r)
 {
     if (r->cur_step >= 0)
         return fem_inp_fail_at(r, r->step_file, r->m->step[r->cur_step].line, "step %s has no *END STEP", r->m->step[r->cur_step].name);
-    if (fem_inp_part_finish(r) || resolve_materials(r) || assign_sections(r) || beam_props(r) || every_element_covered(r)) return r->err->code;
+    if (fem_inp_part_finish(r) || resolve_materials(r) || assign_sections(r) || beam_props(r) || every_element_covered(r)
+        || check_warp(r)) return r->err->code;
     gmsh_warnings(r);
     return 0;
 }
