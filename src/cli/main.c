@@ -4,6 +4,7 @@
 #include <string.h>
 #include "cli/commands.h"
 #include "cli/cli_util.h"
+#include "util/interrupt.h"
 
 static const char *usage_text =
     "usage:\n"
@@ -29,6 +30,7 @@ static const struct { const char *name; int (*fn)(int, char **); } commands[] = 
 int main(int argc, char **argv)
 {
     if (argc < 2) { fputs(usage_text, stderr); return 2; }
+    fh_interrupt_install();   /* an interrupted run removes its temporaries (util/interrupt.h) */
     if (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "help")) {
         fputs(usage_text, stdout);
         return 0;

@@ -1,5 +1,6 @@
 /* Atomic output files and small path helpers (see outfile.h). */
 #include "util/outfile.h"
+#include "util/interrupt.h"
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,11 +15,13 @@ int fh_outfile_open(fh_outfile *o, const char *path, fh_error *err)
     int fd = mkstemp(o->tmp);
     if (fd < 0)
         return fh_fail(err, FH_EXIT_FAILED, "%s: cannot create: %s", path, strerror(errno));
+    o->cleanup_slot = fh_cleanup_add(o->tmp, 0);
     fchmod(fd, 0644);
     o->f = fdopen(fd, "w");
     if (!o->f) {
         close(fd);
         unlink(o->tmp);
+        fh_cleanup_forget(o->cleanup_slot);
         return fh_fail(err, FH_EXIT_FAILED, "%s: cannot open: %s", path, strerror(errno));
     }
     return 0;
@@ -27,24 +30,26 @@ int fh_outfile_open(fh_outfile *o, const char *path, fh_error *err)
 int fh_outfile_commit(fh_outfile *o, fh_error *err)
 {
     if (!o->f) return fh_fail(err, FH_EXIT_FAILED, "%s: not open", o->path);
-    int bad = ferror(o->f);
+    int bad = ferror(o->f), rc = 0;
     if (fclose(o->f) != 0) bad = 1;
     o->f = NULL;
     if (bad) {
         unlink(o->tmp);
-        return fh_fail(err, FH_EXIT_FAILED, "%s: write failed", o->path);
-    }
-    if (rename(o->tmp, o->path) != 0) {
+        rc = fh_fail(err, FH_EXIT_FAILED, "%s: write failed", o->path);
+    } else if (rename(o->tmp, o->path) != 0) {
         int e = errno;
         unlink(o->tmp);
-        return fh_fail(err, FH_EXIT_FAILED, "%s: cannot rename into place: %s", o->path, strerror(e));
+        rc = fh_fail(err, FH_EXIT_FAILED, "%s: cannot rename into place: %s", o->path, strerror(e));
     }
-    return 0;
+    /* forgotten only now: a signal before the rename still removes the temporary */
+    fh_cleanup_forget(o->cleanup_slot);
+    o->cleanup_slot = -1;
+    return rc;
 }
 
 void fh_outfile_abort(fh_outfile *o)
 {
-    if (o->f) { fclose(o->f); o->f = NULL; unlink(o->tmp); }
+    if (o->f) { fclose(o->f); o->f = NULL; unlink(o->tmp); fh_cleanup_forget(o->cleanup_slot); o->cleanup_slot = -1; }
 }
 
 int fh_mkdir_p(const char *dir, fh_error *err)

@@ -9,6 +9,7 @@ typedef struct fh_outfile {
     FILE *f;
     char path[4096];
     char tmp[4096 + 16];
+    int cleanup_slot;   /* the temporary is removed if the run is interrupted (interrupt.h) */
 } fh_outfile;
 
 /* Opens PATH.tmp-XXXX for writing. */
