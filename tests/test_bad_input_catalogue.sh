@@ -6,7 +6,7 @@
 # The readers' own finer tests are test_inp_errors.c, test_case_errors.sh and the signal
 # reader's tests; this file is the list a user would write down.
 source tests/lib.sh
-plan 26
+plan 25
 D="$TESTS_OUT/bad_input_catalogue"
 rm -rf "$D"; mkdir -p "$D"
 F="$FEHYBRID"
@@ -65,7 +65,8 @@ INP
 }
 
 plate > "$D/good.inp"
-check good_plate_runs "$F" static "$D/good.inp" -o "$D/out_good" >/dev/null 2>&1
+quietly() { "$@" >/dev/null 2>&1; }
+check good_plate_runs quietly "$F" static "$D/good.inp" -o "$D/out_good"
 
 # truncated and wrongly encoded files
 plate | head -c 290 > "$D/truncated.inp"

@@ -22,8 +22,9 @@ static int remove_entry(const char *path, const struct stat *st, int flag, struc
 
 static void remove_tree(const char *path) { nftw(path, remove_entry, 16, FTW_DEPTH | FTW_PHYS); }
 
-/* PARENT and NAME of the output folder (a trailing slash ignored) */
-static void split(const char *final, char *parent, size_t np, char *name, size_t nn)
+/* PARENT and NAME of the output folder (a trailing slash ignored); -1 if NAME does not fit
+ * (longer than any file system's name limit) */
+static int split(const char *final, char *parent, size_t np, char *name, size_t nn)
 {
     char buf[4096];
     snprintf(buf, sizeof buf, "%s", final);
@@ -31,7 +32,8 @@ static void split(const char *final, char *parent, size_t np, char *name, size_t
     while (len > 1 && buf[len - 1] == '/') buf[--len] = 0;
     fh_path_dir(parent, np, buf);
     const char *slash = strrchr(buf, '/');
-    snprintf(name, nn, "%s", slash ? slash + 1 : buf);
+    int n = snprintf(name, nn, "%s", slash ? slash + 1 : buf);
+    return n < 0 || (size_t)n >= nn ? -1 : 0;
 }
 
 /* work folders of runs that were killed: .NAME.partial-PID whose process is gone */
@@ -62,7 +64,8 @@ int fh_outdir_begin(fh_outdir *d, const char *final, fh_error *err)
     d->work[0] = 0;
     if (strlen(final) >= sizeof d->final) return fh_fail(err, FH_EXIT_BADINPUT, "%s: output path too long", final);
     snprintf(d->final, sizeof d->final, "%s", final);
-    split(final, parent, sizeof parent, name, sizeof name);
+    if (split(final, parent, sizeof parent, name, sizeof name))
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: the folder's name is too long", final);
     if (fh_mkdir_p(parent, err)) return FH_EXIT_FAILED;
     struct stat st;
     if (stat(final, &st) == 0 && !S_ISDIR(st.st_mode))
