@@ -1,6 +1,7 @@
 /* Single-sided amplitude spectra of sampled signals and their peaks (FFTW3; plain arrays).
- * The record (n samples, interval dt) has its mean or linear trend removed, is multiplied by
- * a window w, zero-padded to nfft (a power of two >= pad * n) and transformed; the amplitude
+ * The record (n samples, interval dt) has its mean or linear trend removed (or not), is
+ * multiplied by a window w, zero-padded to nfft (a power of two >= pad * n, or n) and
+ * transformed; the amplitude
  *     amp[k] = c_k |X_k| / sum(w),  c_0 = c_{nfft/2} = 1, else 2,
  * so that a sine of amplitude A at a bin centre shows as A with every window (the window's
  * coherent gain sum(w)/n is divided out). Windows (periodic, "DFT-even", over the n samples:
@@ -24,7 +25,8 @@ enum { SIG_DETREND_NONE = 0, SIG_DETREND_MEAN = 1, SIG_DETREND_LINEAR = 2 };
 typedef struct sig_spectrum_opts {
     int window;                   /* SIG_WIN_*; default (0) rect */
     int detrend;                  /* SIG_DETREND_*; default (0) none */
-    int pad;                      /* nfft = smallest power of two >= pad * n; <= 1: >= n */
+    int pad;                      /* >= 1: nfft = smallest power of two >= pad * n;
+                                   * 0: no padding, nfft = n */
 } sig_spectrum_opts;
 
 typedef struct sig_spectrum {
