@@ -4,6 +4,7 @@
 #include <string.h>
 #include "cli/commands.h"
 #include "cli/cli_util.h"
+#include "util/interrupt.h"
 
 static const char *usage_text =
     "usage:\n"
@@ -17,7 +18,9 @@ static const char *usage_text =
     "  fehybrid spectrum FILE.csv|FILE.uff [--column NAME] [--window rect|hann|flattop] [--detrend none|mean|linear]\n"
     "                    [--pad K] [--fmax HZ] [--unit ms2|g] [--sample-rate HZ] [--prominence R] [--npeaks N]\n"
     "                    [-o OUT.csv] [--json]\n"
-    "  fehybrid compare SIMULATED.csv MEASURED.csv [--json]\n"
+    "  fehybrid compare SIMULATED MEASURED [--column-sim NAME] [--column-meas NAME] [--rate HZ] [--band HZ]\n"
+    "                   [--window rect|hann|flattop] [--max-lag S] [--unit-sim ms2|g] [--unit-meas ms2|g]\n"
+    "                   [--npeaks N] [--json] [-o DIR]\n"
     "  fehybrid sweep SWEEP.toml [-j N] [--resume]\n"
     "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n";
 
@@ -31,6 +34,7 @@ static const struct { const char *name; int (*fn)(int, char **); } commands[] = 
 int main(int argc, char **argv)
 {
     if (argc < 2) { fputs(usage_text, stderr); return 2; }
+    fh_interrupt_install();   /* an interrupted run removes its temporaries (util/interrupt.h) */
     if (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "help")) {
         fputs(usage_text, stdout);
         return 0;
