@@ -212,10 +212,16 @@ static int uff_values(uff_reader *r, uff_block *bk, int type, int even, fh_error
     static const int w_s[] = { 13, 13, 13, 13, 13, 13 }, w_d[] = { 20, 20, 20, 20 }, w_du[] = { 13, 20, 13, 20 };
     const int *w = type == 2 ? w_s : even ? w_d : w_du;
     int nper = type == 2 ? 6 : 4;
-    long want = even ? bk->n : 2L * bk->n, got = 0;
-    double *v = malloc(sizeof(double) * (size_t)want);
+    long want = even ? bk->n : 2L * bk->n, got = 0, cap = want < 4096 ? want : 4096;
+    double *v = malloc(sizeof(double) * (size_t)cap);   /* grown as values come: record 7 may lie */
     if (!v) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     while (got < want) {
+        if (cap - got < nper) {
+            cap = 2 * cap < want ? 2 * cap : want;
+            double *p = realloc(v, sizeof(double) * (size_t)cap);
+            if (!p) { free(v); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+            v = p;
+        }
         if (!uff_getline(r) || is_delim(r->line)) {
             free(v);
             return fh_fail(err, FH_EXIT_BADINPUT,
