@@ -109,7 +109,10 @@ double sig_printed_ulp(const char *b, const char *e)
         ex++;
     }
     int dec = dot ? (int)(ex - dot - 1) : 0, x = 0;
-    if (ex < e) x = atoi(ex + 1);
+    if (ex < e) {
+        long l = strtol(ex + 1, NULL, 10);
+        x = l > 400 ? 400 : l < -400 ? -400 : (int)l;
+    }
     return 0.5 * pow(10.0, x - dec);
 }
 
@@ -496,6 +499,10 @@ static int csv_read(csv_reader *r, const sig_read_opts *o, sig_series **out, fh_
             hline = r->lineno;
             if ((rc = csv_header_parse(r, &s, &h, err))) goto done;
             continue;
+        }
+        if (s->n == (1 << 30)) {
+            rc = fh_fail(err, FH_EXIT_BADINPUT, "%s:%d: more than 2^30 rows", r->path, r->lineno);
+            goto done;
         }
         if (s->n == cap && (cap = cap ? 2 * cap : 1024, csv_grow(&tm, s, cap))) {
             rc = fh_fail(err, FH_EXIT_FAILED, "out of memory reading %s", r->path);

@@ -236,9 +236,8 @@ int sig_find_peaks(const sig_spectrum *s, const sig_peak_opts *o, sig_peak *peak
     *npeaks = 0;
     if (maxpeaks < 0 || !(o->prominence >= 0 && o->prominence <= 1))
         return fh_fail(err, FH_EXIT_BADINPUT, "peaks: prominence %g must be in [0, 1]", o->prominence);
-    int lo = (int)ceil(o->fmin / s->df), hi = o->fmax > 0 ? (int)floor(o->fmax / s->df) : s->nf - 1;
-    if (lo < 0) lo = 0;
-    if (hi > s->nf - 1) hi = s->nf - 1;
+    double dlo = ceil(o->fmin / s->df), dhi = o->fmax > 0 ? floor(o->fmax / s->df) : s->nf - 1;
+    int lo = dlo > 0 ? (dlo < s->nf ? (int)dlo : s->nf) : 0, hi = dhi < s->nf - 1 ? (dhi > 0 ? (int)dhi : 0) : s->nf - 1;
     if (hi - lo < 2 || maxpeaks == 0) return 0;
     double top = 0;
     for (int k = lo; k <= hi; k++) top = fmax(top, s->amp[k]);

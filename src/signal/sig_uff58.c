@@ -123,20 +123,20 @@ static int record7(uff_reader *r, int *type, int *n, int *even, double *x0, doub
         return fh_fail(err, FH_EXIT_BADINPUT,
                        "%s:%d:%d: UFF 58 record 7: expected data type, number of points, spacing, abscissa "
                        "minimum and increment", r->path, r->lineno, (int)(p - r->line) + 1);
+    if (v[0] != 2 && v[0] != 4)
+        return fh_fail(err, FH_EXIT_BADINPUT,
+                       "%s:%d:1: UFF 58 record 7: ordinate data type %g: only real data (2 single, 4 double) is a "
+                       "time history", r->path, r->lineno, v[0]);
+    if (!(v[1] >= 1 && v[1] <= 1e9 && v[1] == floor(v[1])))
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:11: UFF 58 record 7: number of points %g", r->path, r->lineno, v[1]);
+    if (v[2] != 0 && v[2] != 1)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:21: UFF 58 record 7: abscissa spacing %g (1 even, 0 uneven)",
+                       r->path, r->lineno, v[2]);
     *type = (int)v[0];
     *n = (int)v[1];
     *even = (int)v[2];
     *x0 = v[3];
     *dx = v[4];
-    if (*type != 2 && *type != 4)
-        return fh_fail(err, FH_EXIT_BADINPUT,
-                       "%s:%d:1: UFF 58 record 7: ordinate data type %d: only real data (2 single, 4 double) is a "
-                       "time history", r->path, r->lineno, *type);
-    if (!(v[1] >= 1 && v[1] <= 1e9 && v[1] == floor(v[1])))
-        return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:11: UFF 58 record 7: number of points %g", r->path, r->lineno, v[1]);
-    if (*even != 0 && *even != 1)
-        return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:21: UFF 58 record 7: abscissa spacing %d (1 even, 0 uneven)",
-                       r->path, r->lineno, *even);
     if (*even && !(*dx > 0))
         return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:44: UFF 58 record 7: abscissa increment %g must be > 0",
                        r->path, r->lineno, *dx);
@@ -348,7 +348,7 @@ static int dataset_number(uff_reader *r, int *ds, fh_error *err)
     const char *b, *e;
     double d;
     cols(r->line, 1, 7, &b, &e);
-    if (sig_parse_number(b, e, &d) || d != floor(d))
+    if (sig_parse_number(b, e, &d) || d != floor(d) || fabs(d) > 1e6)
         return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:1: UFF: expected a dataset number in columns 1-6, found '%.6s'",
                        r->path, r->lineno, r->line);
     *ds = (int)d;
