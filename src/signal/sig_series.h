@@ -34,6 +34,7 @@ void sig_series_free(sig_series *s);
 
 /* Fewest samples a series may have. */
 #define SIG_MIN_SAMPLES 8
-/* Largest relative difference between a time step and the mean step (uneven sampling). */
+/* Largest relative difference between a time step and the median step (uneven sampling;
+ * or twice the printed resolution of the times, when larger). */
 #define SIG_DT_RTOL 1e-3
 #endif
