@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages fehybrid needs to build and test, only those that are
 # missing, so `make run` and `make test` work on a fresh machine with nothing by hand.
+# chromium (headless) serves tests/test_report_browser.sh, which opens report.html.
 set -eu
 pkgs="build-essential pkg-config libsuitesparse-dev libopenblas-dev liblapacke-dev
-      libfftw3-dev libsqlite3-dev libarpack2-dev libmumps-seq-dev calculix-ccx gmsh python3"
+      libfftw3-dev libsqlite3-dev libarpack2-dev libmumps-seq-dev calculix-ccx gmsh python3
+      chromium"
 missing=""
 for p in $pkgs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

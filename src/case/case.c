@@ -312,6 +312,8 @@ static int apply_doc(fh_case *c, const toml_doc *d, fh_error *err)
         const toml_value *t = root->items[i];
         if (t->type != TOML_TABLE) {
             if (!strcmp(t->key, "title") || !strcmp(t->key, "description")) {
+                if (t->type == TOML_STRING && !strcmp(t->key, "title"))
+                    snprintf(c->title, sizeof c->title, "%s", t->s);
                 if (t->type == TOML_STRING) continue;
                 return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:%d: %s: expected a string, found %s", d->name, t->line,
                                t->col, t->key, toml_type_name(t->type));

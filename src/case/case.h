@@ -10,6 +10,7 @@
 typedef struct fh_case {
     char path[4096];            /* the case file as given */
     char dir[4096];             /* its folder: relative paths in the case start here */
+    char title[256];            /* the top-level title = "..." (the report's heading); "" when absent */
     lumped_params hoist;        /* [hoist] */
     lumped_startup startup;     /* [startup] */
     lumped_drive drive;         /* [drive]; drive.torque_nm is the effective torque */

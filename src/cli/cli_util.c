@@ -58,3 +58,13 @@ int cli_parse_int(const char *s, int *v)
     *v = (int)l;
     return 0;
 }
+
+int cli_help(int argc, char **argv, const char *usage, const char *help)
+{
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
+            printf("usage: %s\n\n%s", usage, help);
+            return 1;
+        }
+    return 0;
+}

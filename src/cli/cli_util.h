@@ -12,6 +12,11 @@ int cli_usage(const char *usage, const char *fmt, ...) __attribute__((format(pri
 extern const fh_warn_sink cli_warn_stderr;
 /* 1 if s ends with suffix (case-insensitive). */
 int cli_ends_with(const char *s, const char *suffix);
+/* -h or --help anywhere among argv[1..argc-1] (a value of an option that takes one is
+ * skipped only by its position, so "--set --help" still asks for help: harmless). When
+ * present, prints "usage: USAGE\n" and HELP (options, units, defaults) on stdout and
+ * returns 1; the caller then exits 0. */
+int cli_help(int argc, char **argv, const char *usage, const char *help);
 /* Parses a whole string as a double / int; returns 0 on success. */
 int cli_parse_double(const char *s, double *v);
 int cli_parse_int(const char *s, int *v);

@@ -5,16 +5,32 @@
 #include <string.h>
 #include "cli/cli_util.h"
 #include "cli/commands.h"
-#include "cli/lumped_output.h"
+#include "pipeline/lumped_output.h"
 #include "pipeline/hoist.h"
 
 static const char *usage = "fehybrid lumped CASE.toml [-o DIR] [--json] [--set TABLE.KEY=VALUE ...]";
+static const char *help =
+    "The hoist alone: the lumped 4-DOF model (girder m1, drum-axle m3, load m2, drum phi3) of\n"
+    "the case through the lift-off; its static state, linear modes, dynamic factors and\n"
+    "EN 13001-2 phi2. SI units; frequencies in Hz.\n"
+    "\n"
+    "options:\n"
+    "  -o DIR                  write DIR/lumped.csv (t s, q1 q2 q3 m, phi3 rad, their rates,\n"
+    "                          rope and ground forces N, drive torque N m) and DIR/summary.json\n"
+    "                          (default: nothing written)\n"
+    "  --json                  print one JSON document on stdout, nothing else there\n"
+    "  --set TABLE.KEY=VALUE   override one case key, value in TOML syntax (repeatable), e.g.\n"
+    "                          --set drive.torque_nm=5000 --set 'startup.mode=\"tensioned\"'\n"
+    "  -h, --help              this text\n"
+    "\n"
+    "Case keys, units and defaults: docs/hoist.md.\n";
 
 int cmd_lumped(int argc, char **argv)
 {
     const char *case_path = NULL, *dir = NULL;
     const char *sets[64];
     int json = 0, nsets = 0;
+    if (cli_help(argc, argv, usage, help)) return 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--json")) json = 1;
         else if (!strcmp(argv[i], "-o") || !strcmp(argv[i], "--set")) {

@@ -8,6 +8,17 @@
 
 static const char *usage =
     "fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE]... [-o FILE.inp]";
+static const char *help =
+    "Writes the paper's 20 m single-girder bridge crane as an Abaqus-style .inp (shells,\n"
+    "supports of its Fig. 3, probe sets S, S1, S2, the TROLLEY set the hoist hangs from).\n"
+    "\n"
+    "options:\n"
+    "  --preset P        coarse, medium or full: mesh density (default coarse)\n"
+    "  --param KEY=VALUE one geometry or mesh parameter (repeatable; list below)\n"
+    "  -o FILE.inp       output file (default: standard output)\n"
+    "  -h, --help        this text\n"
+    "\n"
+    "parameters (coarse defaults, SI units):\n";
 
 static int apply_param(mesh_bridge_params *p, const char *kv, fh_error *err)
 {
@@ -25,8 +36,7 @@ int cmd_mesh(int argc, char **argv)
     const char *preset = "coarse", *out = NULL;
     const char *kv[64];
     int nkv = 0;
-    if (argc >= 2 && (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help"))) {
-        printf("usage: %s\nparameters (coarse defaults):\n", usage);
+    if (cli_help(argc, argv, usage, help)) {
         mesh_bridge_describe(stdout);
         return 0;
     }
@@ -39,10 +49,6 @@ int cmd_mesh(int argc, char **argv)
         else if (!strcmp(argv[i], "--param") && i + 1 < argc) {
             if (nkv == 64) return cli_usage(usage, "mesh: too many --param");
             kv[nkv++] = argv[++i];
-        } else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            printf("usage: %s\nparameters (coarse defaults):\n", usage);
-            mesh_bridge_describe(stdout);
-            return 0;
         } else return cli_usage(usage, "mesh: unexpected argument '%s'", argv[i]);
     }
     fh_error err = { 0 };

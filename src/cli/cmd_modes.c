@@ -13,7 +13,7 @@
 #include "case/case.h"
 #include "cli/cli_util.h"
 #include "cli/commands.h"
-#include "cli/modes_output.h"
+#include "pipeline/modes_output.h"
 #include "fem/reader/fem_inp.h"
 #include "pipeline/case_model.h"
 #include "pipeline/modes.h"
@@ -27,6 +27,20 @@
 
 static const char *usage =
     "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--lumped-mass] [--json] [-o DIR]";
+static const char *help =
+    "Natural modes (Lanczos, shift-invert) of an .inp (each *FREQUENCY step, else its own\n"
+    "boundary conditions) or of a case's bridge with the hoist hung on it. Frequencies in Hz,\n"
+    "effective masses in kg.\n"
+    "\n"
+    "options:\n"
+    "  --nev N         number of modes (default: the *FREQUENCY step's, a case's\n"
+    "                  structure.nev, else 10)\n"
+    "  --shift S_HZ2   spectral shift in Hz^2, as Abaqus' *FREQUENCY (default: the step's, else 0)\n"
+    "  --lumped-mass   lumped instead of consistent mass matrices (default consistent)\n"
+    "  -o DIR          write DIR/modes.csv, modes.vtu (mode shapes for ParaView), summary.json\n"
+    "                  (default: nothing written)\n"
+    "  --json          print one JSON document on stdout, nothing else there\n"
+    "  -h, --help      this text\n";
 
 typedef struct args {
     const char *model, *dir;
@@ -37,6 +51,7 @@ typedef struct args {
 static int parse_args(int argc, char **argv, args *a)
 {
     memset(a, 0, sizeof *a);
+    if (cli_help(argc, argv, usage, help)) return -1;
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
         if (!strcmp(s, "--json")) a->json = 1;
@@ -78,7 +93,7 @@ int cmd_modes(int argc, char **argv)
 {
     args a;
     int rc = parse_args(argc, argv, &a);
-    if (rc) return rc;
+    if (rc) return rc < 0 ? 0 : rc;   /* -1: help was printed */
     fh_error err;
     fh_error_clear(&err);
     fem_model *m = NULL;

@@ -18,6 +18,18 @@
 
 static const char *usage =
     "fehybrid reduce MODEL.inp --at NSET [--dir x|y|z] [--zeta Z] [--nev N] [--json] [--write-case CASE.toml]";
+static const char *help =
+    "The structure reduced to one DOF at a node set: the hoist model's girder stiffness c1\n"
+    "(N/m), mass m1 (kg), damping b1 (N s/m) and frequency f1 (Hz).\n"
+    "\n"
+    "options:\n"
+    "  --at NSET               the node set the load acts at (required)\n"
+    "  --dir x|y|z             the direction (default z)\n"
+    "  --zeta Z                damping ratio for b1, in [0, 1) (default 0.076, Table 2's b1)\n"
+    "  --nev N                 modes searched, 1..64 (default 12)\n"
+    "  --write-case CASE.toml  put m1, c1, b1 into the case's [hoist] table (rest kept)\n"
+    "  --json                  print one JSON document on stdout, nothing else there\n"
+    "  -h, --help              this text\n";
 
 /* Default damping ratio: the paper's Table 2 b1 = 2.3e4 N s/m with its m1 = 5000 kg and
  * c1 = 4.6e6 N/m is zeta = b1 / (2 sqrt(c1 m1)) = 0.076. */
@@ -94,6 +106,7 @@ int cmd_reduce(int argc, char **argv)
     o.dir = 3;
     o.zeta = REDUCE_DEFAULT_ZETA;
     int json = 0;
+    if (cli_help(argc, argv, usage, help)) return 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         int more = i + 1 < argc;

@@ -11,8 +11,8 @@
 #include <string.h>
 #include "cli/cli_util.h"
 #include "cli/commands.h"
-#include "cli/lumped_output.h"
-#include "cli/modes_output.h"
+#include "pipeline/lumped_output.h"
+#include "pipeline/modes_output.h"
 #include "pipeline/run.h"
 #include "util/json_file.h"
 #include "util/outfile.h"

@@ -18,7 +18,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *usage = "fehybrid static MODEL.inp [--json] [-o DIR]   (DIR defaults to out/MODEL)";
+static const char *usage = "fehybrid static MODEL.inp [--json] [-o DIR]";
+static const char *help =
+    "Every *STATIC step of an Abaqus-style .inp: displacements (m) and rotations (rad) at\n"
+    "the nodes of every *NSET of at most 20 nodes, reaction sums (N).\n"
+    "\n"
+    "options:\n"
+    "  -o DIR      output folder (default out/MODEL, MODEL the file name without .inp)\n"
+    "  --json      print one JSON document on stdout, nothing else there\n"
+    "  -h, --help  this text\n";
 
 static void model_stem(const char *path, char *buf, size_t n)
 {
@@ -146,10 +154,7 @@ static int parse_args(int argc, char **argv, const char **model, const char **di
 {
     *model = NULL; *dir = NULL; *json = 0;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            printf("usage: %s\n", usage);
-            return -1;
-        }
+        if (cli_help(argc, argv, usage, help)) return -1;
         if (!strcmp(argv[i], "--json")) *json = 1;
         else if (!strcmp(argv[i], "-o")) {
             if (++i >= argc) return cli_usage(usage, "static: -o needs a folder");

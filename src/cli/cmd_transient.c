@@ -24,6 +24,23 @@
 static const char *usage =
     "fehybrid transient CASE.toml|MODEL.inp [-o DIR] [--json] [--drive displacement|force|coupled]\n"
     "                   [--method direct|modal] [--check-direct [--band HZ]] [--all-nodes] [--set TABLE.KEY=VALUE ...]";
+static const char *help =
+    "The bridge's transient response. For a case: the hoist drives the FE structure by the\n"
+    "case's [transient] table (docs/transient.md); for an .inp: its *DYNAMIC or *MODAL DYNAMIC\n"
+    "step from rest, probes its *NODE PRINT / *NODE OUTPUT sets. Histories in SI units\n"
+    "(t s, u m, v m/s, a m/s^2).\n"
+    "\n"
+    "options:\n"
+    "  -o DIR                  output folder (default out/CASE/transient, or out/MODEL):\n"
+    "                          probe CSVs, hoist.csv, peak.vtu, transient.json, snapshots\n"
+    "  --json                  print one JSON document on stdout, nothing else there\n"
+    "  --drive KIND            displacement, force or coupled (default: transient.drive, coupled)\n"
+    "  --method M              direct or modal (default: transient.method, direct)\n"
+    "  --check-direct          a modal run is run again directly and the two compared\n"
+    "  --band HZ               the low-pass band of that comparison, Hz (default 50)\n"
+    "  --all-nodes             also every node's history\n"
+    "  --set TABLE.KEY=VALUE   override one case key, TOML syntax (repeatable; cases only)\n"
+    "  -h, --help              this text\n";
 
 typedef struct args {
     const char *model, *dir;
@@ -46,6 +63,7 @@ static int parse_args(int argc, char **argv, args *a)
     memset(a, 0, sizeof *a);
     a->drive = a->method = -1;
     a->band_hz = 50;
+    if (cli_help(argc, argv, usage, help)) return -1;
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
         if (!strcmp(s, "--json")) a->json = 1;
@@ -278,7 +296,7 @@ int cmd_transient(int argc, char **argv)
 {
     args a;
     int rc = parse_args(argc, argv, &a);
-    if (rc) return rc;
+    if (rc) return rc < 0 ? 0 : rc;   /* -1: help was printed */
     fh_error err;
     fh_error_clear(&err);
     rc = cli_ends_with(a.model, ".toml") ? run_case(&a, &err) : run_inp(&a, &err);

@@ -1,6 +1,6 @@
 /* The modes stage's outputs, shared by `fehybrid modes` and `fehybrid run` (see
  * modes_output.h). */
-#include "cli/modes_output.h"
+#include "pipeline/modes_output.h"
 #include "fem/fem_vtu.h"
 #include "util/json_file.h"
 #include "util/outfile.h"

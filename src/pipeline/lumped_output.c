@@ -1,5 +1,5 @@
 /* Summarising and writing the hoist stage (see lumped_output.h). */
-#include "cli/lumped_output.h"
+#include "pipeline/lumped_output.h"
 #include "util/json_file.h"
 #include "util/outfile.h"
 #include <math.h>

@@ -1,0 +1,151 @@
+/* See study.h: the stages of the whole study run one after another, values handed on,
+ * and the outputs written from them. */
+#include "pipeline/study.h"
+#include <string.h>
+#include <time.h>
+#include "pipeline/lumped_output.h"
+#include "pipeline/modes_output.h"
+#include "pipeline/report.h"
+#include "pipeline/transient_output.h"
+#include "util/json_file.h"
+#include "util/outfile.h"
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+void pipeline_default_dir(char *buf, size_t n, const char *case_path)
+{
+    const char *base = strrchr(case_path, '/');
+    base = base ? base + 1 : case_path;
+    size_t len = strlen(base);
+    if (len > 5 && !strcmp(base + len - 5, ".toml")) len -= 5;
+    snprintf(buf, n, "out/%.*s", (int)len, base);
+}
+
+int pipeline_study_run(fh_case *c, const pipeline_study_opts *o, pipeline_study *s, fh_error *err)
+{
+    memset(s, 0, sizeof *s);
+    if (strlen(o->dir) >= sizeof s->dir) return fh_fail(err, FH_EXIT_BADINPUT, "output folder name too long");
+    snprintf(s->dir, sizeof s->dir, "%s", o->dir);
+    fh_path_join(s->tr_dir, sizeof s->tr_dir, s->dir, "transient");
+    fh_path_join(s->sp_dir, sizeof s->sp_dir, s->dir, "spectra");
+    double t0 = now_s();
+    int rc = pipeline_run_stages(c, o->quiet, o->warn, &s->run, err);
+    double t1 = now_s();
+    s->stage_s[0] = t1 - t0;
+    if (rc || !s->run.structure.present) return rc;
+    /* the hybrid step: the bridge's response to the hoist, by the case's [transient] */
+    pipeline_transient_opts to = { o->quiet, s->tr_dir, -1, -1, 0, c->structure.girder_from_mesh, o->warn };
+    rc = fh_mkdir_p(s->tr_dir, err);
+    if (!rc) rc = pipeline_transient(c, &to, &s->tr, err);
+    if (rc) return rc;
+    s->have_tr = 1;
+    double t2 = now_s();
+    s->stage_s[1] = t2 - t1;
+    rc = pipeline_spectra_run(s->tr.fe, &s->sp, err);
+    s->have_sp = !rc;
+    s->stage_s[2] = now_s() - t2;
+    return rc;
+}
+
+static void json_structure(json_writer *w, const fh_case *c, const pipeline_structure *s)
+{
+    json_kv_str(w, "mesh", c->structure.mesh);
+    json_kv_str(w, "attach", c->structure.attach);
+    json_kv_int(w, "nodes", s->bare_nodes);
+    json_kv_int(w, "elements", s->bare_elements);
+    json_key(w, "reduce");
+    json_begin_object(w);
+    json_kv_num(w, "c1_n_per_m", s->red.c1);
+    json_kv_num(w, "m1_kg", s->red.m1);
+    json_kv_num(w, "f1_hz", s->red.f1_hz);
+    json_kv_num(w, "b1_n_s_per_m", s->red.b1);
+    json_kv_num(w, "zeta", s->ro.zeta);
+    json_kv_num(w, "case_c1_n_per_m", s->case_c1);
+    json_kv_num(w, "case_m1_kg", s->case_m1);
+    json_kv_bool(w, "used_by_hoist", c->structure.girder_from_mesh);
+    json_end_object(w);
+    json_key(w, "modes");
+    json_begin_object(w);
+    modes_analysis_json(w, s->model, &s->an);
+    json_end_object(w);
+    json_kv_num_array(w, "vertical_modes_hz", s->vertical_hz, s->nvertical);
+}
+
+typedef struct study_doc { const fh_case *c; const pipeline_study *s; } study_doc;
+
+static void study_members(json_writer *w, const void *ctx)
+{
+    const study_doc *d = ctx;
+    const pipeline_study *s = d->s;
+    json_kv_str(w, "case", d->c->path);
+    json_kv_str(w, "title", d->c->title);
+    json_key(w, "lumped");
+    json_begin_object(w);
+    lumped_report_json(w, d->c, &s->run.hoist);
+    json_end_object(w);
+    if (s->run.structure.present) {
+        json_key(w, "structure");
+        json_begin_object(w);
+        json_structure(w, d->c, &s->run.structure);
+        json_end_object(w);
+    }
+    if (s->have_tr) {
+        json_key(w, "transient");
+        json_begin_object(w);
+        pipeline_transient_json(w, d->c, &s->tr, s->tr_dir);
+        json_end_object(w);
+    }
+    if (s->have_sp) {
+        json_key(w, "spectra");
+        json_begin_object(w);
+        pipeline_spectra_json(w, &s->sp, s->sp_dir);
+        json_end_object(w);
+    }
+    json_key(w, "stage_wall_s");
+    json_begin_object(w);
+    json_kv_num(w, "structure_and_hoist", s->stage_s[0]);
+    json_kv_num(w, "transient", s->stage_s[1]);
+    json_kv_num(w, "spectra", s->stage_s[2]);
+    json_end_object(w);
+}
+
+int pipeline_study_write(const fh_case *c, pipeline_study *s, fh_error *err)
+{
+    char path[4300];
+    const char *dir = s->dir;
+    if (fh_mkdir_p(dir, err)) return FH_EXIT_FAILED;
+    if (lumped_report_write_csv(fh_path_join(path, sizeof path, dir, "lumped.csv"), &s->run.hoist, err))
+        return FH_EXIT_FAILED;
+    const pipeline_structure *st = &s->run.structure;
+    if (st->present) {
+        if (modes_write_csv(fh_path_join(path, sizeof path, dir, "modes.csv"), &st->an, err)) return FH_EXIT_FAILED;
+        if (modes_write_vtu(fh_path_join(path, sizeof path, dir, "modes.vtu"), st->model, &st->an, err))
+            return FH_EXIT_FAILED;
+    }
+    if (s->have_tr) {
+        if (pipeline_write_probes(s->tr_dir, s->tr.model, s->tr.fe, err) || pipeline_write_hoist_csv(s->tr_dir, &s->tr, err)
+            || pipeline_write_transient_json(s->tr_dir, c, &s->tr, err))
+            return FH_EXIT_FAILED;
+    }
+    if (s->have_sp && (fh_mkdir_p(s->sp_dir, err) || pipeline_spectra_write_csv(s->sp_dir, &s->sp, err)))
+        return FH_EXIT_FAILED;
+    study_doc d = { c, s };
+    if (fh_json_write_file(fh_path_join(path, sizeof path, dir, "summary.json"), study_members, &d, err))
+        return FH_EXIT_FAILED;
+    /* the report reads what was just written, the same way `fehybrid report DIR_A DIR_B` does */
+    const char *dirs[1] = { dir };
+    return pipeline_report_write(fh_path_join(path, sizeof path, dir, "report.html"), dirs, 1, err);
+}
+
+void pipeline_study_free(pipeline_study *s)
+{
+    if (s->have_sp) pipeline_spectra_free(&s->sp);
+    if (s->have_tr) pipeline_transient_result_free(&s->tr);
+    s->have_sp = s->have_tr = 0;
+    pipeline_run_free(&s->run);
+}

@@ -1,0 +1,38 @@
+/* The whole study of `fehybrid CASE.toml [-o DIR]`, as the paper did it (issue 11): the
+ * structure reduced and its modes with the hoist hung (pipeline/run.h), the hoist, the
+ * hybrid transient (pipeline/transient.h), the spectra at every probe (pipeline/spectra.h)
+ * and, when the case names a measured record, the comparison with it; then every output
+ * into DIR: summary.json (one member per stage), lumped.csv, modes.csv, modes.vtu,
+ * transient/, spectra/ and report.html. The command line only parses, calls and prints. */
+#ifndef FH_PIPELINE_STUDY_H
+#define FH_PIPELINE_STUDY_H
+#include "case/case.h"
+#include "pipeline/run.h"
+#include "pipeline/spectra.h"
+#include "pipeline/transient.h"
+
+typedef struct pipeline_study_opts {
+    const char *dir;            /* the output folder */
+    int quiet;                  /* no progress lines */
+    const fh_warn_sink *warn;
+} pipeline_study_opts;
+
+typedef struct pipeline_study {
+    char dir[4096], tr_dir[4200], sp_dir[4200];
+    pipeline_run run;           /* structure and hoist */
+    int have_tr;                /* the case names a mesh: the transient ran */
+    pipeline_transient_result tr;
+    int have_sp;
+    pipeline_spectra sp;        /* spectra (and exposure) at every probe */
+    double stage_s[4];          /* wall time: structure+hoist, transient, spectra, outputs */
+} pipeline_study;
+
+/* Runs every stage on c (the structure stage may update c, see run.h). Free s with
+ * pipeline_study_free, also after a failure. */
+int pipeline_study_run(fh_case *c, const pipeline_study_opts *o, pipeline_study *s, fh_error *err);
+/* Writes every output into s->dir, report.html last. */
+int pipeline_study_write(const fh_case *c, pipeline_study *s, fh_error *err);
+void pipeline_study_free(pipeline_study *s);
+/* out/NAME for .../NAME.toml, into buf. */
+void pipeline_default_dir(char *buf, size_t n, const char *case_path);
+#endif
