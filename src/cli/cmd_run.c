@@ -1,110 +1,64 @@
-/* `fehybrid run CASE.toml [-o DIR]` (also `fehybrid CASE.toml [-o DIR]`): the whole
- * pipeline as far as it is built. The stages run in src/pipeline (pipeline/run.h: the
- * structure reduced and its modes with the hoist hung, then the hoist); this file parses
- * the arguments, prints the summary and writes DIR/lumped.csv, DIR/modes.csv,
- * DIR/modes.vtu (when the case names a bridge mesh) and DIR/summary.json, one member per
- * stage. DIR defaults to out/CASENAME. The hoist-driven transient, spectra and comparison
- * with measured records are later stages and will add their members here. */
-#include <math.h>
+/* `fehybrid run CASE.toml [CASE_B.toml] [-o DIR] [--set TABLE.KEY=VALUE ...]` (also
+ * `fehybrid CASE.toml ...`): the whole study. The stages and the outputs are
+ * src/pipeline's (pipeline/study.h); this file parses the arguments, calls it and prints
+ * the summary. With two cases each runs into a folder of its own and a report sets the two
+ * side by side (the paper's loose against pre-tensioned ropes). */
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "pipeline/lumped_output.h"
 #include "pipeline/modes_output.h"
-#include "pipeline/run.h"
-#include "util/json_file.h"
+#include "pipeline/report.h"
+#include "pipeline/study.h"
 #include "util/outfile.h"
-#include "pipeline/transient.h"
-#include "pipeline/transient_output.h"
 
-static const char *usage = "fehybrid [run] CASE.toml [-o DIR]";
+static const char *usage = "fehybrid [run] CASE.toml [CASE_B.toml] [-o DIR] [--set TABLE.KEY=VALUE ...]";
+static const char *help =
+    "The whole study of a case: the structure reduced at the hoist's attachment set and its\n"
+    "modes with the hoist hung, the hoist (lumped 4-DOF model), the hybrid transient of the\n"
+    "bridge, amplitude spectra at every probe, the comparison with a measured record when\n"
+    "the case names one ([measured]), and a self-contained report. SI units, Hz.\n"
+    "\n"
+    "options:\n"
+    "  -o DIR                  output folder (default out/CASE, CASE the file name without\n"
+    "                          .toml): summary.json, lumped.csv, modes.csv, modes.vtu,\n"
+    "                          transient/, spectra/, report.html\n"
+    "  --set TABLE.KEY=VALUE   override one case key, value in TOML syntax (repeatable; with\n"
+    "                          two cases, both), e.g. --set transient.end_s=0.5 or\n"
+    "                          --set 'structure.mesh=\"../meshes/bridge_full.inp\"' (a path\n"
+    "                          relative to the case's folder)\n"
+    "  -h, --help              this text\n"
+    "\n"
+    "Two cases: each runs into DIR/CASE (DIR default out), and DIR/compare.html sets them\n"
+    "side by side with the relative difference of their dynamic factors. `fehybrid report\n"
+    "DIR_A DIR_B` does the same for two finished runs. Case keys: docs/hoist.md,\n"
+    "docs/transient.md, docs/report.md.\n";
 
-/* out/NAME for cases/NAME.toml */
-static void default_dir(char *buf, size_t n, const char *case_path)
+typedef struct args {
+    const char *cases[2], *dir;
+    int ncase;
+    const char *sets[64];
+    int nset;
+} args;
+
+static int parse_args(int argc, char **argv, args *a)
 {
-    const char *base = strrchr(case_path, '/');
-    base = base ? base + 1 : case_path;
-    size_t len = strlen(base);
-    if (len > 5 && cli_ends_with(base, ".toml")) len -= 5;
-    snprintf(buf, n, "out/%.*s", (int)len, base);
-}
-
-static void json_structure(json_writer *w, const fh_case *c, const pipeline_structure *s)
-{
-    json_kv_str(w, "mesh", c->structure.mesh);
-    json_kv_str(w, "attach", c->structure.attach);
-    json_kv_int(w, "nodes", s->bare_nodes);
-    json_kv_int(w, "elements", s->bare_elements);
-    json_key(w, "reduce");
-    json_begin_object(w);
-    json_kv_num(w, "c1_n_per_m", s->red.c1);
-    json_kv_num(w, "m1_kg", s->red.m1);
-    json_kv_num(w, "f1_hz", s->red.f1_hz);
-    json_kv_num(w, "b1_n_s_per_m", s->red.b1);
-    json_kv_num(w, "zeta", s->ro.zeta);
-    json_kv_num(w, "case_c1_n_per_m", s->case_c1);
-    json_kv_num(w, "case_m1_kg", s->case_m1);
-    json_kv_bool(w, "used_by_hoist", c->structure.girder_from_mesh);
-    json_end_object(w);
-    json_key(w, "modes");
-    json_begin_object(w);
-    modes_analysis_json(w, s->model, &s->an);
-    json_end_object(w);
-    json_kv_num_array(w, "vertical_modes_hz", s->vertical_hz, s->nvertical);
-}
-
-/* summary.json: one member per stage. */
-typedef struct run_doc {
-    const fh_case *c;
-    const pipeline_hoist *r;
-    const pipeline_structure *s;
-    const pipeline_transient_result *tr;   /* NULL without a mesh */
-    const char *tr_dir;
-} run_doc;
-
-static void run_doc_members(json_writer *w, const void *ctx)
-{
-    const run_doc *d = ctx;
-    json_kv_str(w, "case", d->c->path);
-    json_key(w, "lumped");
-    json_begin_object(w);
-    lumped_report_json(w, d->c, d->r);
-    json_end_object(w);
-    if (d->s->present) {
-        json_key(w, "structure");
-        json_begin_object(w);
-        json_structure(w, d->c, d->s);
-        json_end_object(w);
+    memset(a, 0, sizeof *a);
+    if (cli_help(argc, argv, usage, help)) return -1;
+    for (int i = 1; i < argc; i++) {
+        const char *s = argv[i];
+        if (!strcmp(s, "-o") || !strcmp(s, "--set")) {
+            if (i + 1 >= argc) return cli_usage(usage, "run: %s needs a value", s);
+            if (s[1] == 'o') a->dir = argv[++i];
+            else if (a->nset < 64) a->sets[a->nset++] = argv[++i];
+            else return cli_usage(usage, "run: too many --set options");
+        } else if (s[0] == '-' && s[1]) return cli_usage(usage, "run: unknown option '%s'", s);
+        else if (a->ncase < 2) a->cases[a->ncase++] = s;
+        else return cli_usage(usage, "run: more than two case files ('%s')", s);
     }
-    if (d->tr) {
-        json_key(w, "transient");
-        json_begin_object(w);
-        pipeline_transient_json(w, d->c, d->tr, d->tr_dir);
-        json_end_object(w);
-    }
-}
-
-static int write_outputs(const char *dir, const fh_case *c, const pipeline_hoist *r,
-                         const pipeline_structure *s, const pipeline_transient_result *tr, const char *tr_dir,
-                         fh_error *err)
-{
-    char path[4200];
-    if (fh_mkdir_p(dir, err)) return FH_EXIT_FAILED;
-    if (lumped_report_write_csv(fh_path_join(path, sizeof path, dir, "lumped.csv"), r, err)) return FH_EXIT_FAILED;
-    if (s->present) {
-        if (modes_write_csv(fh_path_join(path, sizeof path, dir, "modes.csv"), &s->an, err)) return FH_EXIT_FAILED;
-        if (modes_write_vtu(fh_path_join(path, sizeof path, dir, "modes.vtu"), s->model, &s->an, err))
-            return FH_EXIT_FAILED;
-    }
-    if (tr) {
-        if (pipeline_write_probes(tr_dir, tr->model, tr->fe, err) || pipeline_write_hoist_csv(tr_dir, tr, err)
-            || pipeline_write_transient_json(tr_dir, c, tr, err))
-            return FH_EXIT_FAILED;
-    }
-    run_doc d = { c, r, s, tr, tr_dir };
-    return fh_json_write_file(fh_path_join(path, sizeof path, dir, "summary.json"), run_doc_members, &d, err);
+    if (!a->ncase) return cli_usage(usage, "run: no case file given");
+    return 0;
 }
 
 static void print_structure(const fh_case *c, const pipeline_structure *s)
@@ -122,7 +76,7 @@ static void print_structure(const fh_case *c, const pipeline_structure *s)
     printf(" (the paper measured 3.8 and 7.5 Hz)\n");
 }
 
-static void print_transient(const fh_case *c, const pipeline_transient_result *r)
+static void print_transient(const pipeline_transient_result *r)
 {
     const fem_transient_result *fe = r->fe;
     printf("transient: drive %s, method %s, dt %g s, %ld steps, %d equations, %.2f s\n",
@@ -132,49 +86,64 @@ static void print_transient(const fh_case *c, const pipeline_transient_result *r
                fe->probe[i].peak_a[2], fe->probe[i].t_peak_a[2], 1e3 * fe->probe[i].peak_u[2], 1e3 * fe->probe[i].u0[2]);
     printf("transient: dynamic factor at %s %.4f (load part), %.4f (total); peak rope force %.1f N; lift-off %.4f s\n",
            fe->probe[r->s_probe].name, r->dynamic_factor, r->dynamic_factor_total, r->max_rope_force_n, r->liftoff_s);
-    (void)c;
+}
+
+static void print_spectra(const pipeline_spectra *s)
+{
+    for (int i = 0; i < s->nprobe; i++) {
+        const pipeline_spectrum *z = &s->probe[i].dir[2];
+        printf("spectra: %-4s az main %.3f Hz; peaks", s->probe[i].name, z->f_main_hz);
+        for (int k = 0; k < z->npeak && k < 4; k++) printf(" %.3f Hz (%.3g m/s^2)", z->peak[k].f_hz, z->peak[k].amplitude);
+        if (s->probe[i].have_iso) printf("; ISO 2631 a_w %.4g m/s^2, VDV %.4g m/s^1.75", s->probe[i].aw_m_s2, s->probe[i].vdv_m_s175);
+        printf("\n");
+    }
+}
+
+/* One case into dir: load, override, run, write, print. */
+static int run_one(const char *case_path, const char *dir, const args *a, fh_error *err)
+{
+    static fh_case c;
+    int rc = fh_case_load(case_path, &c, err);
+    for (int k = 0; !rc && k < a->nset; k++) rc = fh_case_override(&c, a->sets[k], err);
+    if (rc) return rc;
+    pipeline_study_opts o = { dir, 0, &cli_warn_stderr };
+    pipeline_study s;
+    rc = pipeline_study_run(&c, &o, &s, err);
+    if (!rc) rc = pipeline_study_write(&c, &s, err);
+    if (!rc) {
+        lumped_report_print(stdout, &c, &s.run.hoist);
+        if (s.run.structure.present) print_structure(&c, &s.run.structure);
+        if (s.have_tr) print_transient(&s.tr);
+        if (s.have_sp) print_spectra(&s.sp);
+        printf("run: wrote %s/summary.json, lumped.csv%s and report.html\n", dir,
+               s.run.structure.present ? ", modes.csv, modes.vtu, transient/, spectra/" : "");
+    }
+    pipeline_study_free(&s);
+    return rc;
 }
 
 int cmd_run(int argc, char **argv)
 {
-    const char *case_path = NULL, *dir = NULL;
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "-o")) {
-            if (i + 1 >= argc) return cli_usage(usage, "run: -o needs a folder");
-            dir = argv[++i];
-        } else if (argv[i][0] == '-' && argv[i][1]) return cli_usage(usage, "run: unknown option '%s'", argv[i]);
-        else if (!case_path) case_path = argv[i];
-        else return cli_usage(usage, "run: more than one case file ('%s')", argv[i]);
-    }
-    if (!case_path) return cli_usage(usage, "run: no case file given");
-    char dbuf[4200];
-    if (!dir) { default_dir(dbuf, sizeof dbuf, case_path); dir = dbuf; }
-    static fh_case c;
+    args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc) return rc < 0 ? 0 : rc;
     fh_error err = { 0, "" };
-    if (fh_case_load(case_path, &c, &err)) return cli_report(&err);
-    pipeline_run run;
-    int rc = pipeline_run_stages(&c, 0, &cli_warn_stderr, &run, &err);
-    const pipeline_structure *s = &run.structure;
-    /* the hybrid step: the bridge's response to the hoist, by the case's [transient] */
-    pipeline_transient_result tr;
-    int have_tr = 0;
-    char tr_dir[4300];
-    fh_path_join(tr_dir, sizeof tr_dir, dir, "transient");
-    if (!rc && s->present) {
-        pipeline_transient_opts to = { 0, tr_dir, -1, -1, 0, c.structure.girder_from_mesh, &cli_warn_stderr };
-        rc = fh_mkdir_p(tr_dir, &err);
-        if (!rc) rc = pipeline_transient(&c, &to, &tr, &err);
-        have_tr = !rc;
+    char dirs[2][4200];
+    for (int k = 0; k < a.ncase; k++) {
+        char stem[4200];
+        pipeline_default_dir(stem, sizeof stem, a.cases[k]);    /* out/NAME */
+        if (a.ncase == 1) snprintf(dirs[k], sizeof dirs[k], "%s", a.dir ? a.dir : stem);
+        else fh_path_join(dirs[k], sizeof dirs[k], a.dir ? a.dir : "out", stem + 4);
+        if (a.ncase == 2 && k == 1 && !strcmp(dirs[0], dirs[1]))
+            return cli_usage(usage, "run: the two cases have the same name; they would share %s", dirs[0]);
     }
-    if (!rc) rc = write_outputs(dir, &c, &run.hoist, s, have_tr ? &tr : NULL, tr_dir, &err);
-    if (!rc) {
-        lumped_report_print(stdout, &c, &run.hoist);
-        if (s->present) print_structure(&c, s);
-        if (have_tr) print_transient(&c, &tr);
-        printf("run: wrote %s/lumped.csv%s and %s/summary.json\n", dir,
-               s->present ? ", modes.csv, modes.vtu, transient/" : "", dir);
+    for (int k = 0; k < a.ncase && !rc; k++) rc = run_one(a.cases[k], dirs[k], &a, &err);
+    if (!rc && a.ncase == 2) {
+        char path[4300];
+        const char *d[2] = { dirs[0], dirs[1] };
+        fh_path_join(path, sizeof path, a.dir ? a.dir : "out", "compare.html");
+        rc = pipeline_report_write(path, d, 2, &err);
+        if (!rc) printf("run: wrote %s (the two runs side by side)\n", path);
     }
-    if (have_tr) pipeline_transient_result_free(&tr);
-    pipeline_run_free(&run);
     return rc ? cli_report(&err) : 0;
 }

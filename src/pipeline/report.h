@@ -1,0 +1,16 @@
+/* report.html: one self-contained page (inline SVG and CSS, a few lines of inline script,
+ * nothing fetched) showing a finished run — or two side by side — as a reader of the
+ * paper expects: the hoist's q1, q2 and rope force; accelerations at every probe; their
+ * amplitude spectra with the peaks marked; measured against simulated after alignment
+ * (when the run compared with a record); the mode table; the dynamic factor beside EN
+ * 13001-2's phi2; the case title and every key figure. It is drawn from what the run wrote
+ * into its folder (summary.json and the CSVs), so the same code serves the study itself
+ * and `fehybrid report DIR_A DIR_B` on two earlier runs. Written to a temporary, renamed. */
+#ifndef FH_PIPELINE_REPORT_H
+#define FH_PIPELINE_REPORT_H
+#include "util/fh_error.h"
+
+/* The report of ndir (1 or 2) run folders into out_path. A folder without summary.json is
+ * FH_EXIT_BADINPUT naming it; CSVs that are missing leave their plot out. */
+int pipeline_report_write(const char *out_path, const char *const *dirs, int ndir, fh_error *err);
+#endif
