@@ -1,4 +1,4 @@
-# fehybrid build. `make` builds bin/fehybrid; `make run` runs the main job; `make test`
+# fehybrid build. `make` builds bin/fehybrid; `make run` runs the whole study (MESH=full: on the full mesh); `make test`
 # runs every test; `make bench` prints the benchmarks; `make test SAN=1` runs the tests
 # under AddressSanitizer + UndefinedBehaviorSanitizer (in a build folder of its own).
 # System packages are installed by scripts/install-deps.sh, only when missing.
@@ -69,8 +69,22 @@ meshes/bridge_medium.inp: $(EXE)
 meshes/bridge_full.inp: $(EXE)
 	$(EXE) mesh bridge --preset full -o $@
 
-run: bin/fehybrid
-	$(EXE) cases/case_loose.toml -o out/case_loose
+# `make run`: the whole study of cases/case_loose.toml into out/case_loose (report.html
+# included); `make run MESH=full` (or medium) builds meshes/bridge_MESH.inp first and runs
+# the same case on it (into out/case_loose_MESH) by --set structure.mesh.
+MESH ?= coarse
+ifeq ($(filter $(MESH),coarse medium full),)
+$(error MESH=$(MESH): coarse, medium or full)
+endif
+ifeq ($(MESH),coarse)
+RUN_MESH :=
+RUN_OPTS := -o out/case_loose
+else
+RUN_MESH := meshes/bridge_$(MESH).inp
+RUN_OPTS := -o out/case_loose_$(MESH) --set 'structure.mesh="../meshes/bridge_$(MESH).inp"'
+endif
+run: bin/fehybrid $(RUN_MESH)
+	$(EXE) cases/case_loose.toml $(RUN_OPTS)
 
 test: $(EXE) $(TEST_BIN)
 	@FEHYBRID=$(abspath $(EXE)) BUILD=$(BUILD) bash tests/run.sh $(TEST_BIN)

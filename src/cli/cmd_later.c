@@ -1,14 +1,22 @@
-/* Subcommands of later stages (spectra and comparison,
- * sweeps). They are part of the command-line contract already; until their stage lands
- * they say so and exit 1, so a script that calls them fails loudly, not silently. */
+/* Subcommands of later stages (sweeps; spectrum and compare until src/signal's commands
+ * land). They are part of the command-line contract already; until their stage lands
+ * they answer --help with their usage and otherwise say so and exit 1, so a script that
+ * calls them fails loudly, not silently. */
 #include <stdio.h>
+#include "cli/cli_util.h"
 #include "cli/commands.h"
 
-static int not_yet(const char *name)
+static int not_yet(int argc, char **argv, const char *usage)
 {
-    fprintf(stderr, "fehybrid %s: this stage is not built yet\n", name);
+    if (cli_help(argc, argv, usage, "This stage is not built yet: the command exits 1.\n")) return 0;
+    fprintf(stderr, "fehybrid %s: this stage is not built yet\n", argv[0]);
     return 1;
 }
-int cmd_spectrum(int argc, char **argv) { (void)argc; (void)argv; return not_yet("spectrum"); }
-int cmd_compare(int argc, char **argv) { (void)argc; (void)argv; return not_yet("compare"); }
-int cmd_sweep(int argc, char **argv) { (void)argc; (void)argv; return not_yet("sweep"); }
+int cmd_spectrum(int argc, char **argv) { return not_yet(argc, argv, "fehybrid spectrum FILE.csv [--column NAME] [--json]"); }
+int cmd_compare(int argc, char **argv) { return not_yet(argc, argv, "fehybrid compare SIMULATED.csv MEASURED.csv [--json]"); }
+int cmd_sweep(int argc, char **argv)
+{
+    return not_yet(argc, argv, "fehybrid sweep SWEEP.toml [-j N] [--resume]\n"
+                   "  -j N       cases run at once (default 1)\n"
+                   "  --resume   skip the cases the results database already holds");
+}

@@ -13,4 +13,5 @@ int cmd_spectrum(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_mesh(int argc, char **argv);
+int cmd_report(int argc, char **argv);     /* fehybrid report DIR [DIR_B] [-o FILE.html] */
 #endif

@@ -7,7 +7,8 @@
 
 static const char *usage_text =
     "usage:\n"
-    "  fehybrid CASE.toml [-o DIR]             whole pipeline (same as: fehybrid run CASE.toml)\n"
+    "  fehybrid CASE.toml [CASE_B.toml] [-o DIR] [--set TABLE.KEY=VALUE ...]\n"
+    "                                          the whole study (same as: fehybrid run CASE.toml)\n"
     "  fehybrid lumped CASE.toml [-o DIR] [--json] [--set TABLE.KEY=VALUE ...]\n"
     "  fehybrid static MODEL.inp [-o DIR] [--json]\n"
     "  fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S] [--lumped-mass] [-o DIR] [--json]\n"
@@ -17,13 +18,15 @@ static const char *usage_text =
     "  fehybrid spectrum FILE.csv [--column NAME] [--json]\n"
     "  fehybrid compare SIMULATED.csv MEASURED.csv [--json]\n"
     "  fehybrid sweep SWEEP.toml [-j N] [--resume]\n"
-    "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n";
+    "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n"
+    "  fehybrid report DIR [DIR_B] [-o FILE.html]\n"
+    "Every command answers -h / --help with its options, units and defaults.\n";
 
 static const struct { const char *name; int (*fn)(int, char **); } commands[] = {
     { "run", cmd_run },           { "lumped", cmd_lumped },     { "static", cmd_static },
     { "modes", cmd_modes },       { "transient", cmd_transient }, { "reduce", cmd_reduce },
     { "spectrum", cmd_spectrum }, { "compare", cmd_compare },   { "sweep", cmd_sweep },
-    { "mesh", cmd_mesh },
+    { "mesh", cmd_mesh },         { "report", cmd_report },
 };
 
 int main(int argc, char **argv)
