@@ -1,6 +1,6 @@
-/* Subcommands of later stages (comparison, sweeps). They are part of the command-line
- * contract already; until their stage lands they answer --help with their usage and
- * otherwise say so and exit 1, so a script that calls them fails loudly, not silently. */
+/* Subcommands of later stages (sweeps). They are part of the command-line contract
+ * already; until their stage lands they answer --help with their usage and otherwise say
+ * so and exit 1, so a script that calls them fails loudly, not silently. */
 #include <stdio.h>
 #include "cli/cli_util.h"
 #include "cli/commands.h"
@@ -11,7 +11,6 @@ static int not_yet(int argc, char **argv, const char *usage)
     fprintf(stderr, "fehybrid %s: this stage is not built yet\n", argv[0]);
     return 1;
 }
-int cmd_compare(int argc, char **argv) { return not_yet(argc, argv, "fehybrid compare SIMULATED.csv MEASURED.csv [--json]"); }
 int cmd_sweep(int argc, char **argv)
 {
     return not_yet(argc, argv, "fehybrid sweep SWEEP.toml [-j N] [--resume]\n"
