@@ -33,6 +33,7 @@ static const char *const trdrive_names[] = { "displacement", "force", "coupled",
 static const char *const trmethod_names[] = { "direct", "modal", NULL };
 static const char *const trinteg_names[] = { "newmark", "hht", NULL };
 static const char *const trdamp_names[] = { "rayleigh", "modal", NULL };
+static const char *const unit_names[] = { "file", "ms2", "g", NULL };
 
 #define H(k, lo, lo_open) { "hoist", #k, K_FLOAT, offsetof(fh_case, hoist.k), 0, lo, INFINITY, lo_open, 1, NULL, 0 }
 #define F(t, k, field, lo, hi, lo_open, hi_open) \
@@ -90,8 +91,15 @@ static const case_key keys[] = {
     { "transient", "snapshot_every", K_INT, offsetof(fh_case, transient.snapshot_every), 0, 0, 1e9, 0, 0, NULL, 0 },
     { "transient", "all_nodes", K_BOOL, offsetof(fh_case, transient.all_nodes), 0, 0, 0, 0, 0, NULL, 0 },
     { "transient", "lumped_mass", K_BOOL, offsetof(fh_case, transient.lumped_mass), 0, 0, 0, 0, 0, NULL, 0 },
+    { "measured", "file", K_STRING, offsetof(fh_case, measured.file), sizeof(((fh_case *)0)->measured.file), 0, 0, 0, 0, NULL, 0 },
+    { "measured", "column", K_STRING, offsetof(fh_case, measured.column), sizeof(((fh_case *)0)->measured.column), 0, 0, 0, 0, NULL, 0 },
+    { "measured", "probe", K_STRING, offsetof(fh_case, measured.probe), sizeof(((fh_case *)0)->measured.probe), 0, 0, 0, 0, NULL, 0 },
+    E("measured", "unit", measured.unit, unit_names, 0),
+    F("measured", "band_hz", measured.band_hz, 0, INFINITY, 0, 1),
+    F("measured", "max_lag_s", measured.max_lag_s, 0, 1e6, 0, 0),
 };
-static const char *const tables[] = { "hoist", "startup", "drive", "simulation", "en13001", "structure", "transient", NULL };
+static const char *const tables[] = { "hoist", "startup", "drive", "simulation", "en13001", "structure", "transient",
+                                      "measured", NULL };
 enum { NKEYS = sizeof keys / sizeof keys[0] };
 
 const char *fh_case_start_name(lumped_start_mode m) { return m <= LUMPED_START_TENSIONED ? start_names[m] : "?"; }
@@ -128,6 +136,8 @@ void fh_case_defaults(fh_case *c)
     snprintf(c->transient.probes[0], sizeof c->transient.probes[0], "S");
     snprintf(c->transient.probes[1], sizeof c->transient.probes[1], "S1");
     snprintf(c->transient.probes[2], sizeof c->transient.probes[2], "S2");
+    snprintf(c->measured.column, sizeof c->measured.column, "az");
+    snprintf(c->measured.probe, sizeof c->measured.probe, "S");
 }
 
 /* ---- suggestions for typos ---- */
@@ -319,7 +329,7 @@ static int apply_doc(fh_case *c, const toml_doc *d, fh_error *err)
                                t->col, t->key, toml_type_name(t->type));
             }
             return fh_fail(err, FH_EXIT_BADINPUT, "%s:%d:%d: unknown key '%s' outside any table (keys belong in "
-                           "[hoist], [startup], [drive], [simulation], [en13001], [structure] or [transient])",
+                           "[hoist], [startup], [drive], [simulation], [en13001], [structure], [transient] or [measured])",
                            d->name, t->key_line, t->key_col, t->key);
         }
         int known = 0;
@@ -369,21 +379,31 @@ static int finish(fh_case *c, fh_error *err)
     if (c->transient.end_s > c->sim.duration_s)
         return fh_fail(err, FH_EXIT_BADINPUT, "%s: transient.end_s = %g is after the hoist's end, simulation.duration_s = %g",
                        c->path, c->transient.end_s, c->sim.duration_s);
+    int probe_known = 0;
+    for (int i = 0; i < c->transient.nprobe; i++) probe_known |= !strcmp(c->transient.probes[i], c->measured.probe);
+    if (c->measured.file[0] && !probe_known)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: measured.probe = \"%s\" is none of transient.probes", c->path,
+                       c->measured.probe);
     if (c->sim.h > c->sim.duration_s)
         return fh_fail(err, FH_EXIT_BADINPUT, "%s: simulation.h_s = %g is longer than duration_s = %g", c->path,
                        c->sim.h, c->sim.duration_s);
     return 0;
 }
 
+/* A relative path in the case starts at the case's folder. */
+static int resolve_path(fh_case *c, char *path, size_t size, const char *key, fh_error *err)
+{
+    if (!path[0] || path[0] == '/') return 0;
+    char buf[8192 + 2];
+    snprintf(buf, sizeof buf, "%s/%s", c->dir, path);
+    if (strlen(buf) >= size) return fh_fail(err, FH_EXIT_BADINPUT, "%s: %s: the resolved path is too long", c->path, key);
+    memcpy(path, buf, strlen(buf) + 1);
+    return 0;
+}
+
 static int resolve_mesh(fh_case *c, fh_error *err)
 {
-    if (!c->structure.mesh[0] || c->structure.mesh[0] == '/') return 0;
-    char buf[8192 + 2];
-    snprintf(buf, sizeof buf, "%s/%s", c->dir, c->structure.mesh);
-    if (strlen(buf) >= sizeof c->structure.mesh)
-        return fh_fail(err, FH_EXIT_BADINPUT, "%s: structure.mesh: the resolved path is too long", c->path);
-    memcpy(c->structure.mesh, buf, strlen(buf) + 1);
-    return 0;
+    return resolve_path(c, c->structure.mesh, sizeof c->structure.mesh, "structure.mesh", err);
 }
 
 int fh_case_load(const char *path, fh_case *c, fh_error *err)
@@ -397,6 +417,7 @@ int fh_case_load(const char *path, fh_case *c, fh_error *err)
     int rc = apply_doc(c, d, err);
     toml_free(d);
     if (!rc) rc = resolve_mesh(c, err);
+    if (!rc) rc = resolve_path(c, c->measured.file, sizeof c->measured.file, "measured.file", err);
     if (!rc) rc = finish(c, err);
     return rc ? FH_EXIT_BADINPUT : 0;
 }
@@ -439,6 +460,9 @@ int fh_case_override(fh_case *c, const char *assignment, fh_error *err)
     if (k->off == offsetof(fh_case, torque_given_nm)) c->torque_factor = 0;
     if (k->off == offsetof(fh_case, torque_factor)) c->torque_given_nm = 0;
     if (k->off == offsetof(fh_case, structure.mesh) && resolve_mesh(c, err)) return FH_EXIT_BADINPUT;
+    if (k->off == offsetof(fh_case, measured.file)
+        && resolve_path(c, c->measured.file, sizeof c->measured.file, "measured.file", err))
+        return FH_EXIT_BADINPUT;
     if (k->off == offsetof(fh_case, transient.rayleigh_alpha) || k->off == offsetof(fh_case, transient.rayleigh_beta))
         c->transient.has_alpha_beta = 1;
     return finish(c, err) ? FH_EXIT_BADINPUT : 0;

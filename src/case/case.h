@@ -44,6 +44,14 @@ typedef struct fh_case {
         int all_nodes;
         int lumped_mass;
     } transient;
+    struct {                    /* [measured]: a record to compare with (docs/report.md) */
+        char file[4096];        /* resolved path of the CSV / UFF 58 record; "" when absent */
+        char column[80];        /* its column, default "az" */
+        char probe[80];         /* the simulated probe it was measured at, default "S" */
+        int unit;               /* 0 as the file states, 1 m/s^2, 2 g (signal's SIG_UNIT_*) */
+        double band_hz;         /* > 0: both low-passed to this before aligning; 0: not */
+        double max_lag_s;       /* > 0: the largest |lag| searched; 0: any */
+    } measured;
 } fh_case;
 
 enum { FH_TR_DRIVE_DISPLACEMENT = 0, FH_TR_DRIVE_FORCE = 1, FH_TR_DRIVE_COUPLED = 2 };

@@ -99,6 +99,15 @@ static void print_spectra(const pipeline_spectra *s)
     }
 }
 
+static void print_compare(const pipeline_compare *p)
+{
+    const sig_compare_result *r = &p->r;
+    printf("compare: %s column %s against az at %s: lag %+.4f s, correlation %.4f, Sprague-Geers M %+.4f P %.4f "
+           "C %.4f; main frequency simulated %.3f Hz, measured %.3f Hz\n", p->file, p->column, p->probe, r->lag_s,
+           r->correlation, r->sg.M, r->sg.P, r->sg.C, r->f_main_sim_hz, r->f_main_meas_hz);
+    if (!p->unit_stated) fprintf(stderr, "fehybrid: warning: %s states no unit; taken as m/s^2 (measured.unit)\n", p->file);
+}
+
 /* One case into dir: load, override, run, write, print. */
 static int run_one(const char *case_path, const char *dir, const args *a, fh_error *err)
 {
@@ -115,6 +124,7 @@ static int run_one(const char *case_path, const char *dir, const args *a, fh_err
         if (s.run.structure.present) print_structure(&c, &s.run.structure);
         if (s.have_tr) print_transient(&s.tr);
         if (s.have_sp) print_spectra(&s.sp);
+        if (s.have_cmp) print_compare(&s.cmp);
         printf("run: wrote %s/summary.json, lumped.csv%s and report.html\n", dir,
                s.run.structure.present ? ", modes.csv, modes.vtu, transient/, spectra/" : "");
     }

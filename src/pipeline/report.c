@@ -67,6 +67,13 @@ static int run_load(const char *dir, report_run *r, fh_error *err)
 
 static double num(const report_run *r, const char *path) { return jv_number(jv_path(r->sum, path), NAN); }
 
+/* What a run is called: the case's title, else its case file, else its folder. */
+static const char *run_label(const report_run *r)
+{
+    const char *t = jv_string(jv_get(r->sum, "title"), "");
+    return t[0] ? t : jv_string(jv_get(r->sum, "case"), r->dir);
+}
+
 /* A series of table t, columns xc and yc by name; 0 when either is missing. */
 static int add_series(svg_plot *p, const csv_table *t, const char *xc, const char *yc, double scale, const char *label,
                       int dashed)
@@ -136,7 +143,7 @@ static void figures_table(FILE *f, const report_run *r, int nr)
     fputs("<table class=\"figures\"><tr><th>figure</th>", f);
     for (int k = 0; k < nr; k++) {
         fputs("<th>", f);
-        svg_escape(f, jv_string(jv_get(r[k].sum, "title"), r[k].dir));
+        svg_escape(f, run_label(&r[k]));
         fputs("</th>", f);
     }
     fputs(nr == 2 ? "<th>B against A</th>" : "", f);
@@ -318,7 +325,7 @@ static void one_run(FILE *f, const report_run *r)
 static void overlay(FILE *f, const report_run *r, const char *title, const char *yl, int (*pick)(svg_plot *, const report_run *, const char *))
 {
     svg_plot p = { .title = title, .xlabel = "t [s]", .ylabel = yl };
-    for (int k = 0; k < 2; k++) pick(&p, &r[k], jv_string(jv_get(r[k].sum, "title"), r[k].dir));
+    for (int k = 0; k < 2; k++) pick(&p, &r[k], run_label(&r[k]));
     if (!strncmp(yl, "amplitude", 9)) p.xlabel = "f [Hz]";
     plot_out(f, &p, NULL);
 }
@@ -379,16 +386,16 @@ static const char *script =
 
 static void page(FILE *f, const report_run *r, int nr)
 {
-    const char *title = jv_string(jv_get(r[0].sum, "title"), "");
+    const char *title = run_label(&r[0]);
     fputs("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>fehybrid: ", f);
-    svg_escape(f, nr == 2 ? "two runs side by side" : title[0] ? title : r[0].dir);
+    svg_escape(f, nr == 2 ? "two runs side by side" : title);
     fprintf(f, "</title>\n<style>%s</style></head><body>\n<h1>", css);
     if (nr == 2) {
-        svg_escape(f, jv_string(jv_get(r[0].sum, "title"), "A"));
+        svg_escape(f, title);
         fputs(" (A) against ", f);
-        svg_escape(f, jv_string(jv_get(r[1].sum, "title"), "B"));
+        svg_escape(f, run_label(&r[1]));
         fputs(" (B)", f);
-    } else svg_escape(f, title[0] ? title : r[0].dir);
+    } else svg_escape(f, title);
     fputs("</h1>\n<p>Hybrid vibration analysis (fehybrid) of ", f);
     for (int k = 0; k < nr; k++) {
         if (k) fputs(" and ", f);

@@ -2,6 +2,7 @@
 #include "pipeline/spectra.h"
 #include <stdlib.h>
 #include <string.h>
+#include "signal/sig_iso2631.h"
 #include "signal/sig_spectrum.h"
 #include "util/outfile.h"
 
@@ -50,6 +51,24 @@ static int one_spectrum(const fem_tr_probe *p, int d, double dt, pipeline_spectr
     return rc;
 }
 
+/* ISO 2631-1 Wk a_w and VDV of the vertical acceleration: what an operator at the probe
+ * would be exposed to over the record. */
+static int exposure(const fem_tr_probe *p, double dt, pipeline_probe_spectra *ps, fh_error *err)
+{
+    double *x = malloc(sizeof(double) * p->nrow);
+    if (!x) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    for (int i = 0; i < p->nrow; i++) x[i] = p->a[3 * i + 2];
+    sig_iso2631_result r;
+    int rc = sig_iso2631_wk(x, p->nrow, dt, &r, err);
+    free(x);
+    if (rc) return rc;
+    ps->have_iso = 1;
+    ps->aw_m_s2 = r.a_w;
+    ps->vdv_m_s175 = r.vdv;
+    ps->mtvv_m_s2 = r.mtvv;
+    return 0;
+}
+
 /* the output interval: the probe's rows are evenly spaced (output_dt_s or every step) */
 static double row_interval(const fem_tr_probe *p) { return p->nrow > 1 ? (p->t[p->nrow - 1] - p->t[0]) / (p->nrow - 1) : 0; }
 
@@ -70,6 +89,7 @@ int pipeline_spectra_run(const fem_transient_result *fe, pipeline_spectra *s, fh
         if (p->nrow < 8 || !(dt > 0))
             rc = fh_fail(err, FH_EXIT_FAILED, "spectra: probe %s has %d rows, too few for a spectrum", p->name, p->nrow);
         for (int d = 0; d < 3 && !rc; d++) rc = one_spectrum(p, d, dt, &ps->dir[d], err);
+        if (!rc) rc = exposure(p, dt, ps, err);
         if (rc) fh_error_prefix(err, "spectra at %s: ", p->name);
     }
     if (rc) pipeline_spectra_free(s);
@@ -139,6 +159,7 @@ void pipeline_spectra_json(json_writer *w, const pipeline_spectra *s, const char
         if (p->have_iso) {
             json_kv_num(w, "iso2631_aw_m_s2", p->aw_m_s2);
             json_kv_num(w, "iso2631_vdv_m_s1_75", p->vdv_m_s175);
+            json_kv_num(w, "iso2631_mtvv_m_s2", p->mtvv_m_s2);
         }
         json_end_object(w);
     }

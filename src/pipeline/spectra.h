@@ -1,6 +1,7 @@
 /* The spectra stage of the study: the single-sided amplitude spectrum (Hann window, mean
  * removed) of the vertical and horizontal accelerations at every probe of the transient,
- * their peaks (strongest first) and the main frequency, as plain values for summary.json,
+ * their peaks (strongest first) and the main frequency, and the ISO 2631-1 Wk figures of
+ * the vertical one (a_w, MTVV, VDV: sig_iso2631.h), as plain values for summary.json,
  * the CSVs DIR/spectra/PROBE.csv and the report. The spectra themselves are computed by
  * src/signal (sig_spectrum.h); this file only decides what is analysed. */
 #ifndef FH_PIPELINE_SPECTRA_H
@@ -28,6 +29,7 @@ typedef struct pipeline_probe_spectra {
     pipeline_spectrum dir[3];   /* x, y, z */
     int have_iso;               /* ISO 2631-1 figures below were computed */
     double aw_m_s2, vdv_m_s175; /* Wk-weighted RMS of az and its vibration dose value */
+    double mtvv_m_s2;           /* the largest 1 s running RMS of the weighted az */
 } pipeline_probe_spectra;
 
 typedef struct pipeline_spectra {

@@ -33,6 +33,7 @@ int pipeline_study_run(fh_case *c, const pipeline_study_opts *o, pipeline_study 
     snprintf(s->dir, sizeof s->dir, "%s", o->dir);
     fh_path_join(s->tr_dir, sizeof s->tr_dir, s->dir, "transient");
     fh_path_join(s->sp_dir, sizeof s->sp_dir, s->dir, "spectra");
+    fh_path_join(s->cmp_csv, sizeof s->cmp_csv, s->dir, "compare/aligned.csv");
     double t0 = now_s();
     int rc = pipeline_run_stages(c, o->quiet, o->warn, &s->run, err);
     double t1 = now_s();
@@ -48,7 +49,13 @@ int pipeline_study_run(fh_case *c, const pipeline_study_opts *o, pipeline_study 
     s->stage_s[1] = t2 - t1;
     rc = pipeline_spectra_run(s->tr.fe, &s->sp, err);
     s->have_sp = !rc;
-    s->stage_s[2] = now_s() - t2;
+    double t3 = now_s();
+    s->stage_s[2] = t3 - t2;
+    if (rc || !c->measured.file[0]) return rc;
+    rc = pipeline_compare_run(c, s->tr.fe, &s->cmp, err);
+    s->have_cmp = !rc;
+    if (rc) pipeline_compare_free(&s->cmp);
+    s->stage_s[3] = now_s() - t3;
     return rc;
 }
 
@@ -106,11 +113,18 @@ static void study_members(json_writer *w, const void *ctx)
         pipeline_spectra_json(w, &s->sp, s->sp_dir);
         json_end_object(w);
     }
+    if (s->have_cmp) {
+        json_key(w, "compare");
+        json_begin_object(w);
+        pipeline_compare_json(w, &s->cmp, s->cmp_csv);
+        json_end_object(w);
+    }
     json_key(w, "stage_wall_s");
     json_begin_object(w);
     json_kv_num(w, "structure_and_hoist", s->stage_s[0]);
     json_kv_num(w, "transient", s->stage_s[1]);
     json_kv_num(w, "spectra", s->stage_s[2]);
+    json_kv_num(w, "compare", s->stage_s[3]);
     json_end_object(w);
 }
 
@@ -134,6 +148,12 @@ int pipeline_study_write(const fh_case *c, pipeline_study *s, fh_error *err)
     }
     if (s->have_sp && (fh_mkdir_p(s->sp_dir, err) || pipeline_spectra_write_csv(s->sp_dir, &s->sp, err)))
         return FH_EXIT_FAILED;
+    if (s->have_cmp) {
+        char cdir[4300];
+        if (fh_mkdir_p(fh_path_join(cdir, sizeof cdir, dir, "compare"), err)
+            || pipeline_compare_write_csv(s->cmp_csv, &s->cmp, err))
+            return FH_EXIT_FAILED;
+    }
     study_doc d = { c, s };
     if (fh_json_write_file(fh_path_join(path, sizeof path, dir, "summary.json"), study_members, &d, err))
         return FH_EXIT_FAILED;
@@ -144,6 +164,8 @@ int pipeline_study_write(const fh_case *c, pipeline_study *s, fh_error *err)
 
 void pipeline_study_free(pipeline_study *s)
 {
+    if (s->have_cmp) pipeline_compare_free(&s->cmp);
+    s->have_cmp = 0;
     if (s->have_sp) pipeline_spectra_free(&s->sp);
     if (s->have_tr) pipeline_transient_result_free(&s->tr);
     s->have_sp = s->have_tr = 0;

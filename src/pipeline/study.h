@@ -7,6 +7,7 @@
 #ifndef FH_PIPELINE_STUDY_H
 #define FH_PIPELINE_STUDY_H
 #include "case/case.h"
+#include "pipeline/compare.h"
 #include "pipeline/run.h"
 #include "pipeline/spectra.h"
 #include "pipeline/transient.h"
@@ -18,13 +19,15 @@ typedef struct pipeline_study_opts {
 } pipeline_study_opts;
 
 typedef struct pipeline_study {
-    char dir[4096], tr_dir[4200], sp_dir[4200];
+    char dir[4096], tr_dir[4200], sp_dir[4200], cmp_csv[4300];
     pipeline_run run;           /* structure and hoist */
     int have_tr;                /* the case names a mesh: the transient ran */
     pipeline_transient_result tr;
     int have_sp;
     pipeline_spectra sp;        /* spectra (and exposure) at every probe */
-    double stage_s[4];          /* wall time: structure+hoist, transient, spectra, outputs */
+    int have_cmp;               /* the case names a measured record: compared with it */
+    pipeline_compare cmp;
+    double stage_s[4];          /* wall time: structure+hoist, transient, spectra, compare */
 } pipeline_study;
 
 /* Runs every stage on c (the structure stage may update c, see run.h). Free s with
