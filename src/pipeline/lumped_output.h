@@ -1,6 +1,6 @@
-/* The hoist stage's results (pipeline/hoist.h, computed there) as the command line shows
- * and writes them: the JSON members, a summary, the CSV history and the output folder.
- * `fehybrid lumped` and `fehybrid run` (which the FE stages extend) share them. */
+/* The hoist stage's results (pipeline/hoist.h, computed there) as outputs: the JSON
+ * members, a summary for a stream the caller gives, the CSV history and the output folder.
+ * `fehybrid lumped` and the whole study (pipeline/study.c) share them. */
 #ifndef FH_LUMPED_OUTPUT_H
 #define FH_LUMPED_OUTPUT_H
 #include <stdio.h>

@@ -1,6 +1,6 @@
 /* The modes stage's results (pipeline/modes.h, computed there: one analysis per *FREQUENCY
- * step or per case) as the command line shows and writes them: JSON members, the CSV
- * table, the .vtu of mode shapes and a text table. `fehybrid modes` and `fehybrid run`
+ * step or per case) as outputs: JSON members, the CSV table, the .vtu of mode shapes and
+ * a text table for a stream the caller gives. `fehybrid modes` and `fehybrid run`
  * (the whole pipeline) share them. */
 #ifndef FH_MODES_OUTPUT_H
 #define FH_MODES_OUTPUT_H
