@@ -49,7 +49,8 @@ check "a failed run leaves no summary.json" test ! -e "$out/bad/summary.json"
 # deflection with the load hanging must then be the closed form (m1 + m3 + m2) g / c1
 # with the FE model's m1 and c1, in `run` and in `lumped` alike.
 mesh="$PWD/meshes/bridge_coarse.inp"
-sed -e "s|^mesh *=.*|mesh = \"$mesh\"|" -e 's|^nev *=.*|nev = 6\ngirder_from_mesh = true|' cases/case_loose.toml > "$out/gfm.toml"
+sed -e "s|^mesh *=.*|mesh = \"$mesh\"|" -e 's|^nev *=.*|nev = 6\ngirder_from_mesh = true|' \
+    -e "s|^file *=.*|file = \"$PWD/cases/measured_loose.csv\"|" cases/case_loose.toml > "$out/gfm.toml"
 if "$FEHYBRID" "$out/gfm.toml" -o "$out/gfm" > /dev/null 2> "$out/gfm_err.txt" &&
    "$FEHYBRID" lumped "$out/gfm.toml" --json > "$out/gfm_lumped.json" 2>> "$out/gfm_err.txt"; then
   check "girder_from_mesh: the hoist's static deflection is (m1 + m3 + m2) g / c1 of the FE girder" \

@@ -10,6 +10,8 @@
 #include "util/outfile.h"
 
 #define REPORT_MAX_PROBES 8
+#define REPORT_SPECTRUM_F_MAX_HZ 50.0   /* the spectra's plots end here: the girder's modes of
+                                           interest lie below; the CSVs go on to 100 Hz */
 
 typedef struct report_run {
     const char *dir;
@@ -216,7 +218,8 @@ static void spectrum_plot(FILE *f, const report_run *r, int i)
 {
     char title[160], path[300];
     snprintf(title, sizeof title, "Amplitude spectrum at %s", r->probe_name[i]);
-    svg_plot p = { .title = title, .xlabel = "f [Hz]", .ylabel = "amplitude [m/s\xc2\xb2]" };
+    svg_plot p = { .title = title, .xlabel = "f [Hz]", .ylabel = "amplitude [m/s\xc2\xb2]",
+                   .fix_x = 1, .xmin = 0, .xmax = REPORT_SPECTRUM_F_MAX_HZ };
     add_series(&p, &r->spec[i], "f_hz", "az_m_s2", 1, "a_z", 0);
     add_series(&p, &r->spec[i], "f_hz", "ax_m_s2", 1, "a_x", 1);
     snprintf(path, sizeof path, "spectra.probes.%.80s.peaks", r->probe_name[i]);
@@ -227,7 +230,7 @@ static void spectrum_plot(FILE *f, const report_run *r, int i)
         m->y = jv_number(jv_get(jv_at(pk, k), "amplitude"), NAN);
         snprintf(m->label, sizeof m->label, "%.2f Hz", m->x);
     }
-    plot_out(f, &p, "Hann window, mean removed; circles: the peaks of a_z, strongest first in the table.");
+    plot_out(f, &p, "Hann window, mean removed; circles: the peaks of a_z (summary.json lists them, strongest first).");
 }
 
 static void dynamic_factor_plot(FILE *f, const report_run *r)
@@ -332,7 +335,13 @@ static void overlay(FILE *f, const report_run *r, const char *title, const char 
 static int pick_q1(svg_plot *p, const report_run *r, const char *l) { return add_series(p, &r->lumped, "t_s", "q1_m", 1e3, l, 0); }
 static int pick_rope(svg_plot *p, const report_run *r, const char *l) { return add_series(p, &r->lumped, "t_s", "rope_force_n", 1e-3, l, 0); }
 static int pick_az(svg_plot *p, const report_run *r, const char *l) { return r->nprobe && add_series(p, &r->probe[0], "t", "az", 1, l, 0); }
-static int pick_spec(svg_plot *p, const report_run *r, const char *l) { return r->nprobe && add_series(p, &r->spec[0], "f_hz", "az_m_s2", 1, l, 0); }
+static int pick_spec(svg_plot *p, const report_run *r, const char *l)
+{
+    p->fix_x = 1;
+    p->xmin = 0;
+    p->xmax = REPORT_SPECTRUM_F_MAX_HZ;
+    return r->nprobe && add_series(p, &r->spec[0], "f_hz", "az_m_s2", 1, l, 0);
+}
 
 static void pair_summary(FILE *f, const report_run *r)
 {

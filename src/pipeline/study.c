@@ -1,6 +1,8 @@
 /* See study.h: the stages of the whole study run one after another, values handed on,
  * and the outputs written from them. */
 #include "pipeline/study.h"
+#include <errno.h>
+#include <stdio.h>
 #include <string.h>
 #include <time.h>
 #include "pipeline/lumped_output.h"
@@ -34,6 +36,12 @@ int pipeline_study_run(fh_case *c, const pipeline_study_opts *o, pipeline_study 
     fh_path_join(s->tr_dir, sizeof s->tr_dir, s->dir, "transient");
     fh_path_join(s->sp_dir, sizeof s->sp_dir, s->dir, "spectra");
     fh_path_join(s->cmp_csv, sizeof s->cmp_csv, s->dir, "compare/aligned.csv");
+    /* a record that is not there fails the run now, not after the transient */
+    FILE *rec = c->measured.file[0] ? fopen(c->measured.file, "r") : NULL;
+    if (c->measured.file[0] && !rec)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: measured.file: %s: cannot open: %s", c->path, c->measured.file,
+                       strerror(errno));
+    if (rec) fclose(rec);
     double t0 = now_s();
     int rc = pipeline_run_stages(c, o->quiet, o->warn, &s->run, err);
     double t1 = now_s();
