@@ -42,7 +42,8 @@ f = json.load(open(sys.argv[1]))["structure"]["vertical_modes_hz"]
 assert len(f) == 2 and abs(f[0] / 3.8 - 1) < 0.05 and abs(f[1] / 7.5 - 1) < 0.05, f
 PY
 # a case whose mesh is missing: exit 2, the key's file named, no summary written
-sed 's|^mesh *=.*|mesh = "no_such_mesh.inp"|' cases/case_loose.toml > "$out/bad.toml"
+sed -e 's|^mesh *=.*|mesh = "no_such_mesh.inp"|' -e "s|^file *=.*|file = \"$PWD/cases/measured_loose.csv\"|" \
+    cases/case_loose.toml > "$out/bad.toml"
 expect_exit "missing mesh exits 2 naming the file" 2 "no_such_mesh.inp" -- "$FEHYBRID" "$out/bad.toml" -o "$out/bad"
 check "a failed run leaves no summary.json" test ! -e "$out/bad/summary.json"
 # girder_from_mesh: the hoist stage takes m1, c1, b1 from the reduced bridge. Its static
