@@ -10,6 +10,7 @@
 typedef struct fh_case {
     char path[4096];            /* the case file as given */
     char dir[4096];             /* its folder: relative paths in the case start here */
+    char title[256];            /* the top-level title = "..." (the report's heading); "" when absent */
     lumped_params hoist;        /* [hoist] */
     lumped_startup startup;     /* [startup] */
     lumped_drive drive;         /* [drive]; drive.torque_nm is the effective torque */
@@ -43,6 +44,14 @@ typedef struct fh_case {
         int all_nodes;
         int lumped_mass;
     } transient;
+    struct {                    /* [measured]: a record to compare with (docs/report.md) */
+        char file[4096];        /* resolved path of the CSV / UFF 58 record; "" when absent */
+        char column[80];        /* its column, default "az" */
+        char probe[80];         /* the simulated probe it was measured at, default "S" */
+        int unit;               /* 0 as the file states, 1 m/s^2, 2 g (signal's SIG_UNIT_*) */
+        double band_hz;         /* > 0: both low-passed to this before aligning; 0: not */
+        double max_lag_s;       /* > 0: the largest |lag| searched; 0: any */
+    } measured;
 } fh_case;
 
 enum { FH_TR_DRIVE_DISPLACEMENT = 0, FH_TR_DRIVE_FORCE = 1, FH_TR_DRIVE_COUPLED = 2 };
