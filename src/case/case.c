@@ -27,6 +27,7 @@ typedef struct case_key {
 static const char *const start_names[] = { "loose", "tensioned", NULL };
 static const char *const drive_names[] = { "constant_torque", "speed_limited", "ramp", "induction", NULL };
 static const char *const integ_names[] = { "rk4", "adaptive", NULL };
+static const char *const order_names[] = { "amd", "metis", "nesdis", "best", NULL };
 static const char *const hc_names[] = { "HC1", "HC2", "HC3", "HC4", NULL };
 static const char *const hd_names[] = { "HD1", "HD2", "HD3", "HD4", "HD5", NULL };
 static const char *const trdrive_names[] = { "displacement", "force", "coupled", NULL };
@@ -71,6 +72,7 @@ static const case_key keys[] = {
     { "structure", "attach", K_STRING, offsetof(fh_case, structure.attach), sizeof(((fh_case *)0)->structure.attach), 0, 0, 0, 0, NULL, 0 },
     { "structure", "nev", K_INT, offsetof(fh_case, structure.nev), 0, 1, 10000, 0, 0, NULL, 0 },
     { "structure", "girder_from_mesh", K_BOOL, offsetof(fh_case, structure.girder_from_mesh), 0, 0, 0, 0, 0, NULL, 0 },
+    E("structure", "ordering", structure.ordering, order_names, 0),
     E("transient", "drive", transient.drive, trdrive_names, 0),
     E("transient", "method", transient.method, trmethod_names, 0),
     E("transient", "integrator", transient.integrator, trinteg_names, 0),

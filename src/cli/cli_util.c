@@ -1,5 +1,6 @@
 /* CLI helpers (see cli_util.h). */
 #include "cli/cli_util.h"
+#include "fem/solvers/fem_solver.h"
 #include <ctype.h>
 #include <errno.h>
 #include <limits.h>
@@ -58,3 +59,32 @@ int cli_parse_int(const char *s, int *v)
     *v = (int)l;
     return 0;
 }
+
+static int ordering_given;
+
+int cli_set_ordering(const char *usage, const char *cmd, const char *name)
+{
+    fem_factor_options o = *fem_factor_get_options();
+    if (fem_ordering_parse(name, &o.ordering))
+        return cli_usage(usage, "%s: --ordering '%s': amd, metis, nesdis or best expected", cmd, name);
+    fem_factor_set_options(&o);
+    ordering_given = 1;
+    return 0;
+}
+
+void cli_case_ordering(int index)
+{
+    if (ordering_given || index < 0 || index > FEM_ORDER_BEST) return;
+    fem_factor_options o = *fem_factor_get_options();
+    o.ordering = (fem_ordering)index;
+    fem_factor_set_options(&o);
+}
+
+const char *const cli_ordering_help =
+    "  --ordering NAME   fill-reducing ordering of the sparse factorisations: amd (default:\n"
+    "                    the least fill, flops and analysis time on the crane bridges), metis,\n"
+    "                    nesdis (CHOLMOD's nested dissection), best (CHOLMOD tries AMD, then\n"
+    "                    METIS when AMD fills much, and keeps the lesser fill; MUMPS chooses)\n"
+    "  environment: FEHYBRID_MEM_AVAILABLE=BYTES[K|M|G] the memory a factorisation may use\n"
+    "                    (default: MemAvailable of /proc/meminfo); a model whose predicted\n"
+    "                    factorisation needs more is refused before it starts\n";

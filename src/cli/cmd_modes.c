@@ -26,7 +26,25 @@
 #include <string.h>
 
 static const char *usage =
-    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--lumped-mass] [--json] [-o DIR]";
+    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--lumped-mass] [--ordering NAME] "
+    "[--json] [-o DIR]";
+
+static void print_help(void)
+{
+    printf("usage: %s\n"
+           "Natural modes of an .inp (each *FREQUENCY step) or of a case's bridge.\n"
+           "  --nev N           number of modes (default: the *FREQUENCY step's, else the case's\n"
+           "                    [structure] nev, else 10)\n"
+           "  --shift S_HZ2     shift in Hz^2 (cycles/s squared), as Abaqus' *FREQUENCY (default: the\n"
+           "                    step's, else none)\n"
+           "  --lumped-mass     lumped instead of consistent mass\n"
+           "%s"
+           "  --json            one JSON document on stdout (DESIGN.md's modes contract)\n"
+           "  -o DIR            write modes.csv, modes.vtu, summary.json in DIR\n"
+           "  -h, --help        this text\n"
+           "MPI build (make MPI=1): mpirun -np K build-mpi/fehybrid modes ... factorises across the\n"
+           "ranks (docs/mpi.md).\n", usage, cli_ordering_help);
+}
 
 typedef struct args {
     const char *model, *dir;
@@ -37,14 +55,19 @@ typedef struct args {
 static int parse_args(int argc, char **argv, args *a)
 {
     memset(a, 0, sizeof *a);
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) { print_help(); return -1; }
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
         if (!strcmp(s, "--json")) a->json = 1;
         else if (!strcmp(s, "--lumped-mass")) a->lumped_mass = 1;
-        else if (!strcmp(s, "--nev") || !strcmp(s, "--shift") || !strcmp(s, "-o")) {
+        else if (!strcmp(s, "--nev") || !strcmp(s, "--shift") || !strcmp(s, "-o") || !strcmp(s, "--ordering")) {
             if (i + 1 >= argc) return cli_usage(usage, "modes: %s needs a value", s);
             const char *v = argv[++i];
             if (!strcmp(s, "-o")) a->dir = v;
+            else if (!strcmp(s, "--ordering")) {
+                if (cli_set_ordering(usage, "modes", v)) return FH_EXIT_BADINPUT;
+            }
             else if (!strcmp(s, "--nev")) {
                 if (cli_parse_int(v, &a->nev) || a->nev < 1)
                     return cli_usage(usage, "modes: --nev '%s': a whole number of modes >= 1 expected", v);
@@ -69,6 +92,7 @@ static int load_model(const args *a, fem_model **m, int *case_nev, fh_error *err
         int rc = fh_case_load(a->model, &c, err);
         if (rc) return rc;
         *case_nev = c.structure.nev;
+        cli_case_ordering(c.structure.ordering);
         return pipeline_case_fe_model(a->model, &cli_warn_stderr, m, err);
     }
     return fem_inp_read(a->model, &cli_warn_stderr, m, err);
@@ -78,7 +102,7 @@ int cmd_modes(int argc, char **argv)
 {
     args a;
     int rc = parse_args(argc, argv, &a);
-    if (rc) return rc;
+    if (rc) return rc < 0 ? 0 : rc;
     fh_error err;
     fh_error_clear(&err);
     fem_model *m = NULL;

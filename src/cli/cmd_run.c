@@ -152,6 +152,7 @@ int cmd_run(int argc, char **argv)
     static fh_case c;
     fh_error err = { 0, "" };
     if (fh_case_load(case_path, &c, &err)) return cli_report(&err);
+    cli_case_ordering(c.structure.ordering);
     pipeline_run run;
     int rc = pipeline_run_stages(&c, 0, &cli_warn_stderr, &run, &err);
     const pipeline_structure *s = &run.structure;

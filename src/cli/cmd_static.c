@@ -18,7 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *usage = "fehybrid static MODEL.inp [--json] [-o DIR]   (DIR defaults to out/MODEL)";
+static const char *usage = "fehybrid static MODEL.inp [--json] [--ordering NAME] [-o DIR]   (DIR defaults to out/MODEL)";
 
 static void model_stem(const char *path, char *buf, size_t n)
 {
@@ -147,10 +147,19 @@ static int parse_args(int argc, char **argv, const char **model, const char **di
     *model = NULL; *dir = NULL; *json = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            printf("usage: %s\n", usage);
+            printf("usage: %s\nSolves every *STATIC step of the .inp (SI units as the model's).\n"
+                   "  --json            one JSON document on stdout\n"
+                   "  -o DIR            folder of the stepN_NAME.vtu files (default out/MODEL)\n"
+                   "%s  -h, --help        this text\n", usage, cli_ordering_help);
             return -1;
         }
+    }
+    for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--json")) *json = 1;
+        else if (!strcmp(argv[i], "--ordering")) {
+            if (++i >= argc) return cli_usage(usage, "static: --ordering needs a name");
+            if (cli_set_ordering(usage, "static", argv[i])) return FH_EXIT_BADINPUT;
+        }
         else if (!strcmp(argv[i], "-o")) {
             if (++i >= argc) return cli_usage(usage, "static: -o needs a folder");
             *dir = argv[i];

@@ -173,6 +173,7 @@ static int run_case(const args *a, fh_error *err)
     int rc = fh_case_load(a->model, &c, err);
     for (int i = 0; !rc && i < a->nset; i++) rc = fh_case_override(&c, a->sets[i], err);
     if (rc) return rc;
+    cli_case_ordering(c.structure.ordering);
     char dir[4200];
     if (a->dir) snprintf(dir, sizeof dir, "%s", a->dir);
     else default_dir(dir, sizeof dir, a->model, 1);

@@ -4,6 +4,7 @@
 #include <string.h>
 #include "cli/commands.h"
 #include "cli/cli_util.h"
+#include "fem/solvers/fem_mpi.h"
 
 static const char *usage_text =
     "usage:\n"
@@ -28,6 +29,9 @@ static const struct { const char *name; int (*fn)(int, char **); } commands[] = 
 
 int main(int argc, char **argv)
 {
+    /* The MPI build: ranks other than 0 only serve the distributed factorisations
+     * (fem_mpi.h); rank 0 runs the command. The serial build: returns 0, does nothing. */
+    if (fem_mpi_start(&argc, &argv) > 0) { fem_mpi_serve(); return 0; }
     if (argc < 2) { fputs(usage_text, stderr); return 2; }
     if (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "help")) {
         fputs(usage_text, stdout);

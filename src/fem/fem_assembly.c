@@ -14,6 +14,7 @@
 #include "util/progress.h"
 #include <math.h>
 #include <stdio.h>
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -291,7 +292,11 @@ static fem_csc *build_pattern(const fem_model *m, const fem_system *s, int want_
         for (int q = ptr[j]; q < ptr[j + 1]; q++) above += (size_t)neqn[lst[q]];
         nnz += above * (size_t)neqn[j] + (size_t)neqn[j] * (size_t)(neqn[j] + 1) / 2;
     }
-    if (nnz > 2147483647u) { fh_fail(err, FH_EXIT_FAILED, "matrix too large: %zu entries", nnz); goto done; }
+    if (nnz > (size_t)INT_MAX) {   /* int column pointers: fem_sparse.h says why that is enough */
+        fh_fail(err, FH_EXIT_FAILED, "the model is too large: %d equations, the stiffness matrix would "
+                "store %zu entries, more than the %d a matrix holds", s->neq, nnz, INT_MAX);
+        goto done;
+    }
     A = fem_csc_new(s->neq, nnz);
     if (!A) { fh_fail(err, FH_EXIT_FAILED, "out of memory for %zu matrix entries", nnz); goto done; }
     size_t pos = 0;

@@ -5,9 +5,17 @@
  * LLT uses CHOLMOD's supernodal factorisation (BLAS-3, fastest) and needs a positive
  * definite matrix; LDLT, for an indefinite K - sigma*M and its inertia, goes to MUMPS'
  * multifrontal LDL^T with pivoting (fem_solver_mumps.c): CHOLMOD's own LDL^T is
- * simplicial (slow on shells) and does not pivot (unstable on indefinite matrices). */
+ * simplicial (slow on shells) and does not pivot (unstable on indefinite matrices).
+ *
+ * CHOLMOD is called through its long-integer interface (cholmod_l_*, SuiteSparse_long
+ * indices): its supernodal factor indexes its values with the same integer type as the
+ * matrix, so the int interface stops at 2^31 factor entries. The matrix's pattern is
+ * therefore copied once per pattern into 64-bit arrays (lp, li: 8 bytes per stored entry of
+ * K, small beside the factor); the values are not copied. */
 #include "fem/solvers/fem_solver.h"
+#include "fem/solvers/fem_factor_fit.h"
 #include "fem/solvers/fem_solver_mumps.h"
+#include "fem/solvers/fem_mpi.h"
 #include <cholmod.h>
 #include <math.h>
 #include <stdlib.h>
@@ -20,30 +28,45 @@ struct fem_factor {
     fem_factor_kind kind;
     fem_csc *owned;          /* K - sigma*M when a copy was needed */
     const fem_csc *A;        /* the matrix factorised (owned or the caller's K) */
-    cholmod_sparse view;     /* CHOLMOD header over A's arrays, no copy */
+    cholmod_sparse view;     /* CHOLMOD header over lp, li and A's values */
+    SuiteSparse_long *lp, *li;/* A's pattern in 64-bit indices (CHOLMOD's long interface) */
     cholmod_dense *X, *Y, *E;/* solve workspaces reused across solves */
     fem_mumps *mu;           /* LDLT: the indefinite factorisation */
     fem_factor_stats st;
     int n;                   /* equations, fixed for the factor's life */
+    int use_mumps;           /* LDLT, or any kind across several MPI ranks */
     int analysed;            /* the analysis (L's symbolic part, or MUMPS') is that of A's pattern */
     int ok;                  /* the last (re)factorisation succeeded: solves are allowed */
 };
 
-static void set_view(fem_factor *F)
+/* The 64-bit copy of A's pattern (kept when same is set: the previous matrix had it). */
+static int set_view(fem_factor *F, int same, fh_error *err)
 {
+    const fem_csc *A = F->A;
+    size_t nnz = fem_csc_nnz(A);
+    if (!same || !F->lp) {
+        free(F->lp); free(F->li);
+        F->lp = malloc(((size_t)A->n + 1) * sizeof *F->lp);
+        F->li = malloc((nnz ? nnz : 1) * sizeof *F->li);
+        if (!F->lp || !F->li)
+            return fh_fail(err, FH_EXIT_FAILED, "out of memory for the matrix pattern (%zu entries)", nnz);
+        for (int j = 0; j <= A->n; j++) F->lp[j] = A->colptr[j];
+        for (size_t p = 0; p < nnz; p++) F->li[p] = A->rowind[p];
+    }
     cholmod_sparse *v = &F->view;
     memset(v, 0, sizeof *v);
-    v->nrow = v->ncol = (size_t)F->A->n;
-    v->nzmax = fem_csc_nnz(F->A);
-    v->p = F->A->colptr;
-    v->i = F->A->rowind;
-    v->x = F->A->val;
+    v->nrow = v->ncol = (size_t)A->n;
+    v->nzmax = nnz;
+    v->p = F->lp;
+    v->i = F->li;
+    v->x = A->val;
     v->stype = 1;
-    v->itype = CHOLMOD_INT;
+    v->itype = CHOLMOD_LONG;
     v->xtype = CHOLMOD_REAL;
     v->dtype = CHOLMOD_DOUBLE;
     v->sorted = 1;
     v->packed = 1;
+    return 0;
 }
 
 /* The matrix to factorise: K itself when there is no shift, else a new K - sigma*M in
@@ -62,13 +85,14 @@ static int form_matrix(const fem_csc *K, const fem_csc *M, double sigma, fem_csc
 }
 
 /* Makes A (and owned, which the factor now keeps) the factor's matrix, freeing the
- * previous copy only now that nothing points at it. */
-static void adopt_matrix(fem_factor *F, fem_csc *owned, const fem_csc *A)
+ * previous copy only now that nothing points at it; same: A has the previous pattern. */
+static int adopt_matrix(fem_factor *F, fem_csc *owned, const fem_csc *A, int same, fh_error *err)
 {
     fem_csc_free(F->owned);
     F->owned = owned;
     F->A = A;
-    set_view(F);
+    if (F->use_mumps) return 0;        /* MUMPS reads fem_csc itself */
+    return set_view(F, same, err);
 }
 
 static double diag_of(const fem_csc *A, int j)
@@ -83,17 +107,18 @@ static double diag_of(const fem_csc *A, int j)
 static void pivot_survey(fem_factor *F)
 {
     cholmod_factor *L = F->L;
-    int n = (int)L->n, ncol = (int)L->minor < n ? (int)L->minor : n;
+    int n = (int)L->n, ncol = L->minor < L->n ? (int)L->minor : n;
     const double *x = L->x;
-    const int *super = L->super, *pi = L->pi, *px = L->px, *perm = L->Perm;
+    const SuiteSparse_long *super = L->super, *pi = L->pi, *px = L->px, *perm = L->Perm;
     F->st.negative_pivots = 0;
     F->st.min_pivot_ratio = INFINITY;
     F->st.min_pivot_col = -1;
     for (int s = 0; s < (int)L->nsuper; s++) {
-        int nrow = pi[s + 1] - pi[s];
-        for (int k = super[s]; k < super[s + 1] && k < ncol; k++) {
-            int off = k - super[s], col = perm ? perm[k] : k;
-            double l = x[px[s] + (size_t)off * nrow + off], a = fabs(diag_of(F->A, col));
+        SuiteSparse_long nrow = pi[s + 1] - pi[s];
+        for (SuiteSparse_long k = super[s]; k < super[s + 1] && k < ncol; k++) {
+            SuiteSparse_long off = k - super[s];
+            int col = (int)(perm ? perm[k] : k);
+            double l = x[px[s] + off * nrow + off], a = fabs(diag_of(F->A, col));
             double r = a > 0 ? l * l / a : l * l;
             if (r < F->st.min_pivot_ratio) { F->st.min_pivot_ratio = r; F->st.min_pivot_col = col; }
         }
@@ -106,12 +131,12 @@ static void pivot_survey(fem_factor *F)
 static void solve_survey(fem_factor *F)
 {
     const cholmod_factor *L = F->L;
-    const int *super = L->super, *pi = L->pi;
-    double e = 0, idx = 3.0 * sizeof(int) * ((double)L->nsuper + 1);
+    const SuiteSparse_long *super = L->super, *pi = L->pi;
+    double e = 0, idx = 3.0 * sizeof(SuiteSparse_long) * ((double)L->nsuper + 1);
     for (size_t s = 0; s < L->nsuper; s++) {
         double ncol = super[s + 1] - super[s], nrow = pi[s + 1] - pi[s];
         e += ncol * (ncol + 1) / 2 + (nrow - ncol) * ncol;
-        idx += sizeof(int) * (nrow - ncol);
+        idx += sizeof(SuiteSparse_long) * (nrow - ncol);
     }
     F->st.solve_entries = e;
     F->st.solve_index_bytes = idx;
@@ -121,7 +146,7 @@ static void solve_survey(fem_factor *F)
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
     double t0 = fh_now();
-    cholmod_factorize(&F->view, F->L, &F->c);
+    cholmod_l_factorize(&F->view, F->L, &F->c);
     F->st.factor_s = fh_now() - t0;
     F->st.zero_pivot_col = -1;
     F->ok = 0;
@@ -131,7 +156,7 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
         return fh_fail(err, FH_EXIT_FAILED, "sparse factorisation failed (CHOLMOD status %d)", F->c.status);
     pivot_survey(F);
     if (F->L->minor < F->L->n) {
-        int col = F->L->Perm ? ((int *)F->L->Perm)[F->L->minor] : (int)F->L->minor;
+        int col = (int)(F->L->Perm ? ((SuiteSparse_long *)F->L->Perm)[F->L->minor] : (SuiteSparse_long)F->L->minor);
         F->st.zero_pivot_col = col;
         if (bad_col) *bad_col = col;
         return fh_fail(err, FH_EXIT_BADINPUT,
@@ -144,18 +169,72 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     return 0;
 }
 
-/* The ordering and symbolic factorisation of A's pattern (replacing any earlier one). */
+static void set_ordering(cholmod_common *c, fem_ordering o)
+{
+    if (o == FEM_ORDER_BEST) { c->nmethods = 0; return; }   /* CHOLMOD's own strategy */
+    c->nmethods = 1;
+    c->method[0].ordering = o == FEM_ORDER_METIS ? CHOLMOD_METIS : o == FEM_ORDER_NESDIS ? CHOLMOD_NESDIS
+                                                                                      : CHOLMOD_AMD;
+}
+
+static const char *cholmod_ordering_name(int ord)
+{
+    switch (ord) {
+    case CHOLMOD_AMD: return "AMD";
+    case CHOLMOD_METIS: return "METIS";
+    case CHOLMOD_NESDIS: return "NESDIS";
+    case CHOLMOD_COLAMD: return "COLAMD";
+    case CHOLMOD_NATURAL: return "natural";
+    default: return "given";
+    }
+}
+
+/* Bytes the numeric factorisation will allocate, from the symbolic supernodal factor: the
+ * factor's values, the largest update matrix, the two permuted copies of A (values and
+ * 64-bit rows) cholmod_l_factorize makes, and O(n) integer workspace. */
+static double predicted_bytes(const fem_factor *F)
+{
+    const cholmod_factor *L = F->L;
+    double x = L->is_super ? (double)L->xsize + (double)L->maxcsize : F->c.lnz;
+    return 8.0 * x + 2.0 * 16.0 * (double)fem_csc_nnz(F->A) + 64.0 * (double)F->n;
+}
+
+/* The ordering and symbolic factorisation of A's pattern (replacing any earlier one), and
+ * the check that the numeric factorisation will fit in memory. */
 static int analyse(fem_factor *F, fh_error *err)
 {
     F->analysed = 0;
-    if (F->L) cholmod_free_factor(&F->L, &F->c);
+    if (F->L) cholmod_l_free_factor(&F->L, &F->c);
+    set_ordering(&F->c, fem_factor_get_options()->ordering);
     double t0 = fh_now();
-    F->L = cholmod_analyze(&F->view, &F->c);
+    F->L = cholmod_l_analyze(&F->view, &F->c);
     F->st.analyse_s = fh_now() - t0;
-    if (!F->L) return fh_fail(err, FH_EXIT_FAILED, "sparse analysis (ordering) failed for n = %d", F->n);
+    if (!F->L) {
+        if (F->c.status == CHOLMOD_OUT_OF_MEMORY || F->c.status == CHOLMOD_TOO_LARGE)
+            return fh_fail(err, FH_EXIT_FAILED, "out of memory in the sparse analysis (ordering) of %d "
+                           "equations, nnz(K) = %zu", F->n, fem_csc_nnz(F->A));
+        return fh_fail(err, FH_EXIT_FAILED, "sparse analysis (ordering) failed for n = %d (CHOLMOD "
+                       "status %d)", F->n, F->c.status);
+    }
     F->st.ordering = F->c.method[F->c.selected].ordering;
+    F->st.flops = F->c.fl;
+    F->st.nnz_factor = F->c.lnz;
+    F->st.mem_needed = predicted_bytes(F);
+    fem_fit_sizes sz = { "CHOLMOD LL^T", cholmod_ordering_name(F->st.ordering), F->n,
+                         (double)fem_csc_nnz(F->A), F->c.lnz, F->c.fl, F->st.mem_needed, 1 };
+    int rc = fem_factor_fit_check(&sz, err);
+    if (rc) { cholmod_l_free_factor(&F->L, &F->c); return rc; }
     F->analysed = 1;
     return 0;
+}
+
+/* MUMPS instead of CHOLMOD: an LDLT, or either kind across several MPI ranks. An LLT
+ * through MUMPS' pivoting LDL^T must find no negative pivot. */
+static int mumps_check_llt(fem_factor *F, int rc, fh_error *err)
+{
+    if (rc || F->kind != FEM_FACTOR_LLT || F->st.negative_pivots == 0) return rc;
+    return fh_fail(err, FH_EXIT_BADINPUT, "the matrix is not positive definite (%d negative pivots in "
+                   "the distributed LDL^T)", F->st.negative_pivots);
 }
 
 int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_kind kind,
@@ -166,20 +245,22 @@ int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_
     fem_factor *F = calloc(1, sizeof *F);
     if (!F) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     F->kind = kind;
-    cholmod_start(&F->c);
+    cholmod_l_start(&F->c);
     F->c.print = 0;                     /* never print: errors come back to the caller */
     F->c.error_handler = NULL;
     F->c.supernodal = CHOLMOD_SUPERNODAL;
     F->c.final_ll = 1;
     F->c.quick_return_if_not_posdef = 1;
     F->n = K->n;
+    F->use_mumps = kind == FEM_FACTOR_LDLT || fem_mpi_size() > 1;
     fem_csc *owned;
     const fem_csc *A;
     int rc = form_matrix(K, M, sigma, &owned, &A, err);
+    if (!rc) rc = adopt_matrix(F, owned, A, 0, err);
+    else fem_csc_free(owned);
     if (rc) { fem_factor_free(F); return rc; }
-    adopt_matrix(F, owned, A);
-    if (kind == FEM_FACTOR_LDLT) {
-        rc = fem_mumps_new(F->A, &F->mu, &F->st, err);
+    if (F->use_mumps) {
+        rc = mumps_check_llt(F, fem_mumps_new(F->A, &F->mu, &F->st, err), err);
         if (rc) { fem_factor_free(F); return rc; }
         F->analysed = F->ok = 1;
         *out = F;
@@ -211,10 +292,10 @@ int fem_factor_refactor(fem_factor *F, const fem_csc *K, const fem_csc *M, doubl
     int rc = form_matrix(K, M, sigma, &owned, &A, err);
     if (rc) return rc;
     int keep = F->analysed && same_pattern(F->A, A);
-    adopt_matrix(F, owned, A);
+    if ((rc = adopt_matrix(F, owned, A, keep, err))) { F->analysed = 0; return rc; }
     if (F->mu) {
         F->analysed = 0;              /* MUMPS re-analyses when the pattern changed */
-        rc = fem_mumps_refactor(F->mu, F->A, keep, &F->st, err);
+        rc = mumps_check_llt(F, fem_mumps_refactor(F->mu, F->A, keep, &F->st, err), err);
         F->analysed = F->ok = rc == 0;
         return rc;
     }
@@ -236,7 +317,7 @@ int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_err
     b.x = (void *)B;
     b.xtype = CHOLMOD_REAL;
     b.dtype = CHOLMOD_DOUBLE;
-    if (!cholmod_solve2(CHOLMOD_A, F->L, &b, NULL, &F->X, NULL, &F->Y, &F->E, &F->c))
+    if (!cholmod_l_solve2(CHOLMOD_A, F->L, &b, NULL, &F->X, NULL, &F->Y, &F->E, &F->c))
         return fh_fail(err, FH_EXIT_FAILED, "sparse solve failed (CHOLMOD status %d)", F->c.status);
     memcpy(X, F->X->x, b.nzmax * sizeof(double));
     return 0;
@@ -256,11 +337,43 @@ void fem_factor_free(fem_factor *F)
 {
     if (!F) return;
     fem_mumps_free(F->mu);
-    if (F->L) cholmod_free_factor(&F->L, &F->c);
-    if (F->X) cholmod_free_dense(&F->X, &F->c);
-    if (F->Y) cholmod_free_dense(&F->Y, &F->c);
-    if (F->E) cholmod_free_dense(&F->E, &F->c);
-    cholmod_finish(&F->c);
+    if (F->L) cholmod_l_free_factor(&F->L, &F->c);
+    if (F->X) cholmod_l_free_dense(&F->X, &F->c);
+    if (F->Y) cholmod_l_free_dense(&F->Y, &F->c);
+    if (F->E) cholmod_l_free_dense(&F->E, &F->c);
+    cholmod_l_finish(&F->c);
+    free(F->lp); free(F->li);
     fem_csc_free(F->owned);
     free(F);
+}
+
+int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, fh_error *err)
+{
+    fem_factor F;
+    memset(&F, 0, sizeof F);
+    memset(st, 0, sizeof *st);
+    cholmod_l_start(&F.c);
+    F.c.print = 0;
+    F.c.error_handler = NULL;
+    F.c.supernodal = CHOLMOD_SUPERNODAL;
+    F.n = A->n;
+    F.A = A;
+    int rc = set_view(&F, 0, err);
+    if (!rc) {
+        set_ordering(&F.c, o);
+        double t0 = fh_now();
+        F.L = cholmod_l_analyze(&F.view, &F.c);
+        st->analyse_s = fh_now() - t0;
+        if (!F.L) rc = fh_fail(err, FH_EXIT_FAILED, "sparse analysis failed (CHOLMOD status %d)", F.c.status);
+    }
+    if (!rc) {
+        st->ordering = F.c.method[F.c.selected].ordering;
+        st->nnz_factor = F.c.lnz;
+        st->flops = F.c.fl;
+        st->mem_needed = predicted_bytes(&F);
+        cholmod_l_free_factor(&F.L, &F.c);
+    }
+    cholmod_l_finish(&F.c);
+    free(F.lp); free(F.li);
+    return rc;
 }

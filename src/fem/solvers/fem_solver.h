@@ -2,9 +2,18 @@
  * LLT is CHOLMOD's supernodal Cholesky (A positive definite), LDLT is MUMPS' multifrontal
  * LDL^T with pivoting (A may be indefinite; it gives the inertia). One factorisation
  * serves many solves (a static step's load cases, every Lanczos iteration, a whole
- * constant-step transient). The ordering is analysed once per pattern (LLT: CHOLMOD's
- * best of AMD and METIS; LDLT: MUMPS' automatic choice, ICNTL(7) = 7) and
+ * constant-step transient). The ordering is analysed once per pattern (fem_factor_options
+ * below; AMD by default, for CHOLMOD's LLT and MUMPS' LDLT alike) and
  * fem_factor_refactor() keeps that analysis for another shift of the same pattern.
+ *
+ * Sizes: the LL^T goes through CHOLMOD's long-integer interface (cholmod_l_*), so a factor
+ * of more than 2^31 entries works; K and M themselves keep int indices (fem_sparse.h says
+ * why). Before the numeric factorisation the symbolic analysis' prediction of the factor
+ * and its workspace is held against the memory available (fem_factor_options), and a model
+ * that will not fit is refused with its sizes instead of failing inside the library.
+ *
+ * In the MPI build (make MPI=1, FH_MPI) with more than one rank, both kinds go to the
+ * distributed MUMPS across all ranks (fem_mpi.h); the interface is the same.
  *
  * When there is no shift (M NULL or sigma 0) K itself is factorised in place: it must
  * stay alive, unchanged, until the factor is freed or re-factorised with another matrix. */
@@ -21,11 +30,41 @@ typedef enum {
                           the inertia; a singular A is FH_EXIT_BADINPUT */
 } fem_factor_kind;
 
+/* Fill-reducing orderings (the --ordering option of modes and static). */
+typedef enum {
+    FEM_ORDER_AMD = 0,    /* approximate minimum degree: the default. On the crane bridges it
+                             gives the least fill and flops (full bridge: 125 GFLOP against
+                             METIS' 176) with the cheapest analysis; on a square plate METIS
+                             saves 20 % of the flops but not its longer analysis
+                             (bench/bench_ordering.c, docs/ordering.md) */
+    FEM_ORDER_METIS,      /* METIS nested dissection of the graph */
+    FEM_ORDER_NESDIS,     /* CHOLMOD's own nested dissection (METIS bisection + CAMD); the
+                             LDLT (MUMPS) has none and uses METIS */
+    FEM_ORDER_BEST        /* LLT: CHOLMOD's default strategy (AMD, then METIS when AMD fills
+                             much, the one of least fill kept); LDLT: MUMPS' automatic choice */
+} fem_ordering;
+
+typedef struct fem_factor_options {
+    fem_ordering ordering;
+    double mem_available;  /* bytes the factorisation may use; 0: the environment variable
+                              FEHYBRID_MEM_AVAILABLE (bytes, or with a suffix K, M, G), else
+                              /proc/meminfo's MemAvailable; no check where none is known */
+} fem_factor_options;
+
+/* Process-wide options every later fem_factor_new / refactor uses (the CLI sets them once,
+ * before any factorisation). Without a call: AMD, memory from the environment. */
+void fem_factor_set_options(const fem_factor_options *o);
+const fem_factor_options *fem_factor_get_options(void);
+/* "amd", "metis", "nesdis", "best" <-> the enum; parse returns 0, or -1 for another name. */
+int fem_ordering_parse(const char *s, fem_ordering *o);
+const char *fem_ordering_name(fem_ordering o);
+
 typedef struct fem_factor_stats {
     double analyse_s, factor_s;   /* wall times */
     double flops;                 /* floating-point operations of the numeric factorisation */
     double nnz_factor;            /* entries in the factor */
     int ordering;                 /* LLT: CHOLMOD's ordering code actually used */
+    double mem_needed;            /* bytes the numeric factorisation was predicted to need */
     int negative_pivots;          /* LDLT only: negative eigenvalues of A (Sturm count) */
     int zero_pivot_col;           /* column of a zero/negative pivot that stopped it, -1 if none */
     double min_pivot_ratio;       /* LLT: min over columns of L_jj^2 / |A_jj|; a value near machine
@@ -96,6 +135,10 @@ int fem_factor_mechanism_col(const fem_factor *F);
 /* Solves A X = B for nrhs right-hand sides stored column after column (n*nrhs). X may be B.
  * Refused (FH_EXIT_FAILED) on a factor whose last factorisation failed. */
 int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err);
+/* The symbolic analysis alone of A's LL^T under ordering o (no numeric factorisation, no
+ * memory check): fills st's analyse_s, ordering, nnz_factor, flops and mem_needed. For the
+ * ordering bench and tests. */
+int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, fh_error *err);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
 int fem_factor_n(const fem_factor *F);
 void fem_factor_free(fem_factor *F);

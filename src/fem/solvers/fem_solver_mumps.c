@@ -2,8 +2,15 @@
  * coordinates of its upper triangle (SYM = 2: general symmetric, with pivoting); MUMPS
  * keeps its own copy of the factors, so one analysis and factorisation serve any number
  * of solves. Null-pivot detection (ICNTL(24)) turns an exactly singular K - sigma*M into
- * an error. Nothing is printed: MUMPS' output streams are switched off. */
+ * an error. Nothing is printed: MUMPS' output streams are switched off.
+ *
+ * The analysis and the factorisation are two calls, so that the analysis' estimate of the
+ * memory the factorisation needs (INFOG(16), per rank) is checked first (fem_factor_fit.h).
+ * Every call goes through fem_mpi_dmumps: in the MPI build the other ranks join it. */
 #include "fem/solvers/fem_solver_mumps.h"
+#include "fem/solvers/fem_factor_fit.h"
+#define FEM_MPI_WANT_MUMPS
+#include "fem/solvers/fem_mpi.h"
 #include <dmumps_c.h>
 #include <math.h>
 #include <stdlib.h>
@@ -12,16 +19,49 @@
 
 #define JOB_INIT -1
 #define JOB_END -2
+#define JOB_ANALYSE 1
 #define JOB_FACTORISE 2
 #define JOB_SOLVE 3
-#define JOB_ANALYSE_FACTORISE 4
 #define USE_COMM_WORLD -987654
 
 struct fem_mumps {
     DMUMPS_STRUC_C id;
     MUMPS_INT *irn, *jcn;
     int n;
+    int slot;                /* the instance's name on the other MPI ranks */
 };
+
+static void call(fem_mumps *mu, int job)
+{
+    mu->id.job = job;
+    fem_mpi_dmumps(&mu->id, &mu->slot);
+}
+
+/* ICNTL(7) for the ordering asked (MUMPS has no NESDIS: METIS stands in). */
+static int mumps_ordering(fem_ordering o)
+{
+    switch (o) {
+    case FEM_ORDER_METIS: case FEM_ORDER_NESDIS: return 5;
+    case FEM_ORDER_BEST: return 7;
+    default: return 0;
+    }
+}
+
+static const char *mumps_ordering_name(int icntl7)
+{
+    switch (icntl7) {
+    case 0: return "AMD";
+    case 2: return "AMF";
+    case 3: return "SCOTCH";
+    case 4: return "PORD";
+    case 5: return "METIS";
+    case 6: return "QAMD";
+    default: return "automatic";
+    }
+}
+
+/* MUMPS reports large counts negated, in millions. */
+static double big_count(MUMPS_INT v) { return v >= 0 ? (double)v : -1e6 * (double)v; }
 
 /* Row and column indices (1-based) of A's stored entries. */
 static int set_pattern(fem_mumps *mu, const fem_csc *A, fh_error *err)
@@ -41,12 +81,36 @@ static int set_pattern(fem_mumps *mu, const fem_csc *A, fh_error *err)
     return 0;
 }
 
+/* The analysis and its memory check. */
+static int analyse(fem_mumps *mu, const fem_csc *A, fem_factor_stats *st, fh_error *err)
+{
+    mu->id.a = A->val;
+    mu->id.icntl[6] = mumps_ordering(fem_factor_get_options()->ordering);
+    double t0 = fh_now();
+    call(mu, JOB_ANALYSE);
+    st->analyse_s = fh_now() - t0;
+    int info1 = mu->id.infog[0];
+    if (info1 == -9 || info1 == -8 || info1 == -13 || info1 == -7)
+        return fh_fail(err, FH_EXIT_FAILED, "out of memory in the analysis of the indefinite factorisation "
+                       "(%d equations, nnz = %zu)", A->n, fem_csc_nnz(A));
+    if (info1 < 0)
+        return fh_fail(err, FH_EXIT_FAILED, "the analysis of the indefinite factorisation failed (MUMPS "
+                       "INFOG(1) = %d, INFOG(2) = %d)", info1, mu->id.infog[1]);
+    int ranks = fem_mpi_size();
+    /* INFOG(16): the largest rank's estimate in MB; the ranks on rank 0's host share it */
+    double per_rank = 1e6 * mu->id.infog[15];
+    st->mem_needed = per_rank * (ranks > 1 ? fem_mpi_local_ranks() : 1);
+    st->ordering = mu->id.infog[6];
+    fem_fit_sizes sz = { "MUMPS LDL^T", mumps_ordering_name(mu->id.infog[6]), A->n, (double)fem_csc_nnz(A),
+                         big_count(mu->id.infog[19]), mu->id.rinfog[0], st->mem_needed, ranks };
+    return fem_factor_fit_check(&sz, err);
+}
+
 static int run(fem_mumps *mu, const fem_csc *A, int job, fem_factor_stats *st, fh_error *err)
 {
     mu->id.a = A->val;
-    mu->id.job = job;
     double t0 = fh_now();
-    dmumps_c(&mu->id);
+    call(mu, job);
     st->factor_s = fh_now() - t0;
     st->zero_pivot_col = -1;
     st->min_pivot_ratio = INFINITY;     /* not surveyed: null pivots are detected instead */
@@ -63,7 +127,7 @@ static int run(fem_mumps *mu, const fem_csc *A, int job, fem_factor_stats *st, f
     st->negative_pivots = mu->id.infog[11];
     st->flops = mu->id.rinfog[2];
     /* INFOG(29): entries in the factors; negative means millions */
-    st->nnz_factor = mu->id.infog[28] >= 0 ? mu->id.infog[28] : -1e6 * mu->id.infog[28];
+    st->nnz_factor = big_count(mu->id.infog[28]);
     return 0;
 }
 
@@ -75,8 +139,7 @@ int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_er
     mu->id.comm_fortran = USE_COMM_WORLD;
     mu->id.par = 1;
     mu->id.sym = 2;
-    mu->id.job = JOB_INIT;
-    dmumps_c(&mu->id);
+    call(mu, JOB_INIT);
     mu->id.icntl[0] = mu->id.icntl[1] = mu->id.icntl[2] = -1;   /* no output streams */
     mu->id.icntl[3] = 0;
     mu->id.icntl[6] = 7;     /* ICNTL(7): ordering chosen by MUMPS */
@@ -85,8 +148,8 @@ int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_er
                                 shift within rounding of an eigenvalue passes, and the
                                 modal solve's own checks catch what follows from it) */
     int rc = set_pattern(mu, A, err);
-    if (!rc) rc = run(mu, A, JOB_ANALYSE_FACTORISE, st, err);
-    st->analyse_s = 0;       /* analysis and factorisation are timed together */
+    if (!rc) rc = analyse(mu, A, st, err);
+    if (!rc) rc = run(mu, A, JOB_FACTORISE, st, err);
     if (rc) { fem_mumps_free(mu); return rc; }
     *out = mu;
     return 0;
@@ -96,7 +159,8 @@ int fem_mumps_refactor(fem_mumps *mu, const fem_csc *A, int same_pattern, fem_fa
 {
     if (same_pattern) return run(mu, A, JOB_FACTORISE, st, err);
     int rc = set_pattern(mu, A, err);
-    return rc ? rc : run(mu, A, JOB_ANALYSE_FACTORISE, st, err);
+    if (!rc) rc = analyse(mu, A, st, err);
+    return rc ? rc : run(mu, A, JOB_FACTORISE, st, err);
 }
 
 int fem_mumps_solve(fem_mumps *mu, const double *B, double *X, int nrhs, fh_error *err)
@@ -107,8 +171,7 @@ int fem_mumps_solve(fem_mumps *mu, const double *B, double *X, int nrhs, fh_erro
     mu->id.lrhs = mu->n;
     mu->id.icntl[19] = 0;    /* ICNTL(20): dense right-hand sides */
     mu->id.icntl[20] = 0;    /* ICNTL(21): solution returned in rhs */
-    mu->id.job = JOB_SOLVE;
-    dmumps_c(&mu->id);
+    call(mu, JOB_SOLVE);
     if (mu->id.infog[0] < 0)
         return fh_fail(err, FH_EXIT_FAILED, "indefinite solve failed (MUMPS INFOG(1) = %d)", mu->id.infog[0]);
     return 0;
@@ -117,8 +180,7 @@ int fem_mumps_solve(fem_mumps *mu, const double *B, double *X, int nrhs, fh_erro
 void fem_mumps_free(fem_mumps *mu)
 {
     if (!mu) return;
-    mu->id.job = JOB_END;
-    dmumps_c(&mu->id);
+    call(mu, JOB_END);
     free(mu->irn); free(mu->jcn);
     free(mu);
 }

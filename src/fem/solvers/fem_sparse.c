@@ -1,5 +1,6 @@
 /* Symmetric compressed-column matrices, upper triangle stored (see fem_sparse.h). */
 #include "fem/solvers/fem_sparse.h"
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -68,6 +69,7 @@ fem_csc *fem_csc_add(const fem_csc *A, double alpha, const fem_csc *B)
             nnz++;
         }
     }
+    if (nnz > (size_t)INT_MAX) return NULL;   /* int column pointers (fem_sparse.h) */
     fem_csc *C = fem_csc_new(n, nnz);
     if (!C) return NULL;
     size_t q = 0;

@@ -1,0 +1,94 @@
+/* The factorisation options and the memory check before a numeric factorisation (see
+ * fem_factor_fit.h and fem_solver.h). */
+#include "fem/solvers/fem_factor_fit.h"
+#include "fem/solvers/fem_solver.h"
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static fem_factor_options g_opts = { FEM_ORDER_AMD, 0.0 };
+
+void fem_factor_set_options(const fem_factor_options *o) { if (o) g_opts = *o; }
+const fem_factor_options *fem_factor_get_options(void) { return &g_opts; }
+
+static const char *const order_names[] = { "amd", "metis", "nesdis", "best" };
+
+int fem_ordering_parse(const char *s, fem_ordering *o)
+{
+    for (int k = 0; k < 4; k++)
+        if (s && !strcmp(s, order_names[k])) { *o = (fem_ordering)k; return 0; }
+    return -1;
+}
+
+const char *fem_ordering_name(fem_ordering o)
+{
+    return (unsigned)o < 4 ? order_names[o] : "?";
+}
+
+/* "12345", "512M", "6G", "1.5g": bytes, or 0 for an unreadable value. */
+static double parse_bytes(const char *s)
+{
+    char *end;
+    double v = strtod(s, &end);
+    if (end == s || !(v > 0)) return 0;
+    while (isspace((unsigned char)*end)) end++;
+    switch (toupper((unsigned char)*end)) {
+    case 'K': v *= 1024.0; end++; break;
+    case 'M': v *= 1024.0 * 1024.0; end++; break;
+    case 'G': v *= 1024.0 * 1024.0 * 1024.0; end++; break;
+    case 'T': v *= 1024.0 * 1024.0 * 1024.0 * 1024.0; end++; break;
+    default: break;
+    }
+    if (toupper((unsigned char)*end) == 'B') end++;
+    return *end ? 0 : v;
+}
+
+static double meminfo_available(void)
+{
+    FILE *f = fopen("/proc/meminfo", "r");
+    if (!f) return 0;
+    char line[256];
+    double kb = 0;
+    while (fgets(line, sizeof line, f))
+        if (sscanf(line, "MemAvailable: %lf kB", &kb) == 1) break;
+    fclose(f);
+    return kb * 1024.0;
+}
+
+double fem_mem_available(const char **source)
+{
+    const char *dummy;
+    if (!source) source = &dummy;
+    if (g_opts.mem_available > 0) { *source = "the options"; return g_opts.mem_available; }
+    const char *e = getenv("FEHYBRID_MEM_AVAILABLE");
+    double v = e && *e ? parse_bytes(e) : 0;
+    if (v > 0) { *source = "FEHYBRID_MEM_AVAILABLE"; return v; }
+    *source = "MemAvailable in /proc/meminfo";
+    return meminfo_available();
+}
+
+/* "812 MiB", "5.31 GiB". */
+static const char *bytes_text(double b, char *buf, size_t n)
+{
+    if (b < 1024.0 * 1024.0 * 1024.0) snprintf(buf, n, "%.0f MiB", b / (1024.0 * 1024.0));
+    else snprintf(buf, n, "%.2f GiB", b / (1024.0 * 1024.0 * 1024.0));
+    return buf;
+}
+
+int fem_factor_fit_check(const fem_fit_sizes *sz, fh_error *err)
+{
+    const char *src;
+    double avail = fem_mem_available(&src);
+    if (!(avail > 0) || sz->need <= avail) return 0;
+    char per[96] = "", need[32], have[32];
+    if (sz->ranks > 1) snprintf(per, sizeof per, " (the largest share of %d MPI ranks)", sz->ranks);
+    return fh_fail(err, FH_EXIT_FAILED,
+                   "the model will not fit in memory: %d equations, nnz(K) = %.0f; the %s analysis "
+                   "(%s ordering) predicts nnz(L) = %.4g entries and %.4g GFLOP; the numeric "
+                   "factorisation needs about %s%s, %s available (%s). Use a coarser "
+                   "mesh, a machine with more memory, another --ordering, or the MPI build across "
+                   "several machines (docs/mpi.md)",
+                   sz->n, sz->nnz_a, sz->solver, sz->ordering, sz->nnz_l, sz->flops / 1e9,
+                   bytes_text(sz->need, need, sizeof need), per, bytes_text(avail, have, sizeof have), src);
+}

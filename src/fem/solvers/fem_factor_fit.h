@@ -1,0 +1,29 @@
+/* Private to src/fem/solvers: the options every factorisation reads (fem_solver.h) and the
+ * check, made from the symbolic analysis before the numeric factorisation, that the factor
+ * fits in the memory available, so that a model too large fails at once with its sizes
+ * (equations, nnz(K), predicted nnz(L) and flops, memory needed and available) instead of
+ * with a library's bare out-of-memory status minutes later, or the machine swapping. */
+#ifndef FEM_FACTOR_FIT_H
+#define FEM_FACTOR_FIT_H
+#include <stddef.h>
+#include "util/fh_error.h"
+
+/* Bytes available and where that figure came from ("FEHYBRID_MEM_AVAILABLE", "MemAvailable
+ * in /proc/meminfo", "the options"); 0 when nothing is known (no check then). */
+double fem_mem_available(const char **source);
+
+typedef struct fem_fit_sizes {
+    const char *solver;   /* "CHOLMOD LL^T", "MUMPS LDL^T" */
+    const char *ordering; /* name of the ordering the analysis used */
+    int n;                /* equations */
+    double nnz_a;         /* stored entries of the matrix (upper triangle) */
+    double nnz_l;         /* predicted entries of the factor */
+    double flops;         /* predicted operations of the numeric factorisation */
+    double need;          /* predicted bytes of the numeric factorisation (factor + workspace) */
+    int ranks;            /* MPI ranks sharing it (1 serial) */
+} fem_fit_sizes;
+
+/* 0 when sz->need fits the memory available (or none is known), else FH_EXIT_FAILED with
+ * the message. */
+int fem_factor_fit_check(const fem_fit_sizes *sz, fh_error *err);
+#endif
