@@ -2,9 +2,22 @@
 # runs every test; `make bench` prints the benchmarks; `make test SAN=1` runs the tests
 # under AddressSanitizer + UndefinedBehaviorSanitizer (in a build folder of its own).
 # System packages are installed by scripts/install-deps.sh, only when missing.
+# `make MPI=1` builds build-mpi/fehybrid with mpicc against Debian's OpenMPI build of MUMPS
+# (-DFH_MPI=1): run it under mpirun and the factorisations spread over the ranks
+# (docs/mpi.md). The default build is serial and needs no MPI.
 
 CC      ?= gcc
 SAN     ?= 0
+MPI     ?= 0
+ifeq ($(MPI),1)
+CC       = mpicc
+BUILD   ?= build-mpi$(if $(filter 1,$(SAN)),-san)
+MPIFLAGS = -DFH_MPI=1
+MUMPSLIBS = -ldmumps -lmumps_common -lpord
+else
+MPIFLAGS =
+MUMPSLIBS = -ldmumps_seq -lmumps_common_seq -lmpiseq_seq -lpord_seq
+endif
 ifeq ($(SAN),1)
 BUILD   ?= build-san
 SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
@@ -15,10 +28,10 @@ SANFLAGS =
 OPT      = -O2 -g
 endif
 
-CPPFLAGS += -Isrc -I/usr/include/suitesparse -MMD -MP
+CPPFLAGS += -Isrc -I/usr/include/suitesparse -MMD -MP $(MPIFLAGS)
 CFLAGS   += -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) -Wall -Wextra -Werror $(SANFLAGS)
 LDFLAGS  += $(SANFLAGS)
-LDLIBS    = -lcholmod -lsuitesparseconfig -ldmumps_seq -lmumps_common_seq -lmpiseq_seq -lpord_seq -llapacke -llapack -lopenblas -lfftw3 -lsqlite3 -lm
+LDLIBS    = -lcholmod -lsuitesparseconfig $(MUMPSLIBS) -llapacke -llapack -lopenblas -lfftw3 -lsqlite3 -lm
 TESTLIBS  = -larpack
 
 LIB_SRC  := $(filter-out src/cli/main.c,$(shell find src -name '*.c' | sort))
@@ -52,7 +65,7 @@ $(EXE): $(BUILD)/src/cli/main.o $(BUILD)/libfehybrid.a
 
 bin/fehybrid: $(EXE)
 	@mkdir -p bin
-	@if [ "$(SAN)" != 1 ]; then cp $(EXE) $@; fi
+	@if [ "$(SAN)" != 1 ] && [ "$(MPI)" != 1 ]; then cp $(EXE) $@; fi
 
 $(BUILD)/tests/%: tests/%.c $(BUILD)/libfehybrid.a tests/testlib.h | $(DEPS_STAMP)
 	@mkdir -p $(dir $@)
@@ -80,6 +93,6 @@ bench: $(EXE) $(BENCH_BIN)
 	@for s in bench/bench_*.sh; do bash $$s $(EXE) || exit 1; done
 
 clean:
-	rm -rf build build-san bin out tests/out
+	rm -rf build build-san build-mpi build-mpi-san bin out tests/out
 
 -include $(LIB_OBJ:.o=.d) $(BUILD)/src/cli/main.d $(TEST_BIN:=.d) $(BENCH_BIN:=.d)

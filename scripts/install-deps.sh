@@ -2,8 +2,13 @@
 # Installs the Debian packages fehybrid needs to build and test, only those that are
 # missing, so `make run` and `make test` work on a fresh machine with nothing by hand.
 set -eu
+# libmumps-dev (MUMPS built on OpenMPI), libopenmpi-dev and openmpi-bin are for the MPI
+# build only (make MPI=1, docs/mpi.md) and its test; the default serial build links
+# libmumps-seq-dev and needs no MPI. Debian bookworm ships both MUMPS builds side by side
+# (libdmumps_seq.so and libdmumps.so, one set of headers from libmumps-headers-dev).
 pkgs="build-essential pkg-config libsuitesparse-dev libopenblas-dev liblapacke-dev
-      libfftw3-dev libsqlite3-dev libarpack2-dev libmumps-seq-dev calculix-ccx gmsh python3"
+      libfftw3-dev libsqlite3-dev libarpack2-dev libmumps-seq-dev calculix-ccx gmsh python3
+      libmumps-dev libopenmpi-dev openmpi-bin"
 missing=""
 for p in $pkgs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -71,7 +71,8 @@ double fem_mem_available(const char **source)
 /* "812 MiB", "5.31 GiB". */
 static const char *bytes_text(double b, char *buf, size_t n)
 {
-    if (b < 1024.0 * 1024.0 * 1024.0) snprintf(buf, n, "%.0f MiB", b / (1024.0 * 1024.0));
+    if (b < 1024.0 * 1024.0) snprintf(buf, n, "%.0f KiB", b / 1024.0);
+    else if (b < 1024.0 * 1024.0 * 1024.0) snprintf(buf, n, "%.0f MiB", b / (1024.0 * 1024.0));
     else snprintf(buf, n, "%.2f GiB", b / (1024.0 * 1024.0 * 1024.0));
     return buf;
 }

@@ -18,7 +18,7 @@ typedef struct mpi_cmd {
     DMUMPS_REAL cntl[15];
 } mpi_cmd;
 
-static int g_started, g_stopped, g_next_slot;
+static int g_started, g_stopped, g_next_slot, g_local = 1;
 
 static int initialised(void)
 {
@@ -35,7 +35,13 @@ int fem_mpi_start(int *argc, char ***argv)
     int rank = 0;
     if (!initialised()) MPI_Init(argc, argv);
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    if (rank == 0 && !g_started) atexit(fem_mpi_stop);
+    if (!g_started) {
+        MPI_Comm node;
+        MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
+        MPI_Comm_size(node, &g_local);
+        MPI_Comm_free(&node);
+        if (rank == 0) atexit(fem_mpi_stop);
+    }
     g_started = 1;
     return rank;
 }
@@ -47,17 +53,8 @@ int fem_mpi_size(void)
     return size;
 }
 
-int fem_mpi_local_ranks(void)
-{
-    if (!initialised()) return 1;
-    MPI_Comm node;
-    int rank, n = 1;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
-    MPI_Comm_size(node, &n);
-    MPI_Comm_free(&node);
-    return n;
-}
+/* Counted once in fem_mpi_start, where every rank is present: the split is collective. */
+int fem_mpi_local_ranks(void) { return g_local; }
 
 void fem_mpi_stop(void)
 {
