@@ -4,7 +4,7 @@
  * NESDIS, and "best": CHOLMOD's default strategy, AMD then METIS when AMD fills much, the
  * better kept) the symbolic analysis alone: its time, the predicted entries of the factor
  * nnz(L), the flops of the numeric factorisation and the memory it would need. This is the
- * table behind fem_solver's default ordering (AMD). Nothing is factorised numerically, so
+ * table behind fem_solver's default ordering (best: AMD on the bridges, METIS on plates). Nothing is factorised numerically, so
  * even the full bridge (837k equations) stays within about 2 GB.
  *
  * Usage: bench_ordering [MESH.inp ...] (default: the three bridge meshes that exist). */
@@ -49,7 +49,7 @@ done:
 
 int main(int argc, char **argv)
 {
-    printf("bench_ordering: CHOLMOD's symbolic analysis of K + c M per ordering (default: amd)\n");
+    printf("bench_ordering: CHOLMOD's symbolic analysis of K + c M per ordering (default: best)\n");
     int rc = 0;
     if (argc > 1) {
         for (int i = 1; i < argc; i++) rc |= one_mesh(argv[i]);

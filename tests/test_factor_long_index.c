@@ -1,5 +1,6 @@
-/* The LL^T through CHOLMOD's long-integer interface (fem_solver.c) against CHOLMOD's int
- * interface called directly here, and against dense LAPACK, on a small sparse SPD matrix
+/* The LL^T through CHOLMOD's long-integer interface (fem_solver.c, forced by the index64
+ * option: the int one serves small factors) against CHOLMOD's int interface called
+ * directly here, and against dense LAPACK, on a small sparse SPD matrix
  * (a 2-D 5-point grid with random couplings): the same solution to 1e-12 under every
  * ordering, the same predicted factor size as the int analysis; and the memory check: a
  * "memory available" lowered below the predicted need refuses the factorisation before it
@@ -103,6 +104,7 @@ int main(void)
 
     const fem_ordering ord[] = { FEM_ORDER_AMD, FEM_ORDER_METIS, FEM_ORDER_NESDIS, FEM_ORDER_BEST };
     fem_factor_options o = *fem_factor_get_options();
+    o.index64 = 1;
     for (int k = 0; k < 4; k++) {
         o.ordering = ord[k];
         fem_factor_set_options(&o);
@@ -120,7 +122,7 @@ int main(void)
     fem_factor_set_options(&o);
     fem_factor_stats st;
     fh_error err = { 0, "" };
-    int rc = fem_factor_predict(A, FEM_ORDER_AMD, &st, &err);
+    int rc = fem_factor_predict(A, FEM_ORDER_AMD, &st, &err);   /* long: index64 still set */
     test_check(!rc && st.nnz_factor == lnz_int, "predicted_fill_same_as_int_analysis",
                "nnz(L) long %.0f, int %.0f", st.nnz_factor, lnz_int);
 

@@ -5,14 +5,14 @@
 # (FEHYBRID_MEM_AVAILABLE) below what the coarse bridge needs (tens of MiB), so the check
 # runs in a second: modes (CHOLMOD LL^T), modes with a shift (MUMPS LDL^T) and static are
 # refused with exit 1 and the message; a generous limit lets the same run through. Also
-# the --ordering option (and [structure] ordering) of modes and static: metis, nesdis and
-# best give the default (amd) run's frequencies to 1e-9 (an ordering changes only the
+# the --ordering option (and [structure] ordering) of modes and static: amd, metis and
+# nesdis give the default (best) run's frequencies to 1e-9 (an ordering changes only the
 # rounding), a bad name is exit 2 naming it, and -h shows the option.
 source tests/lib.sh
 plan 10
 T="$TESTS_OUT/factor_memory_limit"; rm -rf "$T"; mkdir -p "$T"
 mesh=meshes/bridge_coarse.inp
-sizes='will not fit in memory: 23603 equations, nnz\(K\) = [0-9]+; the %s analysis \(AMD ordering\) predicts nnz\(L\) = [0-9.e+]+ entries and [0-9.e+-]+ GFLOP; the numeric factorisation needs about [0-9.]+ MiB, 10 MiB available \(FEHYBRID_MEM_AVAILABLE\)'
+sizes='will not fit in memory: 23603 equations, nnz\(K\) = [0-9]+; the %s analysis \([A-Za-z]+ ordering\) predicts nnz\(L\) = [0-9.e+]+ entries and [0-9.e+-]+ GFLOP; the numeric factorisation needs about [0-9.]+ MiB, 10 MiB available \(FEHYBRID_MEM_AVAILABLE\)'
 # shellcheck disable=SC2059
 expect_exit "modes_llt_refused_with_sizes" 1 "$(printf "$sizes" 'CHOLMOD LL\^T')" -- \
   env FEHYBRID_MEM_AVAILABLE=10M "$FEHYBRID" modes "$mesh" --json
@@ -34,10 +34,10 @@ sys.exit(0 if len(a) == len(b) >= 6 and max(abs(x / y - 1) for x, y in zip(a, b)
 PY
 }
 ok=1
-for o in metis nesdis best; do
+for o in amd metis nesdis; do
   "$FEHYBRID" modes "$mesh" --nev 6 --ordering "$o" --json > "$T/$o.json" 2> "$T/$o.err" && same_freq "$T/$o.json" || ok=0
 done
-check "orderings_metis_nesdis_best_same_frequencies" [ "$ok" -eq 1 ]
+check "orderings_amd_metis_nesdis_same_frequencies" [ "$ok" -eq 1 ]
 expect_exit "bad_ordering_exit_2" 2 "modes: --ordering 'colamd': amd, metis, nesdis or best expected" -- \
   "$FEHYBRID" modes "$mesh" --ordering colamd
 check "modes_help_shows_ordering" bash -c '"$FEHYBRID" modes --help | grep -q -- "--ordering NAME"'

@@ -72,7 +72,7 @@ static const case_key keys[] = {
     { "structure", "attach", K_STRING, offsetof(fh_case, structure.attach), sizeof(((fh_case *)0)->structure.attach), 0, 0, 0, 0, NULL, 0 },
     { "structure", "nev", K_INT, offsetof(fh_case, structure.nev), 0, 1, 10000, 0, 0, NULL, 0 },
     { "structure", "girder_from_mesh", K_BOOL, offsetof(fh_case, structure.girder_from_mesh), 0, 0, 0, 0, 0, NULL, 0 },
-    E("structure", "ordering", structure.ordering, order_names, 0),
+    E("structure", "ordering", structure.ordering, order_names, 1),
     E("transient", "drive", transient.drive, trdrive_names, 0),
     E("transient", "method", transient.method, trmethod_names, 0),
     E("transient", "integrator", transient.integrator, trinteg_names, 0),

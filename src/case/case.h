@@ -22,8 +22,8 @@ typedef struct fh_case {
         char attach[80];        /* node set the hoist hangs from, default "TROLLEY" */
         int nev;                /* number of modes, default 10 */
         int girder_from_mesh;   /* 1: the hoist's m1, c1, b1 come from the mesh reduced at attach */
-        int ordering;           /* sparse ordering: 0 amd (default), 1 metis, 2 nesdis, 3 best
-                                   (the order of fem_solver.h's fem_ordering) */
+        int ordering;           /* sparse ordering: 0 not given (the solver's default), 1 amd,
+                                   2 metis, 3 nesdis, 4 best (fem_solver.h's fem_ordering + 1) */
     } structure;
     struct {                    /* [transient]: the bridge's response to the hoist (docs/transient.md) */
         int drive;              /* FH_TR_DRIVE_* */

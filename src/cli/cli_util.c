@@ -74,17 +74,18 @@ int cli_set_ordering(const char *usage, const char *cmd, const char *name)
 
 void cli_case_ordering(int index)
 {
-    if (ordering_given || index < 0 || index > FEM_ORDER_BEST) return;
+    if (ordering_given || index < 1 || index > FEM_ORDER_BEST + 1) return;   /* 0: not in the case */
     fem_factor_options o = *fem_factor_get_options();
-    o.ordering = (fem_ordering)index;
+    o.ordering = (fem_ordering)(index - 1);
     fem_factor_set_options(&o);
 }
 
 const char *const cli_ordering_help =
-    "  --ordering NAME   fill-reducing ordering of the sparse factorisations: amd (default:\n"
-    "                    the least fill, flops and analysis time on the crane bridges), metis,\n"
-    "                    nesdis (CHOLMOD's nested dissection), best (CHOLMOD tries AMD, then\n"
-    "                    METIS when AMD fills much, and keeps the lesser fill; MUMPS chooses)\n"
+    "  --ordering NAME   fill-reducing ordering of the sparse factorisations: best (default:\n"
+    "                    CHOLMOD orders by AMD, and also by METIS when AMD fills much, and keeps\n"
+    "                    the lesser fill; MUMPS chooses itself), amd, metis, nesdis (CHOLMOD's\n"
+    "                    nested dissection; MUMPS uses METIS). AMD wins on the crane bridges,\n"
+    "                    METIS on square plates; amd skips the second ordering's time\n"
     "  environment: FEHYBRID_MEM_AVAILABLE=BYTES[K|M|G] the memory a factorisation may use\n"
     "                    (default: MemAvailable of /proc/meminfo); a model whose predicted\n"
     "                    factorisation needs more is refused before it starts\n";

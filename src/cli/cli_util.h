@@ -18,8 +18,8 @@ int cli_parse_int(const char *s, int *v);
 /* --ordering NAME (amd, metis, nesdis, best): sets the sparse factorisations' ordering for
  * the rest of the run; returns 0, or a usage error (2) naming cmd. */
 int cli_set_ordering(const char *usage, const char *cmd, const char *name);
-/* A case's [structure] ordering (its index: amd, metis, nesdis, best), unless --ordering
- * was given. */
+/* A case's [structure] ordering (1 amd, 2 metis, 3 nesdis, 4 best; 0 not given), unless
+ * --ordering was given. */
 void cli_case_ordering(int index);
 /* The help text of --ordering, for the subcommands' -h. */
 extern const char *const cli_ordering_help;

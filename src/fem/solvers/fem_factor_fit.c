@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static fem_factor_options g_opts = { FEM_ORDER_AMD, 0.0 };
+static fem_factor_options g_opts = { FEM_ORDER_BEST, 0.0, 0 };
 
 void fem_factor_set_options(const fem_factor_options *o) { if (o) g_opts = *o; }
 const fem_factor_options *fem_factor_get_options(void) { return &g_opts; }

@@ -7,16 +7,21 @@
  * multifrontal LDL^T with pivoting (fem_solver_mumps.c): CHOLMOD's own LDL^T is
  * simplicial (slow on shells) and does not pivot (unstable on indefinite matrices).
  *
- * CHOLMOD is called through its long-integer interface (cholmod_l_*, SuiteSparse_long
- * indices): its supernodal factor indexes its values with the same integer type as the
- * matrix, so the int interface stops at 2^31 factor entries. The matrix's pattern is
- * therefore copied once per pattern into 64-bit arrays (lp, li: 8 bytes per stored entry of
- * K, small beside the factor); the values are not copied. */
+ * 64-bit indices: CHOLMOD's supernodal factor indexes its values with the integer type of
+ * the interface, so the int interface stops at 2^31 factor entries. The analysis is made
+ * with the int interface, and when it fails or predicts a factor (or its index arrays)
+ * beyond 2^30 entries, made again with the long interface (cholmod_l_*, SuiteSparse_long),
+ * which then serves that pattern: the matrix's pattern copied once into 64-bit arrays (lp,
+ * li: 8 bytes per stored entry of K, small beside such a factor), the values not copied.
+ * Models that fit the int interface keep it: the long one cost 12 % more peak memory and
+ * a slower analysis on a 237,606-equation plate (bench/bench_static.c, FEHYBRID_INDEX64=1).
+ * fem_factor_options.index64 (or FEHYBRID_INDEX64=1) forces the long one, for tests. */
 #include "fem/solvers/fem_solver.h"
 #include "fem/solvers/fem_factor_fit.h"
 #include "fem/solvers/fem_solver_mumps.h"
 #include "fem/solvers/fem_mpi.h"
 #include <cholmod.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,8 +33,9 @@ struct fem_factor {
     fem_factor_kind kind;
     fem_csc *owned;          /* K - sigma*M when a copy was needed */
     const fem_csc *A;        /* the matrix factorised (owned or the caller's K) */
-    cholmod_sparse view;     /* CHOLMOD header over lp, li and A's values */
-    SuiteSparse_long *lp, *li;/* A's pattern in 64-bit indices (CHOLMOD's long interface) */
+    cholmod_sparse view;     /* CHOLMOD header over A (or lp, li) and A's values */
+    SuiteSparse_long *lp, *li;/* wide: A's pattern in 64-bit indices */
+    int wide;                /* CHOLMOD's long interface is the one in use (c, L, X, Y, E) */
     cholmod_dense *X, *Y, *E;/* solve workspaces reused across solves */
     fem_mumps *mu;           /* LDLT: the indefinite factorisation */
     fem_factor_stats st;
@@ -39,12 +45,57 @@ struct fem_factor {
     int ok;                  /* the last (re)factorisation succeeded: solves are allowed */
 };
 
-/* The 64-bit copy of A's pattern (kept when same is set: the previous matrix had it). */
+/* CHOLMOD's int or long interface (F->wide), the same calls either way. */
+static void ch_start(fem_factor *F, int wide)
+{
+    F->wide = wide;
+    if (wide) cholmod_l_start(&F->c);
+    else cholmod_start(&F->c);
+    F->c.print = 0;                     /* never print: errors come back to the caller */
+    F->c.error_handler = NULL;
+    F->c.supernodal = CHOLMOD_SUPERNODAL;
+    F->c.final_ll = 1;
+    F->c.quick_return_if_not_posdef = 1;
+}
+
+static void ch_free_factor(fem_factor *F)
+{
+    if (!F->L) return;
+    if (F->wide) cholmod_l_free_factor(&F->L, &F->c);
+    else cholmod_free_factor(&F->L, &F->c);
+}
+
+static void ch_free_dense(fem_factor *F, cholmod_dense **X)
+{
+    if (!*X) return;
+    if (F->wide) cholmod_l_free_dense(X, &F->c);
+    else cholmod_free_dense(X, &F->c);
+}
+
+static void ch_finish(fem_factor *F)
+{
+    ch_free_factor(F);
+    ch_free_dense(F, &F->X);
+    ch_free_dense(F, &F->Y);
+    ch_free_dense(F, &F->E);
+    if (F->wide) cholmod_l_finish(&F->c);
+    else cholmod_finish(&F->c);
+}
+
+/* Entry k of one of L's integer arrays, whichever interface made it. */
+static long long ix(const void *a, size_t k, int wide)
+{
+    return wide ? (long long)((const SuiteSparse_long *)a)[k] : (long long)((const int *)a)[k];
+}
+
+/* CHOLMOD's header over A: its own arrays (int), or the 64-bit copy of its pattern (wide;
+ * kept when same is set: the previous matrix had that pattern). */
 static int set_view(fem_factor *F, int same, fh_error *err)
 {
     const fem_csc *A = F->A;
     size_t nnz = fem_csc_nnz(A);
-    if (!same || !F->lp) {
+    if (!F->wide) { free(F->lp); free(F->li); F->lp = NULL; F->li = NULL; }
+    else if (!same || !F->lp) {
         free(F->lp); free(F->li);
         F->lp = malloc(((size_t)A->n + 1) * sizeof *F->lp);
         F->li = malloc((nnz ? nnz : 1) * sizeof *F->li);
@@ -57,11 +108,11 @@ static int set_view(fem_factor *F, int same, fh_error *err)
     memset(v, 0, sizeof *v);
     v->nrow = v->ncol = (size_t)A->n;
     v->nzmax = nnz;
-    v->p = F->lp;
-    v->i = F->li;
+    v->p = F->wide ? (void *)F->lp : (void *)A->colptr;
+    v->i = F->wide ? (void *)F->li : (void *)A->rowind;
     v->x = A->val;
     v->stype = 1;
-    v->itype = CHOLMOD_LONG;
+    v->itype = F->wide ? CHOLMOD_LONG : CHOLMOD_INT;
     v->xtype = CHOLMOD_REAL;
     v->dtype = CHOLMOD_DOUBLE;
     v->sorted = 1;
@@ -107,18 +158,17 @@ static double diag_of(const fem_csc *A, int j)
 static void pivot_survey(fem_factor *F)
 {
     cholmod_factor *L = F->L;
-    int n = (int)L->n, ncol = L->minor < L->n ? (int)L->minor : n;
+    int n = (int)L->n, ncol = L->minor < L->n ? (int)L->minor : n, w = F->wide;
     const double *x = L->x;
-    const SuiteSparse_long *super = L->super, *pi = L->pi, *px = L->px, *perm = L->Perm;
     F->st.negative_pivots = 0;
     F->st.min_pivot_ratio = INFINITY;
     F->st.min_pivot_col = -1;
-    for (int s = 0; s < (int)L->nsuper; s++) {
-        SuiteSparse_long nrow = pi[s + 1] - pi[s];
-        for (SuiteSparse_long k = super[s]; k < super[s + 1] && k < ncol; k++) {
-            SuiteSparse_long off = k - super[s];
-            int col = (int)(perm ? perm[k] : k);
-            double l = x[px[s] + off * nrow + off], a = fabs(diag_of(F->A, col));
+    for (size_t s = 0; s < L->nsuper; s++) {
+        long long nrow = ix(L->pi, s + 1, w) - ix(L->pi, s, w), k0 = ix(L->super, s, w), px = ix(L->px, s, w);
+        for (long long k = k0; k < ix(L->super, s + 1, w) && k < ncol; k++) {
+            long long off = k - k0;
+            int col = (int)(L->Perm ? ix(L->Perm, (size_t)k, w) : k);
+            double l = x[px + off * nrow + off], a = fabs(diag_of(F->A, col));
             double r = a > 0 ? l * l / a : l * l;
             if (r < F->st.min_pivot_ratio) { F->st.min_pivot_ratio = r; F->st.min_pivot_col = col; }
         }
@@ -131,12 +181,14 @@ static void pivot_survey(fem_factor *F)
 static void solve_survey(fem_factor *F)
 {
     const cholmod_factor *L = F->L;
-    const SuiteSparse_long *super = L->super, *pi = L->pi;
-    double e = 0, idx = 3.0 * sizeof(SuiteSparse_long) * ((double)L->nsuper + 1);
+    int w = F->wide;
+    double isz = w ? sizeof(SuiteSparse_long) : sizeof(int);
+    double e = 0, idx = 3.0 * isz * ((double)L->nsuper + 1);
     for (size_t s = 0; s < L->nsuper; s++) {
-        double ncol = super[s + 1] - super[s], nrow = pi[s + 1] - pi[s];
+        double ncol = (double)(ix(L->super, s + 1, w) - ix(L->super, s, w));
+        double nrow = (double)(ix(L->pi, s + 1, w) - ix(L->pi, s, w));
         e += ncol * (ncol + 1) / 2 + (nrow - ncol) * ncol;
-        idx += sizeof(SuiteSparse_long) * (nrow - ncol);
+        idx += isz * (nrow - ncol);
     }
     F->st.solve_entries = e;
     F->st.solve_index_bytes = idx;
@@ -146,7 +198,8 @@ static void solve_survey(fem_factor *F)
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
     double t0 = fh_now();
-    cholmod_l_factorize(&F->view, F->L, &F->c);
+    if (F->wide) cholmod_l_factorize(&F->view, F->L, &F->c);
+    else cholmod_factorize(&F->view, F->L, &F->c);
     F->st.factor_s = fh_now() - t0;
     F->st.zero_pivot_col = -1;
     F->ok = 0;
@@ -156,7 +209,7 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
         return fh_fail(err, FH_EXIT_FAILED, "sparse factorisation failed (CHOLMOD status %d)", F->c.status);
     pivot_survey(F);
     if (F->L->minor < F->L->n) {
-        int col = (int)(F->L->Perm ? ((SuiteSparse_long *)F->L->Perm)[F->L->minor] : (SuiteSparse_long)F->L->minor);
+        int col = (int)(F->L->Perm ? ix(F->L->Perm, F->L->minor, F->wide) : (long long)F->L->minor);
         F->st.zero_pivot_col = col;
         if (bad_col) *bad_col = col;
         return fh_fail(err, FH_EXIT_BADINPUT,
@@ -191,12 +244,48 @@ static const char *cholmod_ordering_name(int ord)
 
 /* Bytes the numeric factorisation will allocate, from the symbolic supernodal factor: the
  * factor's values, the largest update matrix, the two permuted copies of A (values and
- * 64-bit rows) cholmod_l_factorize makes, and O(n) integer workspace. */
+ * rows) cholmod_factorize makes, and O(n) integer workspace. */
 static double predicted_bytes(const fem_factor *F)
 {
     const cholmod_factor *L = F->L;
     double x = L->is_super ? (double)L->xsize + (double)L->maxcsize : F->c.lnz;
-    return 8.0 * x + 2.0 * 16.0 * (double)fem_csc_nnz(F->A) + 64.0 * (double)F->n;
+    return 8.0 * x + 2.0 * (F->wide ? 16.0 : 12.0) * (double)fem_csc_nnz(F->A) + 64.0 * (double)F->n;
+}
+
+/* The int analysis cannot serve: it failed (other than for memory), or its factor or index
+ * arrays come within a factor 2 of 2^31 entries. */
+static int needs_wide(const fem_factor *F)
+{
+    const double lim = INT_MAX / 2;
+    if (!F->L) return F->c.status != CHOLMOD_OUT_OF_MEMORY;
+    return F->c.lnz > lim || (F->L->is_super && ((double)F->L->xsize > lim || (double)F->L->ssize > lim));
+}
+
+/* Ordering and symbolic factorisation of A's pattern under o: with the int interface, and
+ * again with the long one when needs_wide (or when index64 forces it). */
+static int symbolic(fem_factor *F, fem_ordering o, fh_error *err)
+{
+    ch_free_factor(F);
+    int wide = fem_factor_get_options()->index64 || (getenv("FEHYBRID_INDEX64") && !strcmp(getenv("FEHYBRID_INDEX64"), "1"));
+    double t0 = fh_now();
+    for (;;) {
+        if (wide != F->wide) { ch_finish(F); ch_start(F, wide); }
+        int rc = set_view(F, 0, err);
+        if (rc) return rc;
+        set_ordering(&F->c, o);
+        F->L = wide ? cholmod_l_analyze(&F->view, &F->c) : cholmod_analyze(&F->view, &F->c);
+        if (wide || !needs_wide(F)) break;
+        ch_free_factor(F);
+        wide = 1;
+    }
+    F->st.analyse_s = fh_now() - t0;
+    if (F->L) {
+        F->st.ordering = F->c.method[F->c.selected].ordering;
+        F->st.flops = F->c.fl;
+        F->st.nnz_factor = F->c.lnz;
+        F->st.mem_needed = predicted_bytes(F);
+    }
+    return 0;
 }
 
 /* The ordering and symbolic factorisation of A's pattern (replacing any earlier one), and
@@ -204,11 +293,8 @@ static double predicted_bytes(const fem_factor *F)
 static int analyse(fem_factor *F, fh_error *err)
 {
     F->analysed = 0;
-    if (F->L) cholmod_l_free_factor(&F->L, &F->c);
-    set_ordering(&F->c, fem_factor_get_options()->ordering);
-    double t0 = fh_now();
-    F->L = cholmod_l_analyze(&F->view, &F->c);
-    F->st.analyse_s = fh_now() - t0;
+    int rc = symbolic(F, fem_factor_get_options()->ordering, err);
+    if (rc) return rc;
     if (!F->L) {
         if (F->c.status == CHOLMOD_OUT_OF_MEMORY || F->c.status == CHOLMOD_TOO_LARGE)
             return fh_fail(err, FH_EXIT_FAILED, "out of memory in the sparse analysis (ordering) of %d "
@@ -216,14 +302,10 @@ static int analyse(fem_factor *F, fh_error *err)
         return fh_fail(err, FH_EXIT_FAILED, "sparse analysis (ordering) failed for n = %d (CHOLMOD "
                        "status %d)", F->n, F->c.status);
     }
-    F->st.ordering = F->c.method[F->c.selected].ordering;
-    F->st.flops = F->c.fl;
-    F->st.nnz_factor = F->c.lnz;
-    F->st.mem_needed = predicted_bytes(F);
     fem_fit_sizes sz = { "CHOLMOD LL^T", cholmod_ordering_name(F->st.ordering), F->n,
                          (double)fem_csc_nnz(F->A), F->c.lnz, F->c.fl, F->st.mem_needed, 1 };
-    int rc = fem_factor_fit_check(&sz, err);
-    if (rc) { cholmod_l_free_factor(&F->L, &F->c); return rc; }
+    rc = fem_factor_fit_check(&sz, err);
+    if (rc) { ch_free_factor(F); return rc; }
     F->analysed = 1;
     return 0;
 }
@@ -245,12 +327,7 @@ int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_
     fem_factor *F = calloc(1, sizeof *F);
     if (!F) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     F->kind = kind;
-    cholmod_l_start(&F->c);
-    F->c.print = 0;                     /* never print: errors come back to the caller */
-    F->c.error_handler = NULL;
-    F->c.supernodal = CHOLMOD_SUPERNODAL;
-    F->c.final_ll = 1;
-    F->c.quick_return_if_not_posdef = 1;
+    ch_start(F, 0);
     F->n = K->n;
     F->use_mumps = kind == FEM_FACTOR_LDLT || fem_mpi_size() > 1;
     fem_csc *owned;
@@ -317,7 +394,9 @@ int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_err
     b.x = (void *)B;
     b.xtype = CHOLMOD_REAL;
     b.dtype = CHOLMOD_DOUBLE;
-    if (!cholmod_l_solve2(CHOLMOD_A, F->L, &b, NULL, &F->X, NULL, &F->Y, &F->E, &F->c))
+    int ok = F->wide ? cholmod_l_solve2(CHOLMOD_A, F->L, &b, NULL, &F->X, NULL, &F->Y, &F->E, &F->c)
+                     : cholmod_solve2(CHOLMOD_A, F->L, &b, NULL, &F->X, NULL, &F->Y, &F->E, &F->c);
+    if (!ok)
         return fh_fail(err, FH_EXIT_FAILED, "sparse solve failed (CHOLMOD status %d)", F->c.status);
     memcpy(X, F->X->x, b.nzmax * sizeof(double));
     return 0;
@@ -337,11 +416,7 @@ void fem_factor_free(fem_factor *F)
 {
     if (!F) return;
     fem_mumps_free(F->mu);
-    if (F->L) cholmod_l_free_factor(&F->L, &F->c);
-    if (F->X) cholmod_l_free_dense(&F->X, &F->c);
-    if (F->Y) cholmod_l_free_dense(&F->Y, &F->c);
-    if (F->E) cholmod_l_free_dense(&F->E, &F->c);
-    cholmod_l_finish(&F->c);
+    ch_finish(F);
     free(F->lp); free(F->li);
     fem_csc_free(F->owned);
     free(F);
@@ -351,29 +426,13 @@ int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, f
 {
     fem_factor F;
     memset(&F, 0, sizeof F);
-    memset(st, 0, sizeof *st);
-    cholmod_l_start(&F.c);
-    F.c.print = 0;
-    F.c.error_handler = NULL;
-    F.c.supernodal = CHOLMOD_SUPERNODAL;
+    ch_start(&F, 0);
     F.n = A->n;
     F.A = A;
-    int rc = set_view(&F, 0, err);
-    if (!rc) {
-        set_ordering(&F.c, o);
-        double t0 = fh_now();
-        F.L = cholmod_l_analyze(&F.view, &F.c);
-        st->analyse_s = fh_now() - t0;
-        if (!F.L) rc = fh_fail(err, FH_EXIT_FAILED, "sparse analysis failed (CHOLMOD status %d)", F.c.status);
-    }
-    if (!rc) {
-        st->ordering = F.c.method[F.c.selected].ordering;
-        st->nnz_factor = F.c.lnz;
-        st->flops = F.c.fl;
-        st->mem_needed = predicted_bytes(&F);
-        cholmod_l_free_factor(&F.L, &F.c);
-    }
-    cholmod_l_finish(&F.c);
+    int rc = symbolic(&F, o, err);
+    if (!rc && !F.L) rc = fh_fail(err, FH_EXIT_FAILED, "sparse analysis failed (CHOLMOD status %d)", F.c.status);
+    *st = F.st;
+    ch_finish(&F);
     free(F.lp); free(F.li);
     return rc;
 }

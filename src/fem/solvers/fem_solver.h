@@ -3,11 +3,12 @@
  * LDL^T with pivoting (A may be indefinite; it gives the inertia). One factorisation
  * serves many solves (a static step's load cases, every Lanczos iteration, a whole
  * constant-step transient). The ordering is analysed once per pattern (fem_factor_options
- * below; AMD by default, for CHOLMOD's LLT and MUMPS' LDLT alike) and
+ * below; by default the better of AMD and METIS for the LLT, MUMPS' choice for the LDLT) and
  * fem_factor_refactor() keeps that analysis for another shift of the same pattern.
  *
- * Sizes: the LL^T goes through CHOLMOD's long-integer interface (cholmod_l_*), so a factor
- * of more than 2^31 entries works; K and M themselves keep int indices (fem_sparse.h says
+ * Sizes: the LL^T goes through CHOLMOD's long-integer interface (cholmod_l_*) when the
+ * analysis finds its factor too large for int indices, so a factor of more than 2^31
+ * entries works; K and M themselves keep int indices (fem_sparse.h says
  * why). Before the numeric factorisation the symbolic analysis' prediction of the factor
  * and its workspace is held against the memory available (fem_factor_options), and a model
  * that will not fit is refused with its sizes instead of failing inside the library.
@@ -32,16 +33,17 @@ typedef enum {
 
 /* Fill-reducing orderings (the --ordering option of modes and static). */
 typedef enum {
-    FEM_ORDER_AMD = 0,    /* approximate minimum degree: the default. On the crane bridges it
-                             gives the least fill and flops (full bridge: 125 GFLOP against
-                             METIS' 176) with the cheapest analysis; on a square plate METIS
-                             saves 20 % of the flops but not its longer analysis
-                             (bench/bench_ordering.c, docs/ordering.md) */
+    FEM_ORDER_AMD = 0,    /* approximate minimum degree */
     FEM_ORDER_METIS,      /* METIS nested dissection of the graph */
     FEM_ORDER_NESDIS,     /* CHOLMOD's own nested dissection (METIS bisection + CAMD); the
                              LDLT (MUMPS) has none and uses METIS */
-    FEM_ORDER_BEST        /* LLT: CHOLMOD's default strategy (AMD, then METIS when AMD fills
-                             much, the one of least fill kept); LDLT: MUMPS' automatic choice */
+    FEM_ORDER_BEST        /* the default. LLT: CHOLMOD's strategy, AMD and then, when AMD
+                             fills much (nnz(L) >= 5 nnz(A) and flops >= 500 nnz(L)), METIS,
+                             the one of least fill kept; LDLT: MUMPS' automatic choice. Neither
+                             AMD nor METIS wins everywhere: AMD on the crane bridges (full
+                             bridge 125 GFLOP against METIS' 176), METIS on square plates (68
+                             against 86); trying both costs the second ordering's analysis
+                             time (bench/bench_ordering.c, docs/ordering.md) */
 } fem_ordering;
 
 typedef struct fem_factor_options {
@@ -49,10 +51,13 @@ typedef struct fem_factor_options {
     double mem_available;  /* bytes the factorisation may use; 0: the environment variable
                               FEHYBRID_MEM_AVAILABLE (bytes, or with a suffix K, M, G), else
                               /proc/meminfo's MemAvailable; no check where none is known */
+    int index64;           /* 1: CHOLMOD's long (64-bit) interface even where int indices do
+                              (tests, measurements; also FEHYBRID_INDEX64=1). 0: int, and long
+                              only for a factor too large for it */
 } fem_factor_options;
 
 /* Process-wide options every later fem_factor_new / refactor uses (the CLI sets them once,
- * before any factorisation). Without a call: AMD, memory from the environment. */
+ * before any factorisation). Without a call: best, memory from the environment. */
 void fem_factor_set_options(const fem_factor_options *o);
 const fem_factor_options *fem_factor_get_options(void);
 /* "amd", "metis", "nesdis", "best" <-> the enum; parse returns 0, or -1 for another name. */
