@@ -153,6 +153,7 @@ int cmd_run(int argc, char **argv)
     fh_error err = { 0, "" };
     if (fh_case_load(case_path, &c, &err)) return cli_report(&err);
     cli_case_ordering(c.structure.ordering);
+    fh_case_warn(&c, &cli_warn_stderr);
     pipeline_run run;
     int rc = pipeline_run_stages(&c, 0, &cli_warn_stderr, &run, &err);
     const pipeline_structure *s = &run.structure;

@@ -174,6 +174,7 @@ static int run_case(const args *a, fh_error *err)
     for (int i = 0; !rc && i < a->nset; i++) rc = fh_case_override(&c, a->sets[i], err);
     if (rc) return rc;
     cli_case_ordering(c.structure.ordering);
+    fh_case_warn(&c, &cli_warn_stderr);
     char dir[4200];
     if (a->dir) snprintf(dir, sizeof dir, "%s", a->dir);
     else default_dir(dir, sizeof dir, a->model, 1);

@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "cli/cli_util.h"
 #include "fem/solvers/fem_mpi.h"
+#include "util/interrupt.h"
 
 static const char *usage_text =
     "usage:\n"
@@ -15,8 +16,12 @@ static const char *usage_text =
     "  fehybrid transient CASE.toml|MODEL.inp [-o DIR] [--json] [--drive displacement|force|coupled]\n"
     "                     [--method direct|modal] [--check-direct] [--all-nodes] [--set TABLE.KEY=VALUE ...]\n"
     "  fehybrid reduce MODEL.inp --at NSET [--dir x|y|z] [--zeta Z] [--nev N] [--json] [--write-case CASE.toml]\n"
-    "  fehybrid spectrum FILE.csv [--column NAME] [--json]\n"
-    "  fehybrid compare SIMULATED.csv MEASURED.csv [--json]\n"
+    "  fehybrid spectrum FILE.csv|FILE.uff [--column NAME] [--window rect|hann|flattop] [--detrend none|mean|linear]\n"
+    "                    [--pad K] [--fmax HZ] [--unit ms2|g] [--sample-rate HZ] [--prominence R] [--npeaks N]\n"
+    "                    [-o OUT.csv] [--json]\n"
+    "  fehybrid compare SIMULATED MEASURED [--column-sim NAME] [--column-meas NAME] [--rate HZ] [--band HZ]\n"
+    "                   [--window rect|hann|flattop] [--max-lag S] [--unit-sim ms2|g] [--unit-meas ms2|g]\n"
+    "                   [--npeaks N] [--json] [-o DIR]\n"
     "  fehybrid sweep SWEEP.toml [-j N] [--resume]\n"
     "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n";
 
@@ -33,6 +38,7 @@ int main(int argc, char **argv)
      * (fem_mpi.h); rank 0 runs the command. The serial build: returns 0, does nothing. */
     if (fem_mpi_start(&argc, &argv) > 0) { fem_mpi_serve(); return 0; }
     if (argc < 2) { fputs(usage_text, stderr); return 2; }
+    fh_interrupt_install();   /* an interrupted run removes its temporaries (util/interrupt.h) */
     if (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "help")) {
         fputs(usage_text, stdout);
         return 0;
