@@ -45,4 +45,4 @@ check "static_help_shows_ordering" bash -c '"$FEHYBRID" static "$0" -h | grep -q
 sed "s|^mesh *=.*|mesh = \"$PWD/$mesh\"|; s|^\[structure\]|[structure]\nordering = \"metis\"|" cases/case_loose.toml > "$T/case.toml"
 check "case_structure_ordering_accepted" bash -c '"$FEHYBRID" modes "$0" --nev 2 --json > /dev/null' "$T/case.toml"
 sed "s|^\[structure\]|[structure]\nordering = \"fast\"|" "$T/case.toml" | sed '0,/^ordering = "metis"/{/^ordering = "metis"/d}' > "$T/bad.toml"
-expect_exit "case_bad_ordering_exit_2_names_key" 2 'ordering' -- "$FEHYBRID" modes "$T/bad.toml"
+expect_exit "case_bad_ordering_exit_2_names_key" 2 'bad\.toml:[0-9]+:[0-9]+: structure\.ordering = "fast" is not one of "amd", "metis", "nesdis", "best"' -- "$FEHYBRID" modes "$T/bad.toml"
