@@ -35,8 +35,10 @@ static const struct { const char *name; int (*fn)(int, char **); } commands[] = 
 int main(int argc, char **argv)
 {
     /* The MPI build: ranks other than 0 only serve the distributed factorisations
-     * (fem_mpi.h); rank 0 runs the command. The serial build: returns 0, does nothing. */
-    if (fem_mpi_start(&argc, &argv) > 0) { fem_mpi_serve(); return 0; }
+     * (fem_mpi.h); rank 0 runs the command. A sweep's ranks each run it (their own
+     * cases, their own factorisations). The serial build: returns 0, does nothing. */
+    int independent = argc > 1 && !strcmp(argv[1], "sweep");
+    if (fem_mpi_start(&argc, &argv, independent) > 0) { fem_mpi_serve(); return 0; }
     if (argc < 2) { fputs(usage_text, stderr); return 2; }
     fh_interrupt_install();   /* an interrupted run removes its temporaries (util/interrupt.h) */
     if (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "help")) {

@@ -18,7 +18,7 @@ typedef struct mpi_cmd {
     DMUMPS_REAL cntl[15];
 } mpi_cmd;
 
-static int g_started, g_stopped, g_next_slot, g_local = 1;
+static int g_started, g_stopped, g_next_slot, g_local = 1, g_independent;
 
 static int initialised(void)
 {
@@ -30,11 +30,23 @@ static int initialised(void)
 
 int fem_mpi_built(void) { return 1; }
 
-int fem_mpi_start(int *argc, char ***argv)
+/* A library user (a test program) that never called fem_mpi_start runs as one rank. */
+static void ensure_started(void)
+{
+    if (!initialised()) fem_mpi_start(NULL, NULL, 0);
+}
+
+int fem_mpi_start(int *argc, char ***argv, int independent)
 {
     int rank = 0;
     if (!initialised()) MPI_Init(argc, argv);
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (!g_started && independent) {
+        g_independent = 1;
+        atexit(fem_mpi_stop);
+        g_started = 1;
+        return 0;
+    }
     if (!g_started) {
         MPI_Comm node;
         MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
@@ -49,8 +61,14 @@ int fem_mpi_start(int *argc, char ***argv)
 int fem_mpi_size(void)
 {
     int size = 1;
-    if (initialised()) MPI_Comm_size(MPI_COMM_WORLD, &size);
+    if (initialised() && !g_independent) MPI_Comm_size(MPI_COMM_WORLD, &size);
     return size;
+}
+
+int fem_mpi_mumps_comm(void)
+{
+    ensure_started();
+    return (int)MPI_Comm_c2f(g_independent ? MPI_COMM_SELF : MPI_COMM_WORLD);
 }
 
 /* Counted once in fem_mpi_start, where every rank is present: the split is collective. */
@@ -62,7 +80,7 @@ void fem_mpi_stop(void)
     g_stopped = 1;
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    if (rank == 0) {
+    if (rank == 0 && !g_independent) {
         mpi_cmd c;
         memset(&c, 0, sizeof c);
         c.op = CMD_QUIT;
@@ -71,16 +89,11 @@ void fem_mpi_stop(void)
     MPI_Finalize();
 }
 
-/* A library user (a test program) that never called fem_mpi_start runs as one rank. */
-static void ensure_started(void)
-{
-    if (!initialised()) fem_mpi_start(NULL, NULL);
-}
 
 void fem_mpi_dmumps(DMUMPS_STRUC_C *id, int *slot)
 {
     ensure_started();
-    if (fem_mpi_size() > 1) {
+    if (!g_independent && fem_mpi_size() > 1) {
         mpi_cmd c;
         memset(&c, 0, sizeof c);
         c.op = CMD_CALL;
@@ -119,7 +132,7 @@ static void serve_call(slots *t, const mpi_cmd *c)
     DMUMPS_STRUC_C *id = slot_get(t, c->slot, c->job == -1);
     if (!id) MPI_Abort(MPI_COMM_WORLD, 1);   /* out of memory, or a protocol error */
     if (c->job == -1) {
-        id->comm_fortran = -987654;          /* MPI_COMM_WORLD */
+        id->comm_fortran = (MUMPS_INT)MPI_Comm_c2f(MPI_COMM_WORLD);
         id->sym = c->sym;
         id->par = c->par;
     } else {
@@ -149,7 +162,8 @@ void fem_mpi_serve(void)
 #else /* the serial build: one rank, sequential MUMPS */
 
 int fem_mpi_built(void) { return 0; }
-int fem_mpi_start(int *argc, char ***argv) { (void)argc; (void)argv; return 0; }
+int fem_mpi_start(int *argc, char ***argv, int independent) { (void)argc; (void)argv; (void)independent; return 0; }
+int fem_mpi_mumps_comm(void) { return -987654; }   /* the sequential MUMPS' "world" */
 void fem_mpi_serve(void) {}
 void fem_mpi_stop(void) {}
 int fem_mpi_size(void) { return 1; }

@@ -10,8 +10,12 @@
 #define FEM_MPI_H
 
 /* Initialises MPI in the MPI build (a no-op otherwise) and returns this process' rank;
- * rank 0 also registers fem_mpi_stop() to run at exit. */
-int fem_mpi_start(int *argc, char ***argv);
+ * rank 0 also registers fem_mpi_stop() to run at exit. independent != 0 (`fehybrid sweep`,
+ * whose ranks each run their own cases) makes every rank run the program with
+ * factorisations of its own (MUMPS on MPI_COMM_SELF, fem_mpi_size() 1): it returns 0 on
+ * every rank, and nobody serves. MPI is initialised here only: other code tests
+ * MPI_Initialized and never calls MPI_Init or MPI_Finalize itself. */
+int fem_mpi_start(int *argc, char ***argv, int independent);
 /* Ranks > 0: serves rank 0's MUMPS calls until it stops, then finalises MPI. */
 void fem_mpi_serve(void);
 /* rank 0: releases the other ranks and finalises MPI (idempotent; called at exit). */
@@ -25,6 +29,8 @@ int fem_mpi_built(void);
 
 #ifdef FEM_MPI_WANT_MUMPS
 #include <dmumps_c.h>
+/* The communicator MUMPS instances use (Fortran handle for DMUMPS_STRUC_C.comm_fortran). */
+int fem_mpi_mumps_comm(void);
 /* rank 0's dmumps_c(id) made together with every other rank. *slot names the instance on
  * the other ranks: set by the JOB_INIT call (id->job = -1), released by JOB_END (-2). */
 void fem_mpi_dmumps(DMUMPS_STRUC_C *id, int *slot);

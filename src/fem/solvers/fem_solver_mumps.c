@@ -22,7 +22,6 @@
 #define JOB_ANALYSE 1
 #define JOB_FACTORISE 2
 #define JOB_SOLVE 3
-#define USE_COMM_WORLD -987654
 
 struct fem_mumps {
     DMUMPS_STRUC_C id;
@@ -136,7 +135,7 @@ int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_er
     *out = NULL;
     fem_mumps *mu = calloc(1, sizeof *mu);
     if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
-    mu->id.comm_fortran = USE_COMM_WORLD;
+    mu->id.comm_fortran = (MUMPS_INT)fem_mpi_mumps_comm();
     mu->id.par = 1;
     mu->id.sym = 2;
     call(mu, JOB_INIT);
