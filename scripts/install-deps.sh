@@ -3,9 +3,13 @@
 # missing, so `make run` and `make test` work on a fresh machine with nothing by hand.
 # chromium (headless) serves tests/test_report_browser.sh, which opens report.html.
 set -eu
+# libmumps-dev (MUMPS built on OpenMPI), libopenmpi-dev and openmpi-bin are for the MPI
+# build only (make MPI=1, docs/mpi.md) and its test; the default serial build links
+# libmumps-seq-dev and needs no MPI. Debian bookworm ships both MUMPS builds side by side
+# (libdmumps_seq.so and libdmumps.so, one set of headers from libmumps-headers-dev).
 pkgs="build-essential pkg-config libsuitesparse-dev libopenblas-dev liblapacke-dev
       libfftw3-dev libsqlite3-dev libarpack2-dev libmumps-seq-dev calculix-ccx gmsh python3
-      chromium"
+      chromium libmumps-dev libopenmpi-dev openmpi-bin"
 # tools a single target needs on top (make fuzz: FUZZ_PKGS=clang)
 pkgs="$pkgs ${FUZZ_PKGS:-}"
 missing=""

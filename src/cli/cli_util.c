@@ -1,5 +1,6 @@
 /* CLI helpers (see cli_util.h). */
 #include "cli/cli_util.h"
+#include "fem/solvers/fem_solver.h"
 #include <ctype.h>
 #include <errno.h>
 #include <limits.h>
@@ -68,3 +69,23 @@ int cli_help(int argc, char **argv, const char *usage, const char *help)
         }
     return 0;
 }
+static int ordering_given;
+
+int cli_set_ordering(const char *usage, const char *cmd, const char *name)
+{
+    fem_factor_options o = *fem_factor_get_options();
+    if (fem_ordering_parse(name, &o.ordering))
+        return cli_usage(usage, "%s: --ordering '%s': amd, metis, nesdis or best expected", cmd, name);
+    fem_factor_set_options(&o);
+    ordering_given = 1;
+    return 0;
+}
+
+void cli_case_ordering(int index)
+{
+    if (ordering_given || index < 1 || index > FEM_ORDER_BEST + 1) return;   /* 0: not in the case */
+    fem_factor_options o = *fem_factor_get_options();
+    o.ordering = (fem_ordering)(index - 1);
+    fem_factor_set_options(&o);
+}
+

@@ -26,7 +26,7 @@
 #include <string.h>
 
 static const char *usage =
-    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--lumped-mass] [--json] [-o DIR]";
+    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--lumped-mass] [--ordering NAME] [--json] [-o DIR]";
 static const char *help =
     "Natural modes (Lanczos, shift-invert) of an .inp (each *FREQUENCY step, else its own\n"
     "boundary conditions) or of a case's bridge with the hoist hung on it. Frequencies in Hz,\n"
@@ -37,10 +37,13 @@ static const char *help =
     "                  structure.nev, else 10)\n"
     "  --shift S_HZ2   spectral shift in Hz^2, as Abaqus' *FREQUENCY (default: the step's, else 0)\n"
     "  --lumped-mass   lumped instead of consistent mass matrices (default consistent)\n"
+    CLI_ORDERING_HELP
     "  -o DIR          write DIR/modes.csv, modes.vtu (mode shapes for ParaView), summary.json\n"
     "                  (default: nothing written)\n"
     "  --json          print one JSON document on stdout, nothing else there\n"
-    "  -h, --help      this text\n";
+    "  -h, --help      this text\n"
+    "MPI build (make MPI=1): mpirun -np K build-mpi/fehybrid modes ... factorises across the\n"
+    "ranks (docs/mpi.md).\n";
 
 typedef struct args {
     const char *model, *dir;
@@ -56,10 +59,13 @@ static int parse_args(int argc, char **argv, args *a)
         const char *s = argv[i];
         if (!strcmp(s, "--json")) a->json = 1;
         else if (!strcmp(s, "--lumped-mass")) a->lumped_mass = 1;
-        else if (!strcmp(s, "--nev") || !strcmp(s, "--shift") || !strcmp(s, "-o")) {
+        else if (!strcmp(s, "--nev") || !strcmp(s, "--shift") || !strcmp(s, "-o") || !strcmp(s, "--ordering")) {
             if (i + 1 >= argc) return cli_usage(usage, "modes: %s needs a value", s);
             const char *v = argv[++i];
             if (!strcmp(s, "-o")) a->dir = v;
+            else if (!strcmp(s, "--ordering")) {
+                if (cli_set_ordering(usage, "modes", v)) return FH_EXIT_BADINPUT;
+            }
             else if (!strcmp(s, "--nev")) {
                 if (cli_parse_int(v, &a->nev) || a->nev < 1)
                     return cli_usage(usage, "modes: --nev '%s': a whole number of modes >= 1 expected", v);
@@ -84,6 +90,7 @@ static int load_model(const args *a, fem_model **m, int *case_nev, fh_error *err
         int rc = fh_case_load(a->model, &c, err);
         if (rc) return rc;
         *case_nev = c.structure.nev;
+        cli_case_ordering(c.structure.ordering);
         return pipeline_case_fe_model(a->model, &cli_warn_stderr, m, err);
     }
     return fem_inp_read(a->model, &cli_warn_stderr, m, err);

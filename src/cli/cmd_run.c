@@ -115,6 +115,7 @@ static int run_one(const char *case_path, const char *dir, const args *a, fh_err
     int rc = fh_case_load(case_path, &c, err);
     for (int k = 0; !rc && k < a->nset; k++) rc = fh_case_override(&c, a->sets[k], err);
     if (rc) return rc;
+    cli_case_ordering(c.structure.ordering);
     fh_case_warn(&c, &cli_warn_stderr);
     pipeline_study_opts o = { dir, 0, &cli_warn_stderr };
     pipeline_study s;

@@ -18,7 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *usage = "fehybrid static MODEL.inp [--json] [-o DIR]";
+static const char *usage = "fehybrid static MODEL.inp [--json] [--ordering NAME] [-o DIR]";
 static const char *help =
     "Every *STATIC step of an Abaqus-style .inp: displacements (m) and rotations (rad) at\n"
     "the nodes of every *NSET of at most 20 nodes, reaction sums (N).\n"
@@ -26,6 +26,7 @@ static const char *help =
     "options:\n"
     "  -o DIR      output folder (default out/MODEL, MODEL the file name without .inp)\n"
     "  --json      print one JSON document on stdout, nothing else there\n"
+    CLI_ORDERING_HELP
     "  -h, --help  this text\n";
 
 static void model_stem(const char *path, char *buf, size_t n)
@@ -153,9 +154,13 @@ static void name_file(fh_error *err, const char *path, const fem_model *m)
 static int parse_args(int argc, char **argv, const char **model, const char **dir, int *json)
 {
     *model = NULL; *dir = NULL; *json = 0;
+    if (cli_help(argc, argv, usage, help)) return -1;
     for (int i = 1; i < argc; i++) {
-        if (cli_help(argc, argv, usage, help)) return -1;
         if (!strcmp(argv[i], "--json")) *json = 1;
+        else if (!strcmp(argv[i], "--ordering")) {
+            if (++i >= argc) return cli_usage(usage, "static: --ordering needs a name");
+            if (cli_set_ordering(usage, "static", argv[i])) return FH_EXIT_BADINPUT;
+        }
         else if (!strcmp(argv[i], "-o")) {
             if (++i >= argc) return cli_usage(usage, "static: -o needs a folder");
             *dir = argv[i];
