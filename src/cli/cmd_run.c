@@ -18,6 +18,7 @@
 #include "util/outfile.h"
 #include "pipeline/transient.h"
 #include "pipeline/transient_output.h"
+#include "cli/run_case.h"
 
 static const char *usage = "fehybrid [run] CASE.toml [-o DIR]";
 
@@ -48,6 +49,7 @@ static void json_structure(json_writer *w, const fh_case *c, const pipeline_stru
     json_kv_num(w, "case_m1_kg", s->case_m1);
     json_kv_bool(w, "used_by_hoist", c->structure.girder_from_mesh);
     json_end_object(w);
+    if (!s->an.md) return;   /* a sweep's case: no modes with the hoist hung */
     json_key(w, "modes");
     json_begin_object(w);
     modes_analysis_json(w, s->model, &s->an);
@@ -93,7 +95,7 @@ static int write_outputs(const char *dir, const fh_case *c, const pipeline_hoist
     char path[4200];
     if (fh_mkdir_p(dir, err)) return FH_EXIT_FAILED;
     if (lumped_report_write_csv(fh_path_join(path, sizeof path, dir, "lumped.csv"), r, err)) return FH_EXIT_FAILED;
-    if (s->present) {
+    if (s->present && s->an.md) {
         if (modes_write_csv(fh_path_join(path, sizeof path, dir, "modes.csv"), &s->an, err)) return FH_EXIT_FAILED;
         if (modes_write_vtu(fh_path_join(path, sizeof path, dir, "modes.vtu"), s->model, &s->an, err))
             return FH_EXIT_FAILED;
@@ -110,6 +112,7 @@ static int write_outputs(const char *dir, const fh_case *c, const pipeline_hoist
 static void print_structure(const fh_case *c, const pipeline_structure *s)
 {
     const fem_reduce_result *red = &s->red;
+    if (!s->an.md) return;
     printf("structure: %s: %d nodes, %d elements, %d equations with the hoist hung at %s\n",
            c->structure.mesh, s->bare_nodes, s->bare_elements, s->an.md->n, c->structure.attach);
     printf("structure: reduced at %s: c1 = %.4g N/m (case %.4g, %+.1f %%), m1 = %.1f kg (case %.1f, %+.1f %%), "
@@ -135,6 +138,37 @@ static void print_transient(const fh_case *c, const pipeline_transient_result *r
     (void)c;
 }
 
+int cli_run_case(fh_case *c, const char *dir, const cli_run_case_opts *o, fh_error *err)
+{
+    const fh_warn_sink *warn = o->quiet ? NULL : &cli_warn_stderr;
+    pipeline_run run;
+    int rc = pipeline_run_stages_cached(c, o->quiet, warn, o->cache, o->structure_modes, &run, err);
+    const pipeline_structure *s = &run.structure;
+    /* the hybrid step: the bridge's response to the hoist, by the case's [transient] */
+    pipeline_transient_result tr;
+    int have_tr = 0;
+    char tr_dir[4300];
+    fh_path_join(tr_dir, sizeof tr_dir, dir, "transient");
+    if (!rc && s->present) {
+        pipeline_transient_opts to = { o->quiet, o->snapshots ? tr_dir : NULL, -1, -1, 0, c->structure.girder_from_mesh,
+                                       warn, o->cache };
+        rc = fh_mkdir_p(tr_dir, err);
+        if (!rc) rc = pipeline_transient(c, &to, &tr, err);
+        have_tr = !rc;
+    }
+    if (!rc) rc = write_outputs(dir, c, &run.hoist, s, have_tr ? &tr : NULL, tr_dir, err);
+    if (!rc && o->print) {
+        lumped_report_print(stdout, c, &run.hoist);
+        if (s->present) print_structure(c, s);
+        if (have_tr) print_transient(c, &tr);
+        printf("run: wrote %s/lumped.csv%s and %s/summary.json\n", dir,
+               s->present ? ", modes.csv, modes.vtu, transient/" : "", dir);
+    }
+    if (have_tr) pipeline_transient_result_free(&tr);
+    pipeline_run_free(&run);
+    return rc;
+}
+
 int cmd_run(int argc, char **argv)
 {
     const char *case_path = NULL, *dir = NULL;
@@ -152,29 +186,7 @@ int cmd_run(int argc, char **argv)
     static fh_case c;
     fh_error err = { 0, "" };
     if (fh_case_load(case_path, &c, &err)) return cli_report(&err);
-    pipeline_run run;
-    int rc = pipeline_run_stages(&c, 0, &cli_warn_stderr, &run, &err);
-    const pipeline_structure *s = &run.structure;
-    /* the hybrid step: the bridge's response to the hoist, by the case's [transient] */
-    pipeline_transient_result tr;
-    int have_tr = 0;
-    char tr_dir[4300];
-    fh_path_join(tr_dir, sizeof tr_dir, dir, "transient");
-    if (!rc && s->present) {
-        pipeline_transient_opts to = { 0, tr_dir, -1, -1, 0, c.structure.girder_from_mesh, &cli_warn_stderr };
-        rc = fh_mkdir_p(tr_dir, &err);
-        if (!rc) rc = pipeline_transient(&c, &to, &tr, &err);
-        have_tr = !rc;
-    }
-    if (!rc) rc = write_outputs(dir, &c, &run.hoist, s, have_tr ? &tr : NULL, tr_dir, &err);
-    if (!rc) {
-        lumped_report_print(stdout, &c, &run.hoist);
-        if (s->present) print_structure(&c, s);
-        if (have_tr) print_transient(&c, &tr);
-        printf("run: wrote %s/lumped.csv%s and %s/summary.json\n", dir,
-               s->present ? ", modes.csv, modes.vtu, transient/" : "", dir);
-    }
-    if (have_tr) pipeline_transient_result_free(&tr);
-    pipeline_run_free(&run);
+    cli_run_case_opts o = { 1, 0, NULL, 1, 1 };
+    int rc = cli_run_case(&c, dir, &o, &err);
     return rc ? cli_report(&err) : 0;
 }

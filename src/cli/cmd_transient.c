@@ -177,7 +177,7 @@ static int run_case(const args *a, fh_error *err)
     if (a->dir) snprintf(dir, sizeof dir, "%s", a->dir);
     else default_dir(dir, sizeof dir, a->model, 1);
     if (fh_mkdir_p(dir, err)) return FH_EXIT_FAILED;
-    pipeline_transient_opts o = { a->json, dir, a->drive, a->method, a->all_nodes, 0, &cli_warn_stderr };
+    pipeline_transient_opts o = { a->json, dir, a->drive, a->method, a->all_nodes, 0, &cli_warn_stderr, NULL };
     pipeline_transient_result r;
     rc = pipeline_transient(&c, &o, &r, err);
     if (rc) return rc;

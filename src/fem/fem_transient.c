@@ -312,10 +312,15 @@ static int initial_state(run *r, fh_error *err)
      * correction; a direct run from an unloaded state (the displacement drive's motion
      * starts at zero) needs none, only K_eff's. */
     int rc = 0;
-    if (loaded || r->o.ncase > 0 || r->o.method == FEM_TR_MODAL) {
+    fem_transient_reuse *ru = r->o.reuse;
+    if (ru && ru->Kfac) {
+        r->Kfac = ru->Kfac;
+        ru->factor_reused = 1;
+    } else if (loaded || r->o.ncase > 0 || r->o.method == FEM_TR_MODAL) {
         double t2 = fh_now();
         rc = fem_static_factorise(r->m, s, &r->Kfac, err);
         r->res->factor_s += fh_now() - t2;
+        if (!rc && ru) ru->Kfac = r->Kfac;
     }
     if (!rc && loaded) rc = fem_factor_solve(r->Kfac, f0, u0, 1, err);
     if (!rc) {
@@ -587,8 +592,9 @@ static int setup_direct(run *r, fh_error *err)
     no.rayleigh_alpha = r->o.rayleigh_alpha;
     no.rayleigh_beta = r->o.rayleigh_beta;
     no.C = r->C;
-    /* The LL^T of K is not needed any more: free it before K_eff's factor exists. */
-    fem_factor_free(r->Kfac);
+    /* The LL^T of K is not needed any more: free it before K_eff's factor exists (unless
+     * it is kept for later runs). */
+    if (!r->o.reuse) fem_factor_free(r->Kfac);
     r->Kfac = NULL;
     double t1 = fh_now();
     int rc = fem_newmark_new(r->s->K, r->s->M, r->cp, &no, &r->nm, err);
@@ -641,8 +647,12 @@ static int setup_direct(run *r, fh_error *err)
 static int setup_modal(run *r, fh_error *err)
 {
     double t1 = fh_now();
+    fem_transient_reuse *ru = r->o.reuse;
     if (r->o.modes) r->md = r->o.modes;
-    else {
+    else if (ru && ru->modes && ru->modes->n == r->s->neq && ru->modes->nev >= 1) {
+        r->md = ru->modes;
+        ru->modes_reused = 1;
+    } else {
         fem_modes_opts mo;
         memset(&mo, 0, sizeof mo);
         mo.nev = r->o.nmodes;
@@ -653,6 +663,12 @@ static int setup_modal(run *r, fh_error *err)
         int rc = fem_modal_solve(r->m, r->s, &mo, &r->modes, err);
         if (rc) return rc;
         r->md = r->modes;
+        if (ru) {   /* kept: the run does not own it any more */
+            fem_modes_free(ru->modes);
+            ru->modes = r->modes;
+            ru->modes_computed = 1;
+            r->modes = NULL;
+        }
     }
     r->res->modes_s = fh_now() - t1;
     fem_modal_dyn_opts mo;
@@ -823,10 +839,18 @@ static void run_free(run *r)
 static int setup(run *r, fh_error *err)
 {
     fem_assembly_opts ao = { r->o.lumped_mass, 1 };
+    fem_transient_reuse *ru = r->o.reuse;
     int rc = split_step(r, err);
     if (rc) return rc;
-    rc = fem_system_new(r->m, r->st, &ao, &r->s, err);
-    if (rc) return rc;
+    if (ru && ru->s && ru->s->nnode == r->m->nnode) {
+        r->s = ru->s;
+        ru->system_reused = 1;
+    } else {
+        if (ru && ru->s) fem_transient_reuse_release(ru);   /* another model: start afresh */
+        rc = fem_system_new(r->m, r->st, &ao, &r->s, err);
+        if (rc) return rc;
+        if (ru) ru->s = r->s;
+    }
     r->res->assemble_s = r->s->assemble_s;
     r->res->neq = r->s->neq;
     rc = collect_histories(r, err);
@@ -854,8 +878,12 @@ static int setup(run *r, fh_error *err)
         r->pdof = malloc(sizeof(int) * (size_t)r->np);
         if (!r->pdof) return oom(err);
         for (int j = 0; j < r->np; j++) r->pdof[j] = r->p[j].dof;
-        rc = fem_coupling_new(r->m, r->s, r->np, r->pdof, &ao, &r->cp, err);
-        if (rc) return rc;
+        if (ru && ru->cp && ru->np == r->np) r->cp = ru->cp;
+        else {
+            rc = fem_coupling_new(r->m, r->s, r->np, r->pdof, &ao, &r->cp, err);
+            if (rc) return rc;
+            if (ru) { fem_coupling_free(ru->cp); ru->cp = r->cp; ru->np = r->np; }
+        }
     }
     const fem_tr_couple *cu = &r->o.couple;
     if (cu->n > 16) return fh_fail(err, FH_EXIT_BADINPUT, "at most 16 coupled DOFs (%d given)", cu->n);
@@ -886,6 +914,7 @@ int fem_transient_run(const fem_model *m, int step, const fem_transient_opts *o,
     r.m = m;
     r.st = &m->step[step];
     r.o = *o;
+    if (r.o.reuse) r.o.reuse->system_reused = r.o.reuse->factor_reused = r.o.reuse->modes_reused = 0;
     if (!(r.o.dt > 0)) r.o.dt = r.st->dt;
     if (!(r.o.t_end > 0)) r.o.t_end = r.st->t_end;
     if (!r.o.has_alpha) r.o.hht_alpha = r.st->type == FEM_STEP_DYNAMIC ? r.st->hht_alpha : 0;
@@ -903,6 +932,7 @@ int fem_transient_run(const fem_model *m, int step, const fem_transient_opts *o,
         r.u0_full = NULL;
     }
     free(r.u0_full);
+    if (r.o.reuse) { r.s = NULL; r.Kfac = NULL; r.cp = NULL; }   /* the reuse owns them */
     run_free(&r);
     if (rc) { fem_transient_result_free(r.res); return rc; }
     r.res->total_s = fh_now() - t0;
@@ -921,6 +951,16 @@ void fem_transient_result_free(fem_transient_result *r)
     free(r->probe);
     free(r->u0);
     free(r);
+}
+
+void fem_transient_reuse_release(fem_transient_reuse *r)
+{
+    if (!r) return;
+    fem_factor_free(r->Kfac);
+    fem_coupling_free(r->cp);
+    fem_modes_free(r->modes);
+    fem_system_free(r->s);
+    memset(r, 0, sizeof *r);
 }
 
 int fem_transient_find_step(const fem_model *m)

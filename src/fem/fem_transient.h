@@ -23,6 +23,7 @@
 #define FEM_TRANSIENT_H
 #include "fem/eigensolver/fem_modes.h"
 #include "fem/fem_assembly.h"
+#include "fem/fem_coupling.h"
 #include "fem/fem_model.h"
 #include "util/fh_error.h"
 
@@ -61,6 +62,24 @@ typedef struct fem_tr_static_case {
     double motion;
 } fem_tr_static_case;
 
+/* Work kept between runs (a parameter sweep): the assembled system, the LL^T of K, the
+ * enforced-motion coupling and the modes of a model, reused by later runs on a model that
+ * differs only in its dynamic step's load values and amplitudes (the same mesh, elements,
+ * sections, boundary conditions and prescribed DOFs: the caller's key says so). A run
+ * with an empty one fills it; a run with a filled one assembles, factorises and solves
+ * for modes nothing. The caller may fill `modes` itself (modes of this very system read
+ * back from disk). Free it with fem_transient_reuse_release. */
+typedef struct fem_transient_reuse {
+    fem_system *s;
+    fem_factor *Kfac;
+    fem_coupling *cp;
+    int np;                     /* prescribed coordinates of cp */
+    fem_modes *modes;
+    int modes_computed;         /* set by a run that solved for the modes (to save them) */
+    int system_reused, factor_reused, modes_reused;   /* set by each run: what it found */
+} fem_transient_reuse;
+void fem_transient_reuse_release(fem_transient_reuse *r);
+
 typedef struct fem_transient_opts {
     fem_tr_method method;
     fem_tr_start start;
@@ -93,6 +112,7 @@ typedef struct fem_transient_opts {
     int ncase;                  /* extra static cases (at most 4) */
     const fem_tr_static_case *cases;
     int quiet;                  /* no progress line */
+    fem_transient_reuse *reuse; /* optional: work kept between runs (see above) */
 } fem_transient_opts;
 
 void fem_transient_opts_default(fem_transient_opts *o);

@@ -3,6 +3,8 @@
 #include <string.h>
 #include "pipeline/case_model.h"
 #include "pipeline/girder.h"
+#include "pipeline/sweep_cache.h"
+#include "fem/reader/fem_inp.h"
 
 /* The coupled girder-load modes are the ones that move mass vertically: take the two
  * with the largest effective mass in z, in order of frequency. */
@@ -25,19 +27,27 @@ static void find_vertical_modes(pipeline_structure *s)
 
 /* Runs before the hoist stage, so that with girder_from_mesh the hoist uses the girder
  * the structure gives (c is updated then). */
-static int structure_stage(fh_case *c, int quiet, const fh_warn_sink *warn, pipeline_structure *s, fh_error *err)
+static int structure_stage(fh_case *c, int quiet, const fh_warn_sink *warn, struct sweep_cache *cache,
+                           int structure_modes, pipeline_structure *s, fh_error *err)
 {
     if (!c->structure.mesh[0] && !c->structure.girder_from_mesh) return 0;
     s->present = 1;
     s->case_m1 = c->hoist.m1;
     s->case_c1 = c->hoist.c1;
-    int rc = pipeline_reduce_girder(c, quiet, warn, &s->model, &s->ro, &s->red, err);
+    int rc;
+    if (cache) {
+        rc = sweep_cache_reduce(cache, c, quiet, warn, &s->ro, &s->red, err);
+        if (!rc) rc = fem_inp_read(c->structure.mesh, warn, &s->model, err);
+    } else {
+        rc = pipeline_reduce_girder(c, quiet, warn, &s->model, &s->ro, &s->red, err);
+    }
     if (rc) return rc;
     s->m1_change = s->red.m1 / s->case_m1 - 1;
     s->c1_change = s->red.c1 / s->case_c1 - 1;
     if (c->structure.girder_from_mesh) pipeline_girder_into_hoist(c, &s->red);
     s->bare_nodes = s->model->nnode;
     s->bare_elements = s->model->nelem;
+    if (!structure_modes) return 0;
     rc = pipeline_hang_hoist(s->model, c, err);     /* the same mesh, read once */
     if (rc) return rc;
     pipeline_modes_request req = { .quiet = quiet };
@@ -49,8 +59,14 @@ static int structure_stage(fh_case *c, int quiet, const fh_warn_sink *warn, pipe
 
 int pipeline_run_stages(fh_case *c, int quiet, const fh_warn_sink *warn, pipeline_run *r, fh_error *err)
 {
+    return pipeline_run_stages_cached(c, quiet, warn, NULL, 1, r, err);
+}
+
+int pipeline_run_stages_cached(fh_case *c, int quiet, const fh_warn_sink *warn, struct sweep_cache *cache,
+                               int structure_modes, pipeline_run *r, fh_error *err)
+{
     memset(r, 0, sizeof *r);
-    int rc = structure_stage(c, quiet, warn, &r->structure, err);
+    int rc = structure_stage(c, quiet, warn, cache, structure_modes, &r->structure, err);
     if (rc) return rc;
     return pipeline_hoist_run(c, &r->hoist, err);
 }

@@ -35,5 +35,11 @@ typedef struct pipeline_run {
  * progress lines; warn: the readers' warnings. Free r with pipeline_run_free, also after
  * a failure. */
 int pipeline_run_stages(fh_case *c, int quiet, const fh_warn_sink *warn, pipeline_run *r, fh_error *err);
+/* The same for a sweep's case: the girder's reduction from the sweep's cache (NULL: none)
+ * and, with structure_modes 0, no modes of the bridge with the hoist hung (structure.an
+ * stays empty: an.md NULL). */
+struct sweep_cache;
+int pipeline_run_stages_cached(fh_case *c, int quiet, const fh_warn_sink *warn, struct sweep_cache *cache,
+                               int structure_modes, pipeline_run *r, fh_error *err);
 void pipeline_run_free(pipeline_run *r);
 #endif

@@ -15,6 +15,7 @@
 #include "fem/solvers/fem_solver.h"
 #include "pipeline/case_model.h"
 #include "pipeline/girder.h"
+#include "pipeline/sweep_cache.h"
 #include "signal/sig_filter.h"
 #include "util/fh_math.h"
 #include "util/outfile.h"
@@ -92,9 +93,16 @@ typedef struct free_static {
     double *unit;    /* 6*nnode under 1 N down spread over the attachment set */
 } free_static;
 
-static int solve_free_static(const fem_model *m, const fh_case *c, int attach, double F0, free_static *fs,
-                             fh_error *err)
+/* The free structure under its self-weight alone (u_grav) and under 1 N down spread over
+ * the attachment set (unit), 6*nnode each: the static state under the hoist's pre-lift load
+ * F is u_grav + (m3 g + F) unit, the structure being linear. */
+typedef struct free_static_job { const fem_model *m; const fh_case *c; int attach; } free_static_job;
+
+static int free_static_vectors(void *vjob, double *u_grav, double *unit, fh_error *err)
 {
+    const free_static_job *job = vjob;
+    const fem_model *m = job->m;
+    const fh_case *c = job->c;
     fem_assembly_opts ao = { c->transient.lumped_mass, 0 };
     fem_system *s = NULL;
     fem_factor *F = NULL;
@@ -102,9 +110,7 @@ static int solve_free_static(const fem_model *m, const fh_case *c, int attach, d
     if (!rc) rc = fem_static_factorise(m, s, &F, err);
     int n = s ? s->neq : 0, n6 = 6 * m->nnode;
     double *f = calloc(2 * (size_t)n + 1, sizeof(double)), *x = calloc(2 * (size_t)n + 1, sizeof(double));
-    fs->u = calloc((size_t)n6 + 1, sizeof(double));
-    fs->unit = calloc((size_t)n6 + 1, sizeof(double));
-    if (!rc && (!f || !x || !fs->u || !fs->unit)) rc = oom(err);
+    if (!rc && (!f || !x)) rc = oom(err);
     if (!rc) {
         fem_dload grav = { FEM_DLOAD_GRAV, -1, -1, c->hoist.g, { 0, 0, -1 } };
         fem_step st;
@@ -115,21 +121,42 @@ static int solve_free_static(const fem_model *m, const fh_case *c, int attach, d
         rc = fem_system_load(m, s, &st, f, err);
     }
     if (!rc) {
-        const fem_set *a = &m->set[attach];
-        double w = (c->hoist.m3 * c->hoist.g + F0) / a->n;
+        const fem_set *a = &m->set[job->attach];
         for (int i = 0; i < a->n; i++) {
             int q = s->eq_of_dof[6 * a->items[i] + 2];
-            if (q >= 0) { f[q] -= w; f[n + q] -= 1.0 / a->n; }
+            if (q >= 0) f[n + q] -= 1.0 / a->n;
         }
         rc = fem_factor_solve(F, f, x, 2, err);
     }
     if (!rc) {
-        fem_system_expand(s, x, fs->u);
-        for (int g = 0; g < n6; g++) fs->unit[g] = s->eq_of_dof[g] >= 0 ? x[n + s->eq_of_dof[g]] : 0;
+        fem_system_expand(s, x, u_grav);
+        for (int g = 0; g < n6; g++) unit[g] = s->eq_of_dof[g] >= 0 ? x[n + s->eq_of_dof[g]] : 0;
     }
     free(f); free(x);
     fem_factor_free(F);
     fem_system_free(s);
+    return rc;
+}
+
+/* fs->u = u_grav + (m3 g + F0) unit, fs->unit = unit; from the sweep's cache when given. */
+static int solve_free_static(const fem_model *m, const fh_case *c, int attach, double F0, struct sweep_cache *cache,
+                             free_static *fs, fh_error *err)
+{
+    int n6 = 6 * m->nnode;
+    fs->u = calloc((size_t)n6 + 1, sizeof(double));
+    fs->unit = calloc((size_t)n6 + 1, sizeof(double));
+    double *ug = calloc((size_t)n6 + 1, sizeof(double));
+    if (!fs->u || !fs->unit || !ug) { free(ug); return oom(err); }
+    free_static_job job = { m, c, attach };
+    int rc;
+    const double *cu = ug, *cunit = fs->unit;
+    if (cache) rc = sweep_cache_free_static(cache, c, n6, free_static_vectors, &job, &cu, &cunit, err);
+    else rc = free_static_vectors(&job, ug, fs->unit, err);
+    if (!rc) {
+        double w = c->hoist.m3 * c->hoist.g + F0;
+        for (int g = 0; g < n6; g++) { fs->unit[g] = cunit[g]; fs->u[g] = cu[g] + w * cunit[g]; }
+    }
+    free(ug);
     return rc;
 }
 
@@ -360,6 +387,7 @@ typedef struct build {
     int case_node, case_dof;
     double case_value;
     fem_tr_static_case sc;
+    struct sweep_cache *cache;
 } build;
 
 static int add_grav(fem_model *m, int step, double g)
@@ -409,7 +437,7 @@ static int build_displacement(build *b, const fh_case *c, double t_end, fh_error
         if (k < 0) return oom(err);
         st->bc[k].amplitude = ku;
     }
-    return solve_free_static(b->m, c, b->attach, b->st.rope_force, &b->fs, err);
+    return solve_free_static(b->m, c, b->attach, b->st.rope_force, b->cache, &b->fs, err);
 }
 
 /* The rope force F(t) of the lumped model on the drum axle, down. */
@@ -519,6 +547,7 @@ int pipeline_transient(const fh_case *c_in, const pipeline_transient_opts *o, pi
     }
     build b;
     memset(&b, 0, sizeof b);
+    b.cache = o->cache;
     int rc = setup_run(&b, c, o, r, t_end, err);
     int sets[16];
     if (!rc) rc = find_probes(b.m, c, sets, &r->s_probe, err);
@@ -546,6 +575,7 @@ int pipeline_transient(const fh_case *c_in, const pipeline_transient_opts *o, pi
         to.amp_vel = b.amp_vel;
         to.amp_acc = b.amp_acc;
         to.quiet = o->quiet;
+        if (o->cache && !rc) rc = sweep_cache_transient(o->cache, c, r->drive, r->method, &to.reuse, err);
         if (o->out_dir) {
             char sub[4200];
             fh_path_join(sub, sizeof sub, o->out_dir, "snapshots");
@@ -572,6 +602,10 @@ int pipeline_transient(const fh_case *c_in, const pipeline_transient_opts *o, pi
         } else if (!rc) {
             rc = fem_transient_run(b.m, b.step, &to, &r->fe, err);
         }
+    }
+    if (o->cache && to.reuse) {
+        int rc2 = sweep_cache_transient_done(o->cache, !rc, err);
+        if (!rc) rc = rc2;
     }
     if (!rc && sn.n > 0) rc = write_pvd(&sn, err);
     r->nsnapshot = sn.n;

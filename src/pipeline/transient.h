@@ -26,6 +26,7 @@ typedef struct pipeline_transient_opts {
                                  (girder_from_mesh; `run` does it before the hoist), so it is
                                  not reduced again */
     const fh_warn_sink *warn;
+    struct sweep_cache *cache;  /* a sweep's shared FE work (sweep_cache.h), or NULL */
 } pipeline_transient_opts;
 
 typedef struct pipeline_transient_result {
