@@ -1,6 +1,5 @@
-/* Subcommands of later stages (spectra and comparison,
- * sweeps). They are part of the command-line contract already; until their stage lands
- * they say so and exit 1, so a script that calls them fails loudly, not silently. */
+/* Subcommands of later stages (spectra and comparison). They are part of the
+ * command-line contract already; until their stage lands they say so and exit 1, so a script that calls them fails loudly, not silently. */
 #include <stdio.h>
 #include "cli/commands.h"
 
@@ -11,4 +10,3 @@ static int not_yet(const char *name)
 }
 int cmd_spectrum(int argc, char **argv) { (void)argc; (void)argv; return not_yet("spectrum"); }
 int cmd_compare(int argc, char **argv) { (void)argc; (void)argv; return not_yet("compare"); }
-int cmd_sweep(int argc, char **argv) { (void)argc; (void)argv; return not_yet("sweep"); }

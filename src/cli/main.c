@@ -16,7 +16,8 @@ static const char *usage_text =
     "  fehybrid reduce MODEL.inp --at NSET [--dir x|y|z] [--zeta Z] [--nev N] [--json] [--write-case CASE.toml]\n"
     "  fehybrid spectrum FILE.csv [--column NAME] [--json]\n"
     "  fehybrid compare SIMULATED.csv MEASURED.csv [--json]\n"
-    "  fehybrid sweep SWEEP.toml [-j N] [--resume]\n"
+    "  fehybrid sweep SWEEP.toml [-o DIR] [-j N] [--resume] [--csv FILE] [--shard I/N] [--json]\n"
+    "  fehybrid sweep --merge DIR... -o OUT\n"
     "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n";
 
 static const struct { const char *name; int (*fn)(int, char **); } commands[] = {
