@@ -5,6 +5,13 @@
 
 CC      ?= gcc
 SAN     ?= 0
+MPI     ?= 0
+# MPI=1: the sweep across machines (mpirun; OpenMPI's mpicc), objects in build-mpi/
+ifeq ($(MPI),1)
+CC       = mpicc
+BUILD   ?= build-mpi
+MPIFLAGS = -DFH_MPI=1
+endif
 ifeq ($(SAN),1)
 BUILD   ?= build-san
 SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
@@ -16,10 +23,15 @@ OPT      = -O2 -g
 endif
 
 CPPFLAGS += -Isrc -I/usr/include/suitesparse -MMD -MP
-CFLAGS   += -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) -Wall -Wextra -Werror $(SANFLAGS)
+CFLAGS   += -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) -Wall -Wextra -Werror $(SANFLAGS) $(MPIFLAGS)
 LDFLAGS  += $(SANFLAGS)
 LDLIBS    = -lcholmod -lsuitesparseconfig -ldmumps_seq -lmumps_common_seq -lmpiseq_seq -lpord_seq -llapacke -llapack -lopenblas -lfftw3 -lsqlite3 -lm
 TESTLIBS  = -larpack
+ifeq ($(MPI),1)
+# libmpiseq_seq (MUMPS's sequential stand-in) defines MPI_Init, MPI_Comm_rank and
+# MPI_Finalize too: OpenMPI's library goes first so that the sweep gets the real ones.
+LDLIBS   := -lmpi $(LDLIBS)
+endif
 
 LIB_SRC  := $(filter-out src/cli/main.c,$(shell find src -name '*.c' | sort))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
@@ -52,7 +64,7 @@ $(EXE): $(BUILD)/src/cli/main.o $(BUILD)/libfehybrid.a
 
 bin/fehybrid: $(EXE)
 	@mkdir -p bin
-	@if [ "$(SAN)" != 1 ]; then cp $(EXE) $@; fi
+	@if [ "$(SAN)" != 1 ] && [ "$(MPI)" != 1 ]; then cp $(EXE) $@; fi
 
 $(BUILD)/tests/%: tests/%.c $(BUILD)/libfehybrid.a tests/testlib.h | $(DEPS_STAMP)
 	@mkdir -p $(dir $@)
@@ -80,6 +92,6 @@ bench: $(EXE) $(BENCH_BIN)
 	@for s in bench/bench_*.sh; do bash $$s $(EXE) || exit 1; done
 
 clean:
-	rm -rf build build-san bin out tests/out
+	rm -rf build build-san build-mpi bin out tests/out
 
 -include $(LIB_OBJ:.o=.d) $(BUILD)/src/cli/main.d $(TEST_BIN:=.d) $(BENCH_BIN:=.d)

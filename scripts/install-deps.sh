@@ -3,7 +3,8 @@
 # missing, so `make run` and `make test` work on a fresh machine with nothing by hand.
 set -eu
 pkgs="build-essential pkg-config libsuitesparse-dev libopenblas-dev liblapacke-dev
-      libfftw3-dev libsqlite3-dev libarpack2-dev libmumps-seq-dev calculix-ccx gmsh python3"
+      libfftw3-dev libsqlite3-dev sqlite3 libarpack2-dev libmumps-seq-dev calculix-ccx gmsh python3
+      openmpi-bin libopenmpi-dev"
 missing=""
 for p in $pkgs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -132,7 +132,7 @@ static int do_merge(const args *a)
 {
     fh_error err = { 0, "" };
     int rows = 0;
-    int rc = sweep_merge(a->dir, a->merge_dirs, a->nmerge, &rows, &err);
+    int rc = sweep_merge(a->dir, a->merge_dirs, a->nmerge, a->csv, &rows, &err);
     if (rc) return cli_report(&err);
     if (a->json) printf("{\"merged_rows\": %d, \"shards\": %d}\n", rows, a->nmerge);
     else printf("sweep: merged %d rows of %d shards into %s/results.sqlite\n", rows, a->nmerge, a->dir);

@@ -52,5 +52,5 @@ int sweep_run(const sweep_spec *s, const sweep_opts *o, sweep_summary *sum, fh_e
  * dynamic factor exceeds phi2 (sweep_report.c). */
 int sweep_write_report(const char *dir, const sweep_spec *s, fh_error *err);
 /* The shard databases dirs[0..n) joined into out_dir/results.sqlite. */
-int sweep_merge(const char *out_dir, char *const *dirs, int n, int *rows, fh_error *err);
+int sweep_merge(const char *out_dir, char *const *dirs, int n, const char *csv, int *rows, fh_error *err);
 #endif

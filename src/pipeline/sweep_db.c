@@ -374,10 +374,10 @@ static void csv_field(FILE *f, const char *s)
     fputc('"', f);
 }
 
-int sweep_db_export_csv(sweep_db *d, const char *path, fh_error *err)
+static int export_csv(sqlite3 *db, const char *path, fh_error *err)
 {
     sqlite3_stmt *st;
-    if (sqlite3_prepare_v2(d->db, "SELECT * FROM cases ORDER BY idx", -1, &st, NULL) != SQLITE_OK) return dberr(d->db, err, "csv");
+    if (sqlite3_prepare_v2(db, "SELECT * FROM cases ORDER BY idx", -1, &st, NULL) != SQLITE_OK) return dberr(db, err, "csv");
     fh_outfile o;
     if (fh_outfile_open(&o, path, err)) { sqlite3_finalize(st); return FH_EXIT_FAILED; }
     int nc = sqlite3_column_count(st);
@@ -396,6 +396,8 @@ int sweep_db_export_csv(sweep_db *d, const char *path, fh_error *err)
     return fh_outfile_commit(&o, err);
 }
 
+int sweep_db_export_csv(sweep_db *d, const char *path, fh_error *err) { return export_csv(d->db, path, err); }
+
 /* ---- merging shards ---- */
 
 static int merge_one(sqlite3 *out, const char *dir, char *hash, int first, int *rows, fh_error *err)
@@ -408,7 +410,7 @@ static int merge_one(sqlite3 *out, const char *dir, char *hash, int first, int *
     snprintf(sql, sizeof sql, "ATTACH DATABASE '%s' AS shard", path);   /* path checked for quotes below */
     if (strchr(path, '\'')) return fh_fail(err, FH_EXIT_BADINPUT, "--merge: %s: a quote in the path", path);
     if (exec(out, sql, err)) return FH_EXIT_FAILED;
-    int rc = 0;
+    int rc = exec(out, "BEGIN", err);
     char h[64] = "";
     if (sqlite3_prepare_v2(out, "SELECT value FROM shard.meta WHERE key = 'sweep_hash'", -1, &st, NULL) == SQLITE_OK) {
         if (sqlite3_step(st) == SQLITE_ROW) snprintf(h, sizeof h, "%s", (const char *)sqlite3_column_text(st, 0));
@@ -439,11 +441,13 @@ static int merge_one(sqlite3 *out, const char *dir, char *hash, int first, int *
             rc = fh_fail(err, FH_EXIT_BADINPUT, "--merge: %s: a case that another shard has too (%s)", path, sqlite3_errmsg(out));
         else *rows += sqlite3_changes(out);
     }
-    exec(out, "DETACH DATABASE shard", NULL);
+    if (!rc) rc = exec(out, "COMMIT", err);
+    else exec(out, "ROLLBACK", NULL);
+    if (exec(out, "DETACH DATABASE shard", rc ? NULL : err) && !rc) rc = FH_EXIT_FAILED;
     return rc;
 }
 
-int sweep_db_merge(const char *out_dir, char *const *dirs, int n, int *rows, fh_error *err)
+int sweep_db_merge(const char *out_dir, char *const *dirs, int n, const char *csv, int *rows, fh_error *err)
 {
     char path[4200];
     *rows = 0;
@@ -457,9 +461,9 @@ int sweep_db_merge(const char *out_dir, char *const *dirs, int n, int *rows, fh_
     sqlite3 *out;
     if (open_db(tmp, &out, err)) return FH_EXIT_FAILED;
     char hash[64] = "";
-    int rc = exec(out, "BEGIN", err);
+    int rc = 0;
     for (int i = 0; i < n && !rc; i++) rc = merge_one(out, dirs[i], hash, i == 0, rows, err);
-    if (!rc) rc = exec(out, "COMMIT", err);
+    if (!rc && csv) rc = export_csv(out, csv, err);
     if (!rc) rc = exec(out, "PRAGMA wal_checkpoint(TRUNCATE)", err);
     if (!rc) rc = exec(out, "PRAGMA journal_mode=DELETE", err);
     sqlite3_close(out);

@@ -43,8 +43,8 @@ int sweep_db_counts(sweep_db *db, int *done, int *failed, int *left, fh_error *e
 /* The table as CSV (columns in table order; written to a temporary and renamed). */
 int sweep_db_export_csv(sweep_db *db, const char *path, fh_error *err);
 /* Joins the tables of shard folders dirs[0..n) into out_dir/results.sqlite (a new file);
- * the shards must be of one sweep, and a case in two shards must agree. */
-int sweep_db_merge(const char *out_dir, char *const *dirs, int n, int *rows, fh_error *err);
+ * the shards must be of one sweep, and no case may be in two shards; csv: also export it. */
+int sweep_db_merge(const char *out_dir, char *const *dirs, int n, const char *csv, int *rows, fh_error *err);
 /* Rows for the report: for each done case, the parameter values (text) and the figures
  * named (NaN when absent). */
 typedef struct sweep_row { char id[20]; char **param; double *fig; } sweep_row;

@@ -376,7 +376,7 @@ int sweep_run(const sweep_spec *s, const sweep_opts *o, sweep_summary *sum, fh_e
     return rc;
 }
 
-int sweep_merge(const char *out_dir, char *const *dirs, int n, int *rows, fh_error *err)
+int sweep_merge(const char *out_dir, char *const *dirs, int n, const char *csv, int *rows, fh_error *err)
 {
-    return sweep_db_merge(out_dir, dirs, n, rows, err);
+    return sweep_db_merge(out_dir, dirs, n, csv, rows, err);
 }
