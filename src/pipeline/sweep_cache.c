@@ -171,7 +171,8 @@ static int read_blob(sweep_cache *c, const char *key, const char *name, int kind
         kbuf = malloc(h->key_len + 1);
         *payload = malloc(h->payload_len + 1);
         if (!kbuf || !*payload) why = "out of memory";
-        else if (fread(kbuf, 1, h->key_len, f) != h->key_len || memcmp(kbuf, key, h->key_len)) why = "stale: another key";
+        else if (fread(kbuf, 1, h->key_len, f) != h->key_len) why = "truncated";
+        else if (memcmp(kbuf, key, h->key_len)) why = "stale: another key";
         else if (fread(*payload, 1, h->payload_len, f) != h->payload_len) why = "truncated";
         else if (fgetc(f) != EOF) why = "longer than its header says";
         else {
