@@ -11,7 +11,7 @@
 #include "pipeline/sweep.h"
 
 static const char *usage =
-    "usage: fehybrid sweep SWEEP.toml [-o DIR] [-j N] [--resume] [--csv FILE] [--shard I/N] [--json]\n"
+    "usage: fehybrid sweep SWEEP.toml [-o DIR] [-j N] [--resume] [--csv FILE] [--shard I/N] [--no-reuse] [--json]\n"
     "       fehybrid sweep --merge DIR... -o OUT [--csv FILE]\n"
     "  Runs every case of a sweep file (docs/sweep.md) through the whole pipeline, each into\n"
     "  DIR/cases/ID, the table into DIR/results.sqlite (SQLite, table `cases`), the plots into\n"
@@ -23,13 +23,14 @@ static const char *usage =
     "  --shard I/N  only the cases with index % N == I (0 <= I < N), for job arrays; default from\n"
     "               SLURM_ARRAY_TASK_ID (minus SLURM_ARRAY_TASK_MIN) / SLURM_ARRAY_TASK_COUNT when set\n"
     "  --merge DIR... join shard folders' tables into OUT/results.sqlite (and OUT/report.html)\n"
+    "  --no-reuse   no FE cache: every case assembles, factorises and solves for modes itself\n"
     "  --json       one JSON line with the counts on stdout, nothing else there\n"
     "  Under mpirun (a build with `make MPI=1`) rank 0 hands the cases out and writes the table.\n"
     "  Exit status 0 when every case is done, 1 when some failed, 2 on a bad sweep file or usage.\n";
 
 typedef struct args {
     const char *sweep, *dir, *csv;
-    int jobs, resume, json, shard_i, shard_n, merge;
+    int jobs, resume, json, shard_i, shard_n, merge, no_reuse;
     char **merge_dirs;
     int nmerge;
 } args;
@@ -86,6 +87,7 @@ static int parse(int argc, char **argv, args *a)
             }
         } else if (!strcmp(s, "--resume")) a->resume = 1;
         else if (!strcmp(s, "--json")) a->json = 1;
+        else if (!strcmp(s, "--no-reuse")) a->no_reuse = 1;
         else if (!strcmp(s, "--merge")) a->merge = 1;
         else if (s[0] == '-' && s[1]) return cli_usage(usage, "sweep: unknown option '%s'", s);
         else if (a->merge) a->merge_dirs[a->nmerge++] = argv[i];
@@ -155,8 +157,8 @@ int cmd_sweep(int argc, char **argv)
         int master = sweep_mpi_rank() == 0;
         sweep_summary sum;
         if (!rc) {
-            sweep_opts o = { a.dir, a.jobs, a.resume, a.shard_i, a.shard_n ? a.shard_n : 1, a.csv, run_case, &s,
-                             master && !a.json && isatty(2) ? progress : NULL, NULL };
+            sweep_opts o = { a.dir, a.jobs, a.resume, a.shard_i, a.shard_n ? a.shard_n : 1, a.csv, a.no_reuse, run_case,
+                             &s, master && !a.json && isatty(2) ? progress : NULL, NULL };
             rc = sweep_run(&s, &o, &sum, &err);
         }
         if (rc) rc = cli_report(&err);

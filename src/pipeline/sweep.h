@@ -22,6 +22,7 @@ typedef struct sweep_opts {
     int resume;
     int shard_i, shard_n;       /* this process runs the cases with idx % shard_n == shard_i */
     const char *csv;            /* export the table there at the end, or NULL */
+    int no_reuse;               /* 1: no FE cache (every case computes everything; for comparison) */
     sweep_case_fn run_case;
     void *run_ctx;
     sweep_progress_fn progress;

@@ -80,11 +80,11 @@ static void run_one(const sweep_spec *s, const sweep_opts *o, sweep_cache **cach
     fh_case *c = malloc(sizeof *c);
     int rc = c ? sweep_case_build(s, idx, c, &err) : fh_fail(&err, FH_EXIT_FAILED, "out of memory");
     if (!rc) { rm_rf(tmp); rc = fh_mkdir_p(tmp, &err); }
-    if (!rc && !*cache) rc = sweep_cache_open(fe, cache, &err);
+    if (!rc && !*cache && !o->no_reuse) rc = sweep_cache_open(fe, cache, &err);
     if (!rc) {
-        sweep_cache_begin_case(*cache);
+        if (*cache) sweep_cache_begin_case(*cache);
         rc = o->run_case(o->run_ctx, c, tmp, *cache, &err);
-        r->cache = *sweep_cache_stats_get(*cache);
+        if (*cache) r->cache = *sweep_cache_stats_get(*cache);
     }
     if (!rc) rc = write_params(s, idx, tmp, &err);
     char sp[4400];
