@@ -22,7 +22,7 @@ static const char *usage =
     "  --csv FILE   also write the table as CSV\n"
     "  --shard I/N  only the cases with index % N == I (0 <= I < N), for job arrays; default from\n"
     "               SLURM_ARRAY_TASK_ID (minus SLURM_ARRAY_TASK_MIN) / SLURM_ARRAY_TASK_COUNT when set\n"
-    "  --merge DIR... join shard folders' tables into OUT/results.sqlite (and OUT/report.html)\n"
+    "  --merge DIR... join shard folders' tables into OUT/results.sqlite (the case folders stay)\n"
     "  --no-reuse   no FE cache: every case assembles, factorises and solves for modes itself\n"
     "  --json       one JSON line with the counts on stdout, nothing else there\n"
     "  Under mpirun (a build with `make MPI=1`) rank 0 hands the cases out and writes the table.\n"
