@@ -186,6 +186,7 @@ int cmd_run(int argc, char **argv)
     static fh_case c;
     fh_error err = { 0, "" };
     if (fh_case_load(case_path, &c, &err)) return cli_report(&err);
+    fh_case_warn(&c, &cli_warn_stderr);
     cli_run_case_opts o = { 1, 0, NULL, 1, 1 };
     int rc = cli_run_case(&c, dir, &o, &err);
     return rc ? cli_report(&err) : 0;

@@ -4,6 +4,7 @@
 #include <string.h>
 #include "cli/commands.h"
 #include "cli/cli_util.h"
+#include "util/interrupt.h"
 
 static const char *usage_text =
     "usage:\n"
@@ -14,9 +15,13 @@ static const char *usage_text =
     "  fehybrid transient CASE.toml|MODEL.inp [-o DIR] [--json] [--drive displacement|force|coupled]\n"
     "                     [--method direct|modal] [--check-direct] [--all-nodes] [--set TABLE.KEY=VALUE ...]\n"
     "  fehybrid reduce MODEL.inp --at NSET [--dir x|y|z] [--zeta Z] [--nev N] [--json] [--write-case CASE.toml]\n"
-    "  fehybrid spectrum FILE.csv [--column NAME] [--json]\n"
-    "  fehybrid compare SIMULATED.csv MEASURED.csv [--json]\n"
-    "  fehybrid sweep SWEEP.toml [-o DIR] [-j N] [--resume] [--csv FILE] [--shard I/N] [--json]\n"
+    "  fehybrid spectrum FILE.csv|FILE.uff [--column NAME] [--window rect|hann|flattop] [--detrend none|mean|linear]\n"
+    "                    [--pad K] [--fmax HZ] [--unit ms2|g] [--sample-rate HZ] [--prominence R] [--npeaks N]\n"
+    "                    [-o OUT.csv] [--json]\n"
+    "  fehybrid compare SIMULATED MEASURED [--column-sim NAME] [--column-meas NAME] [--rate HZ] [--band HZ]\n"
+    "                   [--window rect|hann|flattop] [--max-lag S] [--unit-sim ms2|g] [--unit-meas ms2|g]\n"
+    "                   [--npeaks N] [--json] [-o DIR]\n"
+    "  fehybrid sweep SWEEP.toml [-o DIR] [-j N] [--resume] [--csv FILE] [--shard I/N] [--no-reuse] [--json]\n"
     "  fehybrid sweep --merge DIR... -o OUT\n"
     "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n";
 
@@ -30,6 +35,7 @@ static const struct { const char *name; int (*fn)(int, char **); } commands[] = 
 int main(int argc, char **argv)
 {
     if (argc < 2) { fputs(usage_text, stderr); return 2; }
+    fh_interrupt_install();   /* an interrupted run removes its temporaries (util/interrupt.h) */
     if (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "help")) {
         fputs(usage_text, stdout);
         return 0;
