@@ -124,7 +124,8 @@ static void progress(void *ctx, int done, int failed, int left, double per_hour,
 {
     (void)ctx;
     if (eta_s >= 0)
-        fprintf(stderr, "\rsweep: %d done, %d failed, %d left, %.3g cases/h, %.0f s left   ", done, failed, left, per_hour, eta_s);
+        fprintf(stderr, "\rsweep: %d done, %d failed, %d left, %.1f cases/h, %d:%02d:%02d left   ", done, failed, left,
+                per_hour, (int)(eta_s / 3600), (int)(eta_s / 60) % 60, (int)eta_s % 60);
     else
         fprintf(stderr, "\rsweep: %d done, %d failed, %d left   ", done, failed, left);
     if (left == 0) fputc('\n', stderr);
