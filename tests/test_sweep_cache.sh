@@ -10,7 +10,7 @@
 # the displacement drive on the coarse bridge (the free structure's static vectors and the
 # enforced-motion coupling reused too), against its own uncached run.
 source tests/lib.sh
-plan 12
+plan 13
 root=$PWD
 dir="$TESTS_OUT/sweep_cache"
 rm -rf "$dir"; mkdir -p "$dir"
