@@ -436,8 +436,9 @@ static int merge_one(sqlite3 *out, const char *dir, char *hash, int first, int *
         sqlite3_finalize(st);
     }
     if (!rc) {
-        snprintf(sql, sizeof sql, "INSERT INTO main.cases(%s) SELECT %s FROM shard.cases", cols, cols);
-        if (sqlite3_exec(out, sql, NULL, NULL, NULL) != SQLITE_OK)
+        char ins[2 * sizeof cols + 64];
+        snprintf(ins, sizeof ins, "INSERT INTO main.cases(%s) SELECT %s FROM shard.cases", cols, cols);
+        if (sqlite3_exec(out, ins, NULL, NULL, NULL) != SQLITE_OK)
             rc = fh_fail(err, FH_EXIT_BADINPUT, "--merge: %s: a case that another shard has too (%s)", path, sqlite3_errmsg(out));
         else *rows += sqlite3_changes(out);
     }
@@ -584,7 +585,7 @@ int sweep_result_decode(const char *text, sweep_result *r)
             if (!nf) return 1;
             r->figs.fig = nf; r->figs.cap = cap;
         }
-        snprintf(r->figs.fig[r->figs.n].name, sizeof r->figs.fig[0].name, "%s", buf);
+        snprintf(r->figs.fig[r->figs.n].name, sizeof r->figs.fig[0].name, "%.159s", buf);
         r->figs.fig[r->figs.n++].value = strtod(tab + 1, NULL);
     }
     return r->id[0] ? 0 : 1;
