@@ -33,6 +33,11 @@ CFLAGS   += -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) -Wall -Wextra -Werror $(SA
 LDFLAGS  += $(SANFLAGS)
 LDLIBS    = -lcholmod -lsuitesparseconfig $(MUMPSLIBS) -llapacke -llapack -lopenblas -lfftw3 -lsqlite3 -lm
 TESTLIBS  = -larpack
+ifeq ($(MPI),1)
+# libmpiseq_seq (MUMPS's sequential stand-in) defines MPI_Init, MPI_Comm_rank and
+# MPI_Finalize too: OpenMPI's library goes first so that the sweep gets the real ones.
+LDLIBS   := -lmpi $(LDLIBS)
+endif
 
 LIB_SRC  := $(filter-out src/cli/main.c,$(shell find src -name '*.c' | sort))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)

@@ -8,7 +8,7 @@ set -eu
 # libmumps-seq-dev and needs no MPI. Debian bookworm ships both MUMPS builds side by side
 # (libdmumps_seq.so and libdmumps.so, one set of headers from libmumps-headers-dev).
 pkgs="build-essential pkg-config libsuitesparse-dev libopenblas-dev liblapacke-dev
-      libfftw3-dev libsqlite3-dev libarpack2-dev libmumps-seq-dev calculix-ccx gmsh python3
+      libfftw3-dev libsqlite3-dev sqlite3 libarpack2-dev libmumps-seq-dev calculix-ccx gmsh python3
       chromium libmumps-dev libopenmpi-dev openmpi-bin"
 # tools a single target needs on top (make fuzz: FUZZ_PKGS=clang)
 pkgs="$pkgs ${FUZZ_PKGS:-}"

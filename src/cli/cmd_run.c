@@ -12,6 +12,7 @@
 #include "pipeline/report.h"
 #include "pipeline/study.h"
 #include "util/outfile.h"
+#include "cli/run_case.h"
 
 static const char *usage = "fehybrid [run] CASE.toml [CASE_B.toml] [-o DIR] [--set TABLE.KEY=VALUE ...]";
 static const char *help =
@@ -64,6 +65,7 @@ static int parse_args(int argc, char **argv, args *a)
 static void print_structure(const fh_case *c, const pipeline_structure *s)
 {
     const fem_reduce_result *red = &s->red;
+    if (!s->an.md) return;
     printf("structure: %s: %d nodes, %d elements, %d equations with the hoist hung at %s\n",
            c->structure.mesh, s->bare_nodes, s->bare_elements, s->an.md->n, c->structure.attach);
     printf("structure: reduced at %s: c1 = %.4g N/m (case %.4g, %+.1f %%), m1 = %.1f kg (case %.1f, %+.1f %%), "
@@ -117,7 +119,7 @@ static int run_one(const char *case_path, const char *dir, const args *a, fh_err
     if (rc) return rc;
     cli_case_ordering(c.structure.ordering);
     fh_case_warn(&c, &cli_warn_stderr);
-    pipeline_study_opts o = { dir, 0, &cli_warn_stderr };
+    pipeline_study_opts o = { dir, 0, &cli_warn_stderr, NULL, 0, 0 };
     pipeline_study s;
     rc = pipeline_study_run(&c, &o, &s, err);
     if (!rc) rc = pipeline_study_write(&c, &s, err);
@@ -130,6 +132,19 @@ static int run_one(const char *case_path, const char *dir, const args *a, fh_err
         printf("run: wrote %s/summary.json, lumped.csv%s and report.html\n", dir,
                s.run.structure.present ? ", modes.csv, modes.vtu, transient/, spectra/" : "");
     }
+    pipeline_study_free(&s);
+    return rc;
+}
+
+/* A sweep's case (cli/run_case.h): the same study, quiet, with the sweep's FE cache. */
+int cli_run_case(fh_case *c, const char *dir, const cli_run_case_opts *o, fh_error *err)
+{
+    pipeline_study_opts so = { dir, o->quiet, o->quiet ? NULL : &cli_warn_stderr, o->cache, !o->structure_modes,
+                               !o->snapshots };
+    pipeline_study s;
+    int rc = pipeline_study_run(c, &so, &s, err);
+    if (!rc) rc = pipeline_study_write(c, &s, err);
+    if (!rc && o->print) lumped_report_print(stdout, c, &s.run.hoist);
     pipeline_study_free(&s);
     return rc;
 }

@@ -23,7 +23,8 @@ static const char *usage_text =
     "  fehybrid compare SIMULATED MEASURED [--column-sim NAME] [--column-meas NAME] [--rate HZ] [--band HZ]\n"
     "                   [--window rect|hann|flattop] [--max-lag S] [--unit-sim ms2|g] [--unit-meas ms2|g]\n"
     "                   [--npeaks N] [--json] [-o DIR]\n"
-    "  fehybrid sweep SWEEP.toml [-j N] [--resume]\n"
+    "  fehybrid sweep SWEEP.toml [-o DIR] [-j N] [--resume] [--csv FILE] [--shard I/N] [--no-reuse] [--json]\n"
+    "  fehybrid sweep --merge DIR... -o OUT\n"
     "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n"
     "  fehybrid report DIR [DIR_B] [-o FILE.html]\n"
     "Every command answers -h / --help with its options, units and defaults.\n";

@@ -83,9 +83,9 @@ void pipeline_compare_json(json_writer *w, const pipeline_compare *p, const char
     json_kv_num(w, "P", r->sg.P);
     json_kv_num(w, "C", r->sg.C);
     json_end_object(w);
-    json_kv_num(w, "f_main_simulated_hz", r->f_main_sim_hz);
-    json_kv_num(w, "f_main_measured_hz", r->f_main_meas_hz);
-    json_kv_num(w, "f_diff_hz", r->f_diff_hz);
+    json_kv_num_or_null(w, "f_main_simulated_hz", r->f_main_sim_hz);
+    json_kv_num_or_null(w, "f_main_measured_hz", r->f_main_meas_hz);
+    json_kv_num_or_null(w, "f_diff_hz", r->f_diff_hz);
     json_kv_num(w, "peak_simulated_m_s2", r->peak_sim);
     json_kv_num(w, "peak_measured_m_s2", r->peak_meas);
     json_kv_num(w, "rms_simulated_m_s2", r->rms_sim);

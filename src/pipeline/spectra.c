@@ -150,11 +150,11 @@ void pipeline_spectra_json(json_writer *w, const pipeline_spectra *s, const char
         json_begin_object(w);
         json_kv_str(w, "csv", fh_path_join(path, sizeof path, dir, name));
         json_kv_num(w, "df_hz", p->dir[2].df);
-        json_kv_num(w, "f_main_hz", p->dir[2].f_main_hz);
+        json_kv_num_or_null(w, "f_main_hz", p->dir[2].f_main_hz);
         peaks_json(w, "peaks", &p->dir[2]);
-        json_kv_num(w, "f_main_x_hz", p->dir[0].f_main_hz);
+        json_kv_num_or_null(w, "f_main_x_hz", p->dir[0].f_main_hz);
         peaks_json(w, "peaks_x", &p->dir[0]);
-        json_kv_num(w, "f_main_y_hz", p->dir[1].f_main_hz);
+        json_kv_num_or_null(w, "f_main_y_hz", p->dir[1].f_main_hz);
         peaks_json(w, "peaks_y", &p->dir[1]);
         if (p->have_iso) {
             json_kv_num(w, "iso2631_aw_m_s2", p->aw_m_s2);

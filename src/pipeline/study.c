@@ -43,12 +43,13 @@ int pipeline_study_run(fh_case *c, const pipeline_study_opts *o, pipeline_study 
                        strerror(errno));
     if (rec) fclose(rec);
     double t0 = now_s();
-    int rc = pipeline_run_stages(c, o->quiet, o->warn, &s->run, err);
+    int rc = pipeline_run_stages_cached(c, o->quiet, o->warn, o->cache, !o->skip_structure_modes, &s->run, err);
     double t1 = now_s();
     s->stage_s[0] = t1 - t0;
     if (rc || !s->run.structure.present) return rc;
     /* the hybrid step: the bridge's response to the hoist, by the case's [transient] */
-    pipeline_transient_opts to = { o->quiet, s->tr_dir, -1, -1, 0, c->structure.girder_from_mesh, o->warn };
+    pipeline_transient_opts to = { o->quiet, o->skip_snapshots ? NULL : s->tr_dir, -1, -1, 0,
+                                   c->structure.girder_from_mesh, o->warn, o->cache };
     rc = fh_mkdir_p(s->tr_dir, err);
     if (!rc) rc = pipeline_transient(c, &to, &s->tr, err);
     if (rc) return rc;
@@ -84,6 +85,7 @@ static void json_structure(json_writer *w, const fh_case *c, const pipeline_stru
     json_kv_num(w, "case_m1_kg", s->case_m1);
     json_kv_bool(w, "used_by_hoist", c->structure.girder_from_mesh);
     json_end_object(w);
+    if (!s->an.md) return;   /* a sweep's case: no modes with the hoist hung */
     json_key(w, "modes");
     json_begin_object(w);
     modes_analysis_json(w, s->model, &s->an);
@@ -144,7 +146,7 @@ int pipeline_study_write(const fh_case *c, pipeline_study *s, fh_error *err)
     if (lumped_report_write_csv(fh_path_join(path, sizeof path, dir, "lumped.csv"), &s->run.hoist, err))
         return FH_EXIT_FAILED;
     const pipeline_structure *st = &s->run.structure;
-    if (st->present) {
+    if (st->present && st->an.md) {
         if (modes_write_csv(fh_path_join(path, sizeof path, dir, "modes.csv"), &st->an, err)) return FH_EXIT_FAILED;
         if (modes_write_vtu(fh_path_join(path, sizeof path, dir, "modes.vtu"), st->model, &st->an, err))
             return FH_EXIT_FAILED;

@@ -12,10 +12,14 @@
 #include "pipeline/spectra.h"
 #include "pipeline/transient.h"
 
+struct sweep_cache;
 typedef struct pipeline_study_opts {
     const char *dir;            /* the output folder */
     int quiet;                  /* no progress lines */
     const fh_warn_sink *warn;
+    struct sweep_cache *cache;  /* a sweep's shared FE work (sweep_cache.h), or NULL */
+    int skip_structure_modes;   /* 1: no modes of the bridge with the hoist hung (a sweep's default) */
+    int skip_snapshots;         /* 1: no .vtu of the transient (peak, snapshots) */
 } pipeline_study_opts;
 
 typedef struct pipeline_study {

@@ -6,6 +6,7 @@
 void json_init(json_writer *w, FILE *f)
 {
     w->f = f; w->depth = 0; w->after_key = 0; w->nonfinite = 0;
+    w->last_key[0] = w->first_nonfinite_key[0] = 0;
     for (int i = 0; i < 64; i++) w->need_comma[i] = 0;
 }
 
@@ -70,12 +71,18 @@ void json_key(json_writer *w, const char *key)
     write_string(w->f, key);
     fputs(": ", w->f);
     w->after_key = 1;
+    snprintf(w->last_key, sizeof w->last_key, "%s", key);
+}
+
+static void note_nonfinite(json_writer *w)
+{
+    if (!w->nonfinite++) snprintf(w->first_nonfinite_key, sizeof w->first_nonfinite_key, "%s", w->last_key);
 }
 
 void json_num(json_writer *w, double v)
 {
     before_item(w);
-    if (!isfinite(v)) { w->nonfinite++; fputs("null", w->f); return; }
+    if (!isfinite(v)) { note_nonfinite(w); fputs("null", w->f); return; }
     fprintf(w->f, "%.17g", v);
 }
 
@@ -89,6 +96,13 @@ void json_kv_int(json_writer *w, const char *k, long long v) { json_key(w, k); j
 void json_kv_str(json_writer *w, const char *k, const char *s) { json_key(w, k); json_str(w, s); }
 void json_kv_bool(json_writer *w, const char *k, int b) { json_key(w, k); json_bool(w, b); }
 
+void json_kv_num_or_null(json_writer *w, const char *k, double v)
+{
+    json_key(w, k);
+    if (isfinite(v)) json_num(w, v);
+    else json_null(w);
+}
+
 void json_kv_num_array(json_writer *w, const char *key, const double *v, int n)
 {
     json_key(w, key);
@@ -97,7 +111,7 @@ void json_kv_num_array(json_writer *w, const char *key, const double *v, int n)
     fputc('[', w->f);
     for (int i = 0; i < n; i++) {
         if (i) fputs(", ", w->f);
-        if (!isfinite(v[i])) { w->nonfinite++; fputs("null", w->f); }
+        if (!isfinite(v[i])) { note_nonfinite(w); fputs("null", w->f); }
         else fprintf(w->f, "%.17g", v[i]);
     }
     fputc(']', w->f);

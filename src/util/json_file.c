@@ -14,7 +14,8 @@ int fh_json_write_file(const char *path, fh_json_members_fn members, const void 
     json_finish(&w);
     if (w.nonfinite) {
         fh_outfile_abort(&o);
-        return fh_fail(err, FH_EXIT_FAILED, "%s: %d results are not finite numbers; not written", path, w.nonfinite);
+        return fh_fail(err, FH_EXIT_FAILED, "%s: %d results are not finite numbers (the first: \"%s\"); not written", path,
+                       w.nonfinite, w.first_nonfinite_key);
     }
     return fh_outfile_commit(&o, err) ? FH_EXIT_FAILED : 0;
 }
