@@ -13,6 +13,8 @@
 #include "pipeline/study.h"
 #include "util/outfile.h"
 #include "cli/run_case.h"
+#include "util/interrupt.h"
+#include "util/outdir.h"
 
 static const char *usage = "fehybrid [run] CASE.toml [CASE_B.toml] [-o DIR] [--set TABLE.KEY=VALUE ...]";
 static const char *help =
@@ -119,10 +121,17 @@ static int run_one(const char *case_path, const char *dir, const args *a, fh_err
     if (rc) return rc;
     cli_case_ordering(c.structure.ordering);
     fh_case_warn(&c, &cli_warn_stderr);
-    pipeline_study_opts o = { dir, 0, &cli_warn_stderr, NULL, 0, 0 };
+    /* written into a work folder and moved into dir at the end: an interrupted run leaves
+       dir as it was (util/outdir.h) */
+    fh_outdir od;
+    if ((rc = fh_outdir_begin(&od, dir, err))) return rc;
+    pipeline_study_opts o = { od.work, dir, 0, &cli_warn_stderr, NULL, 0, 0 };
     pipeline_study s;
+    fh_stage_set("study");
     rc = pipeline_study_run(&c, &o, &s, err);
     if (!rc) rc = pipeline_study_write(&c, &s, err);
+    if (!rc) rc = fh_outdir_commit(&od, err);
+    fh_outdir_abort(&od);
     if (!rc) {
         lumped_report_print(stdout, &c, &s.run.hoist);
         if (s.run.structure.present) print_structure(&c, &s.run.structure);
@@ -139,7 +148,7 @@ static int run_one(const char *case_path, const char *dir, const args *a, fh_err
 /* A sweep's case (cli/run_case.h): the same study, quiet, with the sweep's FE cache. */
 int cli_run_case(fh_case *c, const char *dir, const cli_run_case_opts *o, fh_error *err)
 {
-    pipeline_study_opts so = { dir, o->quiet, o->quiet ? NULL : &cli_warn_stderr, o->cache, !o->structure_modes,
+    pipeline_study_opts so = { dir, NULL, o->quiet, o->quiet ? NULL : &cli_warn_stderr, o->cache, !o->structure_modes,
                                !o->snapshots };
     pipeline_study s;
     int rc = pipeline_study_run(c, &so, &s, err);

@@ -9,6 +9,8 @@
  * probes. Nothing is computed here: src/pipeline and src/fem do the work. */
 #include "case/case.h"
 #include "cli/cli_util.h"
+#include "util/interrupt.h"
+#include "util/outdir.h"
 #include "cli/commands.h"
 #include "fem/fem_transient.h"
 #include "fem/reader/fem_inp.h"
@@ -196,11 +198,15 @@ static int run_case(const args *a, fh_error *err)
     char dir[4200];
     if (a->dir) snprintf(dir, sizeof dir, "%s", a->dir);
     else default_dir(dir, sizeof dir, a->model, 1);
-    if (fh_mkdir_p(dir, err)) return FH_EXIT_FAILED;
-    pipeline_transient_opts o = { a->json, dir, a->drive, a->method, a->all_nodes, 0, &cli_warn_stderr, NULL };
+    /* written into a work folder and moved into dir at the end: an interrupted run leaves
+       dir as it was (util/outdir.h); the files are named by where they end up */
+    fh_outdir od;
+    if ((rc = fh_outdir_begin(&od, dir, err))) return rc;
+    pipeline_transient_opts o = { a->json, od.work, a->drive, a->method, a->all_nodes, 0, &cli_warn_stderr, NULL };
     pipeline_transient_result r;
+    fh_stage_set("transient");
     rc = pipeline_transient(&c, &o, &r, err);
-    if (rc) return rc;
+    if (rc) { fh_outdir_abort(&od); return rc; }
     check ck = { 0 };
     if (a->check_direct && r.method == 1) {
         pipeline_transient_opts od = o;
@@ -211,11 +217,13 @@ static int run_case(const args *a, fh_error *err)
         if (!rc) rc = compare_methods(&r, &ck, err);
         if (!rc) ck.done = 1;
     }
-    if (!rc) rc = pipeline_write_probes(dir, r.model, r.fe, err);
-    if (!rc) rc = pipeline_write_hoist_csv(dir, &r, err);
+    if (!rc) rc = pipeline_write_probes(od.work, r.model, r.fe, err);
+    if (!rc) rc = pipeline_write_hoist_csv(od.work, &r, err);
     case_doc d = { &c, &r, dir, &ck };
-    char path[4300];
-    if (!rc) rc = fh_json_write_file(fh_path_join(path, sizeof path, dir, "transient.json"), case_members, &d, err);
+    char path[4800];
+    if (!rc) rc = fh_json_write_file(fh_path_join(path, sizeof path, od.work, "transient.json"), case_members, &d, err);
+    if (!rc) rc = fh_outdir_commit(&od, err);
+    fh_outdir_abort(&od);
     if (!rc && a->json) rc = emit_json(case_members, &d, err);
     else if (!rc) {
         printf("transient of %s: drive %s, method %s, dt %g s, %ld steps, %d equations, %.2f s\n", c.path,

@@ -36,6 +36,10 @@ int pipeline_study_run(fh_case *c, const pipeline_study_opts *o, pipeline_study 
     fh_path_join(s->tr_dir, sizeof s->tr_dir, s->dir, "transient");
     fh_path_join(s->sp_dir, sizeof s->sp_dir, s->dir, "spectra");
     fh_path_join(s->cmp_csv, sizeof s->cmp_csv, s->dir, "compare/aligned.csv");
+    snprintf(s->name_dir, sizeof s->name_dir, "%s", o->name_dir ? o->name_dir : o->dir);
+    fh_path_join(s->name_tr_dir, sizeof s->name_tr_dir, s->name_dir, "transient");
+    fh_path_join(s->name_sp_dir, sizeof s->name_sp_dir, s->name_dir, "spectra");
+    fh_path_join(s->name_cmp_csv, sizeof s->name_cmp_csv, s->name_dir, "compare/aligned.csv");
     /* a record that is not there fails the run now, not after the transient */
     FILE *rec = c->measured.file[0] ? fopen(c->measured.file, "r") : NULL;
     if (c->measured.file[0] && !rec)
@@ -114,19 +118,19 @@ static void study_members(json_writer *w, const void *ctx)
     if (s->have_tr) {
         json_key(w, "transient");
         json_begin_object(w);
-        pipeline_transient_json(w, d->c, &s->tr, s->tr_dir);
+        pipeline_transient_json(w, d->c, &s->tr, s->name_tr_dir);
         json_end_object(w);
     }
     if (s->have_sp) {
         json_key(w, "spectra");
         json_begin_object(w);
-        pipeline_spectra_json(w, &s->sp, s->sp_dir);
+        pipeline_spectra_json(w, &s->sp, s->name_sp_dir);
         json_end_object(w);
     }
     if (s->have_cmp) {
         json_key(w, "compare");
         json_begin_object(w);
-        pipeline_compare_json(w, &s->cmp, s->cmp_csv);
+        pipeline_compare_json(w, &s->cmp, s->name_cmp_csv);
         json_end_object(w);
     }
     json_key(w, "stage_wall_s");
@@ -153,7 +157,7 @@ int pipeline_study_write(const fh_case *c, pipeline_study *s, fh_error *err)
     }
     if (s->have_tr) {
         if (pipeline_write_probes(s->tr_dir, s->tr.model, s->tr.fe, err) || pipeline_write_hoist_csv(s->tr_dir, &s->tr, err)
-            || pipeline_write_transient_json(s->tr_dir, c, &s->tr, err))
+            || pipeline_write_transient_json(s->tr_dir, s->name_tr_dir, c, &s->tr, err))
             return FH_EXIT_FAILED;
     }
     if (s->have_sp && (fh_mkdir_p(s->sp_dir, err) || pipeline_spectra_write_csv(s->sp_dir, &s->sp, err)))

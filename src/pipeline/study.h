@@ -14,7 +14,8 @@
 
 struct sweep_cache;
 typedef struct pipeline_study_opts {
-    const char *dir;            /* the output folder */
+    const char *dir;            /* the output folder, or a work folder (util/outdir.h) */
+    const char *name_dir;       /* the output folder the files are moved to, NULL: dir itself */
     int quiet;                  /* no progress lines */
     const fh_warn_sink *warn;
     struct sweep_cache *cache;  /* a sweep's shared FE work (sweep_cache.h), or NULL */
@@ -23,7 +24,9 @@ typedef struct pipeline_study_opts {
 } pipeline_study_opts;
 
 typedef struct pipeline_study {
-    char dir[4096], tr_dir[4200], sp_dir[4200], cmp_csv[4300];
+    char dir[4096], tr_dir[4200], sp_dir[4200], cmp_csv[4300];   /* where the files are written */
+    char name_dir[4096], name_tr_dir[4200], name_sp_dir[4200], name_cmp_csv[4300];   /* and where they
+                                   end up (summary.json names these): o->name_dir, or the same */
     pipeline_run run;           /* structure and hoist */
     int have_tr;                /* the case names a mesh: the transient ran */
     pipeline_transient_result tr;

@@ -180,9 +180,10 @@ static void doc_members(json_writer *w, const void *ctx)
     pipeline_transient_json(w, d->c, d->r, d->dir);
 }
 
-int pipeline_write_transient_json(const char *dir, const fh_case *c, const pipeline_transient_result *r, fh_error *err)
+int pipeline_write_transient_json(const char *dir, const char *name_dir, const fh_case *c,
+                                  const pipeline_transient_result *r, fh_error *err)
 {
     char path[4300];
-    doc d = { c, r, dir };
+    doc d = { c, r, name_dir };
     return fh_json_write_file(fh_path_join(path, sizeof path, dir, "transient.json"), doc_members, &d, err);
 }

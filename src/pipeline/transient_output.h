@@ -19,6 +19,8 @@ void pipeline_transient_fe_json(json_writer *w, const fem_transient_result *fe, 
 /* All members for a case: drive, dynamic factor at S (both readings), hoist figures, then
  * the structure's members. */
 void pipeline_transient_json(json_writer *w, const fh_case *c, const pipeline_transient_result *r, const char *dir);
-/* DIR/transient.json with the members above. */
-int pipeline_write_transient_json(const char *dir, const fh_case *c, const pipeline_transient_result *r, fh_error *err);
+/* DIR/transient.json with the members above, its file names under NAME_DIR (the folder the
+ * files will be in once the run's outputs are moved into place, util/outdir.h). */
+int pipeline_write_transient_json(const char *dir, const char *name_dir, const fh_case *c,
+                                  const pipeline_transient_result *r, fh_error *err);
 #endif

@@ -58,7 +58,7 @@ static void on_signal(int sig)
     say("\nfehybrid: interrupted by ");
     say(name);
     if (stage_now) { say(" during the "); say(stage_now); say(" stage"); }
-    say("; the files being written were removed, the output folder holds only whole files\n");
+    say("; the files it was writing and its work folder were removed: every file in the output folder is whole (for run and transient: as the previous run left it)\n");
     signal(sig, SIG_DFL);
     raise(sig);
 }
