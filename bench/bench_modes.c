@@ -7,8 +7,14 @@
  * bricks, so it solves many more unknowns than the shell model has): both times, their
  * ratio, and the largest frequency difference over the 20 modes.
  *
+ * First, the block solves the block Lanczos leans on (fem_lanczos.c): on the full bridge mesh
+ * (BENCH_MODES_MESH, default meshes/bridge_full.inp; skipped when it is missing), one LL^T of
+ * K + c M and the median time of one solve with nrhs = 1, 2, 4, 8, 16 right-hand sides, on
+ * 1 and on 2 BLAS threads, with the cost per vector solved.
+ *
  * Environment: BENCH_MODES_NX (default 340: 341 x 256 nodes, 523,776 DOF before
- * supports), BENCH_MODES_CCX=0 to skip CalculiX, BENCH_MODES_CCX_MAX (seconds, 120). */
+ * supports), BENCH_MODES_CCX=0 to skip CalculiX, BENCH_MODES_CCX_MAX (seconds, 120),
+ * BENCH_MODES_SOLVES_ONLY=1 to run the block-solve part alone, BENCH_MODES_REPS (5). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,6 +24,9 @@
 #include "fem/reader/fem_inp.h"
 #include "fem/eigensolver/fem_modal.h"
 #include "util/progress.h"
+
+int openblas_get_num_threads(void);
+void openblas_set_num_threads(int n);
 
 #define DIR "/tmp/fehybrid_bench_modes"
 
@@ -88,6 +97,73 @@ static int run_ours(const char *path, int nev, ours *o, fh_error *err)
     return rc;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Median wall time of reps solves of nrhs right-hand sides with F. */
+static double time_solve(fem_factor *F, double *B, double *X, int nrhs, int reps, fh_error *err)
+{
+    double t[16];
+    if (reps > 16) reps = 16;
+    for (int r = 0; r < reps; r++) {
+        double t0 = fh_now();
+        if (fem_factor_solve(F, B, X, nrhs, err)) return -1;
+        t[r] = fh_now() - t0;
+    }
+    qsort(t, (size_t)reps, sizeof *t, cmp_double);
+    return t[reps / 2];
+}
+
+/* The block-solve table on a mesh: one factorisation of K + c M (c = (2 pi 0.1 Hz)^2, the
+ * modes' default shift), then nrhs = 1..16 on 1 and 2 BLAS threads. */
+static int bench_block_solves(const char *path, int reps)
+{
+    fh_error err = { 0 };
+    fem_model *m = NULL;
+    fem_system *s = NULL;
+    fem_factor *F = NULL;
+    fem_assembly_opts ao = { .want_mass = 1 };
+    int rc = fem_inp_read(path, NULL, &m, &err);
+    if (!rc) rc = fem_system_new(m, &m->step[0], &ao, &s, &err);
+    double c = pow(2 * 3.14159265358979 * 0.1, 2);
+    if (!rc) rc = fem_factor_new(s->K, s->M, -c, FEM_FACTOR_LLT, &F, NULL, &err);
+    int n = s ? s->neq : 0, nthr = openblas_get_num_threads();
+    double *B = rc ? NULL : malloc(sizeof(double) * (size_t)n * 16), *X = rc ? NULL : malloc(sizeof(double) * (size_t)n * 16);
+    if (!rc && (!B || !X)) rc = fh_fail(&err, FH_EXIT_FAILED, "out of memory");
+    if (!rc) {
+        const fem_factor_stats *st = fem_factor_get_stats(F);
+        printf("bench_modes: block solves on %s: %d equations, nnz(L) %.4g, factorise %.1f s (%d BLAS threads)\n",
+               path, n, st->nnz_factor, st->analyse_s + st->factor_s, nthr);
+        for (size_t i = 0; i < (size_t)n * 16; i++) B[i] = sin(0.37 * (double)i);
+        printf("  %5s %16s %16s %16s %16s\n", "nrhs", "1 thread: solve", "per vector", "2 threads: solve", "per vector");
+        static const int nr[5] = { 1, 2, 4, 8, 16 };
+        double one[2] = { 0, 0 };
+        for (int q = 0; q < 5 && !rc; q++) {
+            double t[2];
+            for (int th = 0; th < 2 && !rc; th++) {
+                openblas_set_num_threads(th + 1);
+                t[th] = time_solve(F, B, X, nr[q], reps, &err);
+                if (t[th] < 0) rc = FH_EXIT_FAILED;
+                if (q == 0) one[th] = t[th];
+            }
+            if (!rc)
+                printf("  %5d %13.1f ms %10.1f ms %4.2fx %10.1f ms %10.1f ms %4.2fx\n", nr[q], 1e3 * t[0], 1e3 * t[0] / nr[q],
+                       t[0] / nr[q] / one[0], 1e3 * t[1], 1e3 * t[1] / nr[q], t[1] / nr[q] / one[1]);
+        }
+        printf("  (per vector: solve time / nrhs, and that over the 1-RHS solve on the same threads)\n");
+        openblas_set_num_threads(nthr);
+    }
+    if (rc) fprintf(stderr, "bench_modes: %s\n", err.msg);
+    free(B); free(X);
+    fem_factor_free(F);
+    fem_system_free(s);
+    fem_model_free(m);
+    return rc;
+}
+
 /* Runs ccx on DIR/job.inp with a time limit; frequencies from job.dat. */
 static int run_ccx(int limit_s, int nev, double *f, double *secs)
 {
@@ -124,6 +200,12 @@ int main(void)
     int nx = env_int("BENCH_MODES_NX", 340), use_ccx = env_int("BENCH_MODES_CCX", 1);
     int ccx_max = env_int("BENCH_MODES_CCX_MAX", 120);
     mkdir(DIR, 0755);
+    const char *mesh = getenv("BENCH_MODES_MESH");
+    if (!mesh || !*mesh) mesh = "meshes/bridge_full.inp";
+    struct stat sb;
+    if (stat(mesh, &sb) == 0) { if (bench_block_solves(mesh, env_int("BENCH_MODES_REPS", 5))) return 1; }
+    else printf("bench_modes: block solves skipped (%s missing: make meshes)\n", mesh);
+    if (env_int("BENCH_MODES_SOLVES_ONLY", 0)) return 0;
     char path[256];
     fh_error err = { 0 };
     ours o;

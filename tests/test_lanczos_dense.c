@@ -185,7 +185,7 @@ static void case_locked(void)
     fh_error err = { 0 };
     int rc = fem_modes_solve(Kc, Mc, &o, &md, &err);
     if (!rc) rc = fem_factor_new(Kc, Mc, -1.0, FEM_FACTOR_LLT, &F, NULL, &err);
-    fem_lz_in in = { Mc, F, rc ? NULL : md->phi, 5, 5, 1e-11, 12345, 1 };
+    fem_lz_in in = { Mc, F, rc ? NULL : md->phi, 5, 5, 1e-11, 12345, 1, 0 };
     fem_lz_out out = { 0 };
     if (!rc) rc = fem_lz_run(&in, &out, &err);
     double lam[5] = { 0 }, worst = INFINITY, leak = 0;

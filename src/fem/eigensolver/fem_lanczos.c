@@ -1,19 +1,37 @@
-/* Thick-restart Lanczos (Wu & Simon 2000) on the shift-invert operator
- * A = (K - sigma M)^-1 M, which is self-adjoint in the M inner product <x,y> = x^T M y.
- * Its largest eigenvalues theta = 1/(lambda - sigma) are the eigenvalues lambda of
- * K phi = lambda M phi just above sigma, and they are well separated, so a basis of
- * m ~ 2 nwant + 20 vectors converges in a few restarts with one factorisation.
+/* Block thick-restart Lanczos on the shift-invert operator A = (K - sigma M)^-1 M, which is
+ * self-adjoint in the M inner product <x,y> = x^T M y. Its largest eigenvalues
+ * theta = 1/(lambda - sigma) are the eigenvalues lambda of K phi = lambda M phi just above
+ * sigma, and they are well separated, so a basis of m ~ 2 nwant + 20 vectors converges in a
+ * few restarts with one factorisation.
  *
- * Every new vector is orthogonalised twice (classical Gram-Schmidt, "twice is enough",
- * Kahan-Parlett) against all basis vectors and against locked vectors Y, so there are no
- * ghost copies. The projected matrix T is kept dense (m x m, small): tridiagonal after a
- * fresh start, an arrowhead plus tridiagonal after a thick restart; dsyev solves it.
- * At a restart the k best Ritz vectors are kept (V <- V S, in row blocks, no n x m copy)
- * together with the last residual vector. Ritz vectors are returned purified
- * (Ericsson-Ruhe: y + beta s_mi / theta_i v_m+1 = A y / theta without another solve),
- * which removes components along the null space of a singular M. */
+ * Why a block: one sparse triangular solve reads the whole factor (hundreds of MB) for a
+ * handful of flops per entry, so it is bound by memory bandwidth; a solve with b right-hand
+ * sides (CHOLMOD's supernodal solve, BLAS-3 over the supernodes) reads the factor once for
+ * all b and costs per vector a fraction of a single solve (bench/bench_modes.c prints it).
+ * A block Krylov space needs somewhat more vectors than a single-vector one for the same
+ * accuracy, but far fewer passes over the factor. A block also finds repeated eigenvalues
+ * (up to b-fold) in one run, where a single vector sees only one copy of each.
+ *
+ * Each step takes the last block Q_j (b columns), W = A Q_j with one block solve, and
+ * orthogonalises W against the locked vectors, the external vectors Y and the whole basis
+ * (block classical Gram-Schmidt, dgemm, two passes: "twice is enough"), then within itself
+ * (modified Gram-Schmidt with a second pass, column by column), W = Q_{j+1} R. A column
+ * that vanishes there (the Krylov space of the block became invariant) is replaced by a
+ * fresh random direction A r with coupling 0, or dropped when no direction is left (the
+ * finite spectrum is exhausted), so blocks narrow only at the very end of the space.
+ * The projected matrix T = V^T M A V is kept dense (m x m): its column block j is the
+ * Gram-Schmidt coefficients of step j, and R below it; dsyev solves it.
+ *
+ * Thick restart (Wu & Simon, block form): the k best Ritz vectors are kept (V <- V S, in
+ * row blocks) with the last block Q_{j+1}; T becomes diag(theta) bordered by R S_last.
+ * Locking: Ritz vectors that have converged (to the tolerance) at the top of the spectrum
+ * leave the basis for a locked set, purified (Ericsson-Ruhe: y + Q R s_last / theta =
+ * A y / theta without another solve, which removes components along the null space of a
+ * singular M); later vectors are kept M-orthogonal to them and the rotation no longer
+ * carries them. */
 #include "fem/eigensolver/fem_lanczos.h"
 #include <cblas.h>
+#include <float.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdint.h>
@@ -22,21 +40,24 @@
 #include "util/progress.h"
 
 typedef struct lz {
-    int n, m, nlock;
+    int n, m, b;          /* largest active basis, block size */
     const fem_csc *M;
     fem_factor *F;
-    const double *Y;
-    double *MY;       /* M Y (n x nlock) */
-    double *V;        /* n x (m+1) basis, column j at V + j n */
-    double *MV;       /* M V, kept alongside so that an M inner product costs no matvec */
-    double *T;        /* m x m projected matrix, column-major */
-    double *beta;     /* m: coupling of step j to vector j+1 (0 after a breakdown) */
-    double *theta;    /* m Ritz values, descending */
-    double *S;        /* m x m Ritz vectors of T, column i for theta[i] */
-    double *h, *hy;   /* Gram-Schmidt coefficients (m+1, nlock) */
-    double *w;        /* n work vector */
+    const double *Y;      /* external vectors to stay M-orthogonal to (n x nlock) */
+    double *MY;
+    int nlock;
+    double *Z, *MZ;       /* locked Ritz vectors found in this run (n x zmax) */
+    int nz, zmax;
+    double *V, *MV;       /* n x (m + b): basis, and M times it (an M inner product costs no matvec) */
+    double *T;            /* m x m projected matrix, column-major */
+    double *theta;        /* m Ritz values, descending */
+    double *S;            /* ms x ms Ritz vectors of T, column i for theta[i] */
+    double *R;            /* b x b: A Q_last = ... + Q_next R (R[a + c b]) */
+    double *C;            /* (m + b + nlock + zmax) x b Gram-Schmidt coefficients */
+    double *H;            /* (m + b) x b coefficients of W against the basis */
+    double *w, *z;        /* n work vectors */
     uint64_t rng;
-    int nsolves;
+    int nsolves, nblocks;
     fh_error *err;
 } lz;
 
@@ -50,107 +71,167 @@ static double rnd(lz *L)
     return (double)((L->rng * 2685821657736338717ULL) >> 11) / 9007199254740992.0 * 2.0 - 1.0;
 }
 
-/* w = (K - sigma M)^-1 b */
-static int solve(lz *L, const double *b, double *w)
+/* X = (K - sigma M)^-1 B for nb columns, one block solve. */
+static int solve(lz *L, const double *B, double *X, int nb)
 {
-    if (fem_factor_solve(L->F, b, w, 1, L->err)) return -1;
-    L->nsolves++;
+    if (fem_factor_solve(L->F, B, X, nb, L->err)) return -1;
+    L->nsolves += nb;
+    L->nblocks++;
     return 0;
 }
 
-/* One classical Gram-Schmidt pass of w (with z = M w) against Y and V[:, 0..nv-1] in the M
- * inner product, updating z alongside from the stored M Y and M V; the coefficients
- * against V are added into h (may be NULL). */
-static void gs_pass(lz *L, double *w, double *z, int nv, double *h)
-{
-    int n = L->n;
-    if (L->nlock > 0) {
-        cblas_dgemv(CblasColMajor, CblasTrans, n, L->nlock, 1.0, L->Y, n, z, 1, 0.0, L->hy, 1);
-        cblas_dgemv(CblasColMajor, CblasNoTrans, n, L->nlock, -1.0, L->Y, n, L->hy, 1, 1.0, w, 1);
-        cblas_dgemv(CblasColMajor, CblasNoTrans, n, L->nlock, -1.0, L->MY, n, L->hy, 1, 1.0, z, 1);
-    }
-    if (nv > 0) {
-        double *c = L->h + L->m + 1;   /* scratch half of h */
-        cblas_dgemv(CblasColMajor, CblasTrans, n, nv, 1.0, L->V, n, z, 1, 0.0, c, 1);
-        cblas_dgemv(CblasColMajor, CblasNoTrans, n, nv, -1.0, L->V, n, c, 1, 1.0, w, 1);
-        cblas_dgemv(CblasColMajor, CblasNoTrans, n, nv, -1.0, L->MV, n, c, 1, 1.0, z, 1);
-        if (h) for (int i = 0; i < nv; i++) h[i] += c[i];
-    }
-}
-
-static double mdot(lz *L, const double *w, const double *z)
+static double mnorm(lz *L, const double *w, const double *z)
 {
     double s = cblas_ddot(L->n, w, 1, z, 1);
     return s > 0 ? sqrt(s) : 0.0;
 }
 
-/* Orthogonalises w against Y and V[:, 0..nv-1]: a full pass, and a second one when the
- * first removed most of w (Daniel-Gragg-Kaufman-Stewart: "twice is enough"). z = M w is
- * recomputed at the end; returns ||w||_M. */
-static double orthogonalise(lz *L, double *w, double *z, int nv, double *h)
+/* One block Gram-Schmidt pass of W (nb columns, MW = M W) against the q columns of Q (with
+ * MQ = M Q): C = Q^T MW, W -= Q C, MW -= MQ C; C is added into acc (leading dimension q)
+ * when acc is not NULL. */
+static void proj(lz *L, const double *Q, const double *MQ, int q, double *W, double *MW, int nb, double *acc)
 {
-    double before = mdot(L, w, z);
-    gs_pass(L, w, z, nv, h);
-    double after = mdot(L, w, z);
-    if (after < 0.7071 * before) gs_pass(L, w, z, nv, h);
-    fem_csc_symv(L->M, w, z);
-    return mdot(L, w, z);
+    if (q <= 0 || nb <= 0) return;
+    int n = L->n;
+    double *C = L->C;
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, q, nb, n, 1.0, Q, n, MW, n, 0.0, C, q);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nb, q, -1.0, Q, n, C, q, 1.0, W, n);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nb, q, -1.0, MQ, n, C, q, 1.0, MW, n);
+    if (acc) for (size_t i = 0; i < (size_t)q * nb; i++) acc[i] += C[i];
 }
 
-/* Puts into column j a new direction A r (r random) M-orthogonal to Y and V[:, 0..j-1],
- * of unit M-norm, and M times it into M V. Returns 1 when there is none left (the finite
- * spectrum is exhausted), -1 on a solver error. */
-static int fresh_vector(lz *L, int j)
+/* Against everything W must be M-orthogonal to outside its own block: Y, the locked Z and
+ * the basis V[:, 0..nv-1] (coefficients against V added into H, leading dimension nv). */
+static void proj_all(lz *L, double *W, double *MW, int nb, int nv, double *H)
 {
-    double *w = col(L, j), *z = mcol(L, j), *r = L->w;
-    for (int i = 0; i < L->n; i++) r[i] = rnd(L);
-    fem_csc_symv(L->M, r, z);
-    if (solve(L, z, w)) return -1;
+    proj(L, L->Y, L->MY, L->nlock, W, MW, nb, NULL);
+    proj(L, L->Z, L->MZ, L->nz, W, MW, nb, NULL);
+    proj(L, L->V, L->MV, nv, W, MW, nb, H);
+}
+
+static void symv_block(lz *L, const double *W, double *MW, int nb)
+{
+    for (int c = 0; c < nb; c++) fem_csc_symv(L->M, W + (size_t)c * L->n, MW + (size_t)c * L->n);
+}
+
+/* A fresh direction A r (r random) into w, z = M w, M-orthogonal to Y, Z and V[:, 0..nv-1],
+ * unit M-norm. Returns 1 when there is none (the space is exhausted), -1 on an error. */
+static int fresh(lz *L, double *w, double *z, int nv)
+{
+    for (int i = 0; i < L->n; i++) L->w[i] = rnd(L);
+    fem_csc_symv(L->M, L->w, z);
+    if (solve(L, z, w, 1)) return -1;
     fem_csc_symv(L->M, w, z);
-    double n0 = mdot(L, w, z);
+    double n0 = mnorm(L, w, z);
     if (!(n0 > 0)) return 1;
-    gs_pass(L, w, z, j, NULL);
-    double b = orthogonalise(L, w, z, j, NULL);
+    for (int pass = 0; pass < 2; pass++) proj_all(L, w, z, 1, nv, NULL);
+    fem_csc_symv(L->M, w, z);
+    proj_all(L, w, z, 1, nv, NULL);
+    fem_csc_symv(L->M, w, z);
+    double b = mnorm(L, w, z);
     if (!(b > 1e-8 * n0)) return 1;
     cblas_dscal(L->n, 1.0 / b, w, 1);
     cblas_dscal(L->n, 1.0 / b, z, 1);
     return 0;
 }
 
-/* Lanczos step j: v_j -> w = A v_j = (K - sigma M)^-1 (M v_j), orthogonalised (first
- * against v_j alone, the three-term part, then fully); T[j][j] and beta[j] set; v_{j+1}
- * and M v_{j+1} stored. Returns 1 when the space is exhausted, -1 on a solver error. */
-static int extend(lz *L, int j)
+/* Orthonormalises the nb columns at V[:, nv..] (M V alongside), already M-orthogonal to
+ * everything before them, among themselves: W = Q R with R (b x b, R[a + c b]) upper
+ * trapezoidal. A column that lost most of its norm there is orthogonalised again against
+ * everything (Y, Z, the basis, coefficients into H of leading dimension nv, and the new
+ * columns), up to twice more, so that a small remainder is still an orthogonal direction.
+ * Why no relative breakdown threshold: a column of a block converging to a
+ * well-separated cluster (rigid modes, theta = 1/c) keeps a remainder that is small
+ * beside theta_max but is the signal of the small theta; discarding it would break the
+ * Lanczos relation by far more than the tolerance of the low theta. Only a remainder at
+ * the rounding level of the column (norm0[c], its M-norm before any orthogonalisation)
+ * counts as vanished; it is replaced by a fresh direction (its R column ends at the
+ * previous rows), or dropped when there is none. Returns the number of columns kept
+ * (compacted to V[:, nv..]), -1 on an error. */
+static int orth_within(lz *L, int nv, int nb, const double *norm0, double *H)
 {
-    int n = L->n, m = L->m;
-    double *w = col(L, j + 1), *z = mcol(L, j + 1);
-    if (solve(L, mcol(L, j), w)) return -1;
-    fem_csc_symv(L->M, w, z);
-    double n0 = mdot(L, w, z);
-    double alpha = cblas_ddot(n, col(L, j), 1, z, 1);
-    cblas_daxpy(n, -alpha, col(L, j), 1, w, 1);
-    cblas_daxpy(n, -alpha, mcol(L, j), 1, z, 1);
-    memset(L->h, 0, (size_t)(m + 1) * sizeof *L->h);
-    double b = orthogonalise(L, w, z, j + 1, L->h);
-    L->T[(size_t)j * m + j] = alpha + L->h[j];
-    if (b > 1e-8 * n0 && b > 0) {
-        cblas_dscal(n, 1.0 / b, w, 1);
-        cblas_dscal(n, 1.0 / b, z, 1);
-        L->beta[j] = b;
-    } else {                       /* invariant subspace: continue with a fresh direction */
-        int rc = fresh_vector(L, j + 1);
-        if (rc) return rc;
-        L->beta[j] = 0.0;
+    int n = L->n, a = 0;
+    memset(L->R, 0, (size_t)L->b * L->b * sizeof *L->R);
+    for (int c = 0; c < nb; c++) {
+        double *w = col(L, nv + a), *z = mcol(L, nv + a);
+        if (a != c) {
+            memcpy(w, col(L, nv + c), (size_t)n * sizeof *w);
+            memcpy(z, mcol(L, nv + c), (size_t)n * sizeof *z);
+        }
+        double *r = L->R + (size_t)c * L->b;
+        double before = mnorm(L, w, z);
+        for (int pass = 0; pass < 2; pass++) proj(L, col(L, nv), mcol(L, nv), a, w, z, 1, r);
+        double nr = mnorm(L, w, z);
+        for (int extra = 0; extra < 2 && nr < 0.5 * before && nr > 0; extra++) {
+            fem_csc_symv(L->M, w, z);
+            before = mnorm(L, w, z);
+            proj(L, L->Y, L->MY, L->nlock, w, z, 1, NULL);
+            proj(L, L->Z, L->MZ, L->nz, w, z, 1, NULL);
+            proj(L, L->V, L->MV, nv, w, z, 1, H ? H + (size_t)c * nv : NULL);
+            proj(L, col(L, nv), mcol(L, nv), a, w, z, 1, r);
+            nr = mnorm(L, w, z);
+        }
+        if (nr > 1e3 * DBL_EPSILON * norm0[c]) {
+            fem_csc_symv(L->M, w, z);          /* exact M w after the updates */
+            nr = mnorm(L, w, z);
+            cblas_dscal(n, 1.0 / nr, w, 1);
+            cblas_dscal(n, 1.0 / nr, z, 1);
+            r[a] = nr;
+            a++;
+            continue;
+        }
+        int rc = fresh(L, w, z, nv + a);        /* against the basis and the accepted columns */
+        if (rc < 0) return -1;
+        if (rc == 0) a++;                       /* coupling 0: R column c stops above row a */
     }
-    if (j + 1 < m) L->T[(size_t)j * m + j + 1] = L->T[(size_t)(j + 1) * m + j] = L->beta[j];
-    return 0;
+    return a;
+}
+
+/* Block step: W = A Q with Q = V[:, s0..ms-1], orthogonalised against all before it and
+ * within itself; W's kept columns at V[:, ms..], T's column block filled from the
+ * coefficients. Returns the width of the new block (0: the space is exhausted), -1 on an
+ * error. */
+static int extend(lz *L, int s0, int ms)
+{
+    int n = L->n, bw = ms - s0;
+    double *W = col(L, ms), *MW = mcol(L, ms), norm0[64];
+    if (solve(L, mcol(L, s0), W, bw)) return -1;
+    symv_block(L, W, MW, bw);
+    for (int c = 0; c < bw; c++) norm0[c] = mnorm(L, W + (size_t)c * n, MW + (size_t)c * n);
+    double *H = L->H;
+    memset(H, 0, (size_t)ms * bw * sizeof *H);
+    proj_all(L, W, MW, bw, ms, H);
+    symv_block(L, W, MW, bw);
+    proj_all(L, W, MW, bw, ms, H);
+    int bn = orth_within(L, ms, bw, norm0, H);
+    if (bn < 0) return -1;
+    int m = L->m;
+    for (int c = 0; c < bw; c++) {          /* T's column block s0..ms-1, and its transpose */
+        int j = s0 + c;
+        for (int r = 0; r < ms; r++) {
+            double v = H[(size_t)c * ms + r];
+            if (r >= s0) v = 0.5 * (v + H[(size_t)(r - s0) * ms + j]);
+            L->T[(size_t)j * m + r] = L->T[(size_t)r * m + j] = v;
+        }
+    }
+    return bn;
+}
+
+/* Appends the rows of the new block (R) to T when the block joins the basis at ms. */
+static void accept_block(lz *L, int s0, int ms, int bn)
+{
+    int m = L->m;
+    for (int c = 0; c < ms - s0; c++)
+        for (int a = 0; a < bn; a++) {
+            double v = L->R[(size_t)c * L->b + a];
+            L->T[(size_t)(s0 + c) * m + ms + a] = L->T[(size_t)(ms + a) * m + s0 + c] = v;
+        }
 }
 
 /* Ritz pairs of the leading ms x ms block of T, theta descending. */
 static int ritz(lz *L, int ms)
 {
     int m = L->m;
-    double *A = L->S, *ev = L->theta;
     double *tmp = malloc((size_t)ms * ms * sizeof *tmp);
     double *wv = malloc((size_t)ms * sizeof *wv);
     if (!tmp || !wv) { free(tmp); free(wv); return fh_fail(L->err, FH_EXIT_FAILED, "out of memory"); }
@@ -162,11 +243,37 @@ static int ritz(lz *L, int ms)
         return fh_fail(L->err, FH_EXIT_FAILED, "LAPACK dsyev failed on the Lanczos matrix (info %d)", info);
     }
     for (int i = 0; i < ms; i++) {         /* reverse: largest theta first */
-        ev[i] = wv[ms - 1 - i];
-        memcpy(A + (size_t)i * ms, tmp + (size_t)(ms - 1 - i) * ms, (size_t)ms * sizeof *A);
+        L->theta[i] = wv[ms - 1 - i];
+        memcpy(L->S + (size_t)i * ms, tmp + (size_t)(ms - 1 - i) * ms, (size_t)ms * sizeof *L->S);
     }
     free(tmp); free(wv);
     return 0;
+}
+
+/* Residual coupling of Ritz pair i to the next block: g = R S[s0..ms-1, i] (bn entries);
+ * its 2-norm is ||A y - theta y||_M. */
+static double coupling(lz *L, int s0, int ms, int bn, int i, double *g)
+{
+    double s2 = 0;
+    for (int a = 0; a < bn; a++) {
+        double v = 0;
+        for (int c = 0; c < ms - s0; c++) v += L->R[(size_t)c * L->b + a] * L->S[(size_t)i * ms + s0 + c];
+        if (g) g[a] = v;
+        s2 += v * v;
+    }
+    return sqrt(s2);
+}
+
+static int is_conv(lz *L, int s0, int ms, int bn, int i, double tol)
+{
+    return L->theta[i] > 0 && coupling(L, s0, ms, bn, i, NULL) <= tol * L->theta[i];
+}
+
+static int converged_count(lz *L, int s0, int ms, int bn, int nw, double tol)
+{
+    int nc = 0;
+    for (int i = 0; i < nw && i < ms; i++) nc += is_conv(L, s0, ms, bn, i, tol);
+    return nc;
 }
 
 /* X[:, 0..k-1] <- X[:, 0..ms-1] S[:, 0..k-1] for X = V or M V, in blocks of rows. */
@@ -186,53 +293,76 @@ static int rotate_basis(lz *L, double *X, int ms, int k)
     return 0;
 }
 
-/* Thick restart: keep k Ritz vectors, then the residual vector v_ms as vector k; T becomes
- * diag(theta) bordered by beta s_{ms-1, i} in row and column k. */
-static int restart(lz *L, int ms, int k)
+/* y += V[:, ms..ms+bn-1] g / theta: the purified Ritz vector A y / theta. */
+static void purify(lz *L, double *y, int ms, int bn, const double *g, double theta)
 {
-    int m = L->m;
-    double b = L->beta[ms - 1];
+    for (int a = 0; a < bn; a++)
+        if (g[a] != 0.0) cblas_daxpy(L->n, g[a] / theta, col(L, ms + a), 1, y, 1);
+}
+
+/* Thick restart keeping Ritz vectors 0..k-1, of which the first nl (converged) are locked
+ * (purified, moved to Z); the rest stay in the basis with the next block after them.
+ * Returns the new basis width via *ms_out and the last block's start via *s0_out. */
+static int restart(lz *L, int s0, int ms, int bn, int k, int nl, int *s0_out, int *ms_out)
+{
+    int n = L->n, m = L->m, ka = k - nl;
+    double g[64];
     if (rotate_basis(L, L->V, ms, k) || rotate_basis(L, L->MV, ms, k)) return -1;
-    memcpy(col(L, k), col(L, ms), (size_t)L->n * sizeof(double));
-    memcpy(mcol(L, k), mcol(L, ms), (size_t)L->n * sizeof(double));
-    memset(L->T, 0, (size_t)m * m * sizeof *L->T);
-    for (int i = 0; i < k; i++) {
-        double s = b * L->S[(size_t)i * ms + ms - 1];
-        L->T[(size_t)i * m + i] = L->theta[i];
-        L->T[(size_t)k * m + i] = L->T[(size_t)i * m + k] = s;
+    for (int i = 0; i < nl; i++) {
+        double *zc = L->Z + (size_t)L->nz * n;
+        memcpy(zc, col(L, i), (size_t)n * sizeof *zc);
+        coupling(L, s0, ms, bn, i, g);
+        purify(L, zc, ms, bn, g, L->theta[i]);
+        fem_csc_symv(L->M, zc, L->MZ + (size_t)L->nz * n);
+        L->nz++;
     }
+    if (nl > 0 && ka > 0) {
+        memmove(col(L, 0), col(L, nl), (size_t)n * ka * sizeof(double));
+        memmove(mcol(L, 0), mcol(L, nl), (size_t)n * ka * sizeof(double));
+    }
+    memmove(col(L, ka), col(L, ms), (size_t)n * bn * sizeof(double));
+    memmove(mcol(L, ka), mcol(L, ms), (size_t)n * bn * sizeof(double));
+    memset(L->T, 0, (size_t)m * m * sizeof *L->T);
+    for (int i = 0; i < ka; i++) {
+        coupling(L, s0, ms, bn, nl + i, g);
+        L->T[(size_t)i * m + i] = L->theta[nl + i];
+        for (int a = 0; a < bn; a++) L->T[(size_t)i * m + ka + a] = L->T[(size_t)(ka + a) * m + i] = g[a];
+    }
+    *s0_out = ka;
+    *ms_out = ka + bn;
     return 0;
 }
 
-static int converged_count(lz *L, int ms, int nwant, double tol)
-{
-    double b = L->beta[ms - 1];
-    int nc = 0;
-    for (int i = 0; i < nwant && i < ms; i++) {
-        double est = fabs(b * L->S[(size_t)i * ms + ms - 1]);
-        if (L->theta[i] > 0 && est <= tol * L->theta[i]) nc++;
-    }
-    return nc;
-}
-
-/* Purified Ritz vectors of the nf best pairs into out (n x nf). */
-static int extract(lz *L, int ms, int nf, double *out)
+/* The answer: the locked vectors, then the purified Ritz vectors of the first nf active
+ * pairs, into out (n x (nz + nf)). */
+static void extract(lz *L, int s0, int ms, int bn, int nf, double *out)
 {
     int n = L->n;
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nf, ms, 1.0, L->V, n, L->S, ms,
-                0.0, out, n);
-    double b = L->beta[ms - 1];
+    double g[64];
+    if (L->nz) memcpy(out, L->Z, (size_t)n * L->nz * sizeof *out);
+    double *o = out + (size_t)n * L->nz;
+    if (nf <= 0) return;
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nf, ms, 1.0, L->V, n, L->S, ms, 0.0, o, n);
     for (int i = 0; i < nf; i++) {
-        double c = b * L->S[(size_t)i * ms + ms - 1] / L->theta[i];
-        if (c != 0.0) cblas_daxpy(n, c, col(L, ms), 1, out + (size_t)i * n, 1);
+        coupling(L, s0, ms, bn, i, g);
+        purify(L, o + (size_t)i * n, ms, bn, g, L->theta[i]);
     }
-    return 0;
 }
 
 static void lz_free(lz *L)
 {
-    free(L->V); free(L->MV); free(L->MY); free(L->T); free(L->beta); free(L->theta); free(L->S);
-    free(L->h); free(L->hy); free(L->w);
+    free(L->V); free(L->MV); free(L->MY); free(L->Z); free(L->MZ); free(L->T); free(L->theta);
+    free(L->S); free(L->R); free(L->C); free(L->H); free(L->w); free(L->z);
+}
+
+/* The block size: in->block (FEM_LZ_BLOCK when 0), at most 64, and no more than the room. */
+static int block_size(const fem_lz_in *in, int room)
+{
+    int b = in->block > 0 ? in->block : FEM_LZ_BLOCK;
+    if (getenv("LZ_BLOCK")) b = atoi(getenv("LZ_BLOCK"));
+    if (b > 64) b = 64;
+    if (b > room) b = room;
+    return b < 1 ? 1 : b;
 }
 
 static int lz_alloc(lz *L, const fem_lz_in *in, fh_error *err)
@@ -243,35 +373,78 @@ static int lz_alloc(lz *L, const fem_lz_in *in, fh_error *err)
     L->M = in->M; L->F = in->F; L->Y = in->Y; L->err = err;
     L->rng = in->seed ? in->seed : 0x9E3779B97F4A7C15ULL;
     int room = L->n - in->nlock;
-    int m = 2 * in->nwant + 20;
+    L->b = block_size(in, room);
+    int m = 2 * in->nwant + 20 + 2 * L->b;
     if (m > room) m = room;
     L->m = m;
-    size_t n = (size_t)L->n;
-    L->V = malloc(n * (size_t)(m + 1) * sizeof(double));
-    L->MV = malloc(n * (size_t)(m + 1) * sizeof(double));
+    L->zmax = in->nwant;
+    size_t n = (size_t)L->n, b = (size_t)L->b, q = (size_t)m + b + (size_t)in->nlock + (size_t)L->zmax;
+    L->V = malloc(n * (m + b) * sizeof(double));
+    L->MV = malloc(n * (m + b) * sizeof(double));
     L->MY = malloc(n * (size_t)(in->nlock ? in->nlock : 1) * sizeof(double));
+    L->Z = malloc(n * (size_t)L->zmax * sizeof(double));
+    L->MZ = malloc(n * (size_t)L->zmax * sizeof(double));
     L->T = calloc((size_t)m * m, sizeof(double));
-    L->beta = calloc((size_t)m, sizeof(double));
     L->theta = calloc((size_t)m, sizeof(double));
     L->S = calloc((size_t)m * m, sizeof(double));
-    L->h = calloc(2 * (size_t)(m + 1), sizeof(double));
-    L->hy = calloc((size_t)in->nlock + 1, sizeof(double));
+    L->R = calloc(b * b, sizeof(double));
+    L->C = calloc(q * b, sizeof(double));
+    L->H = calloc(((size_t)m + b) * b, sizeof(double));
     L->w = malloc(n * sizeof(double));
-    if (!L->V || !L->MV || !L->MY || !L->T || !L->beta || !L->theta || !L->S || !L->h || !L->hy || !L->w) {
+    L->z = malloc(n * sizeof(double));
+    if (!L->V || !L->MV || !L->MY || !L->Z || !L->MZ || !L->T || !L->theta || !L->S || !L->R || !L->C ||
+        !L->H || !L->w || !L->z) {
         lz_free(L);
         return fh_fail(err, FH_EXIT_FAILED, "out of memory for a Lanczos basis of %d vectors of %d "
-                       "(%.0f MB, twice: with M V)", m + 1, L->n, (double)n * (m + 1) * 8 / 1e6);
+                       "(%.0f MB, twice: with M V)", m + L->b, L->n, (double)n * (m + b) * 8 / 1e6);
     }
     for (int i = 0; i < in->nlock; i++) fem_csc_symv(L->M, in->Y + (size_t)i * n, L->MY + (size_t)i * n);
     return 0;
 }
 
-static int restart_size(int ms, int nwant, int nconv)
+/* The first block: A R for b random columns R, M-orthonormalised against Y and each
+ * other. Returns its width (0: no direction with mass at all), -1 on an error. */
+static int start_block(lz *L)
 {
-    int k = nwant + (ms - nwant) / 2;
-    if (nconv > nwant) k = nconv;
+    int n = L->n, b = L->b;
+    double norm0[64];
+    for (int c = 0; c < b; c++) {
+        double *r = col(L, c);
+        for (int i = 0; i < n; i++) r[i] = rnd(L);
+        fem_csc_symv(L->M, r, mcol(L, c));
+    }
+    if (solve(L, mcol(L, 0), col(L, 0), b)) return -1;   /* the random columns are not needed after */
+    symv_block(L, col(L, 0), mcol(L, 0), b);
+    for (int c = 0; c < b; c++) norm0[c] = mnorm(L, col(L, c), mcol(L, c));
+    for (int pass = 0; pass < 2; pass++) {
+        proj_all(L, col(L, 0), mcol(L, 0), b, 0, NULL);
+        symv_block(L, col(L, 0), mcol(L, 0), b);
+    }
+    return orth_within(L, 0, b, norm0, NULL);
+}
+
+static int restart_size(int ms, int nw, int nconv, int m, int b)
+{
+    int k = nw + (ms - nw) / 2;
+    if (nconv > nw) k = nconv;
+    if (k > m - 2 * b) k = m - 2 * b;        /* room for at least one more block step */
+    if (k < nw) k = nw;
     if (k > ms - 1) k = ms - 1;
-    return k;
+    return k < 0 ? 0 : k;
+}
+
+/* Leading converged pairs among the first nw, to lock. The test is absolute, against the
+ * smallest wanted theta: a locked vector is no longer improved, and its error (coupling /
+ * gap) is felt by every later vector kept M-orthogonal to it, amplified by theta_i / theta
+ * of that vector (rigid modes, theta = 1/c, beside elastic ones would otherwise leave
+ * the elastic residuals at tol * theta_rigid / theta_elastic). */
+static int lockable(lz *L, int s0, int ms, int bn, int nw, double tol, int k)
+{
+    double floor = nw > 0 && nw <= ms ? L->theta[nw - 1] : 0.0;
+    if (!(floor > 0)) return 0;
+    int nl = 0;
+    while (nl < nw - 1 && nl < k && coupling(L, s0, ms, bn, nl, NULL) <= 0.1 * tol * floor) nl++;
+    return nl;
 }
 
 int fem_lz_run(const fem_lz_in *in, fem_lz_out *out, fh_error *err)
@@ -281,48 +454,58 @@ int fem_lz_run(const fem_lz_in *in, fem_lz_out *out, fh_error *err)
     if (in->M->n - in->nlock < 1) { out->exhausted = 1; return 0; }
     lz L;
     if (lz_alloc(&L, in, err)) return FH_EXIT_FAILED;
-    int rc = fresh_vector(&L, 0);
-    if (rc) {
+    int bn = start_block(&L);
+    if (bn <= 0) {
         lz_free(&L);
-        if (rc < 0) return FH_EXIT_FAILED;
+        if (bn < 0) return FH_EXIT_FAILED;
         out->exhausted = 1;            /* no direction with mass left at all */
         return 0;
     }
-    int max_restarts = 60 + 4 * in->nwant, k = 0, ms = L.m, restarts = 0, iters = 0;
+    int s0 = 0, ms = bn, restarts = 0, steps = 0, nw = in->nwant, rc = 0;
+    int max_restarts = 60 + 4 * in->nwant;
     fh_progress pr;
     fh_progress_start(&pr, "lanczos", "modes converged", in->nwant, in->quiet);
     for (;;) {
-        ms = L.m;
-        for (int j = k; j < L.m; j++) {
-            rc = extend(&L, j);
-            iters++;
-            if (rc < 0) { fh_progress_end(&pr); lz_free(&L); return FH_EXIT_FAILED; }
-            if (rc == 1) { ms = j + 1; L.beta[j] = 0.0; out->exhausted = 1; break; }
+        for (;;) {                     /* extend until the next block would not fit */
+            bn = extend(&L, s0, ms);
+            steps++;
+            if (bn < 0) { rc = FH_EXIT_FAILED; break; }
+            if (bn == 0) { out->exhausted = 1; break; }
+            if (ms + bn > L.m) break;
+            accept_block(&L, s0, ms, bn);
+            s0 = ms;
+            ms += bn;
         }
-        if (ritz(&L, ms)) { fh_progress_end(&pr); lz_free(&L); return FH_EXIT_FAILED; }
-        int nw = in->nwant < ms ? in->nwant : ms;
-        int nconv = converged_count(&L, ms, nw, in->tol);
-        fh_progress_update(&pr, nconv);
-        if (nconv >= nw || out->exhausted || ms < L.m) break;
+        if (rc || ritz(&L, ms)) { rc = FH_EXIT_FAILED; break; }
+        int nwa = nw < ms ? nw : ms;
+        int nconv = converged_count(&L, s0, ms, bn, nwa, in->tol);
+        fh_progress_update(&pr, L.nz + nconv);
+        if (nconv >= nwa || out->exhausted) break;
         if (restarts >= max_restarts) {
-            fh_progress_end(&pr); lz_free(&L);
-            return fh_fail(err, FH_EXIT_FAILED, "Lanczos did not converge: %d of %d modes after "
-                           "%d restarts (%d solves)", nconv, nw, restarts, L.nsolves);
+            rc = fh_fail(err, FH_EXIT_FAILED, "Lanczos did not converge: %d of %d modes after %d restarts "
+                         "(%d solves)", L.nz + nconv, in->nwant, restarts, L.nsolves);
+            break;
         }
-        k = restart_size(ms, nw, nconv);
-        if (restart(&L, ms, k)) { fh_progress_end(&pr); lz_free(&L); return FH_EXIT_FAILED; }
+        int k = restart_size(ms, nwa, nconv, L.m, L.b);
+        int nl = getenv("LZ_NOLOCK") ? 0 : lockable(&L, s0, ms, bn, nwa, in->tol, k);
+        if (restart(&L, s0, ms, bn, k, nl, &s0, &ms)) { rc = FH_EXIT_FAILED; break; }
+        nw -= nl;
         restarts++;
     }
     fh_progress_end(&pr);
-    int nf = in->nwant < ms ? in->nwant : ms;
+    if (rc) { lz_free(&L); return rc; }
+    int nf = nw < ms ? nw : ms;
     while (nf > 0 && !(L.theta[nf - 1] > 0)) nf--;  /* only eigenvalues above sigma */
-    out->phi = malloc((size_t)L.n * (nf ? nf : 1) * sizeof(double));
+    int tot = L.nz + nf;
+    out->phi = malloc((size_t)L.n * (tot ? tot : 1) * sizeof(double));
     if (!out->phi) { lz_free(&L); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
-    extract(&L, ms, nf, out->phi);
-    out->nfound = nf;
+    extract(&L, s0, ms, out->exhausted ? 0 : bn, nf, out->phi);
+    out->nfound = tot;
     out->nsolves = L.nsolves;
-    out->iterations = iters;
+    out->nblocks = L.nblocks;
+    out->iterations = steps;
     out->restarts = restarts;
+    out->block = L.b;
     lz_free(&L);
     return 0;
 }

@@ -8,7 +8,11 @@
 #include "fem/eigensolver/fem_modes.h"
 #include "fem/solvers/fem_solver.h"
 
-/* One thick-restart Lanczos run on A = (K - sigma M)^-1 M in the M inner product.
+/* Default block size of the Lanczos (fem_lanczos.c): right-hand sides per solve. Chosen by
+ * bench/bench_modes.c on the full bridge (the per-vector cost of a solve against nrhs). */
+#define FEM_LZ_BLOCK 4
+
+/* One block thick-restart Lanczos run on A = (K - sigma M)^-1 M in the M inner product.
  * Finds the nwant largest positive theta (the eigenvalues lambda = sigma + 1/theta just
  * above sigma), every Lanczos vector also kept M-orthogonal to the nlock columns of Y. */
 typedef struct fem_lz_in {
@@ -20,13 +24,17 @@ typedef struct fem_lz_in {
     double tol;               /* converged when |beta s_mi| <= tol * theta_i */
     unsigned long long seed;  /* start vector */
     int quiet;
+    int block;                /* vectors per block (0: FEM_LZ_BLOCK) */
 } fem_lz_in;
 
 typedef struct fem_lz_out {
     double *phi;              /* n x nfound approximate eigenvectors (malloc'd) */
     int nfound;               /* <= nwant */
     int exhausted;            /* the Krylov space ran out: every finite eigenvalue is found */
-    int nsolves, iterations, restarts;
+    int nsolves;              /* vectors solved for (right-hand sides) */
+    int nblocks;              /* solves called (each with up to `block` right-hand sides) */
+    int iterations, restarts; /* block steps, thick restarts */
+    int block;                /* the block size used */
 } fem_lz_out;
 
 int fem_lz_run(const fem_lz_in *in, fem_lz_out *out, fh_error *err);

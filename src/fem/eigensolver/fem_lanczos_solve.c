@@ -127,6 +127,7 @@ typedef struct run_state {
     int nhave, exhausted;
     double c;         /* the rigid cut */
     int rigid;        /* some mode is rigid: checks in long double */
+    int block;        /* Lanczos block size (0: default) */
 } run_state;
 
 /* One Lanczos run for nwant more modes (deflated against those already found), then a
@@ -135,10 +136,11 @@ static int one_run(const fem_csc *K, const fem_csc *M, fem_factor *F, run_state 
                    unsigned long long seed, int quiet, fem_modes *md, fh_error *err)
 {
     int n = K->n;
-    fem_lz_in in = { M, F, st->phi, st->nhave, nwant, LZ_TOL, seed, quiet };
+    fem_lz_in in = { M, F, st->phi, st->nhave, nwant, LZ_TOL, seed, quiet, st->block };
     fem_lz_out o;
     if (fem_lz_run(&in, &o, err)) return FH_EXIT_FAILED;
     md->nsolves += o.nsolves; md->iterations += o.iterations; md->restarts += o.restarts;
+    md->nblocks += o.nblocks; md->block = o.block;
     st->exhausted |= o.exhausted;
     int tot = st->nhave + o.nfound;
     double *p = realloc(st->phi, (size_t)n * (tot ? tot : 1) * sizeof *p);
@@ -256,7 +258,7 @@ int fem_modes_solve_eq(const fem_csc *K, const fem_csc *M, const fem_modes_opts 
     const fem_factor_stats *fs = fem_factor_get_stats(F);
     md->factor_s = fs->analyse_s + fs->factor_s;
     int count0 = sigma <= 0 ? 0 : fs->negative_pivots;
-    run_state st = { NULL, NULL, 0, 0, c, 0 };
+    run_state st = { NULL, NULL, 0, 0, c, 0, opts->block };
     double t0 = fh_now();
     rc = converge(K, M, F, count0, opts->nev, c, opts->quiet, &st, md, err);
     md->lanczos_s = fh_now() - t0 - md->check_s;

@@ -17,6 +17,8 @@ typedef struct fem_modes_opts {
                                opts->sigma (has_sigma must be set), used instead of a new
                                one and left to the caller to free (e.g. the LL^T of K that
                                a static solve already made, with sigma = 0) */
+    int block;              /* Lanczos block size, right-hand sides per solve (0: the default,
+                               FEM_LZ_BLOCK; 1: single-vector Lanczos) */
 } fem_modes_opts;
 
 typedef struct fem_modes {
@@ -33,7 +35,10 @@ typedef struct fem_modes {
     double sturm_shift;     /* where that count was taken */
     /* statistics for `make bench` */
     int nsolves, iterations, restarts;
+    int nblocks, block;     /* solve calls (block solves), right-hand sides per block */
+    int nfactor;            /* factorisations made for this answer (the main one and the Sturm ones) */
     double factor_s, lanczos_s, check_s;
+    double sturm_s;         /* of check_s: the Sturm counts */
 } fem_modes;
 
 int fem_modes_solve(const fem_csc *K, const fem_csc *M, const fem_modes_opts *opts,
