@@ -1,7 +1,8 @@
 /* fem_modes_solve against ARPACK (dsaupd/dseupd, shift-invert mode 3, bmat = 'G') as a
  * second oracle that shares none of our Lanczos code: the same kinds of small models as
  * the dense test, and 100 modes out of one run on a grid model of 3000 DOF (too big for a
- * dense solve in a test), with every check of fem_modes passing. ARPACK's operator uses a
+ * dense solve in a test), with every check of fem_modes passing, by the default block
+ * Lanczos and again with blocks of 8 and single vectors. ARPACK's operator uses a
  * CHOLMOD factorisation of K - sigma M through fem_solver.h. */
 #include <stdio.h>
 #include "fem/eigensolver/fem_modes.h"
@@ -60,7 +61,7 @@ done:
     return info;
 }
 
-static void compare(const char *name, fem_csc *K, fem_csc *M, int nev, double sigma, double rigid_abs)
+static void compare(const char *name, fem_csc *K, fem_csc *M, int nev, double sigma, double rigid_abs, int block)
 {
     double *d = calloc(nev, sizeof *d);
     char buf[200];
@@ -69,7 +70,7 @@ static void compare(const char *name, fem_csc *K, fem_csc *M, int nev, double si
     double t_arpack = fh_now() - t0;
     snprintf(buf, sizeof buf, "%s: ARPACK oracle converges", name);
     test_check(info == 0, buf, "info %d", info);
-    fem_modes_opts o = { .nev = nev, .quiet = 1 };
+    fem_modes_opts o = { .nev = nev, .quiet = 1, .block = block };
     fem_modes *md = NULL;
     fh_error err = { 0 };
     t0 = fh_now();
@@ -92,8 +93,8 @@ static void compare(const char *name, fem_csc *K, fem_csc *M, int nev, double si
                    md->sturm_shift > md->omega2[nev - 1], buf,
                    "residual %.3g, orth %.3g, sturm %d at %.6g", maxres, md->max_orth_err,
                    md->sturm_count, md->sturm_shift);
-        printf("  %s: n %d, %d solves, %d restarts; ours %.3f s, ARPACK %.3f s\n", name, K->n,
-               md->nsolves, md->restarts, t_ours, t_arpack);
+        printf("  %s: n %d, %d vectors in %d block solves of %d, %d restarts; ours %.3f s, ARPACK %.3f s\n",
+               name, K->n, md->nsolves, md->nblocks, md->block, md->restarts, t_ours, t_arpack);
     }
     fem_modes_free(md);
     free(d);
@@ -102,13 +103,13 @@ static void compare(const char *name, fem_csc *K, fem_csc *M, int nev, double si
 static void dense_case(const char *name, double *K, double *M, int n, int nev, double sigma, double rigid_abs)
 {
     fem_csc *Kc = tm_csc(K, n), *Mc = tm_csc(M, n);
-    compare(name, Kc, Mc, nev, sigma, rigid_abs);
+    compare(name, Kc, Mc, nev, sigma, rigid_abs, 0);
     fem_csc_free(Kc); fem_csc_free(Mc);
 }
 
 int main(void)
 {
-    test_plan(16);
+    test_plan(24);
     int n = 150;
     double *K = calloc((size_t)n * n, 8), *M = calloc((size_t)n * n, 8);
     tm_chain(K, M, n, 1, 0, n, 1e4);
@@ -125,7 +126,9 @@ int main(void)
 
     fem_csc *Kg, *Mg;
     tm_grid(60, 50, &Kg, &Mg);
-    compare("grid 60x50, 100 modes", Kg, Mg, 100, -1e-4, 1e-12);
+    compare("grid 60x50, 100 modes", Kg, Mg, 100, -1e-4, 1e-12, 0);
+    compare("grid 60x50, 100 modes, blocks of 8", Kg, Mg, 100, -1e-4, 1e-12, 8);
+    compare("grid 60x50, 100 modes, single vectors", Kg, Mg, 100, -1e-4, 1e-12, 1);
     fem_csc_free(Kg); fem_csc_free(Mg);
     return test_summary();
 }

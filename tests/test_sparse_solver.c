@@ -121,7 +121,7 @@ int main(void)
         double sigma = k == 0 ? 0.5 * w[0] : (k >= N ? w[N - 1] * 1.1 : 0.5 * (w[k - 1] + w[k]));
         int want = 0, got = -1;
         for (int i = 0; i < N; i++) if (w[i] < sigma) want++;
-        rc = fem_inertia(K, M, sigma, &got, &e);
+        rc = fem_inertia(K, M, sigma, &got, NULL, &e);
         if (rc || got != want) { all_ok = 0; printf("sigma %g: inertia %d (rc %d), %d eigenvalues below\n", sigma, got, rc, want); }
     }
     test_check(all_ok, "MUMPS inertia counts the eigenvalues below the shift", "");

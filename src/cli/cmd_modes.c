@@ -1,4 +1,4 @@
-/* `fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S] [--json] [-o DIR]`: natural
+/* `fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S] [--block B] [--json] [-o DIR]`: natural
  * modes of a model. For an .inp, every *FREQUENCY step (its number of eigenvalues, range,
  * shift and boundary conditions; --nev and --shift override; no number but a highest
  * frequency: every mode up to it); with no such step, the
@@ -26,28 +26,51 @@
 #include <string.h>
 
 static const char *usage =
-    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--lumped-mass] [--json] [-o DIR]";
+    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--block B] [--lumped-mass] [--json] [-o DIR]";
+
+static const char *help =
+    "options:\n"
+    "  --nev N          modes wanted (default: the *FREQUENCY step's number, the case's\n"
+    "                   [structure] nev, else 10)\n"
+    "  --shift S_HZ2    shift in Hz^2 (cycles/s squared, as Abaqus' *FREQUENCY); the modes are\n"
+    "                   those just above it (default: a small negative shift, so free-free\n"
+    "                   models work)\n"
+    "  --block B        Lanczos block size, right-hand sides per solve (default 4; 1: single-vector\n"
+    "                   Lanczos)\n"
+    "  --lumped-mass    lumped (row-sum) mass instead of the consistent one\n"
+    "  --json           one JSON document on stdout (frequencies in Hz, effective masses in kg,\n"
+    "                   checks, timing in s)\n"
+    "  -o DIR           write modes.csv, modes.vtu and summary.json there\n"
+    "  -h, --help       this text\n";
 
 typedef struct args {
     const char *model, *dir;
-    int nev, json, has_shift, lumped_mass;
+    int nev, json, has_shift, lumped_mass, block;
     double shift_hz2;
 } args;
 
 static int parse_args(int argc, char **argv, args *a)
 {
     memset(a, 0, sizeof *a);
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
+            printf("usage: %s\n%s", usage, help);
+            return -1;
+        }
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
         if (!strcmp(s, "--json")) a->json = 1;
         else if (!strcmp(s, "--lumped-mass")) a->lumped_mass = 1;
-        else if (!strcmp(s, "--nev") || !strcmp(s, "--shift") || !strcmp(s, "-o")) {
+        else if (!strcmp(s, "--nev") || !strcmp(s, "--shift") || !strcmp(s, "--block") || !strcmp(s, "-o")) {
             if (i + 1 >= argc) return cli_usage(usage, "modes: %s needs a value", s);
             const char *v = argv[++i];
             if (!strcmp(s, "-o")) a->dir = v;
             else if (!strcmp(s, "--nev")) {
                 if (cli_parse_int(v, &a->nev) || a->nev < 1)
                     return cli_usage(usage, "modes: --nev '%s': a whole number of modes >= 1 expected", v);
+            } else if (!strcmp(s, "--block")) {
+                if (cli_parse_int(v, &a->block) || a->block < 1 || a->block > 64)
+                    return cli_usage(usage, "modes: --block '%s': a whole number from 1 to 64 expected", v);
             } else {
                 if (cli_parse_double(v, &a->shift_hz2) || !isfinite(a->shift_hz2))
                     return cli_usage(usage, "modes: --shift '%s': a number (Hz^2) expected", v);
@@ -78,6 +101,7 @@ int cmd_modes(int argc, char **argv)
 {
     args a;
     int rc = parse_args(argc, argv, &a);
+    if (rc < 0) return 0;               /* --help printed */
     if (rc) return rc;
     fh_error err;
     fh_error_clear(&err);
@@ -86,7 +110,7 @@ int cmd_modes(int argc, char **argv)
     rc = load_model(&a, &m, &case_nev, &err);
     if (rc) return cli_report(&err);
     pipeline_modes_request req = { .nev = a.nev, .has_shift = a.has_shift, .shift_hz2 = a.shift_hz2,
-                                   .lumped_mass = a.lumped_mass, .quiet = a.json };
+                                   .lumped_mass = a.lumped_mass, .quiet = a.json, .block = a.block };
     pipeline_modes *an = NULL;
     int nan = 0;
     rc = pipeline_modes_of_model(m, &req, case_nev, &an, &nan, &err);

@@ -48,6 +48,10 @@ void modes_analysis_json(json_writer *w, const fem_model *m, const pipeline_mode
     json_kv_int(w, "nsolves", md->nsolves);
     json_kv_int(w, "iterations", md->iterations);
     json_kv_int(w, "restarts", md->restarts);
+    json_kv_int(w, "block", md->block);
+    json_kv_int(w, "block_solves", md->nblocks);
+    json_kv_num(w, "sturm_s", md->sturm_s);
+    json_kv_int(w, "factorisations", md->nfactor);
     json_end_object(w);
 }
 
@@ -152,6 +156,7 @@ void modes_print_text(FILE *out, const pipeline_modes *an)
                e[0], e[1], e[2], c[0], c[1], c[2]);
     }
     fprintf(out, "  checks: max residual %.2e, M-orthonormality %.2e\n", an->max_residual, md->max_orth_err);
-    fprintf(out, "  timings: assemble %.3f s, factorise %.3f s, Lanczos %.3f s (%d solves), checks %.3f s\n",
-           an->sys->assemble_s, md->factor_s, md->lanczos_s, md->nsolves, md->check_s);
+    fprintf(out, "  timings: assemble %.3f s, factorise %.3f s, Lanczos %.3f s (%d vectors in %d block solves of %d), "
+            "checks %.3f s (Sturm %.3f s)\n", an->sys->assemble_s, md->factor_s, md->lanczos_s, md->nsolves,
+            md->nblocks, md->block, md->check_s, md->sturm_s);
 }

@@ -61,6 +61,7 @@ static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts 
     mo.has_sigma = 1;       /* sigma = 0: K itself, already factorised for the static part */
     mo.sigma = 0.0;
     mo.factor = F;
+    mo.take_factor = 1;     /* the static part is done: the modes free it before their Sturm count */
     mo.nev = o->nev > 0 ? o->nev : 12;
     if (mo.nev > FEM_REDUCE_MAX_MODES) mo.nev = FEM_REDUCE_MAX_MODES;
     if (mo.nev > s->neq) mo.nev = s->neq;
@@ -121,6 +122,7 @@ int fem_reduce(const fem_model *m, const fem_reduce_opts *o, fem_reduce_result *
     if (!rc) {
         r->c1 = 1.0 / r->u_mean;
         rc = modal_part(s, F, o, eq, set->n, r, err);
+        F = NULL;           /* the modal part took it */
     }
     fem_factor_free(F);
     if (!rc) r->b1 = 2.0 * o->zeta * sqrt(r->c1 * r->m1);

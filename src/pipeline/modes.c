@@ -14,7 +14,7 @@ int pipeline_modes_solve(const fem_model *m, const pipeline_modes_request *a, in
     fem_assembly_opts ao = { .lumped_mass = a->lumped_mass, .want_mass = 1 };
     int rc = fem_system_new(m, st, &ao, &an->sys, err);
     if (rc) return rc;
-    fem_modes_opts o = { .nev = 10, .quiet = a->quiet };
+    fem_modes_opts o = { .nev = 10, .quiet = a->quiet, .block = a->block };
     if (case_nev > 0) o.nev = case_nev;
     if (st && st->nev > 0) o.nev = st->nev;
     if (a->nev > 0) o.nev = a->nev;

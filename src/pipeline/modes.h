@@ -15,6 +15,7 @@ typedef struct pipeline_modes_request {
     double shift_hz2;       /* Hz^2, as Abaqus' *FREQUENCY shift */
     int lumped_mass;        /* lumped (row-sum) instead of consistent mass */
     int quiet;              /* no progress line */
+    int block;              /* Lanczos block size (0: the default) */
 } pipeline_modes_request;
 
 /* One analysis. Timings: sys->assemble_s, md->factor_s, md->lanczos_s, md->check_s. */

@@ -201,8 +201,7 @@ static int extend(lz *L, int s0, int ms)
     double *H = L->H;
     memset(H, 0, (size_t)ms * bw * sizeof *H);
     proj_all(L, W, MW, bw, ms, H);
-    symv_block(L, W, MW, bw);
-    proj_all(L, W, MW, bw, ms, H);
+    proj_all(L, W, MW, bw, ms, H);      /* M W kept by the updates; made exact in orth_within */
     int bn = orth_within(L, ms, bw, norm0, H);
     if (bn < 0) return -1;
     int m = L->m;
@@ -359,7 +358,6 @@ static void lz_free(lz *L)
 static int block_size(const fem_lz_in *in, int room)
 {
     int b = in->block > 0 ? in->block : FEM_LZ_BLOCK;
-    if (getenv("LZ_BLOCK")) b = atoi(getenv("LZ_BLOCK"));
     if (b > 64) b = 64;
     if (b > room) b = room;
     return b < 1 ? 1 : b;
@@ -447,16 +445,11 @@ static int lockable(lz *L, int s0, int ms, int bn, int nw, double tol, int k)
     return nl;
 }
 
-int fem_lz_run(const fem_lz_in *in, fem_lz_out *out, fh_error *err)
+/* The iteration of fem_lz_run on an allocated L (freed by the caller). */
+static int lz_loop(lz *L, const fem_lz_in *in, fem_lz_out *out, fh_error *err)
 {
-    memset(out, 0, sizeof *out);
-    if (in->nwant < 1) return 0;
-    if (in->M->n - in->nlock < 1) { out->exhausted = 1; return 0; }
-    lz L;
-    if (lz_alloc(&L, in, err)) return FH_EXIT_FAILED;
-    int bn = start_block(&L);
+    int bn = start_block(L);
     if (bn <= 0) {
-        lz_free(&L);
         if (bn < 0) return FH_EXIT_FAILED;
         out->exhausted = 1;            /* no direction with mass left at all */
         return 0;
@@ -467,45 +460,58 @@ int fem_lz_run(const fem_lz_in *in, fem_lz_out *out, fh_error *err)
     fh_progress_start(&pr, "lanczos", "modes converged", in->nwant, in->quiet);
     for (;;) {
         for (;;) {                     /* extend until the next block would not fit */
-            bn = extend(&L, s0, ms);
+            bn = extend(L, s0, ms);
             steps++;
             if (bn < 0) { rc = FH_EXIT_FAILED; break; }
             if (bn == 0) { out->exhausted = 1; break; }
-            if (ms + bn > L.m) break;
-            accept_block(&L, s0, ms, bn);
+            if (ms + bn > L->m) break;
+            accept_block(L, s0, ms, bn);
             s0 = ms;
             ms += bn;
         }
-        if (rc || ritz(&L, ms)) { rc = FH_EXIT_FAILED; break; }
+        if (rc || ritz(L, ms)) { rc = FH_EXIT_FAILED; break; }
         int nwa = nw < ms ? nw : ms;
-        int nconv = converged_count(&L, s0, ms, bn, nwa, in->tol);
-        fh_progress_update(&pr, L.nz + nconv);
+        int nconv = converged_count(L, s0, ms, bn, nwa, in->tol);
+        fh_progress_update(&pr, L->nz + nconv);
         if (nconv >= nwa || out->exhausted) break;
         if (restarts >= max_restarts) {
             rc = fh_fail(err, FH_EXIT_FAILED, "Lanczos did not converge: %d of %d modes after %d restarts "
-                         "(%d solves)", L.nz + nconv, in->nwant, restarts, L.nsolves);
+                         "(%d solves)", L->nz + nconv, in->nwant, restarts, L->nsolves);
             break;
         }
-        int k = restart_size(ms, nwa, nconv, L.m, L.b);
-        int nl = getenv("LZ_NOLOCK") ? 0 : lockable(&L, s0, ms, bn, nwa, in->tol, k);
-        if (restart(&L, s0, ms, bn, k, nl, &s0, &ms)) { rc = FH_EXIT_FAILED; break; }
+        int k = restart_size(ms, nwa, nconv, L->m, L->b);
+        int nl = lockable(L, s0, ms, bn, nwa, in->tol, k);
+        if (restart(L, s0, ms, bn, k, nl, &s0, &ms)) { rc = FH_EXIT_FAILED; break; }
         nw -= nl;
         restarts++;
     }
     fh_progress_end(&pr);
-    if (rc) { lz_free(&L); return rc; }
-    int nf = nw < ms ? nw : ms;
-    while (nf > 0 && !(L.theta[nf - 1] > 0)) nf--;  /* only eigenvalues above sigma */
-    int tot = L.nz + nf;
-    out->phi = malloc((size_t)L.n * (tot ? tot : 1) * sizeof(double));
-    if (!out->phi) { lz_free(&L); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
-    extract(&L, s0, ms, out->exhausted ? 0 : bn, nf, out->phi);
-    out->nfound = tot;
-    out->nsolves = L.nsolves;
-    out->nblocks = L.nblocks;
+    out->nsolves = L->nsolves;
+    out->nblocks = L->nblocks;
     out->iterations = steps;
     out->restarts = restarts;
-    out->block = L.b;
-    lz_free(&L);
+    out->block = L->b;
+    if (rc) return rc;
+    int nf = nw < ms ? nw : ms;
+    while (nf > 0 && !(L->theta[nf - 1] > 0)) nf--;  /* only eigenvalues above sigma */
+    int tot = L->nz + nf;
+    out->phi = malloc((size_t)L->n * (tot ? tot : 1) * sizeof(double));
+    if (!out->phi) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    extract(L, s0, ms, out->exhausted ? 0 : bn, nf, out->phi);
+    out->nfound = tot;
     return 0;
+}
+
+int fem_lz_run(const fem_lz_in *in, fem_lz_out *out, fh_error *err)
+{
+    memset(out, 0, sizeof *out);
+    if (in->nwant < 1) return 0;
+    if (in->M->n - in->nlock < 1) { out->exhausted = 1; return 0; }
+    lz L;
+    if (lz_alloc(&L, in, err)) return FH_EXIT_FAILED;
+    int threads = fem_blas_threads(1);   /* bandwidth-bound vector work: see fem_solver.c */
+    int rc = lz_loop(&L, in, out, err);
+    fem_blas_threads(threads);
+    lz_free(&L);
+    return rc;
 }

@@ -124,19 +124,36 @@ static double sturm_shift(const double *lam, int nhave, int nev, int exhausted, 
 typedef struct run_state {
     double *phi;      /* n x nhave, M-orthonormal after each Rayleigh-Ritz */
     double *lam;
+    double *res;      /* nhave residuals of the last check (fem_lz_residuals) */
+    double orth;      /* and their M-orthonormality error */
     int nhave, exhausted;
     double c;         /* the rigid cut */
     int rigid;        /* some mode is rigid: checks in long double */
     int block;        /* Lanczos block size (0: default) */
+    double sigma;     /* the shift of F */
+    fem_factor *F;    /* the factorisation of K - sigma M; NULL while freed for a Sturm count */
+    int own;          /* F is this solve's to free (made here, or handed over with take_factor) */
+    int drop;         /* fem_modes_opts.test_drop_mode */
 } run_state;
+
+/* The testing hook: forgets mode k (1-based) of those found. */
+static void drop_mode(run_state *st, int n, int k)
+{
+    if (k < 1 || k > st->nhave) return;
+    for (int i = k; i < st->nhave; i++) {
+        memcpy(st->phi + (size_t)(i - 1) * n, st->phi + (size_t)i * n, (size_t)n * sizeof *st->phi);
+        st->lam[i - 1] = st->lam[i];
+    }
+    st->nhave--;
+}
 
 /* One Lanczos run for nwant more modes (deflated against those already found), then a
  * Rayleigh-Ritz on all of them. */
-static int one_run(const fem_csc *K, const fem_csc *M, fem_factor *F, run_state *st, int nwant,
+static int one_run(const fem_csc *K, const fem_csc *M, run_state *st, int nwant,
                    unsigned long long seed, int quiet, fem_modes *md, fh_error *err)
 {
     int n = K->n;
-    fem_lz_in in = { M, F, st->phi, st->nhave, nwant, LZ_TOL, seed, quiet, st->block };
+    fem_lz_in in = { M, st->F, st->phi, st->nhave, nwant, LZ_TOL, seed, quiet, st->block };
     fem_lz_out o;
     if (fem_lz_run(&in, &o, err)) return FH_EXIT_FAILED;
     md->nsolves += o.nsolves; md->iterations += o.iterations; md->restarts += o.restarts;
@@ -157,15 +174,56 @@ static int one_run(const fem_csc *K, const fem_csc *M, fem_factor *F, run_state 
     return 0;
 }
 
-/* Converges modes until the Sturm count agrees with what was found. */
-static int converge(const fem_csc *K, const fem_csc *M, fem_factor *F, int count0, int nev,
-                    double c, int quiet, run_state *st, fem_modes *md, fh_error *err)
+/* Residuals and M-orthonormality of every pair found, by block solves with F (before the
+ * Sturm count, so that F can be let go for it). */
+static int residual_check(const fem_csc *K, const fem_csc *M, run_state *st, fem_modes *md, fh_error *err)
+{
+    double t0 = fh_now();
+    double *r = realloc(st->res, (size_t)(st->nhave ? st->nhave : 1) * sizeof *r);
+    if (!r) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    st->res = r;
+    int rc = fem_lz_residuals(K, M, st->F, st->phi, st->nhave, st->lam, st->rigid, st->res, &st->orth, err);
+    md->check_s += fh_now() - t0;
+    return rc;
+}
+
+/* The Sturm count at s. The factorisation of the solves is freed first when it is this
+ * solve's own (it is made again only if the count finds a mode missed): so the count's
+ * LDL^T never sits in memory beside the LL^T. */
+static int sturm(const fem_csc *K, const fem_csc *M, run_state *st, double s, int *cnt, double *s_used,
+                 fem_modes *md, fh_error *err)
+{
+    if (st->own && st->F) { fem_factor_free(st->F); st->F = NULL; }
+    double t0 = fh_now();
+    fem_factor_stats fs;
+    memset(&fs, 0, sizeof fs);
+    int rc = fem_lz_sturm(K, M, s, cnt, s_used, &fs, err);
+    double dt = fh_now() - t0;
+    md->check_s += dt;
+    md->sturm_s += dt;
+    md->nfactor++;
+    return rc;
+}
+
+/* Converges modes until the Sturm count agrees with what was found; the residuals of the
+ * last run are in st->res. */
+static int converge(const fem_csc *K, const fem_csc *M, int count0, int nev, int quiet, run_state *st,
+                    fem_modes *md, fh_error *err)
 {
     int n = K->n, nextra = nev < 30 ? 3 : nev / 10, nwant = nev + nextra;
     if (nwant > n) nwant = n;
     for (int attempt = 0; attempt < 5; attempt++) {
-        if (one_run(K, M, F, st, nwant, 0x9E3779B97F4A7C15ULL + 7919ULL * attempt, quiet, md, err))
+        if (!st->F) {                     /* freed for the last Sturm count: made again */
+            int rc = factor_main(K, M, st->sigma, &st->F, NULL, err);
+            if (rc) return rc;
+            st->own = 1;
+            md->nfactor++;
+            const fem_factor_stats *fs = fem_factor_get_stats(st->F);
+            md->factor_s += fs->analyse_s + fs->factor_s;
+        }
+        if (one_run(K, M, st, nwant, 0x9E3779B97F4A7C15ULL + 7919ULL * attempt, quiet, md, err))
             return FH_EXIT_FAILED;
+        if (attempt == 0 && st->drop) drop_mode(st, n, st->drop);
         if (st->nhave < nev) {
             if (st->exhausted)
                 return fh_fail(err, FH_EXIT_BADINPUT, "modes: the model has only %d modes above the "
@@ -174,11 +232,10 @@ static int converge(const fem_csc *K, const fem_csc *M, fem_factor *F, int count
             nwant = nev - st->nhave + nextra;
             continue;
         }
-        double t0 = fh_now();
+        if (residual_check(K, M, st, md, err)) return FH_EXIT_FAILED;
         int expect, cnt;
-        double s = sturm_shift(st->lam, st->nhave, nev, st->exhausted, c, &expect), s_used;
-        if (fem_lz_sturm(K, M, s, &cnt, &s_used, err)) return FH_EXIT_FAILED;
-        md->check_s += fh_now() - t0;
+        double s = sturm_shift(st->lam, st->nhave, nev, st->exhausted, st->c, &expect), s_used;
+        if (sturm(K, M, st, s, &cnt, &s_used, md, err)) return FH_EXIT_FAILED;
         int below = 0;
         for (int i = 0; i < st->nhave; i++) if (st->lam[i] < s_used) below++;
         md->sturm_count = cnt;
@@ -196,18 +253,20 @@ static int converge(const fem_csc *K, const fem_csc *M, fem_factor *F, int count
                    md->sturm_shift, st->nhave);
 }
 
-/* Keeps the modes in the frequency range (at most nev), fills the result and checks it. */
-static int report(const fem_csc *K, const fem_csc *M, fem_factor *F, const fem_modes_opts *o,
-                  double c, run_state *st, fem_modes *md, fh_error *err)
+/* Keeps the modes in the frequency range (at most nev), fills the result and checks it
+ * (the residuals were computed by converge()). */
+static int report(const fem_csc *K, const fem_modes_opts *o, run_state *st, fem_modes *md, fh_error *err)
 {
     int n = K->n, k = 0;
+    double c = st->c;
     double lo = o->fmin_hz > 0 ? pow(TWO_PI * o->fmin_hz, 2) : -INFINITY;
     double hi = o->fmax_hz > 0 ? pow(TWO_PI * o->fmax_hz, 2) : INFINITY;
     for (int i = 0; i < st->nhave && k < o->nev; i++) {
         double l = fabs(st->lam[i]) <= c ? fmax(st->lam[i], 0.0) : st->lam[i];
         if (l < lo || l > hi) continue;
         if (k != i) memmove(st->phi + (size_t)k * n, st->phi + (size_t)i * n, (size_t)n * sizeof(double));
-        st->lam[k++] = st->lam[i];
+        st->lam[k] = st->lam[i];
+        st->res[k++] = st->res[i];
     }
     md->n = n;
     md->nev = k;
@@ -218,13 +277,11 @@ static int report(const fem_csc *K, const fem_csc *M, fem_factor *F, const fem_m
     for (int i = 0; i < k; i++) {
         md->omega2[i] = st->lam[i];
         md->freq_hz[i] = st->lam[i] > 0 ? sqrt(st->lam[i]) / TWO_PI : 0.0;
+        md->residual[i] = st->res[i];
     }
     md->phi = st->phi;
     st->phi = NULL;
-    double t0 = fh_now();
-    int rc = fem_lz_residuals(K, M, F, md->phi, k, md->omega2, st->rigid, md->residual, &md->max_orth_err, err);
-    md->check_s += fh_now() - t0;
-    if (rc) return rc;
+    md->max_orth_err = st->orth;      /* over all pairs found, the reported ones among them */
     for (int i = 0; i < k; i++)
         if (!(md->residual[i] <= RES_TOL))
             return fh_fail(err, FH_EXIT_FAILED, "modes: mode %d (%.6g Hz) fails its check: relative "
@@ -240,32 +297,37 @@ int fem_modes_solve_eq(const fem_csc *K, const fem_csc *M, const fem_modes_opts 
 {
     *out = NULL;
     if (bad_eq) *bad_eq = -1;
-    if (validate(K, M, opts, err)) return FH_EXIT_BADINPUT;
+    fem_factor *given = opts->factor;
+    int rc = validate(K, M, opts, err);
     double c = 0;
-    if (mass_survey(K, M, opts->nev, &c, err)) return FH_EXIT_BADINPUT;
+    if (!rc) rc = mass_survey(K, M, opts->nev, &c, err);
+    if (rc) { if (opts->take_factor) fem_factor_free(given); return FH_EXIT_BADINPUT; }
     double sigma = -c;
     if (opts->has_sigma) sigma = opts->sigma;
     else if (opts->fmin_hz > 0) sigma = 0.99 * pow(TWO_PI * opts->fmin_hz, 2);
     fem_modes *md = calloc(1, sizeof *md);
-    if (!md) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
-    fem_factor *F = opts->factor;
-    int rc = 0;
-    if (F && (!opts->has_sigma || fem_factor_n(F) != K->n))
+    if (!md) { if (opts->take_factor) fem_factor_free(given); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+    run_state st = { NULL, NULL, NULL, 0, 0, 0, c, 0, opts->block, sigma, given, opts->take_factor,
+                     opts->test_drop_mode };
+    if (given && (!opts->has_sigma || fem_factor_n(given) != K->n))
         rc = fh_fail(err, FH_EXIT_FAILED, "modes: a factorisation given without its shift, or of another size");
-    else if (!F)
-        rc = factor_main(K, M, sigma, &F, bad_eq, err);
-    if (rc) { free(md); return rc; }
-    const fem_factor_stats *fs = fem_factor_get_stats(F);
+    else if (!given) {
+        rc = factor_main(K, M, sigma, &st.F, bad_eq, err);
+        st.own = 1;
+        md->nfactor = 1;
+    }
+    if (rc) { if (st.own) fem_factor_free(st.F); free(md); return rc; }
+    const fem_factor_stats *fs = fem_factor_get_stats(st.F);
     md->factor_s = fs->analyse_s + fs->factor_s;
     int count0 = sigma <= 0 ? 0 : fs->negative_pivots;
-    run_state st = { NULL, NULL, 0, 0, c, 0, opts->block };
-    double t0 = fh_now();
-    rc = converge(K, M, F, count0, opts->nev, c, opts->quiet, &st, md, err);
-    md->lanczos_s = fh_now() - t0 - md->check_s;
-    if (!rc) rc = report(K, M, F, opts, c, &st, md, err);
-    if (F != opts->factor) fem_factor_free(F);
+    double t0 = fh_now(), f0 = md->factor_s;
+    rc = converge(K, M, count0, opts->nev, opts->quiet, &st, md, err);
+    md->lanczos_s = fh_now() - t0 - md->check_s - (md->factor_s - f0);
+    if (!rc) rc = report(K, opts, &st, md, err);
+    if (st.own) fem_factor_free(st.F);
     free(st.phi);
     free(st.lam);
+    free(st.res);
     if (rc) { fem_modes_free(md); return rc; }
     *out = md;
     return 0;

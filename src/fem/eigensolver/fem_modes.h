@@ -17,6 +17,12 @@ typedef struct fem_modes_opts {
                                opts->sigma (has_sigma must be set), used instead of a new
                                one and left to the caller to free (e.g. the LL^T of K that
                                a static solve already made, with sigma = 0) */
+    int take_factor;        /* with factor: the solve may free it as soon as it is done with it
+                               (before its Sturm count, so that no two factorisations are held at
+                               once), and frees it in any case before returning */
+    int test_drop_mode;     /* testing only (0: off): forget found mode number k (1-based) after
+                               the first Lanczos run, so that a test can show the Sturm count
+                               catching a missed mode (and the solve recovering it) */
     int block;              /* Lanczos block size, right-hand sides per solve (0: the default,
                                FEM_LZ_BLOCK; 1: single-vector Lanczos) */
 } fem_modes_opts;

@@ -4,11 +4,13 @@
  * factorisation (MUMPS' multifrontal symmetric indefinite LDL^T). */
 #ifndef FEM_INERTIA_H
 #define FEM_INERTIA_H
-#include "fem/solvers/fem_sparse.h"
+#include "fem/solvers/fem_solver.h"
 #include "util/fh_error.h"
 
-/* *negative = number of negative eigenvalues of K - sigma*M (M may be NULL). Returns 0;
+/* *negative = number of negative eigenvalues of K - sigma*M (M may be NULL); st (may be
+ * NULL) gets the times (analyse_s, factor_s), flops and factor size. Returns 0;
  * FH_EXIT_BADINPUT when the matrix is numerically singular at sigma (a zero pivot: sigma
  * sits on an eigenvalue; the caller moves it); FH_EXIT_FAILED on other failures. */
-int fem_inertia(const fem_csc *K, const fem_csc *M, double sigma, int *negative, fh_error *err);
+int fem_inertia(const fem_csc *K, const fem_csc *M, double sigma, int *negative, fem_factor_stats *st,
+                fh_error *err);
 #endif

@@ -121,7 +121,9 @@ static void solve_survey(fem_factor *F)
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
     double t0 = fh_now();
+    int prev = fem_blas_threads(0);
     cholmod_factorize(&F->view, F->L, &F->c);
+    fem_blas_threads(prev);
     F->st.factor_s = fh_now() - t0;
     F->st.zero_pivot_col = -1;
     F->ok = 0;
@@ -222,7 +224,37 @@ int fem_factor_refactor(fem_factor *F, const fem_csc *K, const fem_csc *M, doubl
     return numeric(F, bad_col, err);
 }
 
+/* BLAS threads per operation (issue 10; see fem_solver.h). A supernodal solve is bound by
+ * memory bandwidth, with small dense blocks per supernode, and the Lanczos vector work
+ * (dgemm of n x 50 by 50 x 4) is too: on this 2-core machine under load a second BLAS
+ * thread made a solve 1.7-2x slower (bench/bench_modes.c prints the table), and OpenBLAS'
+ * idle thread spins in sched_yield between calls. So solves run on FEM_SOLVE_BLAS_THREADS
+ * threads, and only the factorisations (large BLAS-3 fronts) on the count the program
+ * started with. */
+#define FEM_SOLVE_BLAS_THREADS 1
+int openblas_get_num_threads(void);
+void openblas_set_num_threads(int n);
+int fem_blas_threads(int n)
+{
+    static int initial = 0;
+    int prev = openblas_get_num_threads();
+    if (initial == 0) initial = prev;
+    if (n <= 0) n = initial;
+    if (n != prev) openblas_set_num_threads(n);
+    return prev;
+}
+
+static int cholmod_solve_x(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err);
+
 int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err)
+{
+    int prev = fem_blas_threads(FEM_SOLVE_BLAS_THREADS);
+    int rc = cholmod_solve_x(F, B, X, nrhs, err);
+    fem_blas_threads(prev);
+    return rc;
+}
+
+static int cholmod_solve_x(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err)
 {
     if (!F->ok)
         return fh_fail(err, FH_EXIT_FAILED, "solve refused: the last factorisation of this matrix failed");

@@ -96,6 +96,10 @@ int fem_factor_mechanism_col(const fem_factor *F);
 /* Solves A X = B for nrhs right-hand sides stored column after column (n*nrhs). X may be B.
  * Refused (FH_EXIT_FAILED) on a factor whose last factorisation failed. */
 int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err);
+/* OpenBLAS threads for what follows; returns the previous count, to restore with the same
+ * call. n <= 0: the count the program started with, which the factorisations use; solves
+ * use 1 (fem_solver.c says why), and so does the Lanczos vector work (fem_lanczos.c). */
+int fem_blas_threads(int n);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
 int fem_factor_n(const fem_factor *F);
 void fem_factor_free(fem_factor *F);

@@ -46,7 +46,9 @@ static int run(fem_mumps *mu, const fem_csc *A, int job, fem_factor_stats *st, f
     mu->id.a = A->val;
     mu->id.job = job;
     double t0 = fh_now();
+    int prev = fem_blas_threads(0);     /* a factorisation: the program's BLAS threads */
     dmumps_c(&mu->id);
+    fem_blas_threads(prev);
     st->factor_s = fh_now() - t0;
     st->zero_pivot_col = -1;
     st->min_pivot_ratio = INFINITY;     /* not surveyed: null pivots are detected instead */
@@ -67,11 +69,9 @@ static int run(fem_mumps *mu, const fem_csc *A, int job, fem_factor_stats *st, f
     return 0;
 }
 
-int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_error *err)
+/* The MUMPS instance with fehybrid's settings (see the top of the file). */
+static void init(fem_mumps *mu)
 {
-    *out = NULL;
-    fem_mumps *mu = calloc(1, sizeof *mu);
-    if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     mu->id.comm_fortran = USE_COMM_WORLD;
     mu->id.par = 1;
     mu->id.sym = 2;
@@ -84,12 +84,41 @@ int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_er
     mu->id.icntl[23] = 1;    /* ICNTL(24): detect null pivots (exactly singular matrices; a
                                 shift within rounding of an eigenvalue passes, and the
                                 modal solve's own checks catch what follows from it) */
+}
+
+int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_error *err)
+{
+    *out = NULL;
+    fem_mumps *mu = calloc(1, sizeof *mu);
+    if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    init(mu);
     int rc = set_pattern(mu, A, err);
     if (!rc) rc = run(mu, A, JOB_ANALYSE_FACTORISE, st, err);
     st->analyse_s = 0;       /* analysis and factorisation are timed together */
     if (rc) { fem_mumps_free(mu); return rc; }
     *out = mu;
     return 0;
+}
+
+/* Why a separate entry: a Sturm count needs only the signs of the pivots, so MUMPS is
+ * told to discard each front's factors once eliminated (ICNTL(31) = 1): the memory held
+ * is the active fronts' stack, not the whole factor, so the count can run beside the
+ * shift-invert factorisation of the modes without doubling the peak. */
+int fem_mumps_inertia(const fem_csc *A, int *negative, fem_factor_stats *st, fh_error *err)
+{
+    fem_mumps *mu = calloc(1, sizeof *mu);
+    if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    init(mu);
+    if (!getenv("MU_KEEP")) mu->id.icntl[30] = 1;    /* ICNTL(31): discard the factors */
+    double t0 = fh_now();
+    int rc = set_pattern(mu, A, err);
+    if (!rc) rc = run(mu, A, 1, st, err);
+    double ta = fh_now() - t0;
+    if (!rc) rc = run(mu, A, JOB_FACTORISE, st, err);
+    st->analyse_s = ta;
+    if (!rc) *negative = st->negative_pivots;
+    fem_mumps_free(mu);
+    return rc;
 }
 
 int fem_mumps_refactor(fem_mumps *mu, const fem_csc *A, int same_pattern, fem_factor_stats *st, fh_error *err)

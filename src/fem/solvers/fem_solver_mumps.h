@@ -12,6 +12,9 @@ typedef struct fem_mumps fem_mumps;
 int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_error *err);
 /* New values; same_pattern != 0 keeps the analysis. */
 int fem_mumps_refactor(fem_mumps *mu, const fem_csc *A, int same_pattern, fem_factor_stats *st, fh_error *err);
+/* Inertia only: analyses and factorises A with the factors discarded as they are made;
+ * *negative = negative pivots; stats as fem_mumps_new (analyse_s timed apart). */
+int fem_mumps_inertia(const fem_csc *A, int *negative, fem_factor_stats *st, fh_error *err);
 int fem_mumps_solve(fem_mumps *mu, const double *B, double *X, int nrhs, fh_error *err);
 void fem_mumps_free(fem_mumps *mu);
 #endif
