@@ -10,7 +10,11 @@
  * First, the block solves the block Lanczos leans on (fem_lanczos.c): on the full bridge mesh
  * (BENCH_MODES_MESH, default meshes/bridge_full.inp; skipped when it is missing), one LL^T of
  * K + c M and the median time of one solve with nrhs = 1, 2, 4, 8, 16 right-hand sides, on
- * 1 and on 2 BLAS threads, with the cost per vector solved.
+ * 1 and on 2 BLAS threads, with the cost per vector solved; then the Sturm count's two
+ * ways at a shift of (2 pi 41.2 Hz)^2 (between the bridge's 10th and 11th modes): MUMPS'
+ * LDL^T kept as a factor (fem_factor_new, LDLT) against the count with the factors
+ * discarded as they are made (fem_inertia, what the modes use), wall time and the rise of
+ * the peak RSS during each (VmHWM, reset before each through /proc/self/clear_refs).
  *
  * Environment: BENCH_MODES_NX (default 340: 341 x 256 nodes, 523,776 DOF before
  * supports), BENCH_MODES_CCX=0 to skip CalculiX, BENCH_MODES_CCX_MAX (seconds, 120),
@@ -23,10 +27,10 @@
 #include "fem/fem_assembly.h"
 #include "fem/reader/fem_inp.h"
 #include "fem/eigensolver/fem_modal.h"
+#include "fem/solvers/fem_inertia.h"
 #include "util/progress.h"
 
 int openblas_get_num_threads(void);
-void openblas_set_num_threads(int n);
 
 #define DIR "/tmp/fehybrid_bench_modes"
 
@@ -144,7 +148,7 @@ static int bench_block_solves(const char *path, int reps)
         for (int q = 0; q < 5 && !rc; q++) {
             double t[2];
             for (int th = 0; th < 2 && !rc; th++) {
-                openblas_set_num_threads(th + 1);
+                fem_blas_solve_threads(th + 1);
                 t[th] = time_solve(F, B, X, nr[q], reps, &err);
                 if (t[th] < 0) rc = FH_EXIT_FAILED;
                 if (q == 0) one[th] = t[th];
@@ -154,12 +158,63 @@ static int bench_block_solves(const char *path, int reps)
                        t[0] / nr[q] / one[0], 1e3 * t[1], 1e3 * t[1] / nr[q], t[1] / nr[q] / one[1]);
         }
         printf("  (per vector: solve time / nrhs, and that over the 1-RHS solve on the same threads)\n");
-        openblas_set_num_threads(nthr);
+        fem_blas_solve_threads(1);
     }
     if (rc) fprintf(stderr, "bench_modes: %s\n", err.msg);
     free(B); free(X);
     fem_factor_free(F);
     fem_system_free(s);
+    fem_model_free(m);
+    return rc;
+}
+
+/* Peak RSS (VmHWM) in MB, and its reset to the current RSS. */
+static double peak_mb(void)
+{
+    FILE *f = fopen("/proc/self/status", "r");
+    char line[256];
+    double v = 0;
+    while (f && fgets(line, sizeof line, f))
+        if (!strncmp(line, "VmHWM:", 6)) v = atof(line + 6) / 1024.0;
+    if (f) fclose(f);
+    return v;
+}
+
+static void peak_reset(void)
+{
+    FILE *f = fopen("/proc/self/clear_refs", "w");
+    if (f) { fputs("5", f); fclose(f); }
+}
+
+/* The two Sturm counts at s on the mesh's K, M (see the top of the file). */
+static int bench_sturm(const char *path, double s)
+{
+    fh_error err = { 0 };
+    fem_model *m = NULL;
+    fem_system *sy = NULL;
+    fem_assembly_opts ao = { .want_mass = 1 };
+    int rc = fem_inp_read(path, NULL, &m, &err);
+    if (!rc) rc = fem_system_new(m, &m->step[0], &ao, &sy, &err);
+    for (int way = 0; way < 2 && !rc; way++) {
+        peak_reset();
+        double p0 = peak_mb(), t0 = fh_now();
+        int neg = -1;
+        fem_factor_stats st;
+        if (way == 0) {
+            fem_factor *F = NULL;
+            rc = fem_factor_new(sy->K, sy->M, s, FEM_FACTOR_LDLT, &F, NULL, &err);
+            if (!rc) { st = *fem_factor_get_stats(F); neg = st.negative_pivots; }
+            fem_factor_free(F);
+        } else {
+            rc = fem_inertia(sy->K, sy->M, s, &neg, &st, &err);
+        }
+        if (!rc)
+            printf("  Sturm count, %-34s %d below %.6g: %6.1f s, nnz(factor) %.4g, peak RSS +%.0f MB\n",
+                   way == 0 ? "MUMPS LDL^T kept as a factor:" : "MUMPS, factors discarded (used):", neg, s,
+                   fh_now() - t0, st.nnz_factor, peak_mb() - p0);
+    }
+    if (rc) fprintf(stderr, "bench_modes: %s\n", err.msg);
+    fem_system_free(sy);
     fem_model_free(m);
     return rc;
 }
@@ -203,7 +258,10 @@ int main(void)
     const char *mesh = getenv("BENCH_MODES_MESH");
     if (!mesh || !*mesh) mesh = "meshes/bridge_full.inp";
     struct stat sb;
-    if (stat(mesh, &sb) == 0) { if (bench_block_solves(mesh, env_int("BENCH_MODES_REPS", 5))) return 1; }
+    if (stat(mesh, &sb) == 0) {
+        if (bench_block_solves(mesh, env_int("BENCH_MODES_REPS", 5))) return 1;
+        if (bench_sturm(mesh, pow(2 * 3.14159265358979 * 41.2, 2))) return 1;
+    }
     else printf("bench_modes: block solves skipped (%s missing: make meshes)\n", mesh);
     if (env_int("BENCH_MODES_SOLVES_ONLY", 0)) return 0;
     char path[256];

@@ -3,9 +3,10 @@
  * definitions). One assembly and one factorisation of K: fem_static_factorise's LL^T
  * (CHOLMOD, with the static solver's mechanism checks) gives the static solve, and the
  * eigensolver is handed the same factor as its shift-invert operator at sigma = 0
- * (fem_modes_opts.factor) instead of factorising K - sigma M itself. The only other
- * factorisations are the eigensolver's Sturm checks (MUMPS LDL^T of K - s M, fem_inertia,
- * at a shift s just above the modes it accepts). */
+ * (fem_modes_opts.factor, handed over with take_factor so that the eigensolver frees it
+ * before its Sturm count) instead of factorising K - sigma M itself. The only other
+ * factorisation is the eigensolver's Sturm count (MUMPS LDL^T of K - s M that keeps no
+ * factors, fem_inertia, at a shift s just above the modes it accepts). */
 #include "fem/fem_static.h"
 #include "fem/fem_reduce.h"
 #include <math.h>

@@ -232,6 +232,7 @@ int fem_factor_refactor(fem_factor *F, const fem_csc *K, const fem_csc *M, doubl
  * threads, and only the factorisations (large BLAS-3 fronts) on the count the program
  * started with. */
 #define FEM_SOLVE_BLAS_THREADS 1
+static int solve_threads = FEM_SOLVE_BLAS_THREADS;
 int openblas_get_num_threads(void);
 void openblas_set_num_threads(int n);
 int fem_blas_threads(int n)
@@ -244,11 +245,18 @@ int fem_blas_threads(int n)
     return prev;
 }
 
+int fem_blas_solve_threads(int n)
+{
+    int prev = solve_threads;
+    if (n > 0) solve_threads = n;
+    return prev;
+}
+
 static int cholmod_solve_x(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err);
 
 int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err)
 {
-    int prev = fem_blas_threads(FEM_SOLVE_BLAS_THREADS);
+    int prev = fem_blas_threads(solve_threads);
     int rc = cholmod_solve_x(F, B, X, nrhs, err);
     fem_blas_threads(prev);
     return rc;

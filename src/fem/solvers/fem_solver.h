@@ -100,6 +100,8 @@ int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_err
  * call. n <= 0: the count the program started with, which the factorisations use; solves
  * use 1 (fem_solver.c says why), and so does the Lanczos vector work (fem_lanczos.c). */
 int fem_blas_threads(int n);
+/* The BLAS threads solves use (1 unless changed; n <= 0 only asks); returns the previous. */
+int fem_blas_solve_threads(int n);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
 int fem_factor_n(const fem_factor *F);
 void fem_factor_free(fem_factor *F);

@@ -109,7 +109,7 @@ int fem_mumps_inertia(const fem_csc *A, int *negative, fem_factor_stats *st, fh_
     fem_mumps *mu = calloc(1, sizeof *mu);
     if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     init(mu);
-    if (!getenv("MU_KEEP")) mu->id.icntl[30] = 1;    /* ICNTL(31): discard the factors */
+    mu->id.icntl[30] = 1;    /* ICNTL(31): discard the factors */
     double t0 = fh_now();
     int rc = set_pattern(mu, A, err);
     if (!rc) rc = run(mu, A, 1, st, err);
