@@ -1,7 +1,7 @@
 /* The block Lanczos (fem_lanczos.c) through fem_modes_solve against dense LAPACK (dsygvd)
  * on the spectra a block is for: five identical chains (every eigenvalue five-fold: a
- * block of b >= 5 sees all copies in one run, smaller blocks and single vectors need the
- * Sturm count to bring the missing copies back), and three disconnected free-free chains
+ * block of b >= 5 sees all copies in one run, where a single vector finds the copies only
+ * through rounding or the Sturm count's second run), and three disconnected free-free chains
  * (a triple rigid mode at 0 beside elastic ones), each with blocks of 1, 2, 4 and 8. And
  * the Sturm count as a check that can fail: a found mode is dropped on purpose after the
  * first Lanczos run (fem_modes_opts.test_drop_mode); the count must see it missing (the
@@ -47,7 +47,7 @@ static double max_residual(const fem_modes *md)
 
 /* 2 checks per block size: eigenvalues, and every check passing with the block used. */
 static void sweep_blocks(const char *name, fem_csc *K, fem_csc *M, const double *w, int nev, double rigid_abs,
-                         int *nfactor)
+                         int *nfactor, int *ncalls)
 {
     for (int q = 0; q < 4; q++) {
         fem_modes_opts o = { .nev = nev, .quiet = 1, .block = blocks[q] };
@@ -71,6 +71,7 @@ static void sweep_blocks(const char *name, fem_csc *K, fem_csc *M, const double 
         if (!rc) printf("  %s, blocks of %d: %d vectors in %d block solves, %d restarts, %d factorisations\n", name,
                         blocks[q], md->nsolves, md->nblocks, md->restarts, md->nfactor);
         nfactor[q] = rc ? -1 : md->nfactor;
+        ncalls[q] = rc ? -1 : md->nblocks;
         fem_modes_free(md);
     }
 }
@@ -85,12 +86,12 @@ static void case_five_fold(void)
                "five identical chains: dense oracle, lowest eigenvalue five-fold", "w0 %.9g w4 %.9g w5 %.9g", w[0],
                w[4], w[5]);
     fem_csc *Kc = tm_csc(K, n), *Mc = tm_csc(M, n);
-    int nf[4];
-    sweep_blocks("five identical chains", Kc, Mc, w, nev, 1e-12, nf);
+    int nf[4], nc[4];
+    sweep_blocks("five identical chains", Kc, Mc, w, nev, 1e-12, nf, nc);
     test_check(nf[3] == 2, "five identical chains: blocks of 8 find every copy in one run (one factorisation, "
                "one Sturm count)", "%d factorisations", nf[3]);
-    test_check(nf[0] > 2, "five identical chains: single vectors need the Sturm count to find the copies",
-               "%d factorisations", nf[0]);
+    test_check(nc[2] > 0 && nc[2] < nc[0], "five identical chains: blocks of 4 need fewer solve calls (passes over "
+               "the factor) than single vectors", "%d block solves against %d", nc[2], nc[0]);
     fem_csc_free(Kc); fem_csc_free(Mc);
     free(K); free(M); free(w);
 }
@@ -102,8 +103,8 @@ static void case_rigid(void)
     for (int c = 0; c < 3; c++) tm_chain(K, M, n1, 0, c * n1, n, 1e3 * (1 + c));
     test_check(dense_eigs(K, M, n, w) == 0, "three free-free chains: dense oracle", "");
     fem_csc *Kc = tm_csc(K, n), *Mc = tm_csc(M, n);
-    int nf[4];
-    sweep_blocks("three free-free chains (triple rigid mode)", Kc, Mc, w, nev, w[3], nf);
+    int nf[4], nc[4];
+    sweep_blocks("three free-free chains (triple rigid mode)", Kc, Mc, w, nev, w[3], nf, nc);
     fem_csc_free(Kc); fem_csc_free(Mc);
     free(K); free(M); free(w);
 }

@@ -50,6 +50,7 @@ void modes_analysis_json(json_writer *w, const fem_model *m, const pipeline_mode
     json_kv_int(w, "restarts", md->restarts);
     json_kv_int(w, "block", md->block);
     json_kv_int(w, "block_solves", md->nblocks);
+    json_kv_num(w, "lanczos_solves_s", md->solve_s);
     json_kv_num(w, "sturm_s", md->sturm_s);
     json_kv_int(w, "factorisations", md->nfactor);
     json_end_object(w);

@@ -58,6 +58,7 @@ typedef struct lz {
     double *w, *z;        /* n work vectors */
     uint64_t rng;
     int nsolves, nblocks;
+    double solve_s;       /* wall time in the solves */
     fh_error *err;
 } lz;
 
@@ -74,7 +75,10 @@ static double rnd(lz *L)
 /* X = (K - sigma M)^-1 B for nb columns, one block solve. */
 static int solve(lz *L, const double *B, double *X, int nb)
 {
-    if (fem_factor_solve(L->F, B, X, nb, L->err)) return -1;
+    double t0 = fh_now();
+    int rc = fem_factor_solve(L->F, B, X, nb, L->err);
+    L->solve_s += fh_now() - t0;
+    if (rc) return -1;
     L->nsolves += nb;
     L->nblocks++;
     return 0;
@@ -109,9 +113,28 @@ static void proj_all(lz *L, double *W, double *MW, int nb, int nv, double *H)
     proj(L, L->V, L->MV, nv, W, MW, nb, H);
 }
 
+/* MW = M W for nb columns in one pass over M (its upper triangle): the product is bound by
+ * reading M, so a block costs little more than one column. */
 static void symv_block(lz *L, const double *W, double *MW, int nb)
 {
-    for (int c = 0; c < nb; c++) fem_csc_symv(L->M, W + (size_t)c * L->n, MW + (size_t)c * L->n);
+    const fem_csc *A = L->M;
+    size_t n = (size_t)A->n;
+    if (nb == 1) { fem_csc_symv(A, W, MW); return; }
+    memset(MW, 0, n * (size_t)nb * sizeof *MW);
+    double xj[64], sj[64];
+    for (size_t j = 0; j < n; j++) {
+        for (int c = 0; c < nb; c++) { xj[c] = W[j + c * n]; sj[c] = 0; }
+        for (int p = A->colptr[j]; p < A->colptr[j + 1]; p++) {
+            size_t i = (size_t)A->rowind[p];
+            double a = A->val[p];
+            if (i == j) { for (int c = 0; c < nb; c++) sj[c] += a * xj[c]; continue; }
+            for (int c = 0; c < nb; c++) {
+                MW[i + c * n] += a * xj[c];
+                sj[c] += a * W[i + c * n];
+            }
+        }
+        for (int c = 0; c < nb; c++) MW[j + c * n] += sj[c];
+    }
 }
 
 /* A fresh direction A r (r random) into w, z = M w, M-orthogonal to Y, Z and V[:, 0..nv-1],
@@ -201,7 +224,8 @@ static int extend(lz *L, int s0, int ms)
     double *H = L->H;
     memset(H, 0, (size_t)ms * bw * sizeof *H);
     proj_all(L, W, MW, bw, ms, H);
-    proj_all(L, W, MW, bw, ms, H);      /* M W kept by the updates; made exact in orth_within */
+    symv_block(L, W, MW, bw);           /* exact M W again: the first pass cancelled most of it */
+    proj_all(L, W, MW, bw, ms, H);
     int bn = orth_within(L, ms, bw, norm0, H);
     if (bn < 0) return -1;
     int m = L->m;
@@ -491,6 +515,7 @@ static int lz_loop(lz *L, const fem_lz_in *in, fem_lz_out *out, fh_error *err)
     out->iterations = steps;
     out->restarts = restarts;
     out->block = L->b;
+    out->solve_s = L->solve_s;
     if (rc) return rc;
     int nf = nw < ms ? nw : ms;
     while (nf > 0 && !(L->theta[nf - 1] > 0)) nf--;  /* only eigenvalues above sigma */

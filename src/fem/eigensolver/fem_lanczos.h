@@ -35,6 +35,7 @@ typedef struct fem_lz_out {
     int nblocks;              /* solves called (each with up to `block` right-hand sides) */
     int iterations, restarts; /* block steps, thick restarts */
     int block;                /* the block size used */
+    double solve_s;           /* wall time in the solves */
 } fem_lz_out;
 
 int fem_lz_run(const fem_lz_in *in, fem_lz_out *out, fh_error *err);

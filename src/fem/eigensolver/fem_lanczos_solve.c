@@ -163,7 +163,7 @@ static int one_run(const fem_csc *K, const fem_csc *M, run_state *st, int nwant,
     fem_lz_out o;
     if (fem_lz_run(&in, &o, err)) return FH_EXIT_FAILED;
     md->nsolves += o.nsolves; md->iterations += o.iterations; md->restarts += o.restarts;
-    md->nblocks += o.nblocks; md->block = o.block;
+    md->nblocks += o.nblocks; md->block = o.block; md->solve_s += o.solve_s;
     st->exhausted |= o.exhausted;
     int tot = st->nhave + o.nfound;
     double *p = realloc(st->phi, (size_t)n * (tot ? tot : 1) * sizeof *p);

@@ -45,6 +45,7 @@ typedef struct fem_modes {
     int nfactor;            /* factorisations made for this answer (the main one and the Sturm ones) */
     double factor_s, lanczos_s, check_s;
     double sturm_s;         /* of check_s: the Sturm counts */
+    double solve_s;         /* of lanczos_s: the block solves */
 } fem_modes;
 
 int fem_modes_solve(const fem_csc *K, const fem_csc *M, const fem_modes_opts *opts,
