@@ -9,9 +9,10 @@
 #      block Lanczos, residuals, the Sturm count);
 #   3. the modal transient (`fehybrid transient --method modal`, its own modes included;
 #      coupled drive, force if coupled fails), when BENCH_STUDY_TRANSIENT is not 0.
-# Then a table with the sum of the stages against the aim (under 60 s). Peak RSS is
-# getrusage(RUSAGE_CHILDREN) of each command. The machine is shared: the load average at the
-# start and the end is printed with the figures.
+# Then a table with the sum of the stages against the aim (under 60 s). Peak RSS and the CPU
+# time (user + system, all threads) are getrusage(RUSAGE_CHILDREN) of each command. The
+# machine is shared: the load average at the start and the end is printed with the figures;
+# under load the CPU time is the steadier figure (wall time then counts the waiting).
 # Usage: bench_study_full.sh FEHYBRID   (`make bench` runs it; BENCH_MESH (another mesh, to
 # try the bench out), BENCH_STUDY_BLOCK (Lanczos block size for stage 2, default the
 # program's), BENCH_STUDY_TRANSIENT (1) and TMPDIR (where its outputs go) tune it)
@@ -27,7 +28,7 @@ block=()
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 load0=$(load)
 
-# timed OUT ERR CMD...: runs CMD (stdout to OUT, stderr to ERR), prints "wall_s rss_mb rc"
+# timed OUT ERR CMD...: runs CMD (stdout to OUT, stderr to ERR), prints "wall_s rss_mb rc cpu_s"
 timed() {
   python3 -c '
 import resource, subprocess, sys, time
@@ -35,7 +36,8 @@ out, err, cmd = sys.argv[1], sys.argv[2], sys.argv[3:]
 t0 = time.monotonic()
 with open(out, "w") as o, open(err, "w") as e:
     rc = subprocess.call(cmd, stdout=o, stderr=e)
-print("%.2f %.0f %d" % (time.monotonic() - t0, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0, rc))
+ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+print("%.2f %.0f %d %.1f" % (time.monotonic() - t0, ru.ru_maxrss / 1024.0, rc, ru.ru_utime + ru.ru_stime))
 ' "$@"
 }
 js() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($1)" "$2"; }
@@ -45,22 +47,22 @@ fail() { echo "bench_study_full: $1 failed: $(tail -c 400 "$2")" >&2; exit 1; }
 sed "s|^mesh *=.*|mesh = \"$full\"|" cases/bench_full.toml > "$dir/case.toml"
 
 echo "bench_study_full: 1. fehybrid reduce $(basename "$full") --at TROLLEY"
-read -r r_wall r_rss r_rc < <(timed "$dir/reduce.json" "$dir/reduce.err" "$exe" reduce "$full" --at TROLLEY --json)
+read -r r_wall r_rss r_rc r_cpu < <(timed "$dir/reduce.json" "$dir/reduce.err" "$exe" reduce "$full" --at TROLLEY --json)
 [ "$r_rc" = 0 ] || fail reduce "$dir/reduce.err"
 r_line=$(js "'c1 %.5g N/m, m1 %.1f kg, f1 %.4f Hz, %d modes' % (d['c1_n_per_m'], d['m1_kg'], d['f1_hz'], len(d.get('modes', [])))" "$dir/reduce.json")
-echo "  $r_line; wall $r_wall s, peak RSS $r_rss MB"
+echo "  $r_line; wall $r_wall s, CPU $r_cpu s, peak RSS $r_rss MB"
 
 echo "bench_study_full: 2. fehybrid modes (case, hoist hung) ${block[*]}"
-read -r m_wall m_rss m_rc < <(timed "$dir/modes.json" "$dir/modes.err" "$exe" modes "$dir/case.toml" "${block[@]}" --json)
+read -r m_wall m_rss m_rc m_cpu < <(timed "$dir/modes.json" "$dir/modes.err" "$exe" modes "$dir/case.toml" "${block[@]}" --json)
 [ "$m_rc" = 0 ] || fail modes "$dir/modes.err"
 m_line=$(js "'%d equations: assemble %.1f s, factorise %.1f s, Lanczos %.1f s (%d vectors in %d block solves of %d), checks %.1f s (Sturm %.1f s), %d factorisations; f1..f3 %s Hz' % (d['dof'], d['timing']['assemble_s'], d['timing']['factor_s'], d['timing']['lanczos_s'], d['timing']['nsolves'], d['timing']['block_solves'], d['timing']['block'], d['timing']['check_s'], d['timing']['sturm_s'], d['timing']['factorisations'], ', '.join('%.4f' % f for f in d['frequencies_hz'][:3]))" "$dir/modes.json")
-echo "  $m_line; wall $m_wall s, peak RSS $m_rss MB"
+echo "  $m_line; wall $m_wall s, CPU $m_cpu s, peak RSS $m_rss MB"
 
-t_wall=0; t_rss=0; t_line="skipped (BENCH_STUDY_TRANSIENT=0)"
+t_wall=0; t_rss=0; t_cpu=0; t_line="skipped (BENCH_STUDY_TRANSIENT=0)"
 if [ "${BENCH_STUDY_TRANSIENT:-1}" != 0 ]; then
   for drive in coupled force; do
     echo "bench_study_full: 3. fehybrid transient --method modal --drive $drive"
-    read -r t_wall t_rss t_rc < <(timed "$dir/modal.json" "$dir/modal.err" "$exe" transient "$dir/case.toml" \
+    read -r t_wall t_rss t_rc t_cpu < <(timed "$dir/modal.json" "$dir/modal.err" "$exe" transient "$dir/case.toml" \
       --drive "$drive" --method modal "${mesh_set[@]}" -o "$dir/modal_out" --json)
     if [ "$t_rc" = 0 ]; then
       t_line=$(js "'%d modes: assemble %.1f s, factorise %.1f s, modes %.1f s, integrate %.1f s; ' % (d['modes_used'], d['timing']['assemble_s'], d['timing']['factor_s'], d['timing']['modes_s'], d['timing']['integrate_s'])" "$dir/modal.json")"$drive drive"
@@ -68,17 +70,18 @@ if [ "${BENCH_STUDY_TRANSIENT:-1}" != 0 ]; then
     fi
     t_line="failed ($drive): $(tail -c 200 "$dir/modal.err")"
   done
-  echo "  $t_line; wall $t_wall s, peak RSS $t_rss MB"
+  echo "  $t_line; wall $t_wall s, CPU $t_cpu s, peak RSS $t_rss MB"
 fi
 load1=$(load)
 
-awk -v rw="$r_wall" -v rr="$r_rss" -v mw="$m_wall" -v mr="$m_rss" -v tw="$t_wall" -v tr="$t_rss" \
-    -v load0="$load0" -v load1="$load1" -v mesh="$(basename "$full")" 'BEGIN {
+awk -v rw="$r_wall" -v rr="$r_rss" -v rc="$r_cpu" -v mw="$m_wall" -v mr="$m_rss" -v mc="$m_cpu" \
+    -v tw="$t_wall" -v tr="$t_rss" -v tc="$t_cpu" -v load0="$load0" -v load1="$load1" -v mesh="$(basename "$full")" 'BEGIN {
   printf "\nThe study'"'"'s structure stages on %s\n", mesh
   printf "load average (1, 5, 15 min) at the start %s, at the end %s, on 2 cores\n", load0, load1
-  printf "  %-44s %10s %12s\n", "stage", "wall", "peak RSS"
-  printf "  %-44s %8.1f s %9.0f MB\n", "reduce (static + 12 modes + checks)", rw, rr
-  printf "  %-44s %8.1f s %9.0f MB\n", "modes with the hoist hung (+ checks)", mw, mr
-  printf "  %-44s %8.1f s %9.0f MB\n", "modal transient (its modes included)", tw, tr
-  printf "  %-44s %8.1f s %9.0f MB   aim: under 60 s\n", "structure stages together", rw + mw + tw, (rr > mr ? (rr > tr ? rr : tr) : (mr > tr ? mr : tr))
+  printf "  %-44s %10s %10s %12s\n", "stage", "wall", "CPU", "peak RSS"
+  printf "  %-44s %8.1f s %8.1f s %9.0f MB\n", "reduce (static + 12 modes + checks)", rw, rc, rr
+  printf "  %-44s %8.1f s %8.1f s %9.0f MB\n", "modes with the hoist hung (+ checks)", mw, mc, mr
+  printf "  %-44s %8.1f s %8.1f s %9.0f MB\n", "modal transient (its modes included)", tw, tc, tr
+  peak = rr > mr ? rr : mr; if (tr > peak) peak = tr
+  printf "  %-44s %8.1f s %8.1f s %9.0f MB   aim: under 60 s\n", "structure stages together", rw + mw + tw, rc + mc + tc, peak
 }'
