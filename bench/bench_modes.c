@@ -28,6 +28,7 @@
 #include "fem/reader/fem_inp.h"
 #include "fem/eigensolver/fem_modal.h"
 #include "fem/solvers/fem_inertia.h"
+#include "util/fh_math.h"
 #include "util/progress.h"
 
 int openblas_get_num_threads(void);
@@ -132,7 +133,7 @@ static int bench_block_solves(const char *path, int reps)
     fem_assembly_opts ao = { .want_mass = 1 };
     int rc = fem_inp_read(path, NULL, &m, &err);
     if (!rc) rc = fem_system_new(m, &m->step[0], &ao, &s, &err);
-    double c = pow(2 * 3.14159265358979 * 0.1, 2);
+    double c = pow(2 * FH_PI * 0.1, 2);
     if (!rc) rc = fem_factor_new(s->K, s->M, -c, FEM_FACTOR_LLT, &F, NULL, &err);
     int n = s ? s->neq : 0, nthr = openblas_get_num_threads();
     double *B = rc ? NULL : malloc(sizeof(double) * (size_t)n * 16), *X = rc ? NULL : malloc(sizeof(double) * (size_t)n * 16);
@@ -260,7 +261,7 @@ int main(void)
     struct stat sb;
     if (stat(mesh, &sb) == 0) {
         if (bench_block_solves(mesh, env_int("BENCH_MODES_REPS", 5))) return 1;
-        if (bench_sturm(mesh, pow(2 * 3.14159265358979 * 41.2, 2))) return 1;
+        if (bench_sturm(mesh, pow(2 * FH_PI * 41.2, 2))) return 1;
     }
     else printf("bench_modes: block solves skipped (%s missing: make meshes)\n", mesh);
     if (env_int("BENCH_MODES_SOLVES_ONLY", 0)) return 0;

@@ -42,14 +42,16 @@ f = json.load(open(sys.argv[1]))["structure"]["vertical_modes_hz"]
 assert len(f) == 2 and abs(f[0] / 3.8 - 1) < 0.05 and abs(f[1] / 7.5 - 1) < 0.05, f
 PY
 # a case whose mesh is missing: exit 2, the key's file named, no summary written
-sed 's|^mesh *=.*|mesh = "no_such_mesh.inp"|' cases/case_loose.toml > "$out/bad.toml"
+sed -e 's|^mesh *=.*|mesh = "no_such_mesh.inp"|' -e "s|^file *=.*|file = \"$PWD/cases/measured_loose.csv\"|" \
+    cases/case_loose.toml > "$out/bad.toml"
 expect_exit "missing mesh exits 2 naming the file" 2 "no_such_mesh.inp" -- "$FEHYBRID" "$out/bad.toml" -o "$out/bad"
 check "a failed run leaves no summary.json" test ! -e "$out/bad/summary.json"
 # girder_from_mesh: the hoist stage takes m1, c1, b1 from the reduced bridge. Its static
 # deflection with the load hanging must then be the closed form (m1 + m3 + m2) g / c1
 # with the FE model's m1 and c1, in `run` and in `lumped` alike.
 mesh="$PWD/meshes/bridge_coarse.inp"
-sed -e "s|^mesh *=.*|mesh = \"$mesh\"|" -e 's|^nev *=.*|nev = 6\ngirder_from_mesh = true|' cases/case_loose.toml > "$out/gfm.toml"
+sed -e "s|^mesh *=.*|mesh = \"$mesh\"|" -e 's|^nev *=.*|nev = 6\ngirder_from_mesh = true|' \
+    -e "s|^file *=.*|file = \"$PWD/cases/measured_loose.csv\"|" cases/case_loose.toml > "$out/gfm.toml"
 if "$FEHYBRID" "$out/gfm.toml" -o "$out/gfm" > /dev/null 2> "$out/gfm_err.txt" &&
    "$FEHYBRID" lumped "$out/gfm.toml" --json > "$out/gfm_lumped.json" 2>> "$out/gfm_err.txt"; then
   check "girder_from_mesh: the hoist's static deflection is (m1 + m3 + m2) g / c1 of the FE girder" \

@@ -12,7 +12,28 @@ int cli_usage(const char *usage, const char *fmt, ...) __attribute__((format(pri
 extern const fh_warn_sink cli_warn_stderr;
 /* 1 if s ends with suffix (case-insensitive). */
 int cli_ends_with(const char *s, const char *suffix);
+/* -h or --help anywhere among argv[1..argc-1] (a value of an option that takes one is
+ * skipped only by its position, so "--set --help" still asks for help: harmless). When
+ * present, prints "usage: USAGE\n" and HELP (options, units, defaults) on stdout and
+ * returns 1; the caller then exits 0. */
+int cli_help(int argc, char **argv, const char *usage, const char *help);
 /* Parses a whole string as a double / int; returns 0 on success. */
 int cli_parse_double(const char *s, double *v);
 int cli_parse_int(const char *s, int *v);
+/* --ordering NAME (amd, metis, nesdis, best): sets the sparse factorisations' ordering for
+ * the rest of the run; returns 0, or a usage error (2) naming cmd. */
+int cli_set_ordering(const char *usage, const char *cmd, const char *name);
+/* A case's [structure] ordering (1 amd, 2 metis, 3 nesdis, 4 best; 0 not given), unless
+ * --ordering was given. */
+void cli_case_ordering(int index);
+/* The help text of --ordering, for the subcommands' -h. */
+#define CLI_ORDERING_HELP \
+    "  --ordering NAME   fill-reducing ordering of the sparse factorisations: best (default:\n" \
+    "                    CHOLMOD orders by AMD, and also by METIS when AMD fills much, and keeps\n" \
+    "                    the lesser fill; MUMPS chooses itself), amd, metis, nesdis (CHOLMOD's\n" \
+    "                    nested dissection; MUMPS uses METIS). AMD wins on the crane bridges,\n" \
+    "                    METIS on square plates; amd skips the second ordering's time\n" \
+    "  environment: FEHYBRID_MEM_AVAILABLE=BYTES[K|M|G] the memory a factorisation may use\n" \
+    "                    (default: MemAvailable of /proc/meminfo); a model whose predicted\n" \
+    "                    factorisation needs more is refused before it starts\n"
 #endif

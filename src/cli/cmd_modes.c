@@ -13,7 +13,7 @@
 #include "case/case.h"
 #include "cli/cli_util.h"
 #include "cli/commands.h"
-#include "cli/modes_output.h"
+#include "pipeline/modes_output.h"
 #include "fem/reader/fem_inp.h"
 #include "pipeline/case_model.h"
 #include "pipeline/modes.h"
@@ -26,22 +26,26 @@
 #include <string.h>
 
 static const char *usage =
-    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--block B] [--lumped-mass] [--json] [-o DIR]";
-
+    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--block B] [--lumped-mass] [--ordering NAME] [--json] [-o DIR]";
 static const char *help =
+    "Natural modes (Lanczos, shift-invert) of an .inp (each *FREQUENCY step, else its own\n"
+    "boundary conditions) or of a case's bridge with the hoist hung on it. Frequencies in Hz,\n"
+    "effective masses in kg.\n"
+    "\n"
     "options:\n"
-    "  --nev N          modes wanted (default: the *FREQUENCY step's number, the case's\n"
-    "                   [structure] nev, else 10)\n"
-    "  --shift S_HZ2    shift in Hz^2 (cycles/s squared, as Abaqus' *FREQUENCY); the modes are\n"
-    "                   those just above it (default: a small negative shift, so free-free\n"
-    "                   models work)\n"
-    "  --block B        Lanczos block size, right-hand sides per solve (default 4; 1: single-vector\n"
-    "                   Lanczos)\n"
-    "  --lumped-mass    lumped (row-sum) mass instead of the consistent one\n"
-    "  --json           one JSON document on stdout (frequencies in Hz, effective masses in kg,\n"
-    "                   checks, timing in s)\n"
-    "  -o DIR           write modes.csv, modes.vtu and summary.json there\n"
-    "  -h, --help       this text\n";
+    "  --nev N         number of modes (default: the *FREQUENCY step's, a case's\n"
+    "                  structure.nev, else 10)\n"
+    "  --shift S_HZ2   spectral shift in Hz^2, as Abaqus' *FREQUENCY (default: the step's, else 0)\n"
+    "  --block B       Lanczos block size, right-hand sides per solve (default 4; 1: single-vector\n"
+    "                  Lanczos)\n"
+    "  --lumped-mass   lumped instead of consistent mass matrices (default consistent)\n"
+    CLI_ORDERING_HELP
+    "  -o DIR          write DIR/modes.csv, modes.vtu (mode shapes for ParaView), summary.json\n"
+    "                  (default: nothing written)\n"
+    "  --json          print one JSON document on stdout, nothing else there\n"
+    "  -h, --help      this text\n"
+    "MPI build (make MPI=1): mpirun -np K build-mpi/fehybrid modes ... factorises across the\n"
+    "ranks (docs/mpi.md).\n";
 
 typedef struct args {
     const char *model, *dir;
@@ -52,19 +56,19 @@ typedef struct args {
 static int parse_args(int argc, char **argv, args *a)
 {
     memset(a, 0, sizeof *a);
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            printf("usage: %s\n%s", usage, help);
-            return -1;
-        }
+    if (cli_help(argc, argv, usage, help)) return -1;
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
         if (!strcmp(s, "--json")) a->json = 1;
         else if (!strcmp(s, "--lumped-mass")) a->lumped_mass = 1;
-        else if (!strcmp(s, "--nev") || !strcmp(s, "--shift") || !strcmp(s, "--block") || !strcmp(s, "-o")) {
+        else if (!strcmp(s, "--nev") || !strcmp(s, "--shift") || !strcmp(s, "--block") || !strcmp(s, "-o") ||
+                 !strcmp(s, "--ordering")) {
             if (i + 1 >= argc) return cli_usage(usage, "modes: %s needs a value", s);
             const char *v = argv[++i];
             if (!strcmp(s, "-o")) a->dir = v;
+            else if (!strcmp(s, "--ordering")) {
+                if (cli_set_ordering(usage, "modes", v)) return FH_EXIT_BADINPUT;
+            }
             else if (!strcmp(s, "--nev")) {
                 if (cli_parse_int(v, &a->nev) || a->nev < 1)
                     return cli_usage(usage, "modes: --nev '%s': a whole number of modes >= 1 expected", v);
@@ -92,6 +96,7 @@ static int load_model(const args *a, fem_model **m, int *case_nev, fh_error *err
         int rc = fh_case_load(a->model, &c, err);
         if (rc) return rc;
         *case_nev = c.structure.nev;
+        cli_case_ordering(c.structure.ordering);
         return pipeline_case_fe_model(a->model, &cli_warn_stderr, m, err);
     }
     return fem_inp_read(a->model, &cli_warn_stderr, m, err);
@@ -101,8 +106,7 @@ int cmd_modes(int argc, char **argv)
 {
     args a;
     int rc = parse_args(argc, argv, &a);
-    if (rc < 0) return 0;               /* --help printed */
-    if (rc) return rc;
+    if (rc) return rc < 0 ? 0 : rc;   /* -1: help was printed */
     fh_error err;
     fh_error_clear(&err);
     fem_model *m = NULL;

@@ -4,11 +4,13 @@
 #include <string.h>
 #include "cli/commands.h"
 #include "cli/cli_util.h"
+#include "fem/solvers/fem_mpi.h"
 #include "util/interrupt.h"
 
 static const char *usage_text =
     "usage:\n"
-    "  fehybrid CASE.toml [-o DIR]             whole pipeline (same as: fehybrid run CASE.toml)\n"
+    "  fehybrid CASE.toml [CASE_B.toml] [-o DIR] [--set TABLE.KEY=VALUE ...]\n"
+    "                                          the whole study (same as: fehybrid run CASE.toml)\n"
     "  fehybrid lumped CASE.toml [-o DIR] [--json] [--set TABLE.KEY=VALUE ...]\n"
     "  fehybrid static MODEL.inp [-o DIR] [--json]\n"
     "  fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S] [--lumped-mass] [-o DIR] [--json]\n"
@@ -22,17 +24,24 @@ static const char *usage_text =
     "                   [--window rect|hann|flattop] [--max-lag S] [--unit-sim ms2|g] [--unit-meas ms2|g]\n"
     "                   [--npeaks N] [--json] [-o DIR]\n"
     "  fehybrid sweep SWEEP.toml [-j N] [--resume]\n"
-    "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n";
+    "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n"
+    "  fehybrid report DIR [DIR_B] [-o FILE.html]\n"
+    "Every command answers -h / --help with its options, units and defaults.\n";
 
 static const struct { const char *name; int (*fn)(int, char **); } commands[] = {
     { "run", cmd_run },           { "lumped", cmd_lumped },     { "static", cmd_static },
     { "modes", cmd_modes },       { "transient", cmd_transient }, { "reduce", cmd_reduce },
     { "spectrum", cmd_spectrum }, { "compare", cmd_compare },   { "sweep", cmd_sweep },
-    { "mesh", cmd_mesh },
+    { "mesh", cmd_mesh },         { "report", cmd_report },
 };
 
 int main(int argc, char **argv)
 {
+    /* The MPI build: ranks other than 0 only serve the distributed factorisations
+     * (fem_mpi.h); rank 0 runs the command. A sweep's ranks each run it (their own
+     * cases, their own factorisations). The serial build: returns 0, does nothing. */
+    int independent = argc > 1 && !strcmp(argv[1], "sweep");
+    if (fem_mpi_start(&argc, &argv, independent) > 0) { fem_mpi_serve(); return 0; }
     if (argc < 2) { fputs(usage_text, stderr); return 2; }
     fh_interrupt_install();   /* an interrupted run removes its temporaries (util/interrupt.h) */
     if (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "help")) {

@@ -2,9 +2,19 @@
  * LLT is CHOLMOD's supernodal Cholesky (A positive definite), LDLT is MUMPS' multifrontal
  * LDL^T with pivoting (A may be indefinite; it gives the inertia). One factorisation
  * serves many solves (a static step's load cases, every Lanczos iteration, a whole
- * constant-step transient). The ordering is analysed once per pattern (LLT: CHOLMOD's
- * best of AMD and METIS; LDLT: MUMPS' automatic choice, ICNTL(7) = 7) and
+ * constant-step transient). The ordering is analysed once per pattern (fem_factor_options
+ * below; by default the better of AMD and METIS for the LLT, MUMPS' choice for the LDLT) and
  * fem_factor_refactor() keeps that analysis for another shift of the same pattern.
+ *
+ * Sizes: the LL^T goes through CHOLMOD's long-integer interface (cholmod_l_*) when the
+ * analysis finds its factor too large for int indices, so a factor of more than 2^31
+ * entries works; K and M themselves keep int indices (fem_sparse.h says
+ * why). Before the numeric factorisation the symbolic analysis' prediction of the factor
+ * and its workspace is held against the memory available (fem_factor_options), and a model
+ * that will not fit is refused with its sizes instead of failing inside the library.
+ *
+ * In the MPI build (make MPI=1, FH_MPI) with more than one rank, both kinds go to the
+ * distributed MUMPS across all ranks (fem_mpi.h); the interface is the same.
  *
  * When there is no shift (M NULL or sigma 0) K itself is factorised in place: it must
  * stay alive, unchanged, until the factor is freed or re-factorised with another matrix. */
@@ -21,11 +31,45 @@ typedef enum {
                           the inertia; a singular A is FH_EXIT_BADINPUT */
 } fem_factor_kind;
 
+/* Fill-reducing orderings (the --ordering option of modes and static). */
+typedef enum {
+    FEM_ORDER_AMD = 0,    /* approximate minimum degree */
+    FEM_ORDER_METIS,      /* METIS nested dissection of the graph */
+    FEM_ORDER_NESDIS,     /* CHOLMOD's own nested dissection (METIS bisection + CAMD); the
+                             LDLT (MUMPS) has none and uses METIS */
+    FEM_ORDER_BEST        /* the default. LLT: CHOLMOD's strategy, AMD and then, when AMD
+                             fills much (nnz(L) >= 5 nnz(A) and flops >= 500 nnz(L)), METIS,
+                             the one of least fill kept; LDLT: MUMPS' automatic choice. Neither
+                             AMD nor METIS wins everywhere: AMD on the crane bridges (full
+                             bridge 125 GFLOP against METIS' 176), METIS on square plates (68
+                             against 86); trying both costs the second ordering's analysis
+                             time (bench/bench_ordering.c, docs/ordering.md) */
+} fem_ordering;
+
+typedef struct fem_factor_options {
+    fem_ordering ordering;
+    double mem_available;  /* bytes the factorisation may use; 0: the environment variable
+                              FEHYBRID_MEM_AVAILABLE (bytes, or with a suffix K, M, G), else
+                              /proc/meminfo's MemAvailable; no check where none is known */
+    int index64;           /* 1: CHOLMOD's long (64-bit) interface even where int indices do
+                              (tests, measurements; also FEHYBRID_INDEX64=1). 0: int, and long
+                              only for a factor too large for it */
+} fem_factor_options;
+
+/* Process-wide options every later fem_factor_new / refactor uses (the CLI sets them once,
+ * before any factorisation). Without a call: best, memory from the environment. */
+void fem_factor_set_options(const fem_factor_options *o);
+const fem_factor_options *fem_factor_get_options(void);
+/* "amd", "metis", "nesdis", "best" <-> the enum; parse returns 0, or -1 for another name. */
+int fem_ordering_parse(const char *s, fem_ordering *o);
+const char *fem_ordering_name(fem_ordering o);
+
 typedef struct fem_factor_stats {
     double analyse_s, factor_s;   /* wall times */
     double flops;                 /* floating-point operations of the numeric factorisation */
     double nnz_factor;            /* entries in the factor */
     int ordering;                 /* LLT: CHOLMOD's ordering code actually used */
+    double mem_needed;            /* bytes the numeric factorisation was predicted to need */
     int negative_pivots;          /* LDLT only: negative eigenvalues of A (Sturm count) */
     int zero_pivot_col;           /* column of a zero/negative pivot that stopped it, -1 if none */
     double min_pivot_ratio;       /* LLT: min over columns of L_jj^2 / |A_jj|; a value near machine
@@ -102,6 +146,10 @@ int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_err
 int fem_blas_threads(int n);
 /* The BLAS threads solves use (1 unless changed; n <= 0 only asks); returns the previous. */
 int fem_blas_solve_threads(int n);
+/* The symbolic analysis alone of A's LL^T under ordering o (no numeric factorisation, no
+ * memory check): fills st's analyse_s, ordering, nnz_factor, flops and mem_needed. For the
+ * ordering bench and tests. */
+int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, fh_error *err);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
 int fem_factor_n(const fem_factor *F);
 void fem_factor_free(fem_factor *F);
