@@ -1,4 +1,4 @@
-/* `fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S] [--json] [-o DIR]`: natural
+/* `fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S] [--block B] [--json] [-o DIR]`: natural
  * modes of a model. For an .inp, every *FREQUENCY step (its number of eigenvalues, range,
  * shift and boundary conditions; --nev and --shift override; no number but a highest
  * frequency: every mode up to it); with no such step, the
@@ -26,7 +26,7 @@
 #include <string.h>
 
 static const char *usage =
-    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--lumped-mass] [--ordering NAME] [--json] [-o DIR]";
+    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--block B] [--lumped-mass] [--ordering NAME] [--json] [-o DIR]";
 static const char *help =
     "Natural modes (Lanczos, shift-invert) of an .inp (each *FREQUENCY step, else its own\n"
     "boundary conditions) or of a case's bridge with the hoist hung on it. Frequencies in Hz,\n"
@@ -36,6 +36,8 @@ static const char *help =
     "  --nev N         number of modes (default: the *FREQUENCY step's, a case's\n"
     "                  structure.nev, else 10)\n"
     "  --shift S_HZ2   spectral shift in Hz^2, as Abaqus' *FREQUENCY (default: the step's, else 0)\n"
+    "  --block B       Lanczos block size, right-hand sides per solve (default 4; 1: single-vector\n"
+    "                  Lanczos)\n"
     "  --lumped-mass   lumped instead of consistent mass matrices (default consistent)\n"
     CLI_ORDERING_HELP
     "  -o DIR          write DIR/modes.csv, modes.vtu (mode shapes for ParaView), summary.json\n"
@@ -47,7 +49,7 @@ static const char *help =
 
 typedef struct args {
     const char *model, *dir;
-    int nev, json, has_shift, lumped_mass;
+    int nev, json, has_shift, lumped_mass, block;
     double shift_hz2;
 } args;
 
@@ -59,7 +61,8 @@ static int parse_args(int argc, char **argv, args *a)
         const char *s = argv[i];
         if (!strcmp(s, "--json")) a->json = 1;
         else if (!strcmp(s, "--lumped-mass")) a->lumped_mass = 1;
-        else if (!strcmp(s, "--nev") || !strcmp(s, "--shift") || !strcmp(s, "-o") || !strcmp(s, "--ordering")) {
+        else if (!strcmp(s, "--nev") || !strcmp(s, "--shift") || !strcmp(s, "--block") || !strcmp(s, "-o") ||
+                 !strcmp(s, "--ordering")) {
             if (i + 1 >= argc) return cli_usage(usage, "modes: %s needs a value", s);
             const char *v = argv[++i];
             if (!strcmp(s, "-o")) a->dir = v;
@@ -69,6 +72,9 @@ static int parse_args(int argc, char **argv, args *a)
             else if (!strcmp(s, "--nev")) {
                 if (cli_parse_int(v, &a->nev) || a->nev < 1)
                     return cli_usage(usage, "modes: --nev '%s': a whole number of modes >= 1 expected", v);
+            } else if (!strcmp(s, "--block")) {
+                if (cli_parse_int(v, &a->block) || a->block < 1 || a->block > 64)
+                    return cli_usage(usage, "modes: --block '%s': a whole number from 1 to 64 expected", v);
             } else {
                 if (cli_parse_double(v, &a->shift_hz2) || !isfinite(a->shift_hz2))
                     return cli_usage(usage, "modes: --shift '%s': a number (Hz^2) expected", v);
@@ -108,7 +114,7 @@ int cmd_modes(int argc, char **argv)
     rc = load_model(&a, &m, &case_nev, &err);
     if (rc) return cli_report(&err);
     pipeline_modes_request req = { .nev = a.nev, .has_shift = a.has_shift, .shift_hz2 = a.shift_hz2,
-                                   .lumped_mass = a.lumped_mass, .quiet = a.json };
+                                   .lumped_mass = a.lumped_mass, .quiet = a.json, .block = a.block };
     pipeline_modes *an = NULL;
     int nan = 0;
     rc = pipeline_modes_of_model(m, &req, case_nev, &an, &nan, &err);

@@ -3,9 +3,10 @@
  * definitions). One assembly and one factorisation of K: fem_static_factorise's LL^T
  * (CHOLMOD, with the static solver's mechanism checks) gives the static solve, and the
  * eigensolver is handed the same factor as its shift-invert operator at sigma = 0
- * (fem_modes_opts.factor) instead of factorising K - sigma M itself. The only other
- * factorisations are the eigensolver's Sturm checks (MUMPS LDL^T of K - s M, fem_inertia,
- * at a shift s just above the modes it accepts). */
+ * (fem_modes_opts.factor, handed over with take_factor so that the eigensolver frees it
+ * before its Sturm count) instead of factorising K - sigma M itself. The only other
+ * factorisation is the eigensolver's Sturm count (MUMPS LDL^T of K - s M that keeps no
+ * factors, fem_inertia, at a shift s just above the modes it accepts). */
 #include "fem/fem_static.h"
 #include "fem/fem_reduce.h"
 #include <math.h>
@@ -61,6 +62,7 @@ static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts 
     mo.has_sigma = 1;       /* sigma = 0: K itself, already factorised for the static part */
     mo.sigma = 0.0;
     mo.factor = F;
+    mo.take_factor = 1;     /* the static part is done: the modes free it before their Sturm count */
     mo.nev = o->nev > 0 ? o->nev : 12;
     if (mo.nev > FEM_REDUCE_MAX_MODES) mo.nev = FEM_REDUCE_MAX_MODES;
     if (mo.nev > s->neq) mo.nev = s->neq;
@@ -121,6 +123,7 @@ int fem_reduce(const fem_model *m, const fem_reduce_opts *o, fem_reduce_result *
     if (!rc) {
         r->c1 = 1.0 / r->u_mean;
         rc = modal_part(s, F, o, eq, set->n, r, err);
+        F = NULL;           /* the modal part took it */
     }
     fem_factor_free(F);
     if (!rc) r->b1 = 2.0 * o->zeta * sqrt(r->c1 * r->m1);

@@ -140,6 +140,12 @@ int fem_factor_mechanism_col(const fem_factor *F);
 /* Solves A X = B for nrhs right-hand sides stored column after column (n*nrhs). X may be B.
  * Refused (FH_EXIT_FAILED) on a factor whose last factorisation failed. */
 int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err);
+/* OpenBLAS threads for what follows; returns the previous count, to restore with the same
+ * call. n <= 0: the count the program started with, which the factorisations use; solves
+ * use 1 (fem_solver.c says why), and so does the Lanczos vector work (fem_lanczos.c). */
+int fem_blas_threads(int n);
+/* The BLAS threads solves use (1 unless changed; n <= 0 only asks); returns the previous. */
+int fem_blas_solve_threads(int n);
 /* The symbolic analysis alone of A's LL^T under ordering o (no numeric factorisation, no
  * memory check): fills st's analyse_s, ordering, nnz_factor, flops and mem_needed. For the
  * ordering bench and tests. */

@@ -109,7 +109,9 @@ static int run(fem_mumps *mu, const fem_csc *A, int job, fem_factor_stats *st, f
 {
     mu->id.a = A->val;
     double t0 = fh_now();
+    int prev = fem_blas_threads(0);     /* a factorisation: the program's BLAS threads */
     call(mu, job);
+    fem_blas_threads(prev);
     st->factor_s = fh_now() - t0;
     st->zero_pivot_col = -1;
     st->min_pivot_ratio = INFINITY;     /* not surveyed: null pivots are detected instead */
@@ -130,11 +132,11 @@ static int run(fem_mumps *mu, const fem_csc *A, int job, fem_factor_stats *st, f
     return 0;
 }
 
-int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_error *err)
+/* A MUMPS instance with fehybrid's settings (see the top of the file). */
+static fem_mumps *instance(void)
 {
-    *out = NULL;
     fem_mumps *mu = calloc(1, sizeof *mu);
-    if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    if (!mu) return NULL;
     mu->id.comm_fortran = (MUMPS_INT)fem_mpi_mumps_comm();
     mu->id.par = 1;
     mu->id.sym = 2;
@@ -146,12 +148,37 @@ int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_er
     mu->id.icntl[23] = 1;    /* ICNTL(24): detect null pivots (exactly singular matrices; a
                                 shift within rounding of an eigenvalue passes, and the
                                 modal solve's own checks catch what follows from it) */
+    return mu;
+}
+
+int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_error *err)
+{
+    *out = NULL;
+    fem_mumps *mu = instance();
+    if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     int rc = set_pattern(mu, A, err);
     if (!rc) rc = analyse(mu, A, st, err);
     if (!rc) rc = run(mu, A, JOB_FACTORISE, st, err);
     if (rc) { fem_mumps_free(mu); return rc; }
     *out = mu;
     return 0;
+}
+
+/* Why a separate entry: a Sturm count needs only the signs of the pivots, so MUMPS is
+ * told to discard each front's factors once eliminated (ICNTL(31) = 1): the memory held
+ * is the active fronts' stack, not the whole factor (measured on the medium bridge: +20 MB
+ * against +283 MB with the factors kept, bench/bench_modes.c). */
+int fem_mumps_inertia(const fem_csc *A, int *negative, fem_factor_stats *st, fh_error *err)
+{
+    fem_mumps *mu = instance();
+    if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    mu->id.icntl[30] = 1;    /* ICNTL(31): discard the factors */
+    int rc = set_pattern(mu, A, err);
+    if (!rc) rc = analyse(mu, A, st, err);
+    if (!rc) rc = run(mu, A, JOB_FACTORISE, st, err);
+    if (!rc) *negative = st->negative_pivots;
+    fem_mumps_free(mu);
+    return rc;
 }
 
 int fem_mumps_refactor(fem_mumps *mu, const fem_csc *A, int same_pattern, fem_factor_stats *st, fh_error *err)
