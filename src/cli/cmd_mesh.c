@@ -1,13 +1,17 @@
 /* `fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE]... [-o FILE.inp]`:
- * writes the paper's bridge crane as an .inp (to standard output without -o). */
+ * writes the paper's bridge crane as an .inp (to standard output without -o).
+ * `fehybrid mesh girder [--n N] [--param KEY=VALUE]... [-o FILE.inp]`: the box-girder
+ * benchmark deck of issue 10 (docs/girder.md). */
 #include <stdio.h>
 #include <string.h>
 #include "cli/commands.h"
 #include "cli/cli_util.h"
 #include "mesh/mesh_bridge.h"
+#include "mesh/mesh_girder.h"
 
 static const char *usage =
-    "fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE]... [-o FILE.inp]";
+    "fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE]... [-o FILE.inp]\n"
+    "       fehybrid mesh girder [--n N] [--param KEY=VALUE]... [-o FILE.inp]";
 
 static int apply_param(mesh_bridge_params *p, const char *kv, fh_error *err)
 {
@@ -20,18 +24,68 @@ static int apply_param(mesh_bridge_params *p, const char *kv, fh_error *err)
     return mesh_bridge_set(p, key, eq + 1, err);
 }
 
+static const char *girder_usage = "fehybrid mesh girder [--n N] [--param KEY=VALUE]... [-o FILE.inp]";
+
+static void girder_help(void)
+{
+    printf("usage: %s\n"
+           "A simply supported welded box girder of S4 shells (issue 10's bench deck; docs/girder.md),\n"
+           "written as an .inp that fehybrid and ccx both read (to standard output without -o).\n"
+           "  --n N            elements over the height (default 24, 2 to 1000); the width gets N/2\n"
+           "                   rounded up to even, the span 2N per diaphragm bay\n"
+           "                   (N = 24: 37,728 S4, 224,425 equations; N = 46: 140,944 S4, 841,825)\n"
+           "  --param KEY=VAL  a parameter (SI units):\n", girder_usage);
+    mesh_girder_describe(stdout);
+    printf("  -o FILE.inp      output file (written to a temporary, then renamed)\n"
+           "Supports: NSET PIN (bottom flange line at x = 0) ux uy uz, NSET ROLLER (at x = span) uy uz.\n");
+}
+
+static int cmd_mesh_girder(int argc, char **argv)
+{
+    const char *out = NULL;
+    mesh_girder_params p;
+    mesh_girder_defaults(&p);
+    fh_error err = { 0 };
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) { girder_help(); return 0; }
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
+        else if (!strcmp(argv[i], "--n") && i + 1 < argc) {
+            if (cli_parse_int(argv[++i], &p.n)) return cli_usage(girder_usage, "mesh girder: --n '%s': a whole number expected", argv[i]);
+        } else if (!strcmp(argv[i], "--param") && i + 1 < argc) {
+            const char *kv = argv[++i], *eq = strchr(kv, '=');
+            char key[64];
+            if (!eq || eq == kv || (size_t)(eq - kv) >= sizeof key)
+                return cli_usage(girder_usage, "mesh girder: --param %s: expected KEY=VALUE", kv);
+            memcpy(key, kv, (size_t)(eq - kv));
+            key[eq - kv] = '\0';
+            if (mesh_girder_set(&p, key, eq + 1, &err)) return cli_report(&err);
+        } else return cli_usage(girder_usage, "mesh girder: unexpected argument '%s'", argv[i]);
+    }
+    if (mesh_girder_check(&p, &err)) return cli_report(&err);
+    int rc = out ? mesh_girder_write_file(&p, out, &err) : mesh_girder_write_inp(&p, stdout, &err);
+    if (rc) return cli_report(&err);
+    mesh_girder_counts c;
+    mesh_girder_count(&p, &c);
+    fprintf(stderr, "fehybrid mesh girder: n %d (%d x %d x %d): %lld nodes, %lld S4, %lld equations%s%s\n", p.n, c.nz, c.ny,
+            c.nx, c.nodes, c.elements, c.equations, out ? " -> " : "", out ? out : "");
+    return 0;
+}
+
 int cmd_mesh(int argc, char **argv)
 {
     const char *preset = "coarse", *out = NULL;
     const char *kv[64];
     int nkv = 0;
     if (argc >= 2 && (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help"))) {
-        printf("usage: %s\nparameters (coarse defaults):\n", usage);
+        printf("usage: %s\nbridge parameters (coarse defaults):\n", usage);
         mesh_bridge_describe(stdout);
+        printf("girder: see fehybrid mesh girder --help\n");
         return 0;
     }
+    if (argc >= 2 && !strcmp(argv[1], "girder")) return cmd_mesh_girder(argc - 1, argv + 1);
     if (argc < 2 || strcmp(argv[1], "bridge"))
-        return cli_usage(usage, "mesh: the only model is 'bridge'%s%s", argc >= 2 ? ", not " : "",
+        return cli_usage(usage, "mesh: the models are 'bridge' and 'girder'%s%s", argc >= 2 ? ", not " : "",
                          argc >= 2 ? argv[1] : "");
     for (int i = 2; i < argc; i++) {
         if (!strcmp(argv[i], "--preset") && i + 1 < argc) preset = argv[++i];

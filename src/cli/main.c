@@ -17,7 +17,8 @@ static const char *usage_text =
     "  fehybrid spectrum FILE.csv [--column NAME] [--json]\n"
     "  fehybrid compare SIMULATED.csv MEASURED.csv [--json]\n"
     "  fehybrid sweep SWEEP.toml [-j N] [--resume]\n"
-    "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n";
+    "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n"
+    "  fehybrid mesh girder [--n N] [--param KEY=VALUE ...] -o FILE.inp\n";
 
 static const struct { const char *name; int (*fn)(int, char **); } commands[] = {
     { "run", cmd_run },           { "lumped", cmd_lumped },     { "static", cmd_static },
