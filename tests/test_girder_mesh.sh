@@ -10,7 +10,7 @@
 # diaphragms' mass, and the axial rigid translation that the bottom-flange pin forces on
 # the whole girder as its ends turn (docs/girder.md); tolerance 0.1 % (see below).
 source tests/lib.sh
-plan 14
+plan 15
 out="$TESTS_OUT/girder_mesh"; rm -rf "$out"; mkdir -p "$out"
 
 # --help on stdout, exit 0; bad input exit 2 naming the option or key
@@ -19,6 +19,14 @@ check "mesh girder --help prints its usage and options on stdout" test "$rc" -eq
 expect_exit "--n 1 is refused naming --n" 2 '--n 1' -- "$FEHYBRID" mesh girder --n 1 -o "$out/bad.inp"
 expect_exit "an unknown --param is refused naming the key" 2 'param t_wob' -- "$FEHYBRID" mesh girder --param t_wob=0.1 -o "$out/bad.inp"
 check "a refused deck leaves no file" test ! -e "$out/bad.inp" -a -z "$(ls "$out")"
+# -o onto something that is not a regular file (here a FIFO, as /dev/null would be) writes
+# through it: renaming the temporary over it would replace the device
+mkfifo "$out/fifo"
+(timeout 10 cat "$out/fifo" > "$out/fifo.txt") & reader=$!
+timeout 10 "$FEHYBRID" mesh girder --n 2 -o "$out/fifo" 2> /dev/null
+wait "$reader"
+check "-o onto a FIFO writes through it and leaves it a FIFO" test -p "$out/fifo" -a "$(grep -c '^\*ELEMENT' "$out/fifo.txt")" -ge 1
+rm -f "$out/fifo" "$out/fifo.txt"
 
 # counts: closed form here, counted in the deck by awk
 count_deck() {  # FILE -> "nodes elements equations"

@@ -10,6 +10,15 @@ int fh_outfile_open(fh_outfile *o, const char *path, fh_error *err)
 {
     o->f = NULL;
     snprintf(o->path, sizeof o->path, "%s", path);
+    /* An existing target that is not a regular file (/dev/null, a FIFO, a terminal) is
+     * written in place: renaming a temporary over it would replace the device itself. */
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        o->tmp[0] = '\0';
+        o->f = fopen(path, "w");
+        if (!o->f) return fh_fail(err, FH_EXIT_FAILED, "%s: cannot open: %s", path, strerror(errno));
+        return 0;
+    }
     snprintf(o->tmp, sizeof o->tmp, "%s.tmp-XXXXXX", path);
     int fd = mkstemp(o->tmp);
     if (fd < 0)
@@ -31,9 +40,10 @@ int fh_outfile_commit(fh_outfile *o, fh_error *err)
     if (fclose(o->f) != 0) bad = 1;
     o->f = NULL;
     if (bad) {
-        unlink(o->tmp);
+        if (o->tmp[0]) unlink(o->tmp);
         return fh_fail(err, FH_EXIT_FAILED, "%s: write failed", o->path);
     }
+    if (!o->tmp[0]) return 0;              /* written in place (not a regular file) */
     if (rename(o->tmp, o->path) != 0) {
         int e = errno;
         unlink(o->tmp);
@@ -44,7 +54,7 @@ int fh_outfile_commit(fh_outfile *o, fh_error *err)
 
 void fh_outfile_abort(fh_outfile *o)
 {
-    if (o->f) { fclose(o->f); o->f = NULL; unlink(o->tmp); }
+    if (o->f) { fclose(o->f); o->f = NULL; if (o->tmp[0]) unlink(o->tmp); }
 }
 
 int fh_mkdir_p(const char *dir, fh_error *err)

@@ -11,7 +11,8 @@ typedef struct fh_outfile {
     char tmp[4096 + 16];
 } fh_outfile;
 
-/* Opens PATH.tmp-XXXX for writing. */
+/* Opens PATH.tmp-XXXX for writing (an existing PATH that is not a regular file, such as
+ * /dev/null or a FIFO, is opened and written in place instead). */
 int fh_outfile_open(fh_outfile *o, const char *path, fh_error *err);
 /* Flushes, closes and renames into place; on a write error removes the temporary. */
 int fh_outfile_commit(fh_outfile *o, fh_error *err);
