@@ -77,13 +77,14 @@ int cmd_mesh(int argc, char **argv)
     const char *preset = "coarse", *out = NULL;
     const char *kv[64];
     int nkv = 0;
-    if (argc >= 2 && (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help"))) {
-        printf("usage: %s\nbridge parameters (coarse defaults):\n", usage);
-        mesh_bridge_describe(stdout);
-        printf("girder: see fehybrid mesh girder --help\n");
-        return 0;
-    }
     if (argc >= 2 && !strcmp(argv[1], "girder")) return cmd_mesh_girder(argc - 1, argv + 1);
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
+            printf("usage: %s\nbridge parameters (coarse defaults):\n", usage);
+            mesh_bridge_describe(stdout);
+            printf("girder: see fehybrid mesh girder --help\n");
+            return 0;
+        }
     if (argc < 2 || strcmp(argv[1], "bridge"))
         return cli_usage(usage, "mesh: the models are 'bridge' and 'girder'%s%s", argc >= 2 ? ", not " : "",
                          argc >= 2 ? argv[1] : "");
