@@ -161,7 +161,8 @@ fit() {
   [ "${BENCH_GIRDER_FIT_REUSE:-0}" = 1 ] || : > "$runs"
   lo=0 hi=0
   report() { read -r el eq <<< "$(sizes "$1")"
-    if [ "$m_rc" = 0 ]; then printf 'fit: n %3d (%8d S4, %8d equations): ran, wall %.1f s, peak RSS %s GB\n' "$1" "$el" "$eq" "$m_wall" "$(gb "$m_rss_kb")"
+    if [ "$m_rc" = 0 ]; then printf 'fit: n %3d (%8d S4, %8d equations): ran, wall %.1f s, cpu %.1f s, peak RSS %s GB; %s\n' "$1" "$el" "$eq" "$m_wall" "$m_cpu" "$(gb "$m_rss_kb")" \
+      "$(json "$f_json" "t = d['timing']; print(', '.join('%s %s' % (k, ('%.2f' % v) if isinstance(v, float) else v) for k, v in t.items()))")"
     else printf 'fit: n %3d (%8d S4, %8d equations): did not fit: %s\n' "$1" "$el" "$eq" "$(why_failed "$dir/fehybrid_n$1.err")"; fi; }
   for n in ${BENCH_GIRDER_FIT_FROM:-12 24}; do
     if [ "${BENCH_GIRDER_FIT_REUSE:-0}" = 1 ] && awk -F'\t' -v n="$n" -v nev="$NEV" '$1 == n && $2 == nev && $5 == 0 { f = 1 } END { exit !f }' "$runs"; then
