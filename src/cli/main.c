@@ -26,6 +26,7 @@ static const char *usage_text =
     "  fehybrid sweep SWEEP.toml [-o DIR] [-j N] [--resume] [--csv FILE] [--shard I/N] [--no-reuse] [--json]\n"
     "  fehybrid sweep --merge DIR... -o OUT\n"
     "  fehybrid mesh bridge [--preset coarse|medium|full] [--param KEY=VALUE ...] -o FILE.inp\n"
+    "  fehybrid mesh girder [--n N] [--param KEY=VALUE ...] -o FILE.inp\n"
     "  fehybrid report DIR [DIR_B] [-o FILE.html]\n"
     "Every command answers -h / --help with its options, units and defaults.\n";
 

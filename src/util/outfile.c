@@ -10,7 +10,17 @@
 int fh_outfile_open(fh_outfile *o, const char *path, fh_error *err)
 {
     o->f = NULL;
+    o->cleanup_slot = -1;
     snprintf(o->path, sizeof o->path, "%s", path);
+    /* An existing target that is not a regular file (/dev/null, a FIFO, a terminal) is
+     * written in place: renaming a temporary over it would replace the device itself. */
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        o->tmp[0] = '\0';
+        o->f = fopen(path, "w");
+        if (!o->f) return fh_fail(err, FH_EXIT_FAILED, "%s: cannot open: %s", path, strerror(errno));
+        return 0;
+    }
     snprintf(o->tmp, sizeof o->tmp, "%s.tmp-XXXXXX", path);
     int fd = mkstemp(o->tmp);
     if (fd < 0)
@@ -34,9 +44,9 @@ int fh_outfile_commit(fh_outfile *o, fh_error *err)
     if (fclose(o->f) != 0) bad = 1;
     o->f = NULL;
     if (bad) {
-        unlink(o->tmp);
+        if (o->tmp[0]) unlink(o->tmp);
         rc = fh_fail(err, FH_EXIT_FAILED, "%s: write failed", o->path);
-    } else if (rename(o->tmp, o->path) != 0) {
+    } else if (o->tmp[0] && rename(o->tmp, o->path) != 0) {
         int e = errno;
         unlink(o->tmp);
         rc = fh_fail(err, FH_EXIT_FAILED, "%s: cannot rename into place: %s", o->path, strerror(e));
@@ -49,7 +59,7 @@ int fh_outfile_commit(fh_outfile *o, fh_error *err)
 
 void fh_outfile_abort(fh_outfile *o)
 {
-    if (o->f) { fclose(o->f); o->f = NULL; unlink(o->tmp); fh_cleanup_forget(o->cleanup_slot); o->cleanup_slot = -1; }
+    if (o->f) { fclose(o->f); o->f = NULL; if (o->tmp[0]) unlink(o->tmp); fh_cleanup_forget(o->cleanup_slot); o->cleanup_slot = -1; }
 }
 
 int fh_mkdir_p(const char *dir, fh_error *err)
