@@ -6,7 +6,7 @@
 # The readers' own finer tests are test_inp_errors.c, test_case_errors.sh and the signal
 # reader's tests; this file is the list a user would write down.
 source tests/lib.sh
-plan 25
+plan 26
 D="$TESTS_OUT/bad_input_catalogue"
 rm -rf "$D"; mkdir -p "$D"
 F="$FEHYBRID"
@@ -127,3 +127,9 @@ printf '[simulation]\nh_s = 0.01\n' > "$D/unstable_step.toml"
 expect_exit unstable_rk4_step_refused 2 'simulation.h_s = 0.01 s is too long for the hoist.s highest natural frequency, 131.97 Hz .*unstable above h = 0.00338 s' -- "$F" lumped "$D/unstable_step.toml"
 printf '[simulation]\nh_s = 0.001\n' > "$D/coarse_step.toml"
 expect_exit coarse_rk4_step_warned 0 'warning: .*coarse_step.toml: simulation.h_s = 0.001 s takes 7.6 steps a period of the hoist.s highest natural frequency, 131.97 Hz' -- "$F" lumped "$D/coarse_step.toml"
+
+# no command writes over one of its inputs (only reduce --write-case, which is asked to)
+cp cases/measured_loose.csv "$D/record.csv"
+before=$(cksum < "$D/record.csv")
+expect_exit output_over_input_refused 2 'record.csv: is an input of this run; refusing to write over it' -- "$F" spectrum "$D/record.csv" -o "$D/record.csv"
+[ "$before" = "$(cksum < "$D/record.csv")" ] || echo "FAIL: output_over_input_refused left the input changed"

@@ -360,7 +360,7 @@ int fh_case_set_numbers(const char *path, const char *table, const char *const *
     }
     remove_stale_temporaries(target);
     fh_outfile o;
-    if ((rc = fh_outfile_open(&o, target, err))) { free(out); return rc; }
+    if ((rc = fh_outfile_open_replacing(&o, target, err))) { free(out); return rc; }
     rc = write_and_check(&o, path, out, exists ? &st : NULL, err);
     free(out);
     if (!rc && !unchanged(target, exists, &st))

@@ -1,6 +1,7 @@
 /* The strict TOML reader (see toml.h): a hand-written recursive-descent parser over the
  * whole text in memory, tracking line, column and byte offset, building a tree of
  * toml_value. */
+#include "util/outfile.h"
 #include "case/toml.h"
 #include <ctype.h>
 #include <errno.h>
@@ -659,6 +660,7 @@ int toml_parse_string(const char *name, const char *text, toml_doc **out, fh_err
 int toml_read_file(const char *path, char **text, size_t *len, fh_error *err)
 {
     *text = NULL;
+    fh_input_note(path);   /* no output may be written over it (util/outfile.h) */
     FILE *f = fopen(path, "rb");
     if (!f) return fh_fail(err, FH_EXIT_BADINPUT, "%s: cannot open: %s", path, strerror(errno));
     size_t cap = 4096, n = 0;

@@ -2,6 +2,7 @@
  * read in one pass into growing columns; its time column (if any) is checked afterwards
  * against the median step, so that a gap, a repeated time or uneven sampling is reported
  * at the row where it happens. UFF 58 files are handed to sig_uff58.c. */
+#include "util/outfile.h"
 #include "signal/sig_series_internal.h"
 #include <ctype.h>
 #include <errno.h>
@@ -532,6 +533,7 @@ done:
 int sig_series_read(const char *path, const sig_read_opts *o, sig_series **out, fh_error *err)
 {
     *out = NULL;
+    fh_input_note(path);   /* no output may be written over it (util/outfile.h) */
     FILE *f = fopen(path, "rb");
     if (!f) return fh_fail(err, FH_EXIT_BADINPUT, "%s: cannot open: %s", path, strerror(errno));
     int rc;

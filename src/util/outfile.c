@@ -7,7 +7,50 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#define MAX_INPUTS 64
+static struct { dev_t dev; ino_t ino; } inputs[MAX_INPUTS];
+static int ninputs;
+
+void fh_input_note(const char *path)
+{
+    struct stat st;
+    if (ninputs >= MAX_INPUTS || stat(path, &st) != 0 || !S_ISREG(st.st_mode)) return;
+    for (int i = 0; i < ninputs; i++)
+        if (inputs[i].dev == st.st_dev && inputs[i].ino == st.st_ino) return;
+    inputs[ninputs].dev = st.st_dev;
+    inputs[ninputs].ino = st.st_ino;
+    ninputs++;
+}
+
+static int is_input(const char *path)
+{
+    struct stat st;
+    if (stat(path, &st) != 0) return 0;
+    for (int i = 0; i < ninputs; i++)
+        if (inputs[i].dev == st.st_dev && inputs[i].ino == st.st_ino) return 1;
+    return 0;
+}
+
+static int open_tmp(fh_outfile *o, const char *path, fh_error *err);
+
 int fh_outfile_open(fh_outfile *o, const char *path, fh_error *err)
+{
+    o->f = NULL;
+    o->cleanup_slot = -1;
+    if (is_input(path))
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: is an input of this run; refusing to write over it (name another "
+                       "output)", path);
+    return open_tmp(o, path, err);
+}
+
+int fh_outfile_open_replacing(fh_outfile *o, const char *path, fh_error *err)
+{
+    o->f = NULL;
+    o->cleanup_slot = -1;
+    return open_tmp(o, path, err);
+}
+
+static int open_tmp(fh_outfile *o, const char *path, fh_error *err)
 {
     o->f = NULL;
     o->cleanup_slot = -1;

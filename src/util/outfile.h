@@ -12,9 +12,16 @@ typedef struct fh_outfile {
     int cleanup_slot;   /* the temporary is removed if the run is interrupted (interrupt.h) */
 } fh_outfile;
 
+/* Notes a file this process reads (the readers call it on every file they open), so that
+ * no output is ever written over an input: fh_outfile_open refuses a target that is one
+ * of them (same device and inode). */
+void fh_input_note(const char *path);
 /* Opens PATH.tmp-XXXX for writing (an existing PATH that is not a regular file, such as
- * /dev/null or a FIFO, is opened and written in place instead). */
+ * /dev/null or a FIFO, is opened and written in place instead). Refused (FH_EXIT_BADINPUT)
+ * when PATH is an input (fh_input_note); the one command meant to rewrite its input
+ * (reduce --write-case) uses fh_outfile_open_replacing. */
 int fh_outfile_open(fh_outfile *o, const char *path, fh_error *err);
+int fh_outfile_open_replacing(fh_outfile *o, const char *path, fh_error *err);
 /* Flushes, closes and renames into place; on a write error removes the temporary. */
 int fh_outfile_commit(fh_outfile *o, fh_error *err);
 /* Closes and removes the temporary (use on any failure path). Safe to call twice. */

@@ -56,6 +56,7 @@ int fem_inp_push_file(fem_inp_reader *r, const char *path, int at_file, int at_l
 {
     char where[4200] = "";
     if (at_file >= 0) snprintf(where, sizeof where, "%s:%d: *INCLUDE: ", r->paths[at_file], at_line);
+    fh_input_note(path);   /* no output may be written over it (util/outfile.h) */
     FILE *f = fopen(path, "rb");
     if (!f) return fh_fail(r->err, FH_EXIT_BADINPUT, "%scannot open %s: %s", where, path, strerror(errno));
     char *real = realpath(path, NULL);
