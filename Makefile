@@ -99,7 +99,8 @@ RUN_MESH :=
 RUN_OPTS := -o out/case_loose
 else
 RUN_MESH := meshes/bridge_$(MESH).inp
-RUN_OPTS := -o out/case_loose_$(MESH) --set 'structure.mesh="../meshes/bridge_$(MESH).inp"'
+RUN_OPTS := -o out/case_loose_$(MESH) --set 'structure.mesh="../meshes/bridge_$(MESH).inp"' \
+            $(if $(filter full,$(MESH)),--set 'transient.method="modal"')
 endif
 run: bin/fehybrid $(RUN_MESH)
 	$(EXE) cases/case_loose.toml $(RUN_OPTS)

@@ -85,3 +85,17 @@ awk -v rw="$r_wall" -v rr="$r_rss" -v rc="$r_cpu" -v mw="$m_wall" -v mr="$m_rss"
   peak = rr > mr ? rr : mr; if (tr > peak) peak = tr
   printf "  %-44s %8.1f s %8.1f s %9.0f MB   aim: under 60 s\n", "structure stages together", rw + mw + tw, rc + mc + tc, peak
 }'
+
+# The whole study as a user runs it (issue 11): `fehybrid CASE.toml` on the full mesh, the
+# modal transient, every stage's wall time from its summary.json. BENCH_STUDY_WHOLE=0 skips it.
+if [ "${BENCH_STUDY_WHOLE:-1}" != 0 ]; then
+  echo "bench_study_full: 4. fehybrid cases/case_loose.toml on $(basename "$full") (modal transient)"
+  read -r w_wall w_rss w_rc w_cpu < <(timed "$dir/study.out" "$dir/study.err" "$exe" cases/case_loose.toml \
+    --set "structure.mesh=\"$full\"" --set 'transient.method="modal"' -o "$dir/study")
+  if [ "$w_rc" = 0 ]; then
+    js "'  stages: structure and hoist %.1f s, transient %.1f s, spectra %.2f s, compare %.2f s; main frequency of az at S, S1, S2: %s Hz' % (d['stage_wall_s']['structure_and_hoist'], d['stage_wall_s']['transient'], d['stage_wall_s']['spectra'], d['stage_wall_s']['compare'], ', '.join('%.3f' % d['spectra']['probes'][p]['f_main_hz'] for p in ('S', 'S1', 'S2')))" "$dir/study/summary.json"
+    echo "  whole study: wall $w_wall s, CPU $w_cpu s, peak RSS $w_rss MB"
+  else
+    echo "  whole study failed: $(tail -c 200 "$dir/study.err")"
+  fi
+fi
