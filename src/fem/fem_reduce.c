@@ -15,6 +15,7 @@
 #include "fem/fem_assembly.h"
 #include "fem/eigensolver/fem_modes.h"
 #include "fem/solvers/fem_solver.h"
+#include "util/progress.h"
 
 /* Equation numbers of the set's nodes in direction dir; errors name the node. */
 static int set_equations(const fem_model *m, const fem_system *s, const fem_set *set, int dir,
@@ -68,8 +69,14 @@ static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts 
     if (mo.nev > s->neq) mo.nev = s->neq;
     mo.quiet = o->quiet;
     fem_modes *md = NULL;
+    double t0 = fh_now();
     int rc = fem_modes_solve(s->K, s->M, &mo, &md, err);
+    r->modes_s = fh_now() - t0;
     if (rc) return rc;
+    r->lanczos_s = md->lanczos_s;
+    r->check_s = md->check_s;
+    r->sturm_s = md->sturm_s;
+    r->nfactor += md->nfactor;
     r->nmodes = md->nev;
     r->share_sum = 0;
     int best = -1, first = -1;
@@ -106,20 +113,41 @@ int fem_reduce(const fem_model *m, const fem_reduce_opts *o, fem_reduce_result *
     if (!(o->zeta >= 0 && o->zeta < 1)) return fh_fail(err, FH_EXIT_BADINPUT, "--zeta %g: must be in [0, 1)", o->zeta);
     int si = fem_model_find_set(m, o->nset, 0);
     if (si < 0) return fh_fail(err, FH_EXIT_BADINPUT, "--at %s: no node set of that name in the model", o->nset);
-    const fem_set *set = &m->set[si];
-    if (set->n == 0) return fh_fail(err, FH_EXIT_BADINPUT, "--at %s: the node set is empty", o->nset);
+    if (m->set[si].n == 0) return fh_fail(err, FH_EXIT_BADINPUT, "--at %s: the node set is empty", o->nset);
     fem_assembly_opts ao = { 0, 1 };
     fem_system *s = NULL;
     int rc = fem_system_new(m, NULL, &ao, &s, err);
     if (rc) return rc;
+    rc = fem_reduce_system(m, s, o, r, err);
+    r->assemble_s = s->assemble_s;
+    fem_system_free(s);
+    return rc;
+}
+
+int fem_reduce_system(const fem_model *m, const fem_system *s, const fem_reduce_opts *o, fem_reduce_result *r,
+                      fh_error *err)
+{
+    memset(r, 0, sizeof *r);
+    if (o->dir < 1 || o->dir > 3) return fh_fail(err, FH_EXIT_BADINPUT, "--dir: must be x, y or z (1, 2, 3)");
+    if (!(o->zeta >= 0 && o->zeta < 1)) return fh_fail(err, FH_EXIT_BADINPUT, "--zeta %g: must be in [0, 1)", o->zeta);
+    int si = fem_model_find_set(m, o->nset, 0);
+    if (si < 0) return fh_fail(err, FH_EXIT_BADINPUT, "--at %s: no node set of that name in the model", o->nset);
+    const fem_set *set = &m->set[si];
+    if (set->n == 0) return fh_fail(err, FH_EXIT_BADINPUT, "--at %s: the node set is empty", o->nset);
+    if (!s->M) return fh_fail(err, FH_EXIT_FAILED, "reduce: the system was assembled without a mass matrix");
     int *eq = malloc(sizeof *eq * (size_t)set->n);
-    if (!eq) { fem_system_free(s); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+    if (!eq) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     r->nnode = set->n;
     r->neq = s->neq;
-    rc = set_equations(m, s, set, o->dir, eq, err);
+    int rc = set_equations(m, s, set, o->dir, eq, err);
     fem_factor *F = NULL;
+    double t0 = fh_now();
     if (!rc) rc = fem_static_factorise(m, s, &F, err);   /* both parts use it */
+    double t1 = fh_now();
+    r->factor_s = t1 - t0;
+    if (!rc) r->nfactor = 1;
     if (!rc) rc = static_part(s, F, eq, set->n, &r->u_mean, err);
+    r->static_s = fh_now() - t1;
     if (!rc) {
         r->c1 = 1.0 / r->u_mean;
         rc = modal_part(s, F, o, eq, set->n, r, err);
@@ -128,6 +156,5 @@ int fem_reduce(const fem_model *m, const fem_reduce_opts *o, fem_reduce_result *
     fem_factor_free(F);
     if (!rc) r->b1 = 2.0 * o->zeta * sqrt(r->c1 * r->m1);
     free(eq);
-    fem_system_free(s);
     return rc;
 }

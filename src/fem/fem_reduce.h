@@ -15,6 +15,7 @@
  * Crane-agnostic: any model, any node set. */
 #ifndef FEM_REDUCE_H
 #define FEM_REDUCE_H
+#include "fem/fem_assembly.h"
 #include "fem/fem_model.h"
 
 typedef struct fem_reduce_opts {
@@ -42,10 +43,20 @@ typedef struct fem_reduce_result {
     double freq_hz[FEM_REDUCE_MAX_MODES];
     double shares[FEM_REDUCE_MAX_MODES];
     double share_sum;          /* sum of the shares of the modes found (<= 1) */
+    /* where the time went (wall seconds) and the factorisations made */
+    double assemble_s;         /* 0 when the system was given (fem_reduce_system) */
+    double factor_s, static_s; /* the LL^T of K (with its mechanism checks); the static solve */
+    double modes_s;            /* the whole modal part: Lanczos, residuals, Sturm count */
+    double lanczos_s, check_s, sturm_s;   /* of modes_s, as fem_modes reports them */
+    int nfactor;               /* factorisations: the LL^T and the modes' (Sturm counts) */
 } fem_reduce_result;
 
 /* Reduces model m (its model-level boundary conditions) at the set. Bad input (no such
  * set, a node whose DOF is fixed or has no stiffness, dir out of range) is
  * FH_EXIT_BADINPUT naming the set or node. */
 int fem_reduce(const fem_model *m, const fem_reduce_opts *o, fem_reduce_result *r, fh_error *err);
+/* The same on m's system assembled already (fem_system_new(m, NULL, consistent mass, with
+ * M)), which stays the caller's: a study that assembles its bridge once hands it here. */
+int fem_reduce_system(const fem_model *m, const fem_system *s, const fem_reduce_opts *o, fem_reduce_result *r,
+                      fh_error *err);
 #endif

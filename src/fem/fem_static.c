@@ -8,6 +8,7 @@
 #include "fem/elements/fem_element.h"
 #include "fem/solvers/fem_solver.h"
 #include "util/progress.h"
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -199,5 +200,185 @@ int fem_static_solve(const fem_model *m, fem_static_run **out, fh_error *err)
     free(presc);
     if (rc) { fem_static_run_free(run); return rc; }
     *out = run;
+    return 0;
+}
+
+/* ---- extending an assembled system (fem_system_extend) ---- */
+
+/* Equations of the extension: the base's, then the new nodes' in node order. *ok = 0 when
+ * a new element makes a base DOF active (the base's numbers would shift). */
+static int extend_numbers(const fem_system *b, int nelem0, const fem_model *m, fem_system *s, int *ok,
+                          fh_error *err)
+{
+    size_t n6 = 6 * (size_t)m->nnode, b6 = 6 * (size_t)b->nnode;
+    s->nnode = m->nnode;
+    s->eq_of_dof = malloc(sizeof(int) * (n6 + 1));
+    s->active = calloc(n6 + 1, 1);
+    s->fixed = calloc(n6 + 1, 1);
+    s->prescribed = calloc(n6 + 1, sizeof(double));
+    if (!s->eq_of_dof || !s->active || !s->fixed || !s->prescribed) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    memcpy(s->active, b->active, b6);
+    memcpy(s->fixed, b->fixed, b6);
+    memcpy(s->prescribed, b->prescribed, b6 * sizeof(double));
+    memcpy(s->eq_of_dof, b->eq_of_dof, b6 * sizeof(int));
+    fem_elmat em;
+    for (int e = nelem0; e < m->nelem; e++) {
+        int rc = fem_elmat_dofs(m, e, &em, err);
+        if (rc) return rc;
+        for (int a = 0; a < em.nd; a++) {
+            size_t g = 6 * (size_t)em.node[a] + (size_t)em.dof[a];
+            if (g < b6 && !b->active[g]) { *ok = 0; return 0; }
+            s->active[g] = 1;
+        }
+    }
+    int neq = b->neq;
+    for (size_t g = b6; g < n6; g++) s->eq_of_dof[g] = s->active[g] ? neq++ : -1;
+    s->neq = neq;
+    s->dof_of_eq = malloc(sizeof(int) * (size_t)(neq + 1));
+    if (!s->dof_of_eq) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    memcpy(s->dof_of_eq, b->dof_of_eq, sizeof(int) * (size_t)b->neq);
+    for (size_t g = b6; g < n6; g++) if (s->eq_of_dof[g] >= 0) s->dof_of_eq[s->eq_of_dof[g]] = (int)g;
+    *ok = 1;
+    return 0;
+}
+
+static int node_eqs(const fem_system *s, int i, int *first)
+{
+    int n = 0;
+    *first = -1;
+    for (int d = 0; d < 6; d++) {
+        int q = s->eq_of_dof[6 * i + d];
+        if (q < 0) continue;
+        if (*first < 0) *first = q;
+        n++;
+    }
+    return n;
+}
+
+static int cmp_node(const void *a, const void *b)
+{
+    int x = *(const int *)a, y = *(const int *)b;
+    return (x > y) - (x < y);
+}
+
+/* The neighbours i < j (with equations) of new node j through the new elements, sorted. */
+static int new_neighbours(const fem_model *m, const fem_system *s, int nelem0, int j, int *mark, int *lst)
+{
+    int cnt = 0, f;
+    for (int e = nelem0; e < m->nelem; e++) {
+        const fem_element *E = &m->elem[e];
+        int has = 0;
+        for (int a = 0; a < E->nn; a++) has |= E->node[a] == j;
+        if (!has) continue;
+        for (int a = 0; a < E->nn; a++) {
+            int i = E->node[a];
+            if (i >= j || mark[i] == j || node_eqs(s, i, &f) == 0) continue;
+            mark[i] = j;
+            lst[cnt++] = i;
+        }
+    }
+    qsort(lst, (size_t)cnt, sizeof(int), cmp_node);
+    return cnt;
+}
+
+/* K's pattern: the base's columns, then each new node's as build_pattern makes them (the
+ * neighbours' equations, then the node's own up to the column), the base's values copied. */
+static int extend_pattern(const fem_system *b, int nelem0, const fem_model *m, fem_system *s, fh_error *err)
+{
+    int nn = m->nnode, *mark = malloc(sizeof(int) * (size_t)(nn + 1)), *lst = malloc(sizeof(int) * (size_t)(nn + 1));
+    if (!mark || !lst) { free(mark); free(lst); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+    for (int i = 0; i < nn; i++) mark[i] = -1;
+    size_t nnz0 = fem_csc_nnz(b->K), nnz = nnz0;
+    for (int pass = 0; pass < 2; pass++) {
+        size_t pos = nnz0;
+        for (int j = b->nnode; j < nn; j++) {
+            int fj, nj = node_eqs(s, j, &fj);
+            if (nj == 0) continue;
+            int cnt = new_neighbours(m, s, nelem0, j, mark, lst);
+            for (int k = 0; k < nj; k++) {
+                for (int q = 0; q < cnt; q++) {
+                    int fi, ni = node_eqs(s, lst[q], &fi);
+                    for (int r = 0; r < ni; r++) { if (pass) s->K->rowind[pos] = fi + r; pos++; }
+                }
+                for (int r = 0; r <= k; r++) { if (pass) s->K->rowind[pos] = fj + r; pos++; }
+                if (pass) s->K->colptr[fj + k + 1] = (int)pos;
+            }
+        }
+        if (pass) break;
+        nnz = pos;
+        if (nnz > (size_t)INT_MAX) { free(mark); free(lst); return fh_fail(err, FH_EXIT_FAILED, "the model is too large"); }
+        s->K = fem_csc_new(s->neq, nnz);
+        if (!s->K) { free(mark); free(lst); return fh_fail(err, FH_EXIT_FAILED, "out of memory for %zu entries", nnz); }
+        memcpy(s->K->colptr, b->K->colptr, sizeof(int) * ((size_t)b->neq + 1));
+        memcpy(s->K->rowind, b->K->rowind, sizeof(int) * nnz0);
+        memcpy(s->K->val, b->K->val, sizeof(double) * nnz0);
+        memset(s->K->val + nnz0, 0, sizeof(double) * (nnz - nnz0));
+        for (int i = 0; i < nn; i++) mark[i] = -1;
+    }
+    free(mark); free(lst);
+    return 0;
+}
+
+static long extend_find(const fem_csc *A, int row, int col)
+{
+    int lo = A->colptr[col], hi = A->colptr[col + 1] - 1;
+    while (lo <= hi) {
+        int mid = lo + (hi - lo) / 2;
+        if (A->rowind[mid] == row) return mid;
+        if (A->rowind[mid] < row) lo = mid + 1; else hi = mid - 1;
+    }
+    return -1;
+}
+
+/* The new elements' K and M added in element order (fem_system_new's scatter). */
+static int extend_values(int nelem0, const fem_model *m, const fem_assembly_opts *ao, fem_system *s, fh_error *err)
+{
+    fem_elmat *em = malloc(sizeof *em);
+    if (!em) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    int rc = 0;
+    for (int e = nelem0; e < m->nelem && !rc; e++) {
+        rc = fem_elmat_compute(m, e, ao->lumped_mass, 1, ao->want_mass, em, err);
+        if (rc) break;
+        int nd = em->nd, eq[FEM_ELMAT_MAX];
+        for (int a = 0; a < nd; a++) eq[a] = s->eq_of_dof[6 * em->node[a] + em->dof[a]];
+        for (int bb = 0; bb < nd; bb++)
+            for (int a = 0; a < nd; a++) {
+                if (eq[a] < 0 || eq[bb] < 0 || eq[a] > eq[bb]) continue;
+                long p = extend_find(s->K, eq[a], eq[bb]);
+                if (p < 0) { rc = fh_fail(err, FH_EXIT_FAILED, "extending the system: entry (%d, %d) is not in the pattern", eq[a], eq[bb]); break; }
+                s->K->val[p] += em->K[a * nd + bb];
+                if (ao->want_mass) s->M->val[p] += em->M[a * nd + bb];
+            }
+    }
+    free(em);
+    return rc;
+}
+
+int fem_system_extend(const fem_system *base, int nelem0, int nbc0, const fem_model *m, const fem_step *step,
+                      const fem_assembly_opts *ao, fem_system **out, fh_error *err)
+{
+    double t0 = fh_now();
+    *out = NULL;
+    if (!base || m->nnode < base->nnode || m->nelem < nelem0 || m->nbc != nbc0 || (step && step->nbc > 0)
+        || (ao->want_mass && !base->M))
+        return 0;
+    for (int i = 0; i < m->nbc; i++) if (m->bc[i].node >= base->nnode) return 0;
+    fem_system *s = calloc(1, sizeof *s);
+    if (!s) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    int ok = 0, rc = extend_numbers(base, nelem0, m, s, &ok, err);
+    if (!rc && ok) rc = extend_pattern(base, nelem0, m, s, err);
+    if (!rc && ok && ao->want_mass) {
+        size_t nnz0 = fem_csc_nnz(base->M);
+        s->M = fem_csc_copy(s->K);
+        if (!s->M) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory for M");
+        else {
+            memset(s->M->val, 0, sizeof(double) * fem_csc_nnz(s->M));
+            memcpy(s->M->val, base->M->val, sizeof(double) * nnz0);
+        }
+    }
+    if (!rc && ok) rc = extend_values(nelem0, m, ao, s, err);
+    if (rc || !ok) { fem_system_free(s); return rc; }
+    s->assemble_s = fh_now() - t0;
+    *out = s;
     return 0;
 }

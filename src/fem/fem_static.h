@@ -47,4 +47,18 @@ void fem_static_run_free(fem_static_run *run);
 
 /* Resultant [F; M about the origin] of a 6*nnode nodal vector. */
 void fem_static_resultant(const fem_model *m, const double *v_full, double out[6]);
+
+/* The system of model m from the assembled system `base` of a model that m extends: m is
+ * that model with nodes and elements appended (base->nnode nodes and nelem0 elements
+ * first, unchanged) and no boundary condition added (nbc0 model boundary conditions, the
+ * same; step NULL or without boundary conditions); base was assembled with the options
+ * ao (with M when ao->want_mass). Equations are numbered node by node, so the base's keep
+ * their numbers and its columns their pattern; the new elements' matrices are added to a
+ * copy of base's K and M in element order, as fem_system_new adds them after the base's
+ * elements: the same system, bit for bit, without assembling the base's elements again.
+ * Returns 0 with *out set, 0 with *out NULL when m is not such an extension (a new element
+ * gives a base DOF its first stiffness or mass, a boundary condition was added), or an
+ * error. Used by a study that builds several models on one mesh (src/pipeline). */
+int fem_system_extend(const fem_system *base, int nelem0, int nbc0, const fem_model *m, const fem_step *step,
+                      const fem_assembly_opts *ao, fem_system **out, fh_error *err);
 #endif

@@ -320,6 +320,7 @@ static int initial_state(run *r, fh_error *err)
         double t2 = fh_now();
         rc = fem_static_factorise(r->m, s, &r->Kfac, err);
         r->res->factor_s += fh_now() - t2;
+        if (!rc) r->res->nfactor++;
         if (!rc && ru) ru->Kfac = r->Kfac;
     }
     if (!rc && loaded) rc = fem_factor_solve(r->Kfac, f0, u0, 1, err);
@@ -599,6 +600,7 @@ static int setup_direct(run *r, fh_error *err)
     double t1 = fh_now();
     int rc = fem_newmark_new(r->s->K, r->s->M, r->cp, &no, &r->nm, err);
     if (rc) return rc;
+    r->res->nfactor++;
     r->res->factor_s += fh_now() - t1;
     r->res->nnz_factor = fem_newmark_get_stats(r->nm)->nnz_factor;
     int n = r->s->neq;
@@ -662,6 +664,7 @@ static int setup_modal(run *r, fh_error *err)
         mo.quiet = r->o.quiet;
         int rc = fem_modal_solve(r->m, r->s, &mo, &r->modes, err);
         if (rc) return rc;
+        r->res->nfactor += r->modes->nfactor;
         r->md = r->modes;
         if (ru) {   /* kept: the run does not own it any more */
             fem_modes_free(ru->modes);
@@ -845,6 +848,11 @@ static int setup(run *r, fh_error *err)
     if (ru && ru->s && ru->s->nnode == r->m->nnode) {
         r->s = ru->s;
         ru->system_reused = 1;
+    } else if (!ru && r->o.system) {
+        if (r->o.system->nnode != r->m->nnode)
+            return fh_fail(err, FH_EXIT_FAILED, "transient: the system given is of another model");
+        r->s = r->o.system;
+        r->res->system_given = 1;
     } else {
         if (ru && ru->s) fem_transient_reuse_release(ru);   /* another model: start afresh */
         rc = fem_system_new(r->m, r->st, &ao, &r->s, err);
@@ -933,6 +941,7 @@ int fem_transient_run(const fem_model *m, int step, const fem_transient_opts *o,
     }
     free(r.u0_full);
     if (r.o.reuse) { r.s = NULL; r.Kfac = NULL; r.cp = NULL; }   /* the reuse owns them */
+    if (r.res->system_given) r.s = NULL;                       /* the caller's */
     run_free(&r);
     if (rc) { fem_transient_result_free(r.res); return rc; }
     r.res->total_s = fh_now() - t0;

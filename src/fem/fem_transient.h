@@ -113,6 +113,10 @@ typedef struct fem_transient_opts {
     const fem_tr_static_case *cases;
     int quiet;                  /* no progress line */
     fem_transient_reuse *reuse; /* optional: work kept between runs (see above) */
+    fem_system *system;         /* optional: this model's system for this step, assembled already
+                                   (fem_system_new(m, step, {lumped_mass, 1}) or the same made
+                                   otherwise), used instead of assembling and left to the caller;
+                                   ignored when reuse holds one */
 } fem_transient_opts;
 
 void fem_transient_opts_default(fem_transient_opts *o);
@@ -154,6 +158,9 @@ typedef struct fem_transient_result {
     double *u0;                 /* 6*nnode initial state */
     double assemble_s, static_s, factor_s, modes_s, integrate_s, total_s;
     double solve_s;             /* direct: time in the step solves */
+    int system_given;           /* the system came with the options (nothing assembled here) */
+    int nfactor;                /* factorisations made by this run (the LL^T of K, K_eff's, the
+                                   modes' own and their Sturm counts; none for what reuse held) */
 } fem_transient_result;
 
 /* Runs step `step` of m (a FEM_STEP_DYNAMIC or FEM_STEP_MODAL_DYNAMIC step, or any step

@@ -3,15 +3,27 @@
 #include <math.h>
 #include <stddef.h>
 #include "fem/reader/fem_inp.h"
+#include "pipeline/shared_system.h"
+#include "util/progress.h"
 
 int pipeline_reduce_girder(const fh_case *c, int quiet, const fh_warn_sink *warn, fem_model **bare,
                            fem_reduce_opts *ro, fem_reduce_result *r, fh_error *err)
+{
+    double read_s;
+    return pipeline_reduce_girder_shared(c, quiet, warn, bare, ro, r, NULL, &read_s, err);
+}
+
+int pipeline_reduce_girder_shared(const fh_case *c, int quiet, const fh_warn_sink *warn, fem_model **bare,
+                                  fem_reduce_opts *ro, fem_reduce_result *r, pipeline_shared_system *sh,
+                                  double *read_s, fh_error *err)
 {
     *bare = NULL;
     if (!c->structure.mesh[0])
         return fh_fail(err, FH_EXIT_BADINPUT, "%s: structure.girder_from_mesh needs structure.mesh, the bridge to reduce",
                        c->path);
+    double t0 = fh_now();
     int rc = fem_inp_read(c->structure.mesh, warn, bare, err);
+    *read_s = fh_now() - t0;
     if (rc) return rc;
     const lumped_params *h = &c->hoist;
     ro->nset = c->structure.attach;
@@ -19,7 +31,13 @@ int pipeline_reduce_girder(const fh_case *c, int quiet, const fh_warn_sink *warn
     ro->zeta = h->b1 / (2.0 * sqrt(h->c1 * h->m1));
     ro->nev = 0;
     ro->quiet = quiet;
-    rc = fem_reduce(*bare, ro, r, err);
+    if (sh) {
+        rc = pipeline_shared_assemble(sh, *bare, err);
+        if (!rc) rc = fem_reduce_system(*bare, sh->bare, ro, r, err);
+        if (!rc) r->assemble_s = sh->bare->assemble_s;
+    } else {
+        rc = fem_reduce(*bare, ro, r, err);
+    }
     if (rc) fh_error_prefix(err, "%s: reduce at %s: ", c->structure.mesh, c->structure.attach);
     return rc;
 }

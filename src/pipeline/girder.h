@@ -12,6 +12,13 @@
  * a mechanism) is FH_EXIT_BADINPUT naming the key, file or node. */
 int pipeline_reduce_girder(const fh_case *c, int quiet, const fh_warn_sink *warn, fem_model **bare,
                            fem_reduce_opts *ro, fem_reduce_result *r, fh_error *err);
+/* The same, the bare bridge assembled once into sh (shared_system.h) and reduced on that
+ * system, which stays in sh for the study's later models; sh NULL: as above. *read_s
+ * receives the time the mesh took to read. */
+struct pipeline_shared_system;
+int pipeline_reduce_girder_shared(const fh_case *c, int quiet, const fh_warn_sink *warn, fem_model **bare,
+                                  fem_reduce_opts *ro, fem_reduce_result *r, struct pipeline_shared_system *sh,
+                                  double *read_s, fh_error *err);
 /* Puts the reduced m1, c1, b1 into the case's hoist parameters. */
 void pipeline_girder_into_hoist(fh_case *c, const fem_reduce_result *r);
 #endif

@@ -12,7 +12,7 @@ int pipeline_modes_solve(const fem_model *m, const pipeline_modes_request *a, in
 {
     const fem_step *st = an->step;
     fem_assembly_opts ao = { .lumped_mass = a->lumped_mass, .want_mass = 1 };
-    int rc = fem_system_new(m, st, &ao, &an->sys, err);
+    int rc = an->sys ? 0 : fem_system_new(m, st, &ao, &an->sys, err);   /* a study may hand one in */
     if (rc) return rc;
     fem_modes_opts o = { .nev = 10, .quiet = a->quiet, .block = a->block };
     if (case_nev > 0) o.nev = case_nev;

@@ -5,6 +5,7 @@
 #include "pipeline/girder.h"
 #include "pipeline/sweep_cache.h"
 #include "fem/reader/fem_inp.h"
+#include "util/progress.h"
 
 /* The coupled girder-load modes are the ones that move mass vertically: take the two
  * with the largest effective mass in z, in order of frequency. */
@@ -35,12 +36,17 @@ static int structure_stage(fh_case *c, int quiet, const fh_warn_sink *warn, stru
     s->case_m1 = c->hoist.m1;
     s->case_c1 = c->hoist.c1;
     int rc;
+    double t0 = fh_now();
     if (cache) {
         rc = sweep_cache_reduce(cache, c, quiet, warn, &s->ro, &s->red, err);
+        double t1 = fh_now();
         if (!rc) rc = fem_inp_read(c->structure.mesh, warn, &s->model, err);
+        s->read_s = fh_now() - t1;
     } else {
-        rc = pipeline_reduce_girder(c, quiet, warn, &s->model, &s->ro, &s->red, err);
+        rc = pipeline_reduce_girder_shared(c, quiet, warn, &s->model, &s->ro, &s->red,
+                                           pipeline_share_enabled() ? &s->shared : NULL, &s->read_s, err);
     }
+    s->reduce_s = fh_now() - t0 - s->read_s;
     if (rc) return rc;
     s->m1_change = s->red.m1 / s->case_m1 - 1;
     s->c1_change = s->red.c1 / s->case_c1 - 1;
@@ -48,10 +54,19 @@ static int structure_stage(fh_case *c, int quiet, const fh_warn_sink *warn, stru
     s->bare_nodes = s->model->nnode;
     s->bare_elements = s->model->nelem;
     if (!structure_modes) return 0;
+    double t1 = fh_now();
     rc = pipeline_hang_hoist(s->model, c, err);     /* the same mesh, read once */
+    s->hang_s = fh_now() - t1;
     if (rc) return rc;
     pipeline_modes_request req = { .quiet = quiet };
+    t1 = fh_now();
+    if (s->shared.bare) {   /* the hung model's system: the bare one extended by the hoist */
+        fem_assembly_opts ao = { 0, 1 };
+        rc = pipeline_shared_system_for(&s->shared, s->model, NULL, &ao, &s->an.sys, &s->modes_system_extended, err);
+        if (rc) return rc;
+    }
     rc = pipeline_modes_solve(s->model, &req, c->structure.nev, &s->an, err);
+    s->modes_s = fh_now() - t1;
     if (rc) return rc;
     find_vertical_modes(s);
     return 0;
@@ -68,12 +83,16 @@ int pipeline_run_stages_cached(fh_case *c, int quiet, const fh_warn_sink *warn, 
     memset(r, 0, sizeof *r);
     int rc = structure_stage(c, quiet, warn, cache, structure_modes, &r->structure, err);
     if (rc) return rc;
-    return pipeline_hoist_run(c, &r->hoist, err);
+    double t0 = fh_now();
+    rc = pipeline_hoist_run(c, &r->hoist, err);
+    r->hoist_s = fh_now() - t0;
+    return rc;
 }
 
 void pipeline_run_free(pipeline_run *r)
 {
     pipeline_modes_release(&r->structure.an);
+    pipeline_shared_release(&r->structure.shared);
     fem_model_free(r->structure.model);
     r->structure.model = NULL;
     pipeline_hoist_free(&r->hoist);

@@ -12,6 +12,7 @@
 #include "fem/fem_reduce.h"
 #include "pipeline/hoist.h"
 #include "pipeline/modes.h"
+#include "pipeline/shared_system.h"
 
 typedef struct pipeline_structure {
     int present;                  /* the case names a mesh */
@@ -24,11 +25,16 @@ typedef struct pipeline_structure {
     pipeline_modes an;            /* modes of the bridge with the hoist hung */
     int vertical[2], nvertical;   /* the two modes with the largest vertical effective mass, by frequency */
     double vertical_hz[2];
+    /* issue 10: the bare bridge assembled once (held until the transient has used it) */
+    pipeline_shared_system shared;
+    int modes_system_extended;    /* the hung model's system was extended from the bare one */
+    double read_s, reduce_s, hang_s, modes_s;   /* wall times of the structure stage's parts */
 } pipeline_structure;
 
 typedef struct pipeline_run {
     pipeline_structure structure;
     pipeline_hoist hoist;
+    double hoist_s;               /* wall time of the hoist stage */
 } pipeline_run;
 
 /* Runs the stages on c (which the structure stage may update, see above). quiet: no

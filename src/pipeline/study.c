@@ -8,6 +8,7 @@
 #include "pipeline/lumped_output.h"
 #include "pipeline/modes_output.h"
 #include "pipeline/report.h"
+#include "pipeline/shared_system.h"
 #include "pipeline/transient_output.h"
 #include "util/json_file.h"
 #include "util/outfile.h"
@@ -55,7 +56,7 @@ int pipeline_study_run(fh_case *c, const pipeline_study_opts *o, pipeline_study 
     pipeline_transient_opts to = { o->quiet, o->skip_snapshots ? NULL : s->tr_dir, -1, -1, 0,
                                    c->structure.girder_from_mesh, o->warn, o->cache };
     rc = fh_mkdir_p(s->tr_dir, err);
-    if (!rc) rc = pipeline_transient(c, &to, &s->tr, err);
+    if (!rc) rc = pipeline_transient_shared(c, &to, &s->run.structure.shared, &s->tr, err);  /* the bare system, once */
     if (rc) return rc;
     s->have_tr = 1;
     double t2 = now_s();
@@ -89,12 +90,50 @@ static void json_structure(json_writer *w, const fh_case *c, const pipeline_stru
     json_kv_num(w, "case_m1_kg", s->case_m1);
     json_kv_bool(w, "used_by_hoist", c->structure.girder_from_mesh);
     json_end_object(w);
+    json_key(w, "timing");   /* where the structure stage's time went (issue 10) */
+    json_begin_object(w);
+    json_kv_num(w, "read_s", s->read_s);
+    json_kv_num(w, "reduce_s", s->reduce_s);
+    json_kv_num(w, "reduce_assemble_s", s->red.assemble_s);
+    json_kv_num(w, "reduce_factor_s", s->red.factor_s);
+    json_kv_num(w, "reduce_static_s", s->red.static_s);
+    json_kv_num(w, "reduce_modes_s", s->red.modes_s);
+    json_kv_num(w, "reduce_lanczos_s", s->red.lanczos_s);
+    json_kv_num(w, "reduce_check_s", s->red.check_s);
+    json_kv_num(w, "reduce_sturm_s", s->red.sturm_s);
+    json_kv_int(w, "reduce_factorisations", s->red.nfactor);
+    json_kv_num(w, "hang_s", s->hang_s);
+    json_kv_num(w, "modes_s", s->modes_s);
+    json_kv_bool(w, "modes_system_extended", s->modes_system_extended);
+    json_end_object(w);
     if (!s->an.md) return;   /* a sweep's case: no modes with the hoist hung */
     json_key(w, "modes");
     json_begin_object(w);
     modes_analysis_json(w, s->model, &s->an);
     json_end_object(w);
     json_kv_num_array(w, "vertical_modes_hz", s->vertical_hz, s->nvertical);
+}
+
+/* What the study's FE stages did, counted (issue 10: each thing once): full assemblies,
+ * systems extended from the bare bridge's instead, and factorisations (LL^T, LDL^T of the
+ * Sturm counts, K_eff) of the reduce, the structure modes and the transient. */
+static void study_work_json(json_writer *w, const pipeline_study *s)
+{
+    const pipeline_structure *st = &s->run.structure;
+    if (!st->present) return;
+    const pipeline_shared_system *sh = &st->shared;
+    int asm_tr = s->have_tr && !s->tr.fe->system_given;
+    int f_modes = st->an.md ? st->an.md->nfactor : 0, f_tr = s->have_tr ? s->tr.fe->nfactor : 0;
+    json_key(w, "study_work");
+    json_begin_object(w);
+    json_kv_bool(w, "sharing", pipeline_share_enabled());
+    json_kv_int(w, "assemblies", (sh->assemblies ? sh->assemblies : 1 + (st->an.md ? 1 : 0)) + asm_tr);
+    json_kv_int(w, "systems_extended", sh->extensions);
+    json_kv_int(w, "factorisations", st->red.nfactor + f_modes + f_tr);
+    json_kv_int(w, "factorisations_reduce", st->red.nfactor);
+    json_kv_int(w, "factorisations_structure_modes", f_modes);
+    json_kv_int(w, "factorisations_transient", f_tr);
+    json_end_object(w);
 }
 
 typedef struct study_doc { const fh_case *c; const pipeline_study *s; } study_doc;
@@ -136,10 +175,12 @@ static void study_members(json_writer *w, const void *ctx)
     json_key(w, "stage_wall_s");
     json_begin_object(w);
     json_kv_num(w, "structure_and_hoist", s->stage_s[0]);
+    json_kv_num(w, "hoist", s->run.hoist_s);
     json_kv_num(w, "transient", s->stage_s[1]);
     json_kv_num(w, "spectra", s->stage_s[2]);
     json_kv_num(w, "compare", s->stage_s[3]);
     json_end_object(w);
+    study_work_json(w, s);
 }
 
 int pipeline_study_write(const fh_case *c, pipeline_study *s, fh_error *err)

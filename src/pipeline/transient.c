@@ -15,6 +15,7 @@
 #include "fem/solvers/fem_solver.h"
 #include "pipeline/case_model.h"
 #include "pipeline/girder.h"
+#include "pipeline/shared_system.h"
 #include "pipeline/sweep_cache.h"
 #include "signal/sig_filter.h"
 #include "util/fh_math.h"
@@ -472,12 +473,30 @@ static int build_coupled(build *b, const fh_case *c, fh_error *err)
     return add_grav(b->m, b->step, c->hoist.g) ? oom(err) : 0;
 }
 
-static int read_structure(const fh_case *c, const pipeline_transient_opts *o, fem_model **m, fh_error *err)
+static int read_structure(const fh_case *c, const pipeline_transient_opts *o, fem_model **m, double *read_s,
+                          fh_error *err)
 {
     if (!c->structure.mesh[0])
         return fh_fail(err, FH_EXIT_BADINPUT, "%s: [structure] mesh: not given (the bridge .inp the transient runs on)",
                        c->path);
-    return fem_inp_read(c->structure.mesh, o->warn, m, err);
+    double t0 = fh_now();
+    int rc = fem_inp_read(c->structure.mesh, o->warn, m, err);
+    *read_s = fh_now() - t0;
+    return rc;
+}
+
+/* The structure's system from the study's bare one (shared_system.h), which is then freed:
+ * the transient is its last user. *sys stays NULL where nothing is shared (the driver
+ * assembles). */
+static int shared_structure(const fh_case *c, const pipeline_transient_opts *o, pipeline_shared_system *sh, build *b,
+                            pipeline_transient_result *r, fem_system **sys, fh_error *err)
+{
+    *sys = NULL;
+    if (!sh || !sh->bare || o->cache || r->drive == FH_TR_DRIVE_DISPLACEMENT) return 0;
+    fem_assembly_opts ao = { c->transient.lumped_mass, 1 };
+    int rc = pipeline_shared_system_for(sh, b->m, &b->m->step[b->step], &ao, sys, &r->system_extended, err);
+    pipeline_shared_release(sh);
+    return rc;
 }
 
 /* The dynamic factor at S from the deflection history and the two static references. */
@@ -497,7 +516,7 @@ static void dynamic_factor(pipeline_transient_result *r, const fh_case *c, const
 static int setup_run(build *b, const fh_case *c, const pipeline_transient_opts *o, pipeline_transient_result *r,
                      double t_end, fh_error *err)
 {
-    int rc = read_structure(c, o, &b->m, err);
+    int rc = read_structure(c, o, &b->m, &r->read_s, err);
     if (rc) return rc;
     r->model = b->m;
     const char *attach = c->structure.attach[0] ? c->structure.attach : "TROLLEY";
@@ -521,8 +540,14 @@ static int setup_run(build *b, const fh_case *c, const pipeline_transient_opts *
     return rc;
 }
 
-int pipeline_transient(const fh_case *c_in, const pipeline_transient_opts *o, pipeline_transient_result *r,
+int pipeline_transient(const fh_case *c, const pipeline_transient_opts *o, pipeline_transient_result *r,
                        fh_error *err)
+{
+    return pipeline_transient_shared(c, o, NULL, r, err);
+}
+
+int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts *o, pipeline_shared_system *sh,
+                              pipeline_transient_result *r, fh_error *err)
 {
     double t0 = fh_now();
     memset(r, 0, sizeof *r);
@@ -551,6 +576,8 @@ int pipeline_transient(const fh_case *c_in, const pipeline_transient_opts *o, pi
     int rc = setup_run(&b, c, o, r, t_end, err);
     int sets[16];
     if (!rc) rc = find_probes(b.m, c, sets, &r->s_probe, err);
+    fem_system *shared_sys = NULL;
+    if (!rc) rc = shared_structure(c, o, sh, &b, r, &shared_sys, err);
     snap_ctx sn = { b.m, o->out_dir, b.fs.u, NULL, 0, NULL, 0 };
     fem_transient_opts to;
     fem_transient_opts_default(&to);
@@ -575,6 +602,7 @@ int pipeline_transient(const fh_case *c_in, const pipeline_transient_opts *o, pi
         to.amp_vel = b.amp_vel;
         to.amp_acc = b.amp_acc;
         to.quiet = o->quiet;
+        to.system = shared_sys;
         if (o->cache && !rc) rc = sweep_cache_transient(o->cache, c, r->drive, r->method, &to.reuse, err);
         if (o->out_dir) {
             char sub[4200];
@@ -629,6 +657,7 @@ int pipeline_transient(const fh_case *c_in, const pipeline_transient_opts *o, pi
             r->liftoff_s = ev ? ev->liftoff_s : -1;
         }
     }
+    fem_system_free(shared_sys);
     free(sn.buf); free(sn.times);
     free(b.amp_vel); free(b.amp_acc);
     free(b.fs.u); free(b.fs.unit);

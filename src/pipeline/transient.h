@@ -46,10 +46,18 @@ typedef struct pipeline_transient_result {
     int nsnapshot;
     double hoist_s, total_s;
     long coupling_iterations;       /* coupled: secant iterations over all steps */
+    int system_extended;            /* the structure's system was extended from the shared bare one */
+    double read_s;                  /* reading the mesh */
 } pipeline_transient_result;
 
 int pipeline_transient(const fh_case *c, const pipeline_transient_opts *o, pipeline_transient_result *r,
                        fh_error *err);
+/* The same within a study that has assembled its bare bridge once (shared_system.h; NULL:
+ * as pipeline_transient): the force and coupled drives' system is extended from it (not
+ * with a sweep's cache). The transient is its last user and frees it. */
+struct pipeline_shared_system;
+int pipeline_transient_shared(const fh_case *c, const pipeline_transient_opts *o, struct pipeline_shared_system *sh,
+                              pipeline_transient_result *r, fh_error *err);
 void pipeline_transient_result_free(pipeline_transient_result *r);
 /* How far two histories of the same probe are apart in direction d (0..2): the relative
  * difference of their peak accelerations (a against b) and the correlation coefficient of

@@ -124,6 +124,8 @@ void pipeline_transient_fe_json(json_writer *w, const fem_transient_result *fe, 
     json_kv_num(w, "step_solves_s", fe->solve_s);
     json_kv_num(w, "total_s", fe->total_s);
     json_kv_num(w, "nnz_factor", fe->nnz_factor);
+    json_kv_int(w, "factorisations", fe->nfactor);
+    json_kv_bool(w, "system_given", fe->system_given);
     json_end_object(w);
 }
 
@@ -168,6 +170,8 @@ void pipeline_transient_json(json_writer *w, const fh_case *c, const pipeline_tr
     }
     json_kv_int(w, "snapshots", r->nsnapshot);
     json_kv_num(w, "hoist_s", r->hoist_s);
+    json_kv_num(w, "read_s", r->read_s);
+    json_kv_bool(w, "system_extended", r->system_extended);
     json_kv_num(w, "wall_s", r->total_s);
     pipeline_transient_fe_json(w, r->fe, dir);
 }
