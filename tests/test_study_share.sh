@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Issue 10: the study assembles its bare bridge once and extends that system for the bridge
+# with the hoist hung (structure modes) and with the drum (the transient), and the modal
+# transient's modes run on the transient's own LL^T of K. This runs the coarse-bridge study
+# (cases/case_loose.toml, modal transient, coupled drive, 1 s; then the force drive, direct,
+# short) with the sharing and with it turned off (FEHYBRID_STUDY_SHARE=0: every model
+# assembled by itself, as before), and checks that summary.json counts one assembly and
+# two extended systems against three assemblies, that the transient made only its LL^T
+# and its Sturm count (no second LL^T for its modes), and that every figure of
+# summary.json and every probe history, mode table and hoist history agree to 1e-9.
+source tests/lib.sh
+plan 9
+out="$TESTS_OUT/study_share"
+rm -rf "$out"; mkdir -p "$out"
+run() {   # run NAME SHARE ARGS...
+  local name="$1" share="$2"; shift 2
+  FEHYBRID_STUDY_SHARE=$share "$FEHYBRID" cases/case_loose.toml -o "$out/$name" "$@" >"$out/$name.log" 2>&1
+}
+modal=(--set 'transient.method="modal"' --set transient.end_s=1.0)
+run shared 1 "${modal[@]}"; rc1=$?
+run alone 0 "${modal[@]}"; rc2=$?
+check "the modal study runs with and without the sharing" test "$rc1" = 0 -a "$rc2" = 0
+py() { python3 - "$out" "$@"; }
+check "shared: 1 assembly, 2 systems extended (hung model, transient); alone: 3 assemblies" py shared alone <<'PY'
+import json, sys
+a = json.load(open(sys.argv[1] + "/" + sys.argv[2] + "/summary.json"))["study_work"]
+b = json.load(open(sys.argv[1] + "/" + sys.argv[3] + "/summary.json"))["study_work"]
+print(a, b)
+assert a["sharing"] and a["assemblies"] == 1 and a["systems_extended"] == 2
+assert not b["sharing"] and b["assemblies"] == 3 and b["systems_extended"] == 0
+PY
+check "the modal transient makes 2 factorisations (its LL^T of K, shared by the static state and the modes, and the Sturm count)" py shared <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1] + "/" + sys.argv[2] + "/summary.json"))
+t = d["transient"]["timing"]
+print(t["factorisations"], d["study_work"])
+assert t["factorisations"] == 2 and t["system_given"] and d["transient"]["system_extended"]
+assert d["structure"]["timing"]["modes_system_extended"]
+PY
+# every number of summary.json that is not a time, and every CSV, to 1e-9
+cat > "$out/same.py" <<'PY'
+import csv, json, sys
+root, a, b, what = sys.argv[1:5]
+TIMES = {"timing", "stage_wall_s", "study_work", "wall_s", "hoist_s", "read_s", "system_extended", "total_s"}
+worst = [0.0, ""]
+def num(x, y, where):
+    d = abs(x - y) / max(abs(x), abs(y), 1e-30)
+    if abs(x - y) > 1e-300 and d > worst[0]: worst[:] = [d, where]
+def walk(x, y, p):
+    if isinstance(x, dict):
+        for k in x:
+            if k in TIMES or k.endswith("_s") and k not in ("dt_s", "end_s", "liftoff_s", "t_max_rope_force_s", "t_max_s"): continue
+            assert k in y, p + "/" + k + " missing"
+            walk(x[k], y[k], p + "/" + k)
+    elif isinstance(x, list):
+        assert len(x) == len(y), p
+        for i, (u, v) in enumerate(zip(x, y)): walk(u, v, "%s[%d]" % (p, i))
+    elif isinstance(x, (int, float)) and not isinstance(x, bool): num(float(x), float(y), p)
+if what == "json":
+    walk(json.load(open(f"{root}/{a}/summary.json")), json.load(open(f"{root}/{b}/summary.json")), "")
+else:
+    for name in what.split(","):
+        ra = list(csv.reader(open(f"{root}/{a}/{name}"))); rb = list(csv.reader(open(f"{root}/{b}/{name}")))
+        assert len(ra) == len(rb) and len(ra) > 2, name
+        for i, (u, v) in enumerate(zip(ra, rb)):
+            assert len(u) == len(v), (name, i)
+            for j, (s, t) in enumerate(zip(u, v)):
+                try: num(float(s), float(t), f"{name}:{i}:{j}")
+                except ValueError: assert s == t, (name, i, j, s, t)
+print("largest relative difference %.3g at %s" % tuple(worst))
+assert worst[0] <= 1e-9
+PY
+check "modal: every figure of summary.json agrees to 1e-9 (frequencies, reduce, dynamic factor, peaks, spectra, compare)" \
+  python3 "$out/same.py" "$out" shared alone json
+check "modal: the probe histories S, S1, S2 and the hoist's history agree to 1e-9" \
+  python3 "$out/same.py" "$out" shared alone transient/probe_S.csv,transient/probe_S1.csv,transient/probe_S2.csv,transient/hoist.csv
+check "modal: modes.csv and the spectra agree to 1e-9" \
+  python3 "$out/same.py" "$out" shared alone modes.csv,spectra/S.csv,spectra/S1.csv
+force=(--set 'transient.drive="force"' --set transient.end_s=0.3 --set structure.nev=4)
+run fshared 1 "${force[@]}"; rc1=$?
+run falone 0 "${force[@]}"; rc2=$?
+check "the force drive (direct Newmark) runs with and without the sharing, extended there too" py fshared <<PY
+import json, sys
+assert $rc1 == 0 and $rc2 == 0
+d = json.load(open(sys.argv[1] + "/" + sys.argv[2] + "/summary.json"))
+assert d["transient"]["system_extended"] and d["study_work"]["assemblies"] == 1, d["study_work"]
+PY
+check "force: every figure of summary.json agrees to 1e-9" python3 "$out/same.py" "$out" fshared falone json
+check "force: the probe histories agree to 1e-9" \
+  python3 "$out/same.py" "$out" fshared falone transient/probe_S.csv,transient/probe_S1.csv,transient/hoist.csv
