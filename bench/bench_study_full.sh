@@ -15,7 +15,8 @@
 # under load the CPU time is the steadier figure (wall time then counts the waiting).
 # Usage: bench_study_full.sh FEHYBRID   (`make bench` runs it; BENCH_MESH (another mesh, to
 # try the bench out), BENCH_STUDY_BLOCK (Lanczos block size for stage 2, default the
-# program's), BENCH_STUDY_TRANSIENT (1) and TMPDIR (where its outputs go) tune it)
+# program's), BENCH_STUDY_TRANSIENT (1), BENCH_STUDY_SEPARATE (1; 0: stages 1-3 skipped),
+# BENCH_STUDY_WHOLE, BENCH_STUDY_SHARE (see stage 4) and TMPDIR (where its outputs go) tune it)
 set -eu
 exe="$1"
 dir="${TMPDIR:-/tmp}/fehybrid_bench_study"
@@ -46,6 +47,7 @@ fail() { echo "bench_study_full: $1 failed: $(tail -c 400 "$2")" >&2; exit 1; }
 # the case with the mesh named by BENCH_MESH (modes reads a case's mesh from the file)
 sed "s|^mesh *=.*|mesh = \"$full\"|" cases/bench_full.toml > "$dir/case.toml"
 
+if [ "${BENCH_STUDY_SEPARATE:-1}" != 0 ]; then   # 0: only the whole study (section 4)
 echo "bench_study_full: 1. fehybrid reduce $(basename "$full") --at TROLLEY"
 read -r r_wall r_rss r_rc r_cpu < <(timed "$dir/reduce.json" "$dir/reduce.err" "$exe" reduce "$full" --at TROLLEY --json)
 [ "$r_rc" = 0 ] || fail reduce "$dir/reduce.err"
@@ -85,16 +87,61 @@ awk -v rw="$r_wall" -v rr="$r_rss" -v rc="$r_cpu" -v mw="$m_wall" -v mr="$m_rss"
   peak = rr > mr ? rr : mr; if (tr > peak) peak = tr
   printf "  %-44s %8.1f s %8.1f s %9.0f MB   aim: under 60 s\n", "structure stages together", rw + mw + tw, rc + mc + tc, peak
 }'
+fi
 
 # The whole study as a user runs it (issue 11): `fehybrid CASE.toml` on the full mesh, the
-# modal transient, every stage's wall time from its summary.json. BENCH_STUDY_WHOLE=0 skips it.
+# modal transient, every stage's wall time from its summary.json, split into its parts
+# (issue 10: read, reduce, hang, structure modes, hoist; the transient's read, assembly,
+# factorisation, modes, integration) and the work counted (assemblies, systems extended
+# from the bare bridge's, factorisations). BENCH_STUDY_WHOLE=0 skips it; BENCH_STUDY_SHARE=0
+# runs it with the sharing off (FEHYBRID_STUDY_SHARE=0: every model assembled by itself).
 if [ "${BENCH_STUDY_WHOLE:-1}" != 0 ]; then
-  echo "bench_study_full: 4. fehybrid cases/case_loose.toml on $(basename "$full") (modal transient)"
-  read -r w_wall w_rss w_rc w_cpu < <(timed "$dir/study.out" "$dir/study.err" "$exe" cases/case_loose.toml \
-    --set "structure.mesh=\"$full\"" --set 'transient.method="modal"' -o "$dir/study")
+  echo "bench_study_full: 4. fehybrid cases/case_loose.toml on $(basename "$full") (modal transient, sharing ${BENCH_STUDY_SHARE:-1})"
+  load2=$(load)
+  read -r w_wall w_rss w_rc w_cpu < <(FEHYBRID_STUDY_SHARE="${BENCH_STUDY_SHARE:-1}" timed "$dir/study.out" "$dir/study.err" \
+    "$exe" cases/case_loose.toml --set "structure.mesh=\"$full\"" --set 'transient.method="modal"' -o "$dir/study")
   if [ "$w_rc" = 0 ]; then
-    js "'  stages: structure and hoist %.1f s, transient %.1f s, spectra %.2f s, compare %.2f s; main frequency of az at S, S1, S2: %s Hz' % (d['stage_wall_s']['structure_and_hoist'], d['stage_wall_s']['transient'], d['stage_wall_s']['spectra'], d['stage_wall_s']['compare'], ', '.join('%.3f' % d['spectra']['probes'][p]['f_main_hz'] for p in ('S', 'S1', 'S2')))" "$dir/study/summary.json"
-    echo "  whole study: wall $w_wall s, CPU $w_cpu s, peak RSS $w_rss MB"
+    python3 - "$dir/study/summary.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+w, st, tr = d["stage_wall_s"], d["structure"], d["transient"]
+t, m, tt, k = st["timing"], st["modes"]["timing"], tr["timing"], d["study_work"]
+rows = [
+    ("structure and hoist", w["structure_and_hoist"]),
+    ("  read the mesh", t["read_s"]),
+    ("  reduce (bare bridge at TROLLEY)", t["reduce_s"]),
+    ("    assemble K, M", t["reduce_assemble_s"]),
+    ("    LL^T of K", t["reduce_factor_s"]),
+    ("    static solve", t["reduce_static_s"]),
+    ("    12 modes: Lanczos", t["reduce_lanczos_s"]),
+    ("    12 modes: checks (Sturm %.1f s)" % t["reduce_sturm_s"], t["reduce_check_s"]),
+    ("  hang the hoist", t["hang_s"]),
+    ("  structure modes (hoist hung, %d)" % len(st["modes"]["frequencies_hz"]), t["modes_s"]),
+    ("    %s K, M" % ("extend" if t["modes_system_extended"] else "assemble"), m["assemble_s"]),
+    ("    factorise K + c M", m["factor_s"]),
+    ("    Lanczos (%d block solves)" % m["block_solves"], m["lanczos_s"]),
+    ("    checks (Sturm %.1f s)" % m["sturm_s"], m["check_s"]),
+    ("  hoist (lumped model)", w["hoist"]),
+    ("transient (modal, %s drive, %d modes)" % (tr["drive"], tr["modes_used"]), w["transient"]),
+    ("  read the mesh", tr["read_s"]),
+    ("  %s K, M" % ("extend" if tr["system_extended"] else "assemble"), tt["assemble_s"]),
+    ("  static state (LL^T of K %.1f s)" % tt["factor_s"], tt["static_s"]),
+    ("  modes (on that LL^T)", tt["modes_s"]),
+    ("  integrate", tt["integrate_s"]),
+    ("spectra", w["spectra"]),
+    ("compare", w["compare"]),
+]
+for name, v in rows: print("  %-46s %8.1f s" % (name, v))
+print("  structure stages together (structure and hoist + transient): %.1f s (aim: under 60 s)"
+      % (w["structure_and_hoist"] + w["transient"]))
+print("  work: %d assemblies, %d systems extended from the bare one, %d factorisations (reduce %d, structure modes %d, transient %d)"
+      % (k["assemblies"], k["systems_extended"], k["factorisations"], k["factorisations_reduce"],
+         k["factorisations_structure_modes"], k["factorisations_transient"]))
+print("  main frequency of az at S, S1, S2: %s Hz; f1..f3 (hoist hung) %s Hz; reduce f1 %.4f Hz"
+      % (", ".join("%.3f" % d["spectra"]["probes"][p]["f_main_hz"] for p in ("S", "S1", "S2")),
+         ", ".join("%.4f" % f for f in st["modes"]["frequencies_hz"][:3]), st["reduce"]["f1_hz"]))
+PY
+    echo "  whole study: wall $w_wall s, CPU $w_cpu s, peak RSS $w_rss MB; load average before $load2, after $(load)"
   else
     echo "  whole study failed: $(tail -c 200 "$dir/study.err")"
   fi
