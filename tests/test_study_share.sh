@@ -3,13 +3,14 @@
 # with the hoist hung (structure modes) and with the drum (the transient), and the modal
 # transient's modes run on the transient's own LL^T of K. This runs the coarse-bridge study
 # (cases/case_loose.toml, modal transient, coupled drive, 1 s; then the force drive, direct,
-# short) with the sharing and with it turned off (FEHYBRID_STUDY_SHARE=0: every model
+# short; then the displacement drive, whose free static vectors come from the reduce's LL^T
+# of the same bare K) with the sharing and with it turned off (FEHYBRID_STUDY_SHARE=0: every model
 # assembled by itself, as before), and checks that summary.json counts one assembly and
 # two extended systems against three assemblies, that the transient made only its LL^T
 # and its Sturm count (no second LL^T for its modes), and that every figure of
 # summary.json and every probe history, mode table and hoist history agree to 1e-9.
 source tests/lib.sh
-plan 9
+plan 11
 out="$TESTS_OUT/study_share"
 rm -rf "$out"; mkdir -p "$out"
 run() {   # run NAME SHARE ARGS...
@@ -88,3 +89,18 @@ PY
 check "force: every figure of summary.json agrees to 1e-9" python3 "$out/same.py" "$out" fshared falone json
 check "force: the probe histories agree to 1e-9" \
   python3 "$out/same.py" "$out" fshared falone transient/probe_S.csv,transient/probe_S1.csv,transient/hoist.csv
+disp=(--set 'transient.drive="displacement"' --set transient.end_s=0.3 --set structure.nev=4)
+run dshared 1 "${disp[@]}"; rc1=$?
+run dalone 0 "${disp[@]}"; rc2=$?
+check "displacement: the free static vectors come from the reduce's LL^T (2 assemblies, 5 factorisations against 4 and 6)" py dshared dalone <<PY
+import json, sys
+assert $rc1 == 0 and $rc2 == 0
+a = json.load(open(sys.argv[1] + "/" + sys.argv[2] + "/summary.json"))
+b = json.load(open(sys.argv[1] + "/" + sys.argv[3] + "/summary.json"))
+print(a["study_work"], b["study_work"])
+assert a["transient"]["free_static_shared"] and not b["transient"]["free_static_shared"]
+assert (a["study_work"]["assemblies"], a["study_work"]["factorisations"]) == (2, 5)
+assert (b["study_work"]["assemblies"], b["study_work"]["factorisations"]) == (4, 6)
+PY
+check "displacement: summary.json and the probe histories agree to 1e-9" bash -c \
+  "python3 '$out/same.py' '$out' dshared dalone json && python3 '$out/same.py' '$out' dshared dalone transient/probe_S.csv,transient/probe_S2.csv"

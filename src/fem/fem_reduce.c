@@ -147,6 +147,7 @@ int fem_reduce_system(const fem_model *m, const fem_system *s, const fem_reduce_
     r->factor_s = t1 - t0;
     if (!rc) r->nfactor = 1;
     if (!rc) rc = static_part(s, F, eq, set->n, &r->u_mean, err);
+    if (!rc && o->nextra > 0) rc = fem_factor_solve(F, o->extra_rhs, o->extra_x, o->nextra, err);
     r->static_s = fh_now() - t1;
     if (!rc) {
         r->c1 = 1.0 / r->u_mean;

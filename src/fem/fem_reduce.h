@@ -24,6 +24,11 @@ typedef struct fem_reduce_opts {
     double zeta;               /* damping ratio for b1 */
     int nev;                   /* modes searched (0: 12) */
     int quiet;                 /* no progress line from the eigensolver */
+    int nextra;                /* extra right-hand sides solved with the LL^T of K before the
+                                  modes take it (0: none): extra_rhs holds nextra vectors of
+                                  neq, one after the other, extra_x receives the solutions */
+    const double *extra_rhs;
+    double *extra_x;
 } fem_reduce_opts;
 
 #define FEM_REDUCE_MAX_MODES 64

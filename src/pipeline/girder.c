@@ -2,6 +2,8 @@
 #include "pipeline/girder.h"
 #include <math.h>
 #include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
 #include "fem/reader/fem_inp.h"
 #include "pipeline/shared_system.h"
 #include "util/progress.h"
@@ -25,6 +27,7 @@ int pipeline_reduce_girder_shared(const fh_case *c, int quiet, const fh_warn_sin
     int rc = fem_inp_read(c->structure.mesh, warn, bare, err);
     *read_s = fh_now() - t0;
     if (rc) return rc;
+    memset(ro, 0, sizeof *ro);
     const lumped_params *h = &c->hoist;
     ro->nset = c->structure.attach;
     ro->dir = 3;
@@ -33,8 +36,17 @@ int pipeline_reduce_girder_shared(const fh_case *c, int quiet, const fh_warn_sin
     ro->quiet = quiet;
     if (sh) {
         rc = pipeline_shared_assemble(sh, *bare, err);
+        double *f = NULL;
+        int attach = fem_model_find_set(*bare, c->structure.attach[0] ? c->structure.attach : "TROLLEY", 0);
+        if (!rc && sh->want_free_static && attach >= 0 && (*bare)->set[attach].n > 0) {
+            rc = pipeline_shared_free_static_rhs(sh, *bare, sh->g, attach, &f, err);
+            if (!rc) { ro->nextra = 2; ro->extra_rhs = f; ro->extra_x = f + 2 * (size_t)sh->bare->neq; }
+        }
         if (!rc) rc = fem_reduce_system(*bare, sh->bare, ro, r, err);
+        if (!rc && f) rc = pipeline_shared_keep_free_static(sh, f + 2 * (size_t)sh->bare->neq, err);
         if (!rc) r->assemble_s = sh->bare->assemble_s;
+        free(f);
+        ro->nextra = 0; ro->extra_rhs = NULL; ro->extra_x = NULL;
     } else {
         rc = fem_reduce(*bare, ro, r, err);
     }

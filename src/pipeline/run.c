@@ -43,6 +43,9 @@ static int structure_stage(fh_case *c, int quiet, const fh_warn_sink *warn, stru
         if (!rc) rc = fem_inp_read(c->structure.mesh, warn, &s->model, err);
         s->read_s = fh_now() - t1;
     } else {
+        /* the displacement drive's free static vectors: the same bare K, so the reduce's LL^T */
+        s->shared.want_free_static = c->transient.drive == FH_TR_DRIVE_DISPLACEMENT;
+        s->shared.g = c->hoist.g;
         rc = pipeline_reduce_girder_shared(c, quiet, warn, &s->model, &s->ro, &s->red,
                                            pipeline_share_enabled() ? &s->shared : NULL, &s->read_s, err);
     }

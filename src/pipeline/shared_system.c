@@ -1,6 +1,7 @@
 /* See shared_system.h: one assembly of the bare bridge per study, extended for the models
  * built on it (fem_system_extend does the extension). */
 #include "pipeline/shared_system.h"
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "fem/fem_static.h"
@@ -39,9 +40,50 @@ int pipeline_shared_system_for(pipeline_shared_system *sh, const fem_model *m, c
     return rc;
 }
 
+int pipeline_shared_free_static_rhs(const pipeline_shared_system *sh, const fem_model *m, double g, int attach,
+                                    double **rhs, fh_error *err)
+{
+    const fem_system *s = sh->bare;
+    int n = s->neq;
+    double *f = calloc(4 * (size_t)n + 1, sizeof(double));
+    if (!f) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    fem_dload grav = { FEM_DLOAD_GRAV, -1, -1, g, { 0, 0, -1 } };
+    fem_step st;
+    memset(&st, 0, sizeof st);
+    snprintf(st.name, sizeof st.name, "self-weight");
+    st.dload = &grav;
+    st.ndload = 1;
+    int rc = fem_system_load(m, s, &st, f, err);
+    if (rc) { free(f); return rc; }
+    const fem_set *a = &m->set[attach];
+    for (int i = 0; i < a->n; i++) {
+        int q = s->eq_of_dof[6 * a->items[i] + 2];
+        if (q >= 0) f[n + q] -= 1.0 / a->n;
+    }
+    *rhs = f;
+    return 0;
+}
+
+int pipeline_shared_keep_free_static(pipeline_shared_system *sh, const double *x, fh_error *err)
+{
+    const fem_system *s = sh->bare;
+    size_t n6 = 6 * (size_t)s->nnode;
+    free(sh->free_u_grav);
+    free(sh->free_unit);
+    sh->free_u_grav = malloc(sizeof(double) * (n6 + 1));
+    sh->free_unit = malloc(sizeof(double) * (n6 + 1));
+    if (!sh->free_u_grav || !sh->free_unit) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    fem_system_expand(s, x, sh->free_u_grav);
+    for (size_t g = 0; g < n6; g++) sh->free_unit[g] = s->eq_of_dof[g] >= 0 ? x[s->neq + s->eq_of_dof[g]] : 0;
+    return 0;
+}
+
 void pipeline_shared_release(pipeline_shared_system *sh)
 {
     if (!sh) return;
     fem_system_free(sh->bare);
     sh->bare = NULL;
+    free(sh->free_u_grav);
+    free(sh->free_unit);
+    sh->free_u_grav = sh->free_unit = NULL;
 }

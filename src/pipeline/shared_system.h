@@ -20,6 +20,11 @@ typedef struct pipeline_shared_system {
     int nnode, nelem, nbc;      /* the bare model's sizes */
     int assemblies;             /* full assemblies made by the study (fem_system_new) */
     int extensions;             /* systems made by extending the bare one */
+    /* the displacement drive's free static vectors (6*nnode each: self-weight, 1 N down
+       spread over the attachment set), solved with the reduce's LL^T of the bare K */
+    double *free_u_grav, *free_unit;
+    int want_free_static;       /* set by the caller: solve them with the reduce (gravity g) */
+    double g;
 } pipeline_shared_system;
 
 /* 1 unless FEHYBRID_STUDY_SHARE=0. */
@@ -32,6 +37,13 @@ int pipeline_shared_assemble(pipeline_shared_system *sh, const fem_model *m, fh_
  * new element), else assembled by fem_system_new. *extended says which. */
 int pipeline_shared_system_for(pipeline_shared_system *sh, const fem_model *m, const fem_step *step,
                                const fem_assembly_opts *ao, fem_system **out, int *extended, fh_error *err);
-/* Frees the bare system (the counters stay). */
+/* The right-hand sides of the free static vectors on the bare system (2 neq vectors: the
+ * self-weight under gravity g, and 1 N down spread over node set `attach`) into *rhs
+ * (allocated, with room for the solutions after them: 4 neq). */
+int pipeline_shared_free_static_rhs(const pipeline_shared_system *sh, const fem_model *m, double g, int attach,
+                                    double **rhs, fh_error *err);
+/* Keeps the solutions x (2 neq after the right-hand sides) as the full free static vectors. */
+int pipeline_shared_keep_free_static(pipeline_shared_system *sh, const double *x, fh_error *err);
+/* Frees the bare system and the free static vectors (the counters stay). */
 void pipeline_shared_release(pipeline_shared_system *sh);
 #endif

@@ -122,8 +122,9 @@ static void study_work_json(json_writer *w, const pipeline_study *s)
     const pipeline_structure *st = &s->run.structure;
     if (!st->present) return;
     const pipeline_shared_system *sh = &st->shared;
-    int asm_tr = s->have_tr && !s->tr.fe->system_given;
-    int f_modes = st->an.md ? st->an.md->nfactor : 0, f_tr = s->have_tr ? s->tr.fe->nfactor : 0;
+    int asm_tr = s->have_tr ? !s->tr.fe->system_given + s->tr.free_static_solved : 0;
+    int f_modes = st->an.md ? st->an.md->nfactor : 0;
+    int f_tr = s->have_tr ? s->tr.fe->nfactor + s->tr.free_static_solved : 0;
     json_key(w, "study_work");
     json_begin_object(w);
     json_kv_bool(w, "sharing", pipeline_share_enabled());

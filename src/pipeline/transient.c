@@ -92,6 +92,8 @@ static int keep_hoist(pipeline_transient_result *r, const lumped_result *lr, fh_
 typedef struct free_static {
     double *u;       /* 6*nnode under self-weight and the hoist's pre-lift load */
     double *unit;    /* 6*nnode under 1 N down spread over the attachment set */
+    int shared;      /* taken from the study's reduce (shared_system.h), nothing solved here */
+    int solved;      /* assembled and factorised here (free_static_vectors) */
 } free_static;
 
 /* The free structure under its self-weight alone (u_grav) and under 1 N down spread over
@@ -141,7 +143,7 @@ static int free_static_vectors(void *vjob, double *u_grav, double *unit, fh_erro
 
 /* fs->u = u_grav + (m3 g + F0) unit, fs->unit = unit; from the sweep's cache when given. */
 static int solve_free_static(const fem_model *m, const fh_case *c, int attach, double F0, struct sweep_cache *cache,
-                             free_static *fs, fh_error *err)
+                             const pipeline_shared_system *sh, free_static *fs, fh_error *err)
 {
     int n6 = 6 * m->nnode;
     fs->u = calloc((size_t)n6 + 1, sizeof(double));
@@ -152,7 +154,15 @@ static int solve_free_static(const fem_model *m, const fh_case *c, int attach, d
     int rc;
     const double *cu = ug, *cunit = fs->unit;
     if (cache) rc = sweep_cache_free_static(cache, c, n6, free_static_vectors, &job, &cu, &cunit, err);
-    else rc = free_static_vectors(&job, ug, fs->unit, err);
+    else if (sh && sh->free_u_grav && sh->nnode == m->nnode && sh->nelem == m->nelem) {
+        cu = sh->free_u_grav;     /* solved with the study's reduce, on the same bare K */
+        cunit = sh->free_unit;
+        fs->shared = 1;
+        rc = 0;
+    } else {
+        rc = free_static_vectors(&job, ug, fs->unit, err);
+        fs->solved = 1;       /* one more assembly and LL^T of the free structure */
+    }
     if (!rc) {
         double w = c->hoist.m3 * c->hoist.g + F0;
         for (int g = 0; g < n6; g++) { fs->unit[g] = cunit[g]; fs->u[g] = cu[g] + w * cunit[g]; }
@@ -389,6 +399,7 @@ typedef struct build {
     double case_value;
     fem_tr_static_case sc;
     struct sweep_cache *cache;
+    const pipeline_shared_system *sh;   /* the study's bare bridge, or NULL */
 } build;
 
 static int add_grav(fem_model *m, int step, double g)
@@ -438,7 +449,7 @@ static int build_displacement(build *b, const fh_case *c, double t_end, fh_error
         if (k < 0) return oom(err);
         st->bc[k].amplitude = ku;
     }
-    return solve_free_static(b->m, c, b->attach, b->st.rope_force, b->cache, &b->fs, err);
+    return solve_free_static(b->m, c, b->attach, b->st.rope_force, b->cache, b->sh, &b->fs, err);
 }
 
 /* The rope force F(t) of the lumped model on the drum axle, down. */
@@ -492,7 +503,10 @@ static int shared_structure(const fh_case *c, const pipeline_transient_opts *o, 
                             pipeline_transient_result *r, fem_system **sys, fh_error *err)
 {
     *sys = NULL;
-    if (!sh || !sh->bare || o->cache || r->drive == FH_TR_DRIVE_DISPLACEMENT) return 0;
+    r->free_static_shared = b->fs.shared;
+    r->free_static_solved = b->fs.solved;
+    if (!sh) return 0;
+    if (!sh->bare || o->cache || r->drive == FH_TR_DRIVE_DISPLACEMENT) { pipeline_shared_release(sh); return 0; }
     fem_assembly_opts ao = { c->transient.lumped_mass, 1 };
     int rc = pipeline_shared_system_for(sh, b->m, &b->m->step[b->step], &ao, sys, &r->system_extended, err);
     pipeline_shared_release(sh);
@@ -573,6 +587,7 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
     build b;
     memset(&b, 0, sizeof b);
     b.cache = o->cache;
+    b.sh = sh;
     int rc = setup_run(&b, c, o, r, t_end, err);
     int sets[16];
     if (!rc) rc = find_probes(b.m, c, sets, &r->s_probe, err);

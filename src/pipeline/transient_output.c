@@ -172,6 +172,7 @@ void pipeline_transient_json(json_writer *w, const fh_case *c, const pipeline_tr
     json_kv_num(w, "hoist_s", r->hoist_s);
     json_kv_num(w, "read_s", r->read_s);
     json_kv_bool(w, "system_extended", r->system_extended);
+    if (r->drive == FH_TR_DRIVE_DISPLACEMENT) json_kv_bool(w, "free_static_shared", r->free_static_shared);
     json_kv_num(w, "wall_s", r->total_s);
     pipeline_transient_fe_json(w, r->fe, dir);
 }
