@@ -6,7 +6,10 @@
  * (fem_modes_opts.factor, handed over with take_factor so that the eigensolver frees it
  * before its Sturm count) instead of factorising K - sigma M itself. The only other
  * factorisation is the eigensolver's Sturm count (MUMPS LDL^T of K - s M that keeps no
- * factors, fem_inertia, at a shift s just above the modes it accepts). */
+ * factors, fem_inertia, at a shift s just above the modes it accepts). fem_reduce_system
+ * does the same on a system the caller assembled (a study assembles its bridge once), and
+ * solves the caller's extra right-hand sides with the LL^T before the modes take it (the
+ * study's free static vectors for the displacement drive, on the same K). */
 #include "fem/fem_static.h"
 #include "fem/fem_reduce.h"
 #include <math.h>

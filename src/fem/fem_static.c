@@ -1,7 +1,9 @@
 /* The static driver (fem_static.h): for each *STATIC step, the system of its boundary
  * conditions (reused when an earlier step fixed the same DOFs), one Cholesky
  * factorisation, the solve, reactions, resultants and shell stresses. The mechanism
- * check lives here so that every caller gets a message naming a node and DOF. */
+ * check lives here so that every caller gets a message naming a node and DOF. Also
+ * fem_system_extend: the system of a model with nodes and elements appended to one already
+ * assembled, without assembling the old elements again (fem_static.h says when). */
 #include "fem/fem_static.h"
 #include "fem/fem_assembly.h"
 #include "fem/fem_assembly_internal.h"
