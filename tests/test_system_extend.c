@@ -5,7 +5,8 @@
  * the same pattern and the same K and M values bit for bit. It declines (no system, no
  * error) where a new element would give a bare DOF its first stiffness or mass, or a
  * boundary condition was added, and the study's wrapper then assembles in full (and does
- * so for a lumped mass, whose bare M differs). */
+ * so for a lumped mass, whose bare M differs); taken over at its last use (arrays grown in
+ * place) the bare system gives the same system again. */
 #include <stdlib.h>
 #include <string.h>
 #include "case/case.h"
@@ -51,7 +52,7 @@ static fem_model *read_mesh(void)
 
 int main(void)
 {
-    test_plan(8);
+    test_plan(9);
     fh_error err = { 0, "" };
     fh_case c;
     int rc = fh_case_load(CASE, &c, &err);
@@ -67,7 +68,7 @@ int main(void)
     fem_model *hung = read_mesh();
     rc = hung ? pipeline_hang_hoist(hung, &c, &err) : 1;
     fem_system *ext = NULL, *full = NULL;
-    if (!rc) rc = fem_system_extend(sh.bare, sh.nelem, sh.nbc, hung, NULL, &ao, &ext, &err);
+    if (!rc) rc = fem_system_extend(sh.bare, 0, sh.nelem, sh.nbc, hung, NULL, &ao, &ext, &err);
     if (!rc) rc = fem_system_new(hung, NULL, &ao, &full, &err);
     char why[200] = "";
     test_check(!rc && ext && full && same_system(ext, full, why, sizeof why),
@@ -87,7 +88,7 @@ int main(void)
         fem_dload g = { FEM_DLOAD_GRAV, -1, -1, 9.81, { 0, 0, -1 } };
         fem_step_add_dload(&drum->step[step], &g);
     }
-    if (!rc && step >= 0) rc = fem_system_extend(sh.bare, sh.nelem, sh.nbc, drum, &drum->step[step], &ao, &ext, &err);
+    if (!rc && step >= 0) rc = fem_system_extend(sh.bare, 0, sh.nelem, sh.nbc, drum, &drum->step[step], &ao, &ext, &err);
     if (!rc && step >= 0) rc = fem_system_new(drum, &drum->step[step], &ao, &full, &err);
     test_check(!rc && ext && full && same_system(ext, full, why, sizeof why),
                "the drum-only model's system for its dynamic step is fem_system_new's, bit for bit", "%s %s", why,
@@ -97,7 +98,7 @@ int main(void)
 
     /* a step that fixes a DOF: declined */
     if (step >= 0) fem_step_add_bc(&drum->step[step], di, 3, 3, 0.0);
-    rc = step >= 0 ? fem_system_extend(sh.bare, sh.nelem, sh.nbc, drum, &drum->step[step], &ao, &ext, &err) : 1;
+    rc = step >= 0 ? fem_system_extend(sh.bare, 0, sh.nelem, sh.nbc, drum, &drum->step[step], &ao, &ext, &err) : 1;
     test_check(!rc && !ext, "a step with a boundary condition is not an extension (declined, no error)", "rc %d", rc);
     fem_system_free(ext);
     ext = NULL;
@@ -123,13 +124,13 @@ int main(void)
         if (s >= 0) fem_set_add(&e2->set[s], e2->nelem - 1);
         if (s < 0 || fem_model_add_section(e2, &sec, &err) < 0) rc = 1;
     }
-    if (!rc) rc = fem_system_extend(sh2.bare, sh2.nelem, sh2.nbc, e2, NULL, &ao, &ext, &err);
+    if (!rc) rc = fem_system_extend(sh2.bare, 0, sh2.nelem, sh2.nbc, e2, NULL, &ao, &ext, &err);
     test_check(!rc && !ext, "a new element that makes a bare DOF active is not an extension (declined)", "rc %d %s",
                rc, err.msg);
     fem_system_free(ext);
     ext = NULL;
     int extended = -1;
-    rc = rc ? rc : pipeline_shared_system_for(&sh2, e2, NULL, &ao, &ext, &extended, &err);
+    rc = rc ? rc : pipeline_shared_system_for(&sh2, e2, NULL, &ao, 1, &ext, &extended, &err);
     test_check(!rc && ext && extended == 0 && sh2.assemblies == 2,
                "the study's wrapper then assembles in full", "rc %d extended %d assemblies %d", rc, extended,
                sh2.assemblies);
@@ -138,11 +139,21 @@ int main(void)
 
     /* a lumped mass: the bare (consistent) M does not serve, assembled in full */
     fem_assembly_opts lumped = { 1, 1 };
-    rc = pipeline_shared_system_for(&sh, hung, NULL, &lumped, &ext, &extended, &err);
+    rc = pipeline_shared_system_for(&sh, hung, NULL, &lumped, 1, &ext, &extended, &err);
     test_check(!rc && ext && extended == 0 && sh.extensions == 0,
                "a lumped mass is assembled in full, not extended from the consistent one", "rc %d extended %d", rc,
                extended);
     fem_system_free(ext);
+    ext = full = NULL;
+
+    /* the bare system's last use: its arrays grown in place (take), the same system again */
+    rc = pipeline_shared_assemble(&sh, m, &err);
+    if (!rc) rc = pipeline_shared_system_for(&sh, hung, NULL, &ao, 1, &ext, &extended, &err);
+    if (!rc) rc = fem_system_new(hung, NULL, &ao, &full, &err);
+    test_check(!rc && ext && full && extended == 1 && !sh.bare && same_system(ext, full, why, sizeof why),
+               "taken over at its last use (no copy), the bare system extends to the same hung system",
+               "rc %d extended %d %s", rc, extended, why);
+    fem_system_free(ext); fem_system_free(full);
     pipeline_shared_release(&sh);
     pipeline_shared_release(&sh2);
     fem_model_free(m); fem_model_free(hung); fem_model_free(drum); fem_model_free(b2); fem_model_free(e2);

@@ -283,9 +283,42 @@ static int new_neighbours(const fem_model *m, const fem_system *s, int nelem0, i
     return cnt;
 }
 
+/* An n x n matrix for nnz entries with its first nnz0 columns' worth (colptr up to n0, rowind
+ * and val up to nnz0) from A: A's own arrays grown in place when take (A is emptied), else
+ * copies; the values past nnz0 zeroed. rowind is A's pattern unless rowind_from is given. */
+static fem_csc *csc_grow(fem_csc *A, int take, int n, int n0, size_t nnz, const fem_csc *rowind_from)
+{
+    size_t nnz0 = fem_csc_nnz(A);
+    fem_csc *B = calloc(1, sizeof *B);
+    if (!B) return NULL;
+    B->n = n;
+    if (take) {
+        B->colptr = realloc(A->colptr, sizeof(int) * ((size_t)n + 1));
+        if (B->colptr) A->colptr = NULL;
+        B->rowind = realloc(A->rowind, sizeof(int) * (nnz + 1));
+        if (B->rowind) A->rowind = NULL;
+        B->val = realloc(A->val, sizeof(double) * (nnz + 1));
+        if (B->val) A->val = NULL;
+    } else {
+        B->colptr = malloc(sizeof(int) * ((size_t)n + 1));
+        B->rowind = malloc(sizeof(int) * (nnz + 1));
+        B->val = malloc(sizeof(double) * (nnz + 1));
+        if (B->colptr) memcpy(B->colptr, A->colptr, sizeof(int) * ((size_t)n0 + 1));
+        if (B->rowind) memcpy(B->rowind, A->rowind, sizeof(int) * nnz0);
+        if (B->val) memcpy(B->val, A->val, sizeof(double) * nnz0);
+    }
+    if (!B->colptr || !B->rowind || !B->val) { fem_csc_free(B); return NULL; }
+    memset(B->val + nnz0, 0, sizeof(double) * (nnz - nnz0));
+    if (rowind_from) {
+        memcpy(B->colptr + n0, rowind_from->colptr + n0, sizeof(int) * ((size_t)(n - n0) + 1));
+        memcpy(B->rowind + nnz0, rowind_from->rowind + nnz0, sizeof(int) * (nnz - nnz0));
+    }
+    return B;
+}
+
 /* K's pattern: the base's columns, then each new node's as build_pattern makes them (the
- * neighbours' equations, then the node's own up to the column), the base's values copied. */
-static int extend_pattern(const fem_system *b, int nelem0, const fem_model *m, fem_system *s, fh_error *err)
+ * neighbours' equations, then the node's own up to the column), the base's values kept. */
+static int extend_pattern(fem_system *b, int take, int nelem0, const fem_model *m, fem_system *s, fh_error *err)
 {
     int nn = m->nnode, *mark = malloc(sizeof(int) * (size_t)(nn + 1)), *lst = malloc(sizeof(int) * (size_t)(nn + 1));
     if (!mark || !lst) { free(mark); free(lst); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
@@ -309,12 +342,8 @@ static int extend_pattern(const fem_system *b, int nelem0, const fem_model *m, f
         if (pass) break;
         nnz = pos;
         if (nnz > (size_t)INT_MAX) { free(mark); free(lst); return fh_fail(err, FH_EXIT_FAILED, "the model is too large"); }
-        s->K = fem_csc_new(s->neq, nnz);
+        s->K = csc_grow(b->K, take, s->neq, b->neq, nnz, NULL);
         if (!s->K) { free(mark); free(lst); return fh_fail(err, FH_EXIT_FAILED, "out of memory for %zu entries", nnz); }
-        memcpy(s->K->colptr, b->K->colptr, sizeof(int) * ((size_t)b->neq + 1));
-        memcpy(s->K->rowind, b->K->rowind, sizeof(int) * nnz0);
-        memcpy(s->K->val, b->K->val, sizeof(double) * nnz0);
-        memset(s->K->val + nnz0, 0, sizeof(double) * (nnz - nnz0));
         for (int i = 0; i < nn; i++) mark[i] = -1;
     }
     free(mark); free(lst);
@@ -356,7 +385,7 @@ static int extend_values(int nelem0, const fem_model *m, const fem_assembly_opts
     return rc;
 }
 
-int fem_system_extend(const fem_system *base, int nelem0, int nbc0, const fem_model *m, const fem_step *step,
+int fem_system_extend(fem_system *base, int take, int nelem0, int nbc0, const fem_model *m, const fem_step *step,
                       const fem_assembly_opts *ao, fem_system **out, fh_error *err)
 {
     double t0 = fh_now();
@@ -368,15 +397,14 @@ int fem_system_extend(const fem_system *base, int nelem0, int nbc0, const fem_mo
     fem_system *s = calloc(1, sizeof *s);
     if (!s) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     int ok = 0, rc = extend_numbers(base, nelem0, m, s, &ok, err);
-    if (!rc && ok) rc = extend_pattern(base, nelem0, m, s, err);
+    if (!rc && ok) rc = extend_pattern(base, take, nelem0, m, s, err);
     if (!rc && ok && ao->want_mass) {
-        size_t nnz0 = fem_csc_nnz(base->M);
-        s->M = fem_csc_copy(s->K);
+        s->M = csc_grow(base->M, take, s->neq, base->neq, fem_csc_nnz(s->K), s->K);
         if (!s->M) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory for M");
-        else {
-            memset(s->M->val, 0, sizeof(double) * fem_csc_nnz(s->M));
-            memcpy(s->M->val, base->M->val, sizeof(double) * nnz0);
-        }
+    }
+    if (take && ok) {   /* what is left of the base's matrices (a failed grow) goes */
+        fem_csc_free(base->K); fem_csc_free(base->M);
+        base->K = base->M = NULL;
     }
     if (!rc && ok) rc = extend_values(nelem0, m, ao, s, err);
     if (rc || !ok) { fem_system_free(s); return rc; }

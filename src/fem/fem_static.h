@@ -58,7 +58,9 @@ void fem_static_resultant(const fem_model *m, const double *v_full, double out[6
  * elements: the same system, bit for bit, without assembling the base's elements again.
  * Returns 0 with *out set, 0 with *out NULL when m is not such an extension (a new element
  * gives a base DOF its first stiffness or mass, a boundary condition was added), or an
- * error. Used by a study that builds several models on one mesh (src/pipeline). */
-int fem_system_extend(const fem_system *base, int nelem0, int nbc0, const fem_model *m, const fem_step *step,
+ * error. take = 1: base's K and M are not needed any more, their arrays are grown in
+ * place (no copy) and base is left without K and M (free it as usual); a declined
+ * extension leaves base whole. Used by a study that builds several models on one mesh. */
+int fem_system_extend(fem_system *base, int take, int nelem0, int nbc0, const fem_model *m, const fem_step *step,
                       const fem_assembly_opts *ao, fem_system **out, fh_error *err);
 #endif

@@ -65,7 +65,7 @@ static int structure_stage(fh_case *c, int quiet, const fh_warn_sink *warn, stru
     t1 = fh_now();
     if (s->shared.bare) {   /* the hung model's system: the bare one extended by the hoist */
         fem_assembly_opts ao = { 0, 1 };
-        rc = pipeline_shared_system_for(&s->shared, s->model, NULL, &ao, &s->an.sys, &s->modes_system_extended, err);
+        rc = pipeline_shared_system_for(&s->shared, s->model, NULL, &ao, 0, &s->an.sys, &s->modes_system_extended, err);
         if (rc) return rc;
     }
     rc = pipeline_modes_solve(s->model, &req, c->structure.nev, &s->an, err);

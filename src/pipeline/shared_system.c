@@ -26,12 +26,13 @@ int pipeline_shared_assemble(pipeline_shared_system *sh, const fem_model *m, fh_
 }
 
 int pipeline_shared_system_for(pipeline_shared_system *sh, const fem_model *m, const fem_step *step,
-                               const fem_assembly_opts *ao, fem_system **out, int *extended, fh_error *err)
+                               const fem_assembly_opts *ao, int last, fem_system **out, int *extended, fh_error *err)
 {
     *out = NULL;
     *extended = 0;
-    if (sh && sh->bare && !ao->lumped_mass && sh->bare->nnode == sh->nnode) {
-        int rc = fem_system_extend(sh->bare, sh->nelem, sh->nbc, m, step, ao, out, err);
+    if (sh && sh->bare && sh->bare->K && !ao->lumped_mass && sh->bare->nnode == sh->nnode) {
+        int rc = fem_system_extend(sh->bare, last, sh->nelem, sh->nbc, m, step, ao, out, err);
+        if (last && !sh->bare->K) pipeline_shared_release(sh);   /* its matrices moved into *out */
         if (rc) return rc;
         if (*out) { *extended = 1; sh->extensions++; return 0; }
     }

@@ -34,9 +34,11 @@ int pipeline_shared_assemble(pipeline_shared_system *sh, const fem_model *m, fh_
 /* The system of m (the bare model with nodes and elements appended) for `step` (NULL or a
  * step without boundary conditions) and options ao: extended from sh->bare when that is
  * possible (ao consistent mass; no boundary condition added; no bare DOF made active by a
- * new element), else assembled by fem_system_new. *extended says which. */
+ * new element), else assembled by fem_system_new. *extended says which. last = 1: the
+ * bare system's last use, its K and M move into the new system (no copy) and sh->bare is
+ * released. */
 int pipeline_shared_system_for(pipeline_shared_system *sh, const fem_model *m, const fem_step *step,
-                               const fem_assembly_opts *ao, fem_system **out, int *extended, fh_error *err);
+                               const fem_assembly_opts *ao, int last, fem_system **out, int *extended, fh_error *err);
 /* The right-hand sides of the free static vectors on the bare system (2 neq vectors: the
  * self-weight under gravity g, and 1 N down spread over node set `attach`) into *rhs
  * (allocated, with room for the solutions after them: 4 neq). */

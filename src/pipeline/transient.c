@@ -508,7 +508,7 @@ static int shared_structure(const fh_case *c, const pipeline_transient_opts *o, 
     if (!sh) return 0;
     if (!sh->bare || o->cache || r->drive == FH_TR_DRIVE_DISPLACEMENT) { pipeline_shared_release(sh); return 0; }
     fem_assembly_opts ao = { c->transient.lumped_mass, 1 };
-    int rc = pipeline_shared_system_for(sh, b->m, &b->m->step[b->step], &ao, sys, &r->system_extended, err);
+    int rc = pipeline_shared_system_for(sh, b->m, &b->m->step[b->step], &ao, 1, sys, &r->system_extended, err);
     pipeline_shared_release(sh);
     return rc;
 }
