@@ -113,27 +113,39 @@ static void proj_all(lz *L, double *W, double *MW, int nb, int nv, double *H)
     proj(L, L->V, L->MV, nv, W, MW, nb, H);
 }
 
-/* MW = M W for nb columns in one pass over M (its upper triangle): the product is bound by
- * reading M, so a block costs little more than one column. */
-static void symv_block(lz *L, const double *W, double *MW, int nb)
+/* One block Gram-Schmidt pass of W alone against Q: C = (M Q)^T W = Q^T M W, W -= Q C, with
+ * C added into acc (leading dimension q) when not NULL, and the squares of C's columns into
+ * ss. It needs no M W: the basis carries M Q, and M is symmetric. That is what makes a
+ * Lanczos step cost one product with M (after both passes) instead of one per pass. */
+static void proj_w(lz *L, const double *Q, const double *MQ, int q, double *W, int nb, double *acc, double *ss)
 {
-    const fem_csc *A = L->M;
-    size_t n = (size_t)A->n;
-    if (nb == 1) { fem_csc_symv(A, W, MW); return; }
-    memset(MW, 0, n * (size_t)nb * sizeof *MW);
-    double xj[64], sj[64];
-    for (size_t j = 0; j < n; j++) {
-        for (int c = 0; c < nb; c++) { xj[c] = W[j + c * n]; sj[c] = 0; }
-        for (int p = A->colptr[j]; p < A->colptr[j + 1]; p++) {
-            size_t i = (size_t)A->rowind[p];
-            double a = A->val[p];
-            if (i == j) { for (int c = 0; c < nb; c++) sj[c] += a * xj[c]; continue; }
-            for (int c = 0; c < nb; c++) {
-                MW[i + c * n] += a * xj[c];
-                sj[c] += a * W[i + c * n];
-            }
-        }
-        for (int c = 0; c < nb; c++) MW[j + c * n] += sj[c];
+    if (q <= 0 || nb <= 0) return;
+    int n = L->n;
+    double *C = L->C;
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, q, nb, n, 1.0, MQ, n, W, n, 0.0, C, q);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nb, q, -1.0, Q, n, C, q, 1.0, W, n);
+    if (acc) for (size_t i = 0; i < (size_t)q * nb; i++) acc[i] += C[i];
+    if (ss)
+        for (int c = 0; c < nb; c++)
+            for (int i = 0; i < q; i++) ss[c] += C[(size_t)c * q + i] * C[(size_t)c * q + i];
+}
+
+/* Two passes ("twice is enough") of W against Y, Z and V[:, 0..nv-1], then MW = M W once.
+ * norm0[c] gets column c's M-norm before any of it, by Pythagoras (Y, Z and V are
+ * M-orthonormal): the squares of the first pass' coefficients plus what is left. */
+static void orth_against_all(lz *L, double *W, double *MW, int nb, int nv, double *H, double *norm0)
+{
+    double ss[64] = { 0 };
+    for (int pass = 0; pass < 2; pass++) {
+        double *sq = pass == 0 ? ss : NULL;
+        proj_w(L, L->Y, L->MY, L->nlock, W, nb, NULL, sq);
+        proj_w(L, L->Z, L->MZ, L->nz, W, nb, NULL, sq);
+        proj_w(L, L->V, L->MV, nv, W, nb, H, sq);
+    }
+    fem_csc_symm(L->M, W, MW, nb);
+    for (int c = 0; c < nb; c++) {
+        double r = cblas_ddot(L->n, W + (size_t)c * L->n, 1, MW + (size_t)c * L->n, 1);
+        norm0[c] = sqrt(ss[c] + (r > 0 ? r : 0));
     }
 }
 
@@ -185,6 +197,7 @@ static int orth_within(lz *L, int nv, int nb, const double *norm0, double *H)
         double before = mnorm(L, w, z);
         for (int pass = 0; pass < 2; pass++) proj(L, col(L, nv), mcol(L, nv), a, w, z, 1, r);
         double nr = mnorm(L, w, z);
+        int cancelled = nr < 0.9 * before;
         for (int extra = 0; extra < 2 && nr < 0.5 * before && nr > 0; extra++) {
             fem_csc_symv(L->M, w, z);
             before = mnorm(L, w, z);
@@ -195,8 +208,9 @@ static int orth_within(lz *L, int nv, int nb, const double *norm0, double *H)
             nr = mnorm(L, w, z);
         }
         if (nr > 1e3 * DBL_EPSILON * norm0[c]) {
-            fem_csc_symv(L->M, w, z);          /* exact M w after the updates */
-            nr = mnorm(L, w, z);
+            /* z = M w was exact on entry and follows w through the updates; only where they
+             * cancelled much of w is it made exact again */
+            if (cancelled) { fem_csc_symv(L->M, w, z); nr = mnorm(L, w, z); }
             cblas_dscal(n, 1.0 / nr, w, 1);
             cblas_dscal(n, 1.0 / nr, z, 1);
             r[a] = nr;
@@ -216,16 +230,12 @@ static int orth_within(lz *L, int nv, int nb, const double *norm0, double *H)
  * error. */
 static int extend(lz *L, int s0, int ms)
 {
-    int n = L->n, bw = ms - s0;
+    int bw = ms - s0;
     double *W = col(L, ms), *MW = mcol(L, ms), norm0[64];
     if (solve(L, mcol(L, s0), W, bw)) return -1;
-    symv_block(L, W, MW, bw);
-    for (int c = 0; c < bw; c++) norm0[c] = mnorm(L, W + (size_t)c * n, MW + (size_t)c * n);
     double *H = L->H;
     memset(H, 0, (size_t)ms * bw * sizeof *H);
-    proj_all(L, W, MW, bw, ms, H);
-    symv_block(L, W, MW, bw);           /* exact M W again: the first pass cancelled most of it */
-    proj_all(L, W, MW, bw, ms, H);
+    orth_against_all(L, W, MW, bw, ms, H, norm0);
     int bn = orth_within(L, ms, bw, norm0, H);
     if (bn < 0) return -1;
     int m = L->m;
@@ -433,15 +443,10 @@ static int start_block(lz *L)
     for (int c = 0; c < b; c++) {
         double *r = col(L, c);
         for (int i = 0; i < n; i++) r[i] = rnd(L);
-        fem_csc_symv(L->M, r, mcol(L, c));
     }
+    fem_csc_symm(L->M, col(L, 0), mcol(L, 0), b);
     if (solve(L, mcol(L, 0), col(L, 0), b)) return -1;   /* the random columns are not needed after */
-    symv_block(L, col(L, 0), mcol(L, 0), b);
-    for (int c = 0; c < b; c++) norm0[c] = mnorm(L, col(L, c), mcol(L, c));
-    for (int pass = 0; pass < 2; pass++) {
-        proj_all(L, col(L, 0), mcol(L, 0), b, 0, NULL);
-        symv_block(L, col(L, 0), mcol(L, 0), b);
-    }
+    orth_against_all(L, col(L, 0), mcol(L, 0), b, 0, NULL, norm0);
     return orth_within(L, 0, b, norm0, NULL);
 }
 

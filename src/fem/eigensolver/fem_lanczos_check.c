@@ -58,25 +58,38 @@ static void residual_ld(const fem_csc *K, const fem_csc *M, const double *x, dou
     for (int i = 0; i < K->n; i++) r[i] = (double)acc[i];
 }
 
+/* Columns are taken NB at a time: their products with M (and K) into an n x NB block, then
+ * one dgemm with phi for their k coefficients each, so that phi is read once a block rather
+ * than once a column. */
+enum { NB = 8 };
+
+/* Z = A phi[:, j0..j0+nb-1] (K in long double when precise: see residual_ld). */
+static void products(const fem_csc *A, int n, const double *phi, int j0, int nb, int precise_k,
+                     const fem_csc *M, long double *acc, double *Z)
+{
+    const double *P = phi + (size_t)j0 * n;
+    if (!precise_k) { fem_csc_symm(A, P, Z, nb); return; }
+    for (int c = 0; c < nb; c++) residual_ld(A, M, P + (size_t)c * n, 0.0, acc, Z + (size_t)c * n);
+}
+
 int fem_lz_rayleigh_ritz(const fem_csc *K, const fem_csc *M, double *phi, int k, double *lambda,
                          int precise, fh_error *err)
 {
     int n = K->n;
     if (k <= 0) return 0;
     double *G = malloc((size_t)k * k * sizeof *G), *H = malloc((size_t)k * k * sizeof *H);
-    double *z = malloc((size_t)n * sizeof *z);
+    double *Z = malloc((size_t)n * NB * sizeof *Z);
     long double *acc = malloc((size_t)n * sizeof *acc);
-    if (!G || !H || !z || !acc) {
-        free(G); free(H); free(z); free(acc);
+    if (!G || !H || !Z || !acc) {
+        free(G); free(H); free(Z); free(acc);
         return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     }
-    for (int j = 0; j < k; j++) {
-        const double *pj = phi + (size_t)j * n;
-        fem_csc_symv(M, pj, z);
-        cblas_dgemv(CblasColMajor, CblasTrans, n, k, 1.0, phi, n, z, 1, 0.0, G + (size_t)j * k, 1);
-        if (precise) residual_ld(K, M, pj, 0.0, acc, z);     /* K phi_j without rounding loss */
-        else fem_csc_symv(K, pj, z);
-        cblas_dgemv(CblasColMajor, CblasTrans, n, k, 1.0, phi, n, z, 1, 0.0, H + (size_t)j * k, 1);
+    for (int j0 = 0; j0 < k; j0 += NB) {
+        int nb = k - j0 < NB ? k - j0 : NB;
+        products(M, n, phi, j0, nb, 0, M, acc, Z);
+        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, k, nb, n, 1.0, phi, n, Z, n, 0.0, G + (size_t)j0 * k, k);
+        products(K, n, phi, j0, nb, precise, M, acc, Z);     /* K phi without rounding loss if precise */
+        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, k, nb, n, 1.0, phi, n, Z, n, 0.0, H + (size_t)j0 * k, k);
     }
     for (int j = 0; j < k; j++)          /* symmetrise: the upper triangle is what LAPACK reads */
         for (int i = 0; i < j; i++) {
@@ -84,7 +97,7 @@ int fem_lz_rayleigh_ritz(const fem_csc *K, const fem_csc *M, double *phi, int k,
             H[(size_t)j * k + i] = 0.5 * (H[(size_t)j * k + i] + H[(size_t)i * k + j]);
         }
     int info = LAPACKE_dsygv(LAPACK_COL_MAJOR, 1, 'V', 'U', k, H, k, G, k, lambda);
-    free(G); free(z); free(acc);
+    free(G); free(Z); free(acc);
     if (info != 0) {
         free(H);
         return fh_fail(err, FH_EXIT_FAILED, "the Lanczos vectors are not independent in the mass "
@@ -110,44 +123,42 @@ int fem_lz_rayleigh_ritz(const fem_csc *K, const fem_csc *M, double *phi, int k,
 int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const double *phi, int k,
                      const double *lambda, int precise, double *res, double *orth, fh_error *err)
 {
-    enum { NB = 16 };
     int n = K->n, rc = 0;
     double worst = 0;
-    double *R = malloc((size_t)n * NB * sizeof *R), *z = malloc((size_t)n * sizeof *z);
-    double *g = malloc((size_t)(k ? k : 1) * sizeof *g);
+    double *R = malloc((size_t)n * NB * sizeof *R), *Z = malloc((size_t)n * NB * sizeof *Z);
+    double *g = malloc((size_t)(k ? k : 1) * NB * sizeof *g);
     long double *acc = malloc((size_t)n * sizeof *acc);
-    if (!R || !z || !g || !acc) {
-        free(R); free(z); free(g); free(acc);
+    if (!R || !Z || !g || !acc) {
+        free(R); free(Z); free(g); free(acc);
         return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     }
+    double pp[NB];
     for (int j0 = 0; j0 < k && !rc; j0 += NB) {
         int nb = k - j0 < NB ? k - j0 : NB;
+        fem_csc_symm(M, phi + (size_t)j0 * n, Z, nb);                 /* M phi_j */
+        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, k, nb, n, 1.0, phi, n, Z, n, 0.0, g, k);
         for (int c = 0; c < nb; c++) {
             int j = j0 + c;
-            const double *pj = phi + (size_t)j * n;
-            double *r = R + (size_t)c * n;
-            fem_csc_symv(M, pj, z);
-            cblas_dgemv(CblasColMajor, CblasTrans, n, k, 1.0, phi, n, z, 1, 0.0, g, 1);
             for (int i = 0; i < k; i++) {
-                double e = fabs(g[i] - (i == j ? 1.0 : 0.0));
+                double e = fabs(g[(size_t)c * k + i] - (i == j ? 1.0 : 0.0));
                 if (!(e <= worst)) worst = e;     /* a NaN wins */
             }
+            const double *pj = phi + (size_t)j * n, *z = Z + (size_t)c * n;
+            double *r = R + (size_t)c * n;
+            pp[c] = cblas_ddot(n, pj, 1, z, 1);
             if (precise) residual_ld(K, M, pj, lambda[j], acc, r);
             else { fem_csc_symv(K, pj, r); cblas_daxpy(n, -lambda[j], z, 1, r, 1); }
         }
         rc = fem_factor_solve(F, R, R, nb, err);
-        for (int c = 0; !rc && c < nb; c++) {
-            int j = j0 + c;
-            const double *y = R + (size_t)c * n, *pj = phi + (size_t)j * n;
-            fem_csc_symv(M, y, z);
-            double yy = cblas_ddot(n, y, 1, z, 1);
-            fem_csc_symv(M, pj, z);
-            double pp = cblas_ddot(n, pj, 1, z, 1);
-            res[j] = pp > 0 ? sqrt(fabs(yy) / pp) : INFINITY;
+        if (rc) break;
+        fem_csc_symm(M, R, Z, nb);                                     /* M y */
+        for (int c = 0; c < nb; c++) {
+            double yy = cblas_ddot(n, R + (size_t)c * n, 1, Z + (size_t)c * n, 1);
+            res[j0 + c] = pp[c] > 0 ? sqrt(fabs(yy) / pp[c]) : INFINITY;
         }
     }
     *orth = worst;
-    free(R); free(z); free(g); free(acc);
+    free(R); free(Z); free(g); free(acc);
     return rc ? FH_EXIT_FAILED : 0;
 }
 

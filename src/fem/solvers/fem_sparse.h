@@ -26,6 +26,8 @@ void fem_csc_free(fem_csc *A);
 size_t fem_csc_nnz(const fem_csc *A);
 /* y = A x for the symmetric matrix (both triangles implied). */
 void fem_csc_symv(const fem_csc *A, const double *x, double *y);
+/* Y = A X for nb columns (column-major, leading dimension n); Y may not be X. Returns 0. */
+int fem_csc_symm(const fem_csc *A, const double *X, double *Y, int nb);
 /* C = A + alpha B for two matrices of the same pattern or different ones (new matrix);
  * NULL when out of memory or when C would hold more than INT_MAX entries. */
 fem_csc *fem_csc_add(const fem_csc *A, double alpha, const fem_csc *B);
