@@ -195,6 +195,17 @@ static void solve_survey(fem_factor *F)
     F->st.nsuper = (int)L->nsuper;
 }
 
+/* Once factorised, the values of our own copy K - sigma M are read by nothing (a refactor
+ * forms the next matrix afresh and compares only patterns): they are freed, 8 bytes an
+ * entry (186 MB on the 841k-equation girder), so that the Lanczos basis has the room. */
+static void release_values(fem_factor *F)
+{
+    if (!F->owned || !F->owned->val) return;
+    free(F->owned->val);
+    F->owned->val = NULL;
+    F->view.x = NULL;
+}
+
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
     double t0 = fh_now();
@@ -221,6 +232,7 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     F->st.flops = F->c.fl;
     F->st.nnz_factor = F->c.lnz;
     if (F->L->is_super) solve_survey(F);
+    release_values(F);
     return 0;
 }
 
