@@ -372,7 +372,7 @@ static void extract(lz *L, int s0, int ms, int bn, int nf, double *out)
 {
     int n = L->n;
     double g[64];
-    if (L->nz) memcpy(out, L->Z, (size_t)n * L->nz * sizeof *out);
+    if (L->nz && out != L->Z) memcpy(out, L->Z, (size_t)n * L->nz * sizeof *out);
     double *o = out + (size_t)n * L->nz;
     if (nf <= 0) return;
     cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nf, ms, 1.0, L->V, n, L->S, ms, 0.0, o, n);
@@ -531,9 +531,17 @@ static int lz_loop(lz *L, const fem_lz_in *in, fem_lz_out *out, fh_error *err)
     int nf = nw < ms ? nw : ms;
     while (nf > 0 && !(L->theta[nf - 1] > 0)) nf--;  /* only eigenvalues above sigma */
     int tot = L->nz + nf;
-    out->phi = malloc((size_t)L->n * (tot ? tot : 1) * sizeof(double));
-    if (!out->phi) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
-    extract(L, s0, ms, out->exhausted ? 0 : bn, nf, out->phi);
+    /* The answer goes into Z itself (it has room for every wanted vector) rather than into
+     * a new n x tot block beside the whole basis: the run's peak memory is here. */
+    double *dst = tot <= L->zmax ? L->Z : malloc((size_t)L->n * (tot ? tot : 1) * sizeof(double));
+    if (!dst) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    extract(L, s0, ms, out->exhausted ? 0 : bn, nf, dst);
+    if (dst == L->Z) {
+        L->Z = NULL;
+        double *shrunk = tot > 0 && tot < L->zmax ? realloc(dst, (size_t)L->n * tot * sizeof(double)) : NULL;
+        if (shrunk) dst = shrunk;
+    }
+    out->phi = dst;
     out->nfound = tot;
     return 0;
 }
