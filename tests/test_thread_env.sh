@@ -6,11 +6,11 @@
 # OMP_DISPLAY_ENV=true, once per start: the last block is the restarted process'.
 source tests/lib.sh
 plan 7
-last_env() { OMP_DISPLAY_ENV=true "$@" 2>&1 >/dev/null | awk '/OPENMP DISPLAY ENVIRONMENT BEGIN/ { buf = "" } { buf = buf $0 "\n" } END { printf "%s", buf }'; }
+last_env() { OMP_DISPLAY_ENV=verbose "$@" 2>&1 >/dev/null | awk '/OPENMP DISPLAY ENVIRONMENT BEGIN/ { buf = "" } { buf = buf $0 "\n" } END { printf "%s", buf }'; }
 unset OMP_WAIT_POLICY OMP_THREAD_LIMIT GLIBC_TUNABLES FEHYBRID_THREAD_ENV
 e=$(last_env "$FEHYBRID" --help)
 check "restarted with OMP_THREAD_LIMIT = 1" grep -q "OMP_THREAD_LIMIT = '1'" <<<"$e"
-check "restarted with OMP_WAIT_POLICY = PASSIVE" grep -q "OMP_WAIT_POLICY = 'PASSIVE'" <<<"$e"
+check "restarted with OMP_WAIT_POLICY = PASSIVE (idle threads do not spin: GOMP_SPINCOUNT 0)" grep -q "GOMP_SPINCOUNT = '0'" <<<"$e"
 e=$(OMP_THREAD_LIMIT=3 last_env "$FEHYBRID" --help)
 check "a user's OMP_THREAD_LIMIT = 3 is kept" grep -q "OMP_THREAD_LIMIT = '3'" <<<"$e"
 e=$(FEHYBRID_THREAD_ENV=0 last_env "$FEHYBRID" --help)
