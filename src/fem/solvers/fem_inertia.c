@@ -1,23 +1,89 @@
 /* Sturm counts (see fem_inertia.h): MUMPS' multifrontal LDL^T with pivoting reports the
  * number of negative pivots, which for a symmetric matrix factorised with 1x1 and 2x2
  * pivots is its number of negative eigenvalues. Only the count is wanted, so the factors
- * are discarded as they are made (fem_mumps_inertia): the count costs the factorisation's
- * time but not the memory of a second factor beside the one the modes solve with. */
+ * are discarded as they are made (fem_mumps_inertia_with): the count costs the
+ * factorisation's time but not the memory of a second factor beside the one the modes
+ * solve with.
+ *
+ * The settings (issue 10, bench/bench_solve_bw.c measures them on the girder n = 46 and the
+ * full bridge): see FEM_INERTIA_DEFAULTS below. */
 #include "fem/solvers/fem_inertia.h"
 #include "fem/solvers/fem_solver_mumps.h"
+#include <cholmod.h>
+#include <stdlib.h>
+#include "util/progress.h"
+
+/* For now fehybrid's settings before issue 10 (MUMPS orders, scales, 60 % margin). */
+#define FEM_INERTIA_DEFAULTS { NULL, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP }
+
+/* K - sigma*M, or NULL when there is no shift (K itself); *fail set when it cannot be made. */
+static fem_csc *shifted(const fem_csc *K, const fem_csc *M, double sigma, int *fail, fh_error *err)
+{
+    *fail = 0;
+    if (!M || sigma == 0.0) return NULL;
+    if (M->n != K->n) { *fail = fh_fail(err, FH_EXIT_FAILED, "K and M differ in size (%d, %d)", K->n, M->n); return NULL; }
+    fem_csc *A = fem_csc_add(K, -sigma, M);
+    if (!A) *fail = fh_fail(err, FH_EXIT_FAILED, "out of memory forming K - sigma*M");
+    return A;
+}
+
+/* Every entry of 0..n-1 once. */
+static int is_permutation(const int *order, int n)
+{
+    unsigned char *seen = calloc(n ? (size_t)n : 1, 1);
+    int ok = seen != NULL;
+    for (int k = 0; ok && k < n; k++) {
+        ok = order[k] >= 0 && order[k] < n && !seen[order[k]];
+        if (ok) seen[order[k]] = 1;
+    }
+    free(seen);
+    return ok;
+}
+
+int fem_pattern_order(const fem_csc *A, fem_ordering o, int *order, fh_error *err)
+{
+    cholmod_common c;
+    cholmod_start(&c);
+    c.print = 0;
+    c.error_handler = NULL;
+    cholmod_sparse v = { 0 };
+    v.nrow = v.ncol = (size_t)A->n;
+    v.nzmax = fem_csc_nnz(A);
+    v.p = A->colptr;
+    v.i = A->rowind;
+    v.x = A->val;
+    v.stype = 1;
+    v.itype = CHOLMOD_INT;
+    v.xtype = CHOLMOD_PATTERN;
+    v.dtype = CHOLMOD_DOUBLE;
+    v.sorted = 1;
+    v.packed = 1;
+    int ok = o == FEM_ORDER_METIS ? cholmod_metis(&v, NULL, 0, 1, order, &c) : cholmod_amd(&v, NULL, 0, order, &c);
+    int status = c.status;
+    cholmod_finish(&c);
+    if (!ok) return fh_fail(err, FH_EXIT_FAILED, "ordering the Sturm count's matrix failed (CHOLMOD status %d)", status);
+    return 0;
+}
+
+int fem_inertia_ordered(const fem_csc *K, const fem_csc *M, double sigma, const int *order, int *negative,
+                        fem_factor_stats *st, fh_error *err)
+{
+    fem_factor_stats tmp;
+    if (!st) st = &tmp;
+    if (order && !is_permutation(order, K->n))
+        return fh_fail(err, FH_EXIT_FAILED, "the ordering given to the Sturm count is not a permutation of %d equations", K->n);
+    int rc;
+    fem_csc *A = shifted(K, M, sigma, &rc, err);
+    if (rc) return rc;
+    fem_mumps_inertia_opts o = FEM_INERTIA_DEFAULTS;
+    o.order = order;
+    rc = fem_mumps_inertia_with(A ? A : K, &o, negative, st, err);
+    fem_csc_free(A);
+    return rc;
+}
 
 int fem_inertia(const fem_csc *K, const fem_csc *M, double sigma, int *negative, fem_factor_stats *st,
                 fh_error *err)
 {
-    fem_factor_stats tmp;
-    if (!st) st = &tmp;
-    fem_csc *A = NULL;
-    if (M && sigma != 0.0) {
-        if (M->n != K->n) return fh_fail(err, FH_EXIT_FAILED, "K and M differ in size (%d, %d)", K->n, M->n);
-        A = fem_csc_add(K, -sigma, M);
-        if (!A) return fh_fail(err, FH_EXIT_FAILED, "out of memory forming K - sigma*M");
-    }
-    int rc = fem_mumps_inertia(A ? A : K, negative, st, err);
-    fem_csc_free(A);
-    return rc;
+    return fem_inertia_ordered(K, M, sigma, NULL, negative, st, err);
 }

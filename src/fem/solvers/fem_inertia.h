@@ -13,4 +13,13 @@
  * sits on an eigenvalue; the caller moves it); FH_EXIT_FAILED on other failures. */
 int fem_inertia(const fem_csc *K, const fem_csc *M, double sigma, int *negative, fem_factor_stats *st,
                 fh_error *err);
+/* The same count with the elimination order given: order[k] = the equation eliminated k-th
+ * (0-based), e.g. the modes' LL^T's (fem_factor_order), which orders every matrix of the
+ * pattern of K - sigma*M; NULL: as fem_inertia. An order that is not a permutation of the
+ * equations is refused (FH_EXIT_FAILED). The count does not depend on the order. */
+int fem_inertia_ordered(const fem_csc *K, const fem_csc *M, double sigma, const int *order, int *negative,
+                        fem_factor_stats *st, fh_error *err);
+/* A fill-reducing order of A's pattern (upper triangle) by CHOLMOD's AMD, or METIS when o is
+ * FEM_ORDER_METIS; order[k] = the equation eliminated k-th (n entries). */
+int fem_pattern_order(const fem_csc *A, fem_ordering o, int *order, fh_error *err);
 #endif

@@ -20,6 +20,7 @@
 #include "fem/solvers/fem_factor_fit.h"
 #include "fem/solvers/fem_solver_mumps.h"
 #include "fem/solvers/fem_mpi.h"
+#include "fem/solvers/fem_supersolve.h"
 #include <cholmod.h>
 #include <limits.h>
 #include <math.h>
@@ -37,6 +38,7 @@ struct fem_factor {
     SuiteSparse_long *lp, *li;/* wide: A's pattern in 64-bit indices */
     int wide;                /* CHOLMOD's long interface is the one in use (c, L, X, Y, E) */
     cholmod_dense *X, *Y, *E;/* solve workspaces reused across solves */
+    fem_ss *ss;              /* the own supernodal solve's plan for L's pattern (made at the first solve) */
     fem_mumps *mu;           /* LDLT: the indefinite factorisation */
     fem_factor_stats st;
     int n;                   /* equations, fixed for the factor's life */
@@ -60,6 +62,8 @@ static void ch_start(fem_factor *F, int wide)
 
 static void ch_free_factor(fem_factor *F)
 {
+    fem_ss_free(F->ss);
+    F->ss = NULL;
     if (!F->L) return;
     if (F->wide) cholmod_l_free_factor(&F->L, &F->c);
     else cholmod_free_factor(&F->L, &F->c);
@@ -412,8 +416,35 @@ int fem_blas_solve_threads(int n)
 
 static int cholmod_solve_x(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err);
 
+/* Which code solves with a supernodal LL^T (fem_solver.h, fem_supersolve.h): ours by default,
+ * on FEM_SOLVE_THREADS threads. */
+#define FEM_SOLVE_THREADS 2
+static fem_solve_code solve_code = FEM_SOLVE_OWN;
+static int own_threads = FEM_SOLVE_THREADS;
+
+fem_solve_code fem_solve_set(fem_solve_code code, int threads)
+{
+    fem_solve_code prev = solve_code;
+    solve_code = code;
+    if (threads > 0) own_threads = threads > 2 ? 2 : threads;
+    return prev;
+}
+
+/* The own solve, when it serves this factor: a supernodal LL^T and the plan (re)made for
+ * the thread count asked; 1 when it solved, 0 to fall back on CHOLMOD's. */
+static int own_solve(fem_factor *F, const double *B, double *X, int nrhs)
+{
+    if (solve_code != FEM_SOLVE_OWN || F->mu || !F->L || !F->L->is_super) return 0;
+    if (F->ss && fem_ss_threads(F->ss) != own_threads) { fem_ss_free(F->ss); F->ss = NULL; }
+    if (!F->ss) F->ss = fem_ss_new(F->L, F->wide, own_threads);
+    return F->ss && fem_ss_solve(F->ss, F->L, B, X, nrhs) == 0;
+}
+
 int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err)
 {
+    if (!F->ok)
+        return fh_fail(err, FH_EXIT_FAILED, "solve refused: the last factorisation of this matrix failed");
+    if (own_solve(F, B, X, nrhs)) return 0;
     int prev = fem_blas_threads(solve_threads);
     int rc = cholmod_solve_x(F, B, X, nrhs, err);
     fem_blas_threads(prev);
@@ -475,4 +506,13 @@ int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, f
     ch_finish(&F);
     free(F.lp); free(F.li);
     return rc;
+}
+
+/* The LL^T's fill-reducing order, for a Sturm count of the same pattern (fem_inertia.h):
+ * whichever interface made L, copied into ints. */
+int fem_factor_order(const fem_factor *F, int *order)
+{
+    if (!F->L || F->mu || !F->L->Perm) return -1;
+    for (size_t k = 0; k < F->L->n; k++) order[k] = (int)ix(F->L->Perm, k, F->wide);
+    return 0;
 }

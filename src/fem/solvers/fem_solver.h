@@ -144,12 +144,24 @@ int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_err
  * call. n <= 0: the count the program started with, which the factorisations use; solves
  * use 1 (fem_solver.c says why), and so does the Lanczos vector work (fem_lanczos.c). */
 int fem_blas_threads(int n);
-/* The BLAS threads solves use (1 unless changed; n <= 0 only asks); returns the previous. */
+/* The BLAS threads CHOLMOD's solves use (1 unless changed; n <= 0 only asks); returns the previous. */
 int fem_blas_solve_threads(int n);
+/* Which code solves with an LL^T (issue 10, bench/bench_solve_bw.c): FEM_SOLVE_OWN, the
+ * default, fehybrid's supernodal substitutions over CHOLMOD's factor (fem_supersolve.h: the
+ * factor streamed once per pass for up to 8 right-hand sides, on 1 or 2 threads; it falls
+ * back on CHOLMOD's when out of memory), or FEM_SOLVE_CHOLMOD, cholmod_solve2 on
+ * fem_blas_solve_threads BLAS threads. threads: the own solve's (1 or 2; <= 0 keeps it,
+ * default 2). Process-wide, like the options; returns the previous code. */
+typedef enum { FEM_SOLVE_OWN = 0, FEM_SOLVE_CHOLMOD = 1 } fem_solve_code;
+fem_solve_code fem_solve_set(fem_solve_code code, int threads);
 /* The symbolic analysis alone of A's LL^T under ordering o (no numeric factorisation, no
  * memory check): fills st's analyse_s, ordering, nnz_factor, flops and mem_needed. For the
  * ordering bench and tests. */
 int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, fh_error *err);
+/* order[k] = the equation the LL^T eliminated k-th (its fill-reducing ordering, n entries):
+ * 0; -1 for a factor that has none (an LDLT, MUMPS). It orders every matrix of K - sigma*M's
+ * pattern, e.g. the Sturm count's (fem_inertia_ordered). */
+int fem_factor_order(const fem_factor *F, int *order);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
 int fem_factor_n(const fem_factor *F);
 void fem_factor_free(fem_factor *F);

@@ -28,6 +28,7 @@ struct fem_mumps {
     MUMPS_INT *irn, *jcn;
     int n;
     int slot;                /* the instance's name on the other MPI ranks */
+    int icntl7;              /* ICNTL(7) the analysis uses; -1: from fem_factor_options */
 };
 
 static void call(fem_mumps *mu, int job)
@@ -84,7 +85,8 @@ static int set_pattern(fem_mumps *mu, const fem_csc *A, fh_error *err)
 static int analyse(fem_mumps *mu, const fem_csc *A, fem_factor_stats *st, fh_error *err)
 {
     mu->id.a = A->val;
-    mu->id.icntl[6] = mumps_ordering(fem_factor_get_options()->ordering);
+    /* ICNTL(7) = 1: the order given in PERM_IN (fem_mumps_inertia_with) */
+    mu->id.icntl[6] = mu->id.perm_in ? 1 : mu->icntl7 >= 0 ? mu->icntl7 : mumps_ordering(fem_factor_get_options()->ordering);
     double t0 = fh_now();
     call(mu, JOB_ANALYSE);
     st->analyse_s = fh_now() - t0;
@@ -140,6 +142,7 @@ static fem_mumps *instance(void)
     mu->id.comm_fortran = (MUMPS_INT)fem_mpi_mumps_comm();
     mu->id.par = 1;
     mu->id.sym = 2;
+    mu->icntl7 = -1;
     call(mu, JOB_INIT);
     mu->id.icntl[0] = mu->id.icntl[1] = mu->id.icntl[2] = -1;   /* no output streams */
     mu->id.icntl[3] = 0;
@@ -178,6 +181,41 @@ int fem_mumps_inertia(const fem_csc *A, int *negative, fem_factor_stats *st, fh_
     if (!rc) rc = run(mu, A, JOB_FACTORISE, st, err);
     if (!rc) *negative = st->negative_pivots;
     fem_mumps_free(mu);
+    return rc;
+}
+
+/* The same count with the analysis' knobs set (fem_solver_mumps.h): the ordering (a given
+ * one through PERM_IN, or ICNTL(7)), the scaling (ICNTL(8)), the compressed ordering switch
+ * (ICNTL(12)) and the workspace margin (ICNTL(14)). None changes the exact inertia: an
+ * ordering is a symmetric permutation P A P^T, a symmetric scaling D A D with D > 0 is a
+ * congruence (Sylvester), and the margin is memory. The count stays that of MUMPS' LDL^T with
+ * threshold pivoting (CNTL(1) left at its default): no BLR, no static pivoting. */
+int fem_mumps_inertia_with(const fem_csc *A, const fem_mumps_inertia_opts *o, int *negative,
+                           fem_factor_stats *st, fh_error *err)
+{
+    fem_mumps *mu = instance();
+    if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    MUMPS_INT *perm = NULL;
+    mu->id.icntl[30] = 1;    /* ICNTL(31): discard the factors */
+    if (o->icntl8 != FEM_MUMPS_KEEP) mu->id.icntl[7] = o->icntl8;
+    if (o->icntl12 != FEM_MUMPS_KEEP) mu->id.icntl[11] = o->icntl12;
+    if (o->icntl14 != FEM_MUMPS_KEEP) mu->id.icntl[13] = o->icntl14;
+    if (o->icntl7 != FEM_MUMPS_KEEP) mu->icntl7 = o->icntl7;
+    int rc = 0;
+    if (o->order) {
+        /* PERM_IN(i): the position (1-based) of variable i in the pivot order */
+        perm = malloc((A->n ? (size_t)A->n : 1) * sizeof *perm);
+        if (!perm) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory for the given ordering");
+        for (int k = 0; !rc && k < A->n; k++) perm[o->order[k]] = k + 1;
+        mu->id.perm_in = perm;
+    }
+    if (!rc) rc = set_pattern(mu, A, err);
+    if (!rc) rc = analyse(mu, A, st, err);
+    if (!rc) rc = run(mu, A, JOB_FACTORISE, st, err);
+    if (!rc) *negative = st->negative_pivots;
+    mu->id.perm_in = NULL;
+    fem_mumps_free(mu);
+    free(perm);
     return rc;
 }
 

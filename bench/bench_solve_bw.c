@@ -1,0 +1,330 @@
+/* One solve against its bandwidth bound, and the Sturm count's settings (issue 10).
+ *
+ * Why: a supernodal triangular solve does two flops per factor entry it reads, so it is
+ * bound by memory bandwidth: the forward and the back substitution each read the whole
+ * factor once (fem_factor_stats.solve_entries doubles, solve_index_bytes of row indices and
+ * supernode pointers). The bound of one solve is those bytes, twice, over the machine's
+ * bandwidth, and the ratio of the measured solve to it says how much a better solve could
+ * still gain. The Lanczos of the modes is mostly such solves (44 block solves of 4 on the
+ * girder n = 46), and its Sturm count is one LDL^T of K - s M by MUMPS, so both are here.
+ *
+ * 1. Bandwidth: STREAM-like copy (c = a), triad (a = b + q c) and read (sum of a) loops over
+ *    arrays of BENCH_SOLVE_BW_MB (256) MB each, far beyond the caches, on 1 and 2 threads
+ *    (pthreads, each its own slice), best of 7. STREAM's counting: copy 16, triad 24, read 8
+ *    bytes per element (write-allocate traffic not counted).
+ * 2. For each mesh (BENCH_SOLVE_BW_MESHES, space separated: paths, or girder:N for the
+ *    girder deck of `fehybrid mesh girder --n N`, written to DIR; default girder:46 and
+ *    meshes/bridge_full.inp when present): one LL^T of K + c M (c = (2 pi 0.1 Hz)^2, as the
+ *    modes), then one solve of 1 and of 4 right-hand sides (best of BENCH_SOLVE_BW_REPS = 5
+ *    after one warm-up) on 1 and 2 BLAS threads (fem_blas_solve_threads), against the bound
+ *    at the triad bandwidth of 1 thread and of 2 (and at the read bandwidth).
+ * 3. The Sturm count at s (BENCH_SOLVE_BW_SHIFT_HZ, else 34.065 Hz on the girder (the modes' own shift for 20 modes) and 41.2 Hz on
+ *    the bridge; (2 pi f)^2) with MUMPS' LDL^T, factors discarded, under each setting of
+ *    BENCH_SOLVE_BW_STURM (default "old amd metis llt camd camd-noscale camd-ws20"): old =
+ *    fehybrid before issue 10 (ICNTL(7) = 7, MUMPS chooses); amd, metis, amf, qamd, pord,
+ *    scotch = that ordering of MUMPS'; llt = PERM_IN from the LL^T's own ordering
+ *    (fem_factor_order); camd = PERM_IN from CHOLMOD's AMD of K - s M (its time counted);
+ *    -noscale: ICNTL(8) = 0; -ws20: ICNTL(14) = 20; -nocomp: ICNTL(12) = 1; used = what
+ *    fem_inertia does now. Each line: analysis and factorisation times, the whole count's
+ *    wall time (forming K - s M and any ordering included), the count, the factor's entries
+ *    and flops, the peak RSS rise. Every setting must give the same count.
+ *
+ * Run: build/bench/bench_solve_bw (make bench). The LL^T of the girder n = 46 holds about
+ * 2.5 GB; the bench frees it before the Sturm counts. */
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include "fem/fem_assembly.h"
+#include "fem/reader/fem_inp.h"
+#include "fem/solvers/fem_inertia.h"
+#include "fem/solvers/fem_solver.h"
+#include "fem/solvers/fem_solver_mumps.h"
+#include "mesh/mesh_girder.h"
+#include "util/fh_math.h"
+#include "util/progress.h"
+
+#define DIR "/tmp/fehybrid_bench_solve_bw"
+
+static int env_int(const char *name, int def)
+{
+    const char *s = getenv(name);
+    return s && *s ? atoi(s) : def;
+}
+
+/* ---- 1. bandwidth ---- */
+
+typedef struct stream_job {
+    double *a, *b, *c;
+    size_t lo, hi;
+    int kind;          /* 0 copy, 1 triad, 2 read */
+    double sum;
+} stream_job;
+
+static void *stream_worker(void *arg)
+{
+    stream_job *j = arg;
+    double *a = j->a, *b = j->b, *c = j->c, s = 0;
+    if (j->kind == 0) for (size_t i = j->lo; i < j->hi; i++) c[i] = a[i];
+    else if (j->kind == 1) for (size_t i = j->lo; i < j->hi; i++) a[i] = b[i] + 3.0 * c[i];
+    else {   /* eight partial sums: one chain of dependent adds would be bound by their latency */
+        double p[8] = { 0 };
+        size_t i = j->lo;
+        for (; i + 8 <= j->hi; i += 8)
+            for (int k = 0; k < 8; k++) p[k] += a[i + k];
+        for (; i < j->hi; i++) p[0] += a[i];
+        for (int k = 0; k < 8; k++) s += p[k];
+    }
+    j->sum = s;
+    return NULL;
+}
+
+/* Bytes per second of one kind of loop on nt threads, best of reps. */
+static double stream_bw(double *a, double *b, double *c, size_t n, int nt, int kind, int reps)
+{
+    static const double bytes[3] = { 16, 24, 8 };
+    double best = 0, sink = 0;
+    for (int r = 0; r < reps; r++) {
+        stream_job j[2];
+        pthread_t th[2];
+        double t0 = fh_now();
+        for (int k = 0; k < nt; k++) {
+            j[k] = (stream_job){ a, b, c, n * (size_t)k / (size_t)nt, n * (size_t)(k + 1) / (size_t)nt, kind, 0 };
+            if (k > 0) pthread_create(&th[k], NULL, stream_worker, &j[k]);
+        }
+        stream_worker(&j[0]);
+        for (int k = 1; k < nt; k++) pthread_join(th[k], NULL);
+        double t = fh_now() - t0;
+        for (int k = 0; k < nt; k++) sink += j[k].sum;
+        if (bytes[kind] * (double)n / t > best) best = bytes[kind] * (double)n / t;
+    }
+    if (sink == 42.0) printf(" ");    /* keeps the read loop from being optimised away */
+    return best;
+}
+
+typedef struct bandwidth { double copy[2], triad[2], read[2]; } bandwidth;
+
+static int measure_bandwidth(bandwidth *bw)
+{
+    size_t n = (size_t)env_int("BENCH_SOLVE_BW_MB", 256) * 1024 * 1024 / 8;
+    double *a = malloc(n * sizeof *a), *b = malloc(n * sizeof *b), *c = malloc(n * sizeof *c);
+    if (!a || !b || !c) { free(a); free(b); free(c); return -1; }
+    for (size_t i = 0; i < n; i++) { a[i] = 1.0; b[i] = 2.0; c[i] = 0.5; }
+    for (int nt = 1; nt <= 2; nt++) {
+        bw->copy[nt - 1] = stream_bw(a, b, c, n, nt, 0, 7);
+        bw->triad[nt - 1] = stream_bw(a, b, c, n, nt, 1, 7);
+        bw->read[nt - 1] = stream_bw(a, b, c, n, nt, 2, 7);
+    }
+    printf("bench_solve_bw: bandwidth, arrays of %zu MB, best of 7 (GB/s = 1e9 B/s)\n", n * 8 / (1024 * 1024));
+    for (int k = 0; k < 2; k++)
+        printf("  %d thread%s: copy %6.2f GB/s, triad %6.2f GB/s, read %6.2f GB/s\n", k + 1, k ? "s" : " ",
+               bw->copy[k] / 1e9, bw->triad[k] / 1e9, bw->read[k] / 1e9);
+    free(a); free(b); free(c);
+    return 0;
+}
+
+/* ---- 2. solves ---- */
+
+static double best_solve(fem_factor *F, const double *B, double *X, int nrhs, int reps, fh_error *err)
+{
+    double best = INFINITY;
+    if (fem_factor_solve(F, B, X, nrhs, err)) return -1;    /* warm-up */
+    for (int r = 0; r < reps; r++) {
+        double t0 = fh_now();
+        if (fem_factor_solve(F, B, X, nrhs, err)) return -1;
+        double t = fh_now() - t0;
+        if (t < best) best = t;
+    }
+    return best;
+}
+
+static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err)
+{
+    const fem_factor_stats *st = fem_factor_get_stats(F);
+    double bytes = 2.0 * (8.0 * st->solve_entries + st->solve_index_bytes);
+    printf("  LL^T: nnz(L) %.4g, %d supernodes, one pass reads %.4g entries + %.3g MB of indices;"
+           " a solve reads %.3f GB\n", st->nnz_factor, st->nsuper, st->solve_entries, st->solve_index_bytes / 1e6,
+           bytes / 1e9);
+    printf("  bound = bytes / bandwidth: triad 1 thread %.1f ms, triad 2 threads %.1f ms, read 2 threads %.1f ms\n",
+           1e3 * bytes / bw->triad[0], 1e3 * bytes / bw->triad[1], 1e3 * bytes / bw->read[1]);
+    double *B = malloc(sizeof(double) * (size_t)n * 4), *X = malloc(sizeof(double) * (size_t)n * 4);
+    if (!B || !X) { free(B); free(X); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+    for (size_t i = 0; i < (size_t)n * 4; i++) B[i] = sin(0.37 * (double)i);
+    int reps = env_int("BENCH_SOLVE_BW_REPS", 5), rc = 0, prev = fem_blas_solve_threads(0);
+    printf("  %-26s %4s %10s %9s %18s %18s %14s\n", "solve (threads)", "nrhs", "time", "GB/s", "/ bound triad 1t",
+           "/ bound triad 2t", "/ bound read 2t");
+    for (int way = 0; way < 4 && !rc; way++) {
+        int th = 1 + way % 2;
+        fem_solve_code prev_code = fem_solve_set(way < 2 ? FEM_SOLVE_CHOLMOD : FEM_SOLVE_OWN, th);
+        fem_blas_solve_threads(th);
+        for (int nrhs = 1; nrhs <= 4 && !rc; nrhs += 3) {
+            double t = best_solve(F, B, X, nrhs, reps, err);
+            if (t < 0) { rc = FH_EXIT_FAILED; break; }
+            char what[64];
+            snprintf(what, sizeof what, "%s (%d)", way < 2 ? "CHOLMOD, BLAS threads" : "fehybrid's, threads", th);
+            printf("  %-26s %4d %7.1f ms %9.2f %17.2fx %17.2fx %13.2fx\n", what, nrhs, 1e3 * t, bytes / t / 1e9,
+                   t / (bytes / bw->triad[0]), t / (bytes / bw->triad[1]), t / (bytes / bw->read[1]));
+        }
+        fem_solve_set(prev_code, 0);
+    }
+    fem_solve_set(FEM_SOLVE_OWN, 2);
+    fem_blas_solve_threads(prev);
+    free(B); free(X);
+    return rc;
+}
+
+/* ---- 3. Sturm counts ---- */
+
+static double peak_mb(void)
+{
+    FILE *f = fopen("/proc/self/status", "r");
+    char line[256];
+    double v = 0;
+    while (f && fgets(line, sizeof line, f))
+        if (!strncmp(line, "VmHWM:", 6)) v = atof(line + 6) / 1024.0;
+    if (f) fclose(f);
+    return v;
+}
+
+static void peak_reset(void)
+{
+    FILE *f = fopen("/proc/self/clear_refs", "w");
+    if (f) { fputs("5", f); fclose(f); }
+}
+
+static const char *const icntl7_names[] = { "amd", NULL, "amf", "scotch", "pord", "metis", "qamd", "auto" };
+
+/* One count under the setting named w (see the top of the file); llt: the LL^T's order. */
+static int sturm_one(const fem_system *sy, double s, const char *w, const int *llt, int *neg, fh_error *err)
+{
+    fem_mumps_inertia_opts o = { NULL, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP };
+    int camd = 0, used = !strcmp(w, "used"), old = !strcmp(w, "old");
+    char base[32];
+    snprintf(base, sizeof base, "%s", w);
+    char *dash = strchr(base, '-');
+    if (dash) *dash = 0;
+    if (strstr(w, "-noscale")) o.icntl8 = 0;
+    if (strstr(w, "-ws20")) o.icntl14 = 20;
+    if (strstr(w, "-nocomp")) o.icntl12 = 1;
+    if (!strcmp(base, "llt")) { if (!llt) return fh_fail(err, FH_EXIT_FAILED, "no LL^T order"); o.order = llt; }
+    else if (!strcmp(base, "camd")) camd = 1;
+    else if (!used && !old) {
+        int k = 0;
+        while (k < 8 && !(icntl7_names[k] && !strcmp(icntl7_names[k], base))) k++;
+        if (k == 8) return fh_fail(err, FH_EXIT_FAILED, "unknown Sturm setting %s", w);
+        o.icntl7 = k;
+    }
+    peak_reset();
+    double p0 = peak_mb(), t0 = fh_now(), order_s = 0;
+    fem_factor_stats st;
+    memset(&st, 0, sizeof st);
+    int rc;
+    if (used) rc = fem_inertia(sy->K, sy->M, s, neg, &st, err);
+    else if (old) {
+        fem_csc *A = fem_csc_add(sy->K, -s, sy->M);
+        rc = A ? fem_mumps_inertia(A, neg, &st, err) : fh_fail(err, FH_EXIT_FAILED, "out of memory");
+        fem_csc_free(A);
+    } else {
+        fem_csc *A = fem_csc_add(sy->K, -s, sy->M);
+        int *ord = camd ? malloc(sizeof(int) * (size_t)sy->neq) : NULL;
+        rc = A && (!camd || ord) ? 0 : fh_fail(err, FH_EXIT_FAILED, "out of memory");
+        double t1 = fh_now();
+        if (!rc && camd) { rc = fem_pattern_order(A, FEM_ORDER_AMD, ord, err); o.order = ord; }
+        order_s = fh_now() - t1;
+        if (!rc) rc = fem_mumps_inertia_with(A, &o, neg, &st, err);
+        fem_csc_free(A);
+        free(ord);
+    }
+    if (rc) return rc;
+    printf("  %-20s %8d %9.2f s %9.2f s %9.2f s %9.2f s %12.4g %9.1f %8.0f\n", w, *neg, order_s, st.analyse_s,
+           st.factor_s, fh_now() - t0, st.nnz_factor, st.flops / 1e9, peak_mb() - p0);
+    return 0;
+}
+
+static int bench_sturm(const fem_system *sy, double s, const int *llt, fh_error *err)
+{
+    const char *list = getenv("BENCH_SOLVE_BW_STURM");
+    if (!list || !*list) list = "old amd metis llt camd camd-noscale camd-ws20";
+    printf("  Sturm count at s = %.6g (MUMPS LDL^T, factors discarded)\n", s);
+    printf("  %-20s %8s %11s %11s %11s %11s %12s %9s %8s\n", "setting", "count", "order", "analysis", "factor",
+           "whole", "nnz(factor)", "GFLOP", "+RSS MB");
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s", list);
+    int first = -1, rc = 0;
+    for (char *w = strtok(buf, " "); w && !rc; w = strtok(NULL, " ")) {
+        int neg = -1;
+        rc = sturm_one(sy, s, w, llt, &neg, err);
+        if (!rc && first < 0) first = neg;
+        else if (!rc && neg != first) rc = fh_fail(err, FH_EXIT_FAILED, "setting %s counts %d, the first %d", w, neg, first);
+    }
+    return rc;
+}
+
+/* ---- per mesh ---- */
+
+static int mesh_path(const char *token, char *path, size_t size, fh_error *err)
+{
+    if (strncmp(token, "girder:", 7)) { snprintf(path, size, "%s", token); return 0; }
+    mesh_girder_params p;
+    mesh_girder_defaults(&p);
+    p.n = atoi(token + 7);
+    snprintf(path, size, DIR "/girder_%d.inp", p.n);
+    struct stat sb;
+    if (stat(path, &sb) == 0) return 0;
+    int rc = mesh_girder_check(&p, err);
+    return rc ? rc : mesh_girder_write_file(&p, path, err);
+}
+
+static int one_mesh(const char *token, const bandwidth *bw)
+{
+    fh_error err = { 0 };
+    char path[512];
+    fem_model *m = NULL;
+    fem_system *sy = NULL;
+    fem_factor *F = NULL;
+    int *llt = NULL;
+    fem_assembly_opts ao = { .want_mass = 1 };
+    int rc = mesh_path(token, path, sizeof path, &err);
+    if (!rc) rc = fem_inp_read(path, NULL, &m, &err);
+    if (!rc) rc = fem_system_new(m, m->nstep ? &m->step[0] : NULL, &ao, &sy, &err);
+    double c = pow(2 * FH_PI * 0.1, 2);
+    double t0 = fh_now();
+    if (!rc) rc = fem_factor_new(sy->K, sy->M, -c, FEM_FACTOR_LLT, &F, NULL, &err);
+    if (!rc) {
+        const fem_factor_stats *st = fem_factor_get_stats(F);
+        printf("bench_solve_bw: %s: %d equations, nnz(K + c M) %zu; LL^T analyse %.1f s + factorise %.1f s (wall %.1f s)\n",
+               path, sy->neq, fem_csc_nnz(sy->K), st->analyse_s, st->factor_s, fh_now() - t0);
+        rc = bench_solves(F, sy->neq, bw, &err);
+    }
+    if (!rc) {
+        llt = malloc(sizeof(int) * (size_t)sy->neq);
+        if (llt && fem_factor_order(F, llt)) { free(llt); llt = NULL; }
+    }
+    fem_factor_free(F);
+    double fhz = getenv("BENCH_SOLVE_BW_SHIFT_HZ") ? atof(getenv("BENCH_SOLVE_BW_SHIFT_HZ"))
+                                                  : strstr(token, "girder") ? 34.065 : 41.2;
+    if (!rc) rc = bench_sturm(sy, pow(2 * FH_PI * fhz, 2), llt, &err);
+    if (rc) fprintf(stderr, "bench_solve_bw: %s: %s\n", token, err.msg);
+    free(llt);
+    fem_system_free(sy);
+    fem_model_free(m);
+    return rc;
+}
+
+int main(void)
+{
+    setvbuf(stdout, NULL, _IOLBF, 0);
+    mkdir(DIR, 0755);
+    bandwidth bw;
+    if (measure_bandwidth(&bw)) { fprintf(stderr, "bench_solve_bw: out of memory for the bandwidth arrays\n"); return 1; }
+    const char *list = getenv("BENCH_SOLVE_BW_MESHES");
+    struct stat sb;
+    char buf[1024];
+    if (list && *list) snprintf(buf, sizeof buf, "%s", list);
+    else snprintf(buf, sizeof buf, "girder:46%s", stat("meshes/bridge_full.inp", &sb) == 0 ? " meshes/bridge_full.inp" : "");
+    for (char *save = NULL, *w = strtok_r(buf, " ", &save); w; w = strtok_r(NULL, " ", &save))
+        if (one_mesh(w, &bw)) return 1;
+    return 0;
+}

@@ -1,0 +1,388 @@
+/* The supernodal triangular solves (see fem_supersolve.h for why they are our own).
+ *
+ * Layout: CHOLMOD's supernode s holds columns k1 = super[s] .. k2-1 (nscol of them) of L as
+ * one dense column-major block of nsrow rows (leading dimension nsrow) at x + px[s]; its
+ * row indices are s_idx[pi[s] ..], the first nscol of them k1 .. k2-1. Supernodes are
+ * numbered children before parents. The right-hand sides are worked on in chunks of NR
+ * (8, 4, 2 or 1) interleaved: Y[k NR + r] is row k of right-hand side r, permuted (y = P b).
+ *
+ * Forward (L z = y), supernode by supernode upwards: the diagonal block's triangle by
+ * columns, then E = L2 z1 (the rows below, a small dense buffer) four columns at a time,
+ * then E scattered into the rows it belongs to (all in ancestors). Back (L^T w = z), downwards:
+ * the ancestors' rows gathered into E, z1 -= L2^T E, then the triangle backwards.
+ *
+ * Two threads: the tree is cut into disjoint subtrees ("tasks", contiguous ranges of
+ * supernodes, CHOLMOD's postorder) dealt to the threads with near-equal entries, the
+ * supernodes above them ("serial") done by one. Forward: the tasks first, in parallel, each
+ * thread subtracting what goes to serial rows into its own buffer U (serial rows only), then
+ * the buffers folded into Y and the serial supernodes done; back: the serial supernodes
+ * first, then the tasks in parallel (a supernode reads only its ancestors' rows, writes only
+ * its own). Each thread writes only rows of its own tasks, so no two write the same row. */
+#include "fem/solvers/fem_supersolve.h"
+#include <pthread.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MAXTASK 64
+
+typedef struct task { int lo, hi; } task;   /* supernodes lo .. hi, a whole subtree */
+
+struct fem_ss {
+    int n, nsuper, nthreads, asked; /* threads used; asked for */
+    int64_t *super, *pi, *px;      /* nsuper + 1 each, whichever interface made L */
+    const int *s_idx;              /* row indices (L->s, or own copy for the long interface) */
+    int *s_own;
+    const int64_t *perm_l;         /* L->Perm of the long interface, or NULL */
+    const int *perm_i;             /* L->Perm of the int interface, or NULL */
+    int maxesize;
+    int *serial_of;                /* n: position of a serial supernode's column in U, else -1 */
+    int nser_cols;
+    int nser;                      /* serial supernodes, in increasing order: ser[] */
+    int *ser;
+    task tasks[2][MAXTASK];
+    int ntask[2];
+    double *Y, *E[2], *U[2];       /* workspace for NR = 8 */
+};
+
+static int64_t at(const void *a, size_t k, int wide) { return wide ? ((const int64_t *)a)[k] : ((const int *)a)[k]; }
+
+/* ---- the kernels, one supernode each; NR is a constant in every instance ---- */
+
+static inline __attribute__((always_inline)) void fwd_super(const fem_ss *p, const double *Lx, int s, double *Y,
+                                                            double *E, double *U, int NR)
+{
+    int64_t k1 = p->super[s], nscol = p->super[s + 1] - k1, psi = p->pi[s], nsrow = p->pi[s + 1] - psi;
+    int64_t nb = nsrow - nscol;
+    const double *L = Lx + p->px[s];
+    double *y1 = Y + k1 * NR;
+    for (int64_t j = 0; j < nscol; j++) {           /* the diagonal block's triangle */
+        const double *c = L + j * nsrow;
+        for (int r = 0; r < NR; r++) y1[j * NR + r] /= c[j];
+        for (int64_t i = j + 1; i < nscol; i++)
+            for (int r = 0; r < NR; r++) y1[i * NR + r] -= c[i] * y1[j * NR + r];
+    }
+    if (nb == 0) return;
+    memset(E, 0, sizeof(double) * (size_t)(nb * NR));
+    int64_t j = 0;
+    for (; j + 4 <= nscol; j += 4) {                /* E += L2 z1, four columns at a time */
+        const double *c0 = L + j * nsrow + nscol, *c1 = c0 + nsrow, *c2 = c1 + nsrow, *c3 = c2 + nsrow;
+        double z[4][8];
+        for (int q = 0; q < 4; q++)
+            for (int r = 0; r < NR; r++) z[q][r] = y1[(j + q) * NR + r];
+        for (int64_t i = 0; i < nb; i++)
+            for (int r = 0; r < NR; r++)
+                E[i * NR + r] += c0[i] * z[0][r] + c1[i] * z[1][r] + c2[i] * z[2][r] + c3[i] * z[3][r];
+    }
+    for (; j < nscol; j++) {
+        const double *c = L + j * nsrow + nscol;
+        double z[8];
+        for (int r = 0; r < NR; r++) z[r] = y1[j * NR + r];
+        for (int64_t i = 0; i < nb; i++)
+            for (int r = 0; r < NR; r++) E[i * NR + r] += c[i] * z[r];
+    }
+    const int *rows = p->s_idx + psi + nscol;
+    for (int64_t i = 0; i < nb; i++) {
+        int row = rows[i], u = U ? p->serial_of[row] : -1;
+        double *t = u >= 0 ? U + (size_t)u * NR : Y + (size_t)row * NR;
+        for (int r = 0; r < NR; r++) t[r] -= E[i * NR + r];
+    }
+}
+
+static inline __attribute__((always_inline)) void back_super(const fem_ss *p, const double *Lx, int s, double *Y,
+                                                             double *E, int NR)
+{
+    int64_t k1 = p->super[s], nscol = p->super[s + 1] - k1, psi = p->pi[s], nsrow = p->pi[s + 1] - psi;
+    int64_t nb = nsrow - nscol;
+    const double *L = Lx + p->px[s];
+    double *y1 = Y + k1 * NR;
+    if (nb > 0) {
+        const int *rows = p->s_idx + psi + nscol;
+        for (int64_t i = 0; i < nb; i++)
+            for (int r = 0; r < NR; r++) E[i * NR + r] = Y[(size_t)rows[i] * NR + r];
+        for (int64_t j = 0; j < nscol; j++) {       /* z1 -= L2^T E */
+            const double *c = L + j * nsrow + nscol;
+            if (NR == 1) {                           /* four partial sums: no chain of dependent adds */
+                double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+                int64_t i = 0;
+                for (; i + 4 <= nb; i += 4) {
+                    a0 += c[i] * E[i]; a1 += c[i + 1] * E[i + 1]; a2 += c[i + 2] * E[i + 2]; a3 += c[i + 3] * E[i + 3];
+                }
+                for (; i < nb; i++) a0 += c[i] * E[i];
+                y1[j] -= (a0 + a1) + (a2 + a3);
+            } else {
+                double a[8] = { 0 };
+                for (int64_t i = 0; i < nb; i++)
+                    for (int r = 0; r < NR; r++) a[r] += c[i] * E[i * NR + r];
+                for (int r = 0; r < NR; r++) y1[j * NR + r] -= a[r];
+            }
+        }
+    }
+    for (int64_t j = nscol - 1; j >= 0; j--) {      /* the triangle, backwards */
+        const double *c = L + j * nsrow;
+        for (int64_t i = j + 1; i < nscol; i++)
+            for (int r = 0; r < NR; r++) y1[j * NR + r] -= c[i] * y1[i * NR + r];
+        for (int r = 0; r < NR; r++) y1[j * NR + r] /= c[j];
+    }
+}
+
+/* A range of supernodes, upwards (fwd) or downwards, for one NR. */
+#define RANGE_FN(NRV)                                                                                  \
+    static void fwd_range_##NRV(const fem_ss *p, const double *Lx, const int *list, int lo, int hi, \
+                                double *Y, double *E, double *U)                                      \
+    {                                                                                                  \
+        for (int k = lo; k <= hi; k++) fwd_super(p, Lx, list ? list[k] : k, Y, E, U, NRV);            \
+    }                                                                                                  \
+    static void back_range_##NRV(const fem_ss *p, const double *Lx, const int *list, int lo, int hi,\
+                                 double *Y, double *E)                                                \
+    {                                                                                                  \
+        for (int k = hi; k >= lo; k--) back_super(p, Lx, list ? list[k] : k, Y, E, NRV);              \
+    }
+RANGE_FN(1)
+RANGE_FN(2)
+RANGE_FN(4)
+RANGE_FN(8)
+
+static void fwd_range(const fem_ss *p, const double *Lx, const int *list, int lo, int hi, double *Y, double *E,
+                      double *U, int nr)
+{
+    switch (nr) {
+    case 8: fwd_range_8(p, Lx, list, lo, hi, Y, E, U); break;
+    case 4: fwd_range_4(p, Lx, list, lo, hi, Y, E, U); break;
+    case 2: fwd_range_2(p, Lx, list, lo, hi, Y, E, U); break;
+    default: fwd_range_1(p, Lx, list, lo, hi, Y, E, U); break;
+    }
+}
+
+static void back_range(const fem_ss *p, const double *Lx, const int *list, int lo, int hi, double *Y, double *E,
+                       int nr)
+{
+    switch (nr) {
+    case 8: back_range_8(p, Lx, list, lo, hi, Y, E); break;
+    case 4: back_range_4(p, Lx, list, lo, hi, Y, E); break;
+    case 2: back_range_2(p, Lx, list, lo, hi, Y, E); break;
+    default: back_range_1(p, Lx, list, lo, hi, Y, E); break;
+    }
+}
+
+/* ---- the two threads ---- */
+
+typedef struct worker { const fem_ss *p; const double *Lx; int t, nr, back; } worker;
+
+static void *run_tasks(void *arg)
+{
+    const worker *w = arg;
+    const fem_ss *p = w->p;
+    for (int k = 0; k < p->ntask[w->t]; k++) {
+        task tk = p->tasks[w->t][k];
+        if (w->back) back_range(p, w->Lx, NULL, tk.lo, tk.hi, p->Y, p->E[w->t], w->nr);
+        else fwd_range(p, w->Lx, NULL, tk.lo, tk.hi, p->Y, p->E[w->t], p->U[w->t], w->nr);
+    }
+    return NULL;
+}
+
+/* Both threads' tasks (the second on a new thread); one thread if it cannot be started. */
+static void parallel_tasks(const fem_ss *p, const double *Lx, int nr, int back)
+{
+    worker w[2] = { { p, Lx, 0, nr, back }, { p, Lx, 1, nr, back } };
+    pthread_t th;
+    int started = p->ntask[1] > 0 && pthread_create(&th, NULL, run_tasks, &w[1]) == 0;
+    run_tasks(&w[0]);
+    if (started) pthread_join(th, NULL);
+    else if (p->ntask[1] > 0) run_tasks(&w[1]);
+}
+
+static void solve_chunk(fem_ss *p, const double *Lx, int nr)
+{
+    if (p->nthreads > 1) {
+        memset(p->U[0], 0, sizeof(double) * (size_t)p->nser_cols * nr);
+        memset(p->U[1], 0, sizeof(double) * (size_t)p->nser_cols * nr);
+        parallel_tasks(p, Lx, nr, 0);
+        for (int q = 0; q < p->nser; q++) {          /* fold the buffers (minus the updates) in */
+            int s = p->ser[q];
+            for (int64_t k = p->super[s]; k < p->super[s + 1]; k++) {
+                int u = p->serial_of[k];
+                for (int r = 0; r < nr; r++) p->Y[k * nr + r] += p->U[0][(size_t)u * nr + r] + p->U[1][(size_t)u * nr + r];
+            }
+        }
+        fwd_range(p, Lx, p->ser, 0, p->nser - 1, p->Y, p->E[0], NULL, nr);
+        back_range(p, Lx, p->ser, 0, p->nser - 1, p->Y, p->E[0], nr);
+        parallel_tasks(p, Lx, nr, 1);
+    } else {
+        fwd_range(p, Lx, NULL, 0, p->nsuper - 1, p->Y, p->E[0], NULL, nr);
+
+        back_range(p, Lx, NULL, 0, p->nsuper - 1, p->Y, p->E[0], nr);
+    }
+}
+
+int fem_ss_solve(fem_ss *p, const cholmod_factor *L, const double *B, double *X, int nrhs)
+{
+    const double *Lx = L->x;
+    size_t n = (size_t)p->n;
+    for (int r0 = 0; r0 < nrhs;) {
+        int left = nrhs - r0, nr = left >= 8 ? 8 : left >= 4 ? 4 : left >= 2 ? 2 : 1;
+        for (size_t k = 0; k < n; k++) {             /* y = P b, interleaved */
+            size_t row = p->perm_i ? (size_t)p->perm_i[k] : p->perm_l ? (size_t)p->perm_l[k] : k;
+            for (int r = 0; r < nr; r++) p->Y[k * nr + r] = B[(size_t)(r0 + r) * n + row];
+        }
+        solve_chunk(p, Lx, nr);
+        for (size_t k = 0; k < n; k++) {             /* x = P^T w */
+            size_t row = p->perm_i ? (size_t)p->perm_i[k] : p->perm_l ? (size_t)p->perm_l[k] : k;
+            for (int r = 0; r < nr; r++) X[(size_t)(r0 + r) * n + row] = p->Y[k * nr + r];
+        }
+        r0 += nr;
+    }
+    return 0;
+}
+
+/* ---- the plan ---- */
+
+/* Cuts the supernodal tree into at most MAXTASK subtrees dealt to two threads: from the
+ * roots down, the heaviest subtree is split (its root becomes serial) until the two
+ * threads' shares differ by under 10 % or the serial part passes 10 % of the entries. */
+static int split_tree(fem_ss *p, const int *parent, const double *w)
+{
+    int ns = p->nsuper;
+    double *W = malloc(sizeof(double) * (size_t)ns), total = 0;
+    int *first = malloc(sizeof(int) * (size_t)ns), *head = malloc(sizeof(int) * (size_t)ns);
+    int *next = malloc(sizeof(int) * (size_t)ns), *cand = malloc(sizeof(int) * MAXTASK * 2);
+    int ok = W && first && head && next && cand, ncand = 0;
+    for (int s = 0; ok && s < ns; s++) { W[s] = w[s]; first[s] = s; head[s] = -1; }
+    for (int s = ns - 1; ok && s >= 0; s--)          /* children lists, increasing order */
+        if (parent[s] >= 0) { next[s] = head[parent[s]]; head[parent[s]] = s; }
+    for (int s = 0; ok && s < ns; s++) {
+        total += w[s];
+        if (parent[s] >= 0) {
+            W[parent[s]] += W[s];
+            if (first[s] < first[parent[s]]) first[parent[s]] = first[s];
+        }
+    }
+    for (int s = 0; ok && s < ns; s++) {             /* every subtree a contiguous range */
+        int count = 1;
+        for (int c = head[s]; c >= 0; c = next[c]) count += c - first[c] + 1;
+        if (count != s - first[s] + 1) ok = 0;
+    }
+    for (int s = 0; ok && s < ns; s++)
+        if (parent[s] < 0) {
+            if (ncand == MAXTASK * 2) { ok = 0; break; }
+            cand[ncand++] = s;
+        }
+    double serial_w = 0;
+    while (ok) {
+        double bin[2] = { 0, 0 };                    /* deal, heaviest first, to the lighter bin */
+        for (int a = 0; a < ncand; a++)
+            for (int b = a + 1; b < ncand; b++)
+                if (W[cand[b]] > W[cand[a]]) { int t = cand[a]; cand[a] = cand[b]; cand[b] = t; }
+        p->ntask[0] = p->ntask[1] = 0;
+        for (int a = 0; a < ncand; a++) {
+            int t = bin[1] < bin[0];
+            if (p->ntask[t] == MAXTASK) t = !t;
+            if (p->ntask[t] == MAXTASK) { ok = 0; break; }
+            p->tasks[t][p->ntask[t]++] = (task){ first[cand[a]], cand[a] };
+            bin[t] += W[cand[a]];
+        }
+        double hi = bin[0] > bin[1] ? bin[0] : bin[1], lo = bin[0] + bin[1] - hi;
+        if (!ok || hi - lo <= 0.1 * hi || serial_w > 0.1 * total) break;
+        int c = cand[0];                             /* split the heaviest */
+        int nchild = 0;
+        for (int k = head[c]; k >= 0; k = next[k]) nchild++;
+        if (nchild == 0 || ncand - 1 + nchild > MAXTASK * 2) break;
+        serial_w += w[c];
+        cand[0] = cand[--ncand];
+        for (int k = head[c]; k >= 0; k = next[k]) cand[ncand++] = k;
+    }
+    p->nser = p->nser_cols = 0;
+    if (ok) {
+        p->ser = malloc(sizeof(int) * (size_t)(ns ? ns : 1));
+        p->serial_of = malloc(sizeof(int) * (size_t)(p->n ? p->n : 1));
+        ok = p->ser && p->serial_of;
+    }
+    for (int k = 0; ok && k < p->n; k++) p->serial_of[k] = -1;
+    if (ok) {                                        /* serial: every supernode in no task */
+        unsigned char *in_task = calloc((size_t)ns, 1);
+        ok = in_task != NULL;
+        for (int t = 0; ok && t < 2; t++)
+            for (int k = 0; k < p->ntask[t]; k++)
+                for (int s = p->tasks[t][k].lo; s <= p->tasks[t][k].hi; s++) in_task[s] = 1;
+        for (int s = 0; ok && s < ns; s++)
+            if (!in_task[s]) {
+                p->ser[p->nser++] = s;
+                for (int64_t k = p->super[s]; k < p->super[s + 1]; k++) p->serial_of[k] = p->nser_cols++;
+            }
+        free(in_task);
+    }
+    free(W); free(first); free(head); free(next); free(cand);
+    return ok ? 0 : -1;
+}
+
+fem_ss *fem_ss_new(const cholmod_factor *L, int wide, int nthreads)
+{
+    if (!L->is_super || !L->is_ll) return NULL;
+    fem_ss *p = calloc(1, sizeof *p);
+    if (!p) return NULL;
+    int ns = (int)L->nsuper, ok = 1;
+    p->n = (int)L->n;
+    p->nsuper = ns;
+    p->maxesize = (int)L->maxesize;
+    p->super = malloc(sizeof(int64_t) * (size_t)(ns + 1));
+    p->pi = malloc(sizeof(int64_t) * (size_t)(ns + 1));
+    p->px = malloc(sizeof(int64_t) * (size_t)(ns + 1));
+    ok = p->super && p->pi && p->px;
+    for (int s = 0; ok && s <= ns; s++) {
+        p->super[s] = at(L->super, (size_t)s, wide);
+        p->pi[s] = at(L->pi, (size_t)s, wide);
+        p->px[s] = at(L->px, (size_t)s, wide);
+    }
+    if (ok && wide) {
+        size_t m = (size_t)p->pi[ns];
+        p->s_own = malloc(sizeof(int) * (m ? m : 1));
+        ok = p->s_own != NULL;
+        for (size_t k = 0; ok && k < m; k++) p->s_own[k] = (int)((const int64_t *)L->s)[k];
+        p->s_idx = p->s_own;
+    } else p->s_idx = L->s;
+    if (L->Perm) { if (wide) p->perm_l = L->Perm; else p->perm_i = L->Perm; }
+    p->asked = nthreads;
+    p->nthreads = nthreads > 1 && ns > 1 ? 2 : 1;
+    int *parent = ok ? malloc(sizeof(int) * (size_t)(ns ? ns : 1)) : NULL;
+    double *w = ok ? malloc(sizeof(double) * (size_t)(ns ? ns : 1)) : NULL;
+    int *col_super = ok ? malloc(sizeof(int) * (size_t)(p->n ? p->n : 1)) : NULL;
+    ok = ok && parent && w && col_super;
+    for (int s = 0; ok && s < ns; s++) {
+        for (int64_t k = p->super[s]; k < p->super[s + 1]; k++) col_super[k] = s;
+        double nscol = (double)(p->super[s + 1] - p->super[s]), nsrow = (double)(p->pi[s + 1] - p->pi[s]);
+        w[s] = nscol * (nscol + 1) / 2 + (nsrow - nscol) * nscol;
+    }
+    for (int s = 0; ok && s < ns; s++) {
+        int64_t nscol = p->super[s + 1] - p->super[s], nsrow = p->pi[s + 1] - p->pi[s];
+        parent[s] = nsrow > nscol ? col_super[p->s_idx[p->pi[s] + nscol]] : -1;
+    }
+    if (ok && p->nthreads > 1 && split_tree(p, parent, w)) p->nthreads = 1;
+    if (ok && p->nthreads > 1 && (p->ntask[1] == 0 || p->ntask[0] == 0)) p->nthreads = 1;
+    free(parent); free(w); free(col_super);
+    if (ok) {
+        size_t e = (size_t)(p->maxesize ? p->maxesize : 1) * 8;
+        p->Y = malloc(sizeof(double) * (size_t)(p->n ? p->n : 1) * 8);
+        p->E[0] = malloc(sizeof(double) * e);
+        p->E[1] = malloc(sizeof(double) * e);
+        ok = p->Y && p->E[0] && p->E[1];
+        if (ok && p->nthreads > 1) {
+            p->U[0] = malloc(sizeof(double) * (size_t)(p->nser_cols ? p->nser_cols : 1) * 8);
+            p->U[1] = malloc(sizeof(double) * (size_t)(p->nser_cols ? p->nser_cols : 1) * 8);
+            ok = p->U[0] && p->U[1];
+        }
+    }
+    if (!ok) { fem_ss_free(p); return NULL; }
+    return p;
+}
+
+int fem_ss_threads(const fem_ss *p) { return p->asked; }
+int fem_ss_threads_used(const fem_ss *p) { return p->nthreads; }
+
+void fem_ss_free(fem_ss *p)
+{
+    if (!p) return;
+    free(p->super); free(p->pi); free(p->px); free(p->s_own);
+    free(p->serial_of); free(p->ser);
+    free(p->Y); free(p->E[0]); free(p->E[1]); free(p->U[0]); free(p->U[1]);
+    free(p);
+}

@@ -1,0 +1,27 @@
+/* Private to fem_solver.c: the forward and back substitutions of CHOLMOD's supernodal LL^T,
+ * our own instead of cholmod_solve2 (issue 10). Why: a solve is bound by reading the factor
+ * from memory, and CHOLMOD's reads it at about a third of the machine's bandwidth with one
+ * right-hand side and rereads it per right-hand side in effect with four (dtrsm/dgemm on
+ * blocks a few columns wide, n-strided right-hand sides). Here the right-hand sides are
+ * interleaved (row k's values side by side), each supernode's columns are streamed once per
+ * pass whatever the count of right-hand sides (up to 8 at a time), and two threads take
+ * disjoint subtrees of the supernodal elimination tree (the top of the tree, and whatever
+ * does not split evenly, on one). bench/bench_solve_bw.c measures it against the bound. */
+#ifndef FEM_SUPERSOLVE_H
+#define FEM_SUPERSOLVE_H
+#include <cholmod.h>
+
+typedef struct fem_ss fem_ss;
+
+/* The plan for L (supernodal, LL^T; wide: CHOLMOD's long interface made it): the tree split
+ * for nthreads (1 or 2) and the workspace; NULL when out of memory or L is not supernodal.
+ * L's pattern must not change while the plan lives (its values may: a refactorisation). */
+fem_ss *fem_ss_new(const cholmod_factor *L, int wide, int nthreads);
+/* X = A^-1 B where P A P^T = L L^T; B and X n x nrhs, column after column; X may be B.
+ * Returns 0, or -1 when out of memory (nothing written to X). */
+int fem_ss_solve(fem_ss *p, const cholmod_factor *L, const double *B, double *X, int nrhs);
+/* The threads the plan was made for, and those it uses (1 where the tree does not split). */
+int fem_ss_threads(const fem_ss *p);
+int fem_ss_threads_used(const fem_ss *p);
+void fem_ss_free(fem_ss *p);
+#endif
