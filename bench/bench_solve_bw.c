@@ -20,7 +20,8 @@
  *    at the triad bandwidth of 1 thread and of 2 (and at the read bandwidth).
  * 3. The Sturm count at s (BENCH_SOLVE_BW_SHIFT_HZ, else 34.065 Hz on the girder (the modes' own shift for 20 modes) and 41.2 Hz on
  *    the bridge; (2 pi f)^2) with MUMPS' LDL^T, factors discarded, under each setting of
- *    BENCH_SOLVE_BW_STURM (default "old amd metis llt camd camd-noscale camd-ws20"): old =
+ *    BENCH_SOLVE_BW_STURM (default "old amd metis llt camd camd-noscale camd-ws20"; none: no
+ *    counts): old =
  *    fehybrid before issue 10 (ICNTL(7) = 7, MUMPS chooses); amd, metis, amf, qamd, pord,
  *    scotch = that ordering of MUMPS'; llt = PERM_IN from the LL^T's own ordering
  *    (fem_factor_order); camd = PERM_IN from CHOLMOD's AMD of K - s M (its time counted);
@@ -247,6 +248,7 @@ static int bench_sturm(const fem_system *sy, double s, const int *llt, fh_error 
 {
     const char *list = getenv("BENCH_SOLVE_BW_STURM");
     if (!list || !*list) list = "old amd metis llt camd camd-noscale camd-ws20";
+    if (!strcmp(list, "none")) return 0;
     printf("  Sturm count at s = %.6g (MUMPS LDL^T, factors discarded)\n", s);
     printf("  %-20s %8s %11s %11s %11s %11s %12s %9s %8s\n", "setting", "count", "order", "analysis", "factor",
            "whole", "nnz(factor)", "GFLOP", "+RSS MB");

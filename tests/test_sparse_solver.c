@@ -2,7 +2,9 @@
  * - solves of K - sigma*M agree with a dense LAPACK solve,
  * - the LDL^T negative-pivot count equals the number of generalized eigenvalues below
  *   sigma (Sylvester's law of inertia), eigenvalues from LAPACKE_dsygv, and so does the
- *   MUMPS inertia count used for the Sturm checks,
+ *   MUMPS inertia count used for the Sturm checks, also with the elimination order given
+ *   (CHOLMOD's AMD, the LL^T's), and at shifts between the members of a cluster of 12
+ *   eigenvalues 1e-9 apart (relative),
  * - a singular K (a free DOF) is caught by LLT with the right column,
  * - symv and add agree with dense products. */
 #include <lapacke.h>
@@ -44,7 +46,7 @@ static fem_csc *to_csc(int n, const double *D)
 
 int main(void)
 {
-    test_plan(9);
+    test_plan(12);
     enum { N = 60 };
     static double Kd[N * N], Md[N * N], A[N * N], B[N * N], w[N];
     random_spd(N, Kd, 10.0);
@@ -125,6 +127,71 @@ int main(void)
         if (rc || got != want) { all_ok = 0; printf("sigma %g: inertia %d (rc %d), %d eigenvalues below\n", sigma, got, rc, want); }
     }
     test_check(all_ok, "MUMPS inertia counts the eigenvalues below the shift", "");
+
+    /* the same counts with the elimination order given: CHOLMOD's AMD of K - sigma M, and the
+       order of the LL^T of K + 0.5 M (same pattern), as the modes may hand it over */
+    all_ok = 1;
+    {
+        int order[N], llt[N];
+        fem_factor *Fl = NULL;
+        rc = fem_factor_new(K, M, -0.5, FEM_FACTOR_LLT, &Fl, &bad, &e);
+        if (rc || fem_factor_order(Fl, llt)) all_ok = 0;
+        fem_factor_free(Fl);
+        for (int k = 0; all_ok && k <= N; k += 5) {
+            double sigma = k == 0 ? 0.5 * w[0] : (k >= N ? w[N - 1] * 1.1 : 0.5 * (w[k - 1] + w[k]));
+            int want = 0, got_amd = -1, got_llt = -1;
+            for (int i = 0; i < N; i++) if (w[i] < sigma) want++;
+            fem_csc *S = fem_csc_add(K, -sigma, M);
+            rc = fem_pattern_order(S, FEM_ORDER_AMD, order, &e);
+            fem_csc_free(S);
+            if (!rc) rc = fem_inertia_ordered(K, M, sigma, order, &got_amd, NULL, &e);
+            if (!rc) rc = fem_inertia_ordered(K, M, sigma, llt, &got_llt, NULL, &e);
+            if (rc || got_amd != want || got_llt != want) {
+                all_ok = 0;
+                printf("sigma %g: given AMD %d, given LL^T order %d (rc %d), %d eigenvalues below\n", sigma, got_amd, got_llt, rc, want);
+            }
+        }
+        order[3] = order[4];          /* no longer a permutation */
+        int got = -1;
+        rc = fem_inertia_ordered(K, M, w[5], order, &got, NULL, &e);
+        test_check(rc == FH_EXIT_FAILED && strstr(e.msg, "permutation"), "an order that is not a permutation is refused",
+                   "rc %d: %s", rc, rc ? e.msg : "");
+    }
+    test_check(all_ok, "MUMPS inertia with a given order (AMD, the LL^T's) counts the eigenvalues below the shift", "");
+
+    /* a cluster: 12 chains of 5 springs and masses, chain b 1 + b*1e-9 times as stiff, their
+       DOFs interleaved, so the lowest eigenvalue comes 12 times within 1.1e-8 of itself;
+       shifts between the members must count 1, 2, ..., 11 (dense dsygv agrees) */
+    {
+        enum { NB = 12, NC = 5, NN = NB * NC };
+        static double Kc[NN * NN], Mc[NN * NN], A2[NN * NN], B2[NN * NN], wc[NN];
+        const double delta = 1e-9;
+        memset(Kc, 0, sizeof Kc); memset(Mc, 0, sizeof Mc);
+        for (int b = 0; b < NB; b++)
+            for (int i = 0; i < NC; i++) {
+                int g = i * NB + b, h = (i + 1) * NB + b;
+                double k = 1000.0 * (1.0 + b * delta);
+                Kc[g * NN + g] += k;                      /* spring to the ground or to DOF i-1 */
+                if (i + 1 < NC) { Kc[g * NN + g] += k; Kc[g * NN + h] = Kc[h * NN + g] = -k; }
+                Mc[g * NN + g] = 2.0;
+                if (i + 1 < NC) { Mc[g * NN + h] = Mc[h * NN + g] = 0.25; Mc[g * NN + g] += 0.5; }
+            }
+        memcpy(A2, Kc, sizeof Kc); memcpy(B2, Mc, sizeof Mc);
+        info = LAPACKE_dsygv(LAPACK_ROW_MAJOR, 1, 'N', 'U', NN, A2, NN, B2, NN, wc);
+        fem_csc *Kcc = to_csc(NN, Kc), *Mcc = to_csc(NN, Mc);
+        int ok = info == 0, worst_b = -1, worst_got = -1;
+        for (int b = 0; ok && b < NB - 1; b++) {
+            double sigma = 0.5 * (wc[b] + wc[b + 1]);
+            int want = 0, got = -1;
+            for (int i = 0; i < NN; i++) want += wc[i] < sigma;
+            rc = fem_inertia(Kcc, Mcc, sigma, &got, NULL, &e);
+            if (rc || got != want || want != b + 1) { ok = 0; worst_b = b; worst_got = got; }
+        }
+        test_check(ok, "Sturm counts inside a cluster of 12 eigenvalues 1e-9 apart (relative) match dsygv",
+                   "dsygv info %d, cluster %.12g .. %.12g; first wrong at member %d: counted %d", info, wc[0], wc[NB - 1],
+                   worst_b, worst_got);
+        fem_csc_free(Kcc); fem_csc_free(Mcc);
+    }
 
     /* a zero row/column: equation 17 has no stiffness at all */
     for (int i = 0; i < N; i++) { Kd[17 * N + i] = Kd[i * N + 17] = 0; }

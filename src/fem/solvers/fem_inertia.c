@@ -6,15 +6,30 @@
  * solve with.
  *
  * The settings (issue 10, bench/bench_solve_bw.c measures them on the girder n = 46 and the
- * full bridge): see FEM_INERTIA_DEFAULTS below. */
+ * full bridge): see defaults() below. */
 #include "fem/solvers/fem_inertia.h"
 #include "fem/solvers/fem_solver_mumps.h"
 #include <cholmod.h>
 #include <stdlib.h>
 #include "util/progress.h"
 
-/* For now fehybrid's settings before issue 10 (MUMPS orders, scales, 60 % margin). */
-#define FEM_INERTIA_DEFAULTS { NULL, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP }
+/* The count's settings: scaling (ICNTL(8) automatic) and the 60 % margin as every MUMPS
+ * factorisation of fehybrid; the ordering is the caller's (fem_inertia_ordered, PERM_IN),
+ * else AMD (MUMPS' own, ICNTL(7) = 0) unless --ordering asks METIS or NESDIS. Why AMD and not
+ * MUMPS' automatic choice (what --ordering best gives the other LDL^T factorisations): on
+ * these shell models the automatic choice is METIS, and METIS' factor costs 1.4x the flops
+ * (girder n = 46: 239 against 170 GFLOP, 2.70e8 against 2.21e8 entries) after an analysis
+ * 4x as long (10.9 s against 2.75 s); AMD also wins the LL^T there (fem_solver.h). The order
+ * of the modes' own LL^T costs nothing and is a little better still (163 GFLOP).
+ * Scaling off (ICNTL(8) = 0) and a 20 % margin measured the same within the noise of the
+ * loaded machine, so they stay; none of these changes the exact inertia. */
+static fem_mumps_inertia_opts defaults(const int *order)
+{
+    fem_ordering o = fem_factor_get_options()->ordering;
+    fem_mumps_inertia_opts d = { order, o == FEM_ORDER_METIS || o == FEM_ORDER_NESDIS ? 5 : 0, FEM_MUMPS_KEEP,
+                                 FEM_MUMPS_KEEP, FEM_MUMPS_KEEP };
+    return d;
+}
 
 /* K - sigma*M, or NULL when there is no shift (K itself); *fail set when it cannot be made. */
 static fem_csc *shifted(const fem_csc *K, const fem_csc *M, double sigma, int *fail, fh_error *err)
@@ -75,8 +90,7 @@ int fem_inertia_ordered(const fem_csc *K, const fem_csc *M, double sigma, const 
     int rc;
     fem_csc *A = shifted(K, M, sigma, &rc, err);
     if (rc) return rc;
-    fem_mumps_inertia_opts o = FEM_INERTIA_DEFAULTS;
-    o.order = order;
+    fem_mumps_inertia_opts o = defaults(order);
     rc = fem_mumps_inertia_with(A ? A : K, &o, negative, st, err);
     fem_csc_free(A);
     return rc;

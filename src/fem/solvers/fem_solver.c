@@ -416,10 +416,11 @@ int fem_blas_solve_threads(int n)
 
 static int cholmod_solve_x(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err);
 
-/* Which code solves with a supernodal LL^T (fem_solver.h, fem_supersolve.h): ours by default,
- * on FEM_SOLVE_THREADS threads. */
+/* Which code solves with a supernodal LL^T (fem_solver.h, fem_supersolve.h): CHOLMOD's by
+ * default: on the loaded 2-core machine of issue 10 the own solve was not yet faster
+ * (bench/bench_solve_bw.c, docs/solve_bandwidth.md); FEM_SOLVE_THREADS for the own one. */
 #define FEM_SOLVE_THREADS 2
-static fem_solve_code solve_code = FEM_SOLVE_OWN;
+static fem_solve_code solve_code = FEM_SOLVE_CHOLMOD;
 static int own_threads = FEM_SOLVE_THREADS;
 
 fem_solve_code fem_solve_set(fem_solve_code code, int threads)

@@ -18,6 +18,8 @@
  * the buffers folded into Y and the serial supernodes done; back: the serial supernodes
  * first, then the tasks in parallel (a supernode reads only its ancestors' rows, writes only
  * its own). Each thread writes only rows of its own tasks, so no two write the same row. */
+/* The kernels' loops must vectorise and unroll (the library's -O2 leaves them scalar). */
+#pragma GCC optimize("O3")
 #include "fem/solvers/fem_supersolve.h"
 #include <pthread.h>
 #include <stdint.h>
@@ -49,12 +51,13 @@ static int64_t at(const void *a, size_t k, int wide) { return wide ? ((const int
 
 /* ---- the kernels, one supernode each; NR is a constant in every instance ---- */
 
-static inline __attribute__((always_inline)) void fwd_super(const fem_ss *p, const double *Lx, int s, double *Y,
-                                                            double *E, double *U, int NR)
+static inline __attribute__((always_inline)) void fwd_super(const fem_ss *p, const double *restrict Lx, int s,
+                                                            double *restrict Y, double *restrict E,
+                                                            double *restrict U, int NR)
 {
     int64_t k1 = p->super[s], nscol = p->super[s + 1] - k1, psi = p->pi[s], nsrow = p->pi[s + 1] - psi;
     int64_t nb = nsrow - nscol;
-    const double *L = Lx + p->px[s];
+    const double *restrict L = Lx + p->px[s];
     double *y1 = Y + k1 * NR;
     for (int64_t j = 0; j < nscol; j++) {           /* the diagonal block's triangle */
         const double *c = L + j * nsrow;
@@ -66,7 +69,8 @@ static inline __attribute__((always_inline)) void fwd_super(const fem_ss *p, con
     memset(E, 0, sizeof(double) * (size_t)(nb * NR));
     int64_t j = 0;
     for (; j + 4 <= nscol; j += 4) {                /* E += L2 z1, four columns at a time */
-        const double *c0 = L + j * nsrow + nscol, *c1 = c0 + nsrow, *c2 = c1 + nsrow, *c3 = c2 + nsrow;
+        const double *restrict c0 = L + j * nsrow + nscol, *restrict c1 = c0 + nsrow;
+        const double *restrict c2 = c1 + nsrow, *restrict c3 = c2 + nsrow;
         double z[4][8];
         for (int q = 0; q < 4; q++)
             for (int r = 0; r < NR; r++) z[q][r] = y1[(j + q) * NR + r];
@@ -89,12 +93,12 @@ static inline __attribute__((always_inline)) void fwd_super(const fem_ss *p, con
     }
 }
 
-static inline __attribute__((always_inline)) void back_super(const fem_ss *p, const double *Lx, int s, double *Y,
-                                                             double *E, int NR)
+static inline __attribute__((always_inline)) void back_super(const fem_ss *p, const double *restrict Lx, int s,
+                                                             double *restrict Y, double *restrict E, int NR)
 {
     int64_t k1 = p->super[s], nscol = p->super[s + 1] - k1, psi = p->pi[s], nsrow = p->pi[s + 1] - psi;
     int64_t nb = nsrow - nscol;
-    const double *L = Lx + p->px[s];
+    const double *restrict L = Lx + p->px[s];
     double *y1 = Y + k1 * NR;
     if (nb > 0) {
         const int *rows = p->s_idx + psi + nscol;
@@ -127,13 +131,14 @@ static inline __attribute__((always_inline)) void back_super(const fem_ss *p, co
 }
 
 /* A range of supernodes, upwards (fwd) or downwards, for one NR. */
+#define CLONES __attribute__((target_clones("arch=haswell", "default")))
 #define RANGE_FN(NRV)                                                                                  \
-    static void fwd_range_##NRV(const fem_ss *p, const double *Lx, const int *list, int lo, int hi, \
+    CLONES static void fwd_range_##NRV(const fem_ss *p, const double *Lx, const int *list, int lo, int hi, \
                                 double *Y, double *E, double *U)                                      \
     {                                                                                                  \
         for (int k = lo; k <= hi; k++) fwd_super(p, Lx, list ? list[k] : k, Y, E, U, NRV);            \
     }                                                                                                  \
-    static void back_range_##NRV(const fem_ss *p, const double *Lx, const int *list, int lo, int hi,\
+    CLONES static void back_range_##NRV(const fem_ss *p, const double *Lx, const int *list, int lo, int hi,\
                                  double *Y, double *E)                                                \
     {                                                                                                  \
         for (int k = hi; k >= lo; k--) back_super(p, Lx, list ? list[k] : k, Y, E, NRV);              \
