@@ -30,6 +30,9 @@
  *    wall time (forming K - s M and any ordering included), the count, the factor's entries
  *    and flops, the peak RSS rise. Every setting must give the same count.
  *
+ * BENCH_SOLVE_BW_PROFILE=N: after the factorisation only N CHOLMOD solves of BENCH_SOLVE_BW_NRHS
+ * (1..4) right-hand sides, then the next mesh (for `perf record`).
+ *
  * Run: build/bench/bench_solve_bw (make bench). The LL^T of the girder n = 46 holds about
  * 2.5 GB; the bench frees it before the Sturm counts. */
 #include <math.h>
@@ -38,6 +41,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include "fem/fem_assembly.h"
 #include "fem/reader/fem_inp.h"
 #include "fem/solvers/fem_inertia.h"
@@ -128,15 +132,24 @@ static int measure_bandwidth(bandwidth *bw)
 
 /* ---- 2. solves ---- */
 
-static double best_solve(fem_factor *F, const double *B, double *X, int nrhs, int reps, fh_error *err)
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Best wall time of reps solves; *cpu: the process CPU time of that one (under load, a wall
+ * time well above it means the solve waited for a core). */
+static double best_solve(fem_factor *F, const double *B, double *X, int nrhs, int reps, double *cpu, fh_error *err)
 {
     double best = INFINITY;
     if (fem_factor_solve(F, B, X, nrhs, err)) return -1;    /* warm-up */
     for (int r = 0; r < reps; r++) {
-        double t0 = fh_now();
+        double t0 = fh_now(), c0 = cpu_now();
         if (fem_factor_solve(F, B, X, nrhs, err)) return -1;
         double t = fh_now() - t0;
-        if (t < best) best = t;
+        if (t < best) { best = t; *cpu = cpu_now() - c0; }
     }
     return best;
 }
@@ -154,19 +167,29 @@ static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err
     if (!B || !X) { free(B); free(X); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
     for (size_t i = 0; i < (size_t)n * 4; i++) B[i] = sin(0.37 * (double)i);
     int reps = env_int("BENCH_SOLVE_BW_REPS", 5), rc = 0, prev = fem_blas_solve_threads(0);
-    printf("  %-26s %4s %10s %9s %18s %18s %14s\n", "solve (threads)", "nrhs", "time", "GB/s", "/ bound triad 1t",
+    int profile = env_int("BENCH_SOLVE_BW_PROFILE", 0);
+    if (profile > 0) {          /* for perf: only that many CHOLMOD solves of BENCH_SOLVE_BW_NRHS */
+        int nrhs = env_int("BENCH_SOLVE_BW_NRHS", 1);
+        fem_solve_set(FEM_SOLVE_CHOLMOD, 0);
+        double t0 = fh_now();
+        for (int r = 0; r < profile && !rc; r++) rc = fem_factor_solve(F, B, X, nrhs > 4 ? 4 : nrhs, err);
+        printf("  %d solves of %d: %.1f ms each\n", profile, nrhs, 1e3 * (fh_now() - t0) / profile);
+        free(B); free(X);
+        return rc ? rc : -1;
+    }
+    printf("  %-26s %4s %10s %10s %9s %18s %18s %14s\n", "solve (threads)", "nrhs", "time", "CPU", "GB/s", "/ bound triad 1t",
            "/ bound triad 2t", "/ bound read 2t");
     for (int way = 0; way < 4 && !rc; way++) {
         int th = 1 + way % 2;
         fem_solve_code prev_code = fem_solve_set(way < 2 ? FEM_SOLVE_CHOLMOD : FEM_SOLVE_OWN, th);
         fem_blas_solve_threads(th);
         for (int nrhs = 1; nrhs <= 4 && !rc; nrhs += 3) {
-            double t = best_solve(F, B, X, nrhs, reps, err);
+            double cpu = 0, t = best_solve(F, B, X, nrhs, reps, &cpu, err);
             if (t < 0) { rc = FH_EXIT_FAILED; break; }
             char what[64];
             snprintf(what, sizeof what, "%s (%d)", way < 2 ? "CHOLMOD, BLAS threads" : "fehybrid's, threads", th);
-            printf("  %-26s %4d %7.1f ms %9.2f %17.2fx %17.2fx %13.2fx\n", what, nrhs, 1e3 * t, bytes / t / 1e9,
-                   t / (bytes / bw->triad[0]), t / (bytes / bw->triad[1]), t / (bytes / bw->read[1]));
+            printf("  %-26s %4d %7.1f ms %7.1f ms %9.2f %17.2fx %17.2fx %13.2fx\n", what, nrhs, 1e3 * t, 1e3 * cpu,
+                   bytes / t / 1e9, t / (bytes / bw->triad[0]), t / (bytes / bw->triad[1]), t / (bytes / bw->read[1]));
         }
         fem_solve_set(prev_code, 0);
     }
@@ -299,6 +322,7 @@ static int one_mesh(const char *token, const bandwidth *bw)
         printf("bench_solve_bw: %s: %d equations, nnz(K + c M) %zu; LL^T analyse %.1f s + factorise %.1f s (wall %.1f s)\n",
                path, sy->neq, fem_csc_nnz(sy->K), st->analyse_s, st->factor_s, fh_now() - t0);
         rc = bench_solves(F, sy->neq, bw, &err);
+        if (rc < 0) { fem_factor_free(F); fem_system_free(sy); fem_model_free(m); return 0; }   /* profiled */
     }
     if (!rc) {
         llt = malloc(sizeof(int) * (size_t)sy->neq);
