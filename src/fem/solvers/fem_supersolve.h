@@ -1,8 +1,8 @@
 /* Private to fem_solver.c: the forward and back substitutions of CHOLMOD's supernodal LL^T,
- * our own instead of cholmod_solve2 (issue 10). Why: a solve is bound by reading the factor
- * from memory, and CHOLMOD's reads it at about a third of the machine's bandwidth with one
- * right-hand side and rereads it per right-hand side in effect with four (dtrsm/dgemm on
- * blocks a few columns wide, n-strided right-hand sides). Here the right-hand sides are
+ * our own beside cholmod_solve2 (issue 10; opt-in, fem_solve_set). Why: a solve is bound by
+ * reading the factor from memory; CHOLMOD's read it at half to a third of the machine's
+ * bandwidth with one right-hand side, and with four half its time went to OpenBLAS packing
+ * the factor's blocks for dgemm/dtrsm before using them (docs/solve_bandwidth.md). Here the right-hand sides are
  * interleaved (row k's values side by side), each supernode's columns are streamed once per
  * pass whatever the count of right-hand sides (up to 8 at a time), and two threads take
  * disjoint subtrees of the supernodal elimination tree (the top of the tree, and whatever
