@@ -55,8 +55,10 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
 /* Number of eigenvalues below s: negative pivots of an LDL^T of K - s M. The shift is
  * nudged upwards (at most by 1e-6 relative) when a pivot comes out exactly zero; the shift
  * used is returned in *s_used; st (may be NULL) gets the factorisation's statistics. The
- * factors are not kept (fem_inertia.h), so the count's memory is the active fronts only. */
-int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, int *count, double *s_used,
+ * factors are not kept (fem_inertia.h), so the count's memory is the active fronts only.
+ * order: a fill-reducing order of the pattern (the LL^T's, fem_factor_order), or NULL for
+ * the count's own. */
+int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, const int *order, int *count, double *s_used,
                  fem_factor_stats *st, fh_error *err);
 
 /* fem_modes_solve() that also returns the equation where K - sigma M broke down (-1 if
