@@ -20,6 +20,7 @@
 #include "fem/solvers/fem_factor_fit.h"
 #include "fem/solvers/fem_solver_mumps.h"
 #include "fem/solvers/fem_mpi.h"
+#include "fem/solvers/fem_supersolve.h"
 #include <cholmod.h>
 #include <limits.h>
 #include <math.h>
@@ -37,6 +38,7 @@ struct fem_factor {
     SuiteSparse_long *lp, *li;/* wide: A's pattern in 64-bit indices */
     int wide;                /* CHOLMOD's long interface is the one in use (c, L, X, Y, E) */
     cholmod_dense *X, *Y, *E;/* solve workspaces reused across solves */
+    fem_ss *ss;              /* the own supernodal solve's plan for L's pattern (made at the first solve) */
     fem_mumps *mu;           /* LDLT: the indefinite factorisation */
     fem_factor_stats st;
     int n;                   /* equations, fixed for the factor's life */
@@ -60,6 +62,8 @@ static void ch_start(fem_factor *F, int wide)
 
 static void ch_free_factor(fem_factor *F)
 {
+    fem_ss_free(F->ss);
+    F->ss = NULL;
     if (!F->L) return;
     if (F->wide) cholmod_l_free_factor(&F->L, &F->c);
     else cholmod_free_factor(&F->L, &F->c);
@@ -195,6 +199,17 @@ static void solve_survey(fem_factor *F)
     F->st.nsuper = (int)L->nsuper;
 }
 
+/* Once factorised, the values of our own copy K - sigma M are read by nothing (a refactor
+ * forms the next matrix afresh and compares only patterns): they are freed, 8 bytes an
+ * entry (186 MB on the 841k-equation girder), so that the Lanczos basis has the room. */
+static void release_values(fem_factor *F)
+{
+    if (!F->owned || !F->owned->val) return;
+    free(F->owned->val);
+    F->owned->val = NULL;
+    F->view.x = NULL;
+}
+
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
     double t0 = fh_now();
@@ -221,6 +236,7 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     F->st.flops = F->c.fl;
     F->st.nnz_factor = F->c.lnz;
     if (F->L->is_super) solve_survey(F);
+    release_values(F);
     return 0;
 }
 
@@ -412,8 +428,36 @@ int fem_blas_solve_threads(int n)
 
 static int cholmod_solve_x(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err);
 
+/* Which code solves with a supernodal LL^T (fem_solver.h, fem_supersolve.h): CHOLMOD's by
+ * default: on the loaded 2-core machine of issue 10 the own solve was not yet faster
+ * (bench/bench_solve_bw.c, docs/solve_bandwidth.md); FEM_SOLVE_THREADS for the own one. */
+#define FEM_SOLVE_THREADS 2
+static fem_solve_code solve_code = FEM_SOLVE_CHOLMOD;
+static int own_threads = FEM_SOLVE_THREADS;
+
+fem_solve_code fem_solve_set(fem_solve_code code, int threads)
+{
+    fem_solve_code prev = solve_code;
+    solve_code = code;
+    if (threads > 0) own_threads = threads > 2 ? 2 : threads;
+    return prev;
+}
+
+/* The own solve, when it serves this factor: a supernodal LL^T and the plan (re)made for
+ * the thread count asked; 1 when it solved, 0 to fall back on CHOLMOD's. */
+static int own_solve(fem_factor *F, const double *B, double *X, int nrhs)
+{
+    if (solve_code != FEM_SOLVE_OWN || F->mu || !F->L || !F->L->is_super) return 0;
+    if (F->ss && fem_ss_threads(F->ss) != own_threads) { fem_ss_free(F->ss); F->ss = NULL; }
+    if (!F->ss) F->ss = fem_ss_new(F->L, F->wide, own_threads);
+    return F->ss && fem_ss_solve(F->ss, F->L, B, X, nrhs) == 0;
+}
+
 int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err)
 {
+    if (!F->ok)
+        return fh_fail(err, FH_EXIT_FAILED, "solve refused: the last factorisation of this matrix failed");
+    if (own_solve(F, B, X, nrhs)) return 0;
     int prev = fem_blas_threads(solve_threads);
     int rc = cholmod_solve_x(F, B, X, nrhs, err);
     fem_blas_threads(prev);
@@ -475,4 +519,13 @@ int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, f
     ch_finish(&F);
     free(F.lp); free(F.li);
     return rc;
+}
+
+/* The LL^T's fill-reducing order, for a Sturm count of the same pattern (fem_inertia.h):
+ * whichever interface made L, copied into ints. */
+int fem_factor_order(const fem_factor *F, int *order)
+{
+    if (!F->L || F->mu || !F->L->Perm) return -1;
+    for (size_t k = 0; k < F->L->n; k++) order[k] = (int)ix(F->L->Perm, k, F->wide);
+    return 0;
 }
