@@ -89,3 +89,20 @@ void cli_case_ordering(int index)
     fem_factor_set_options(&o);
 }
 
+
+static void note_stderr(void *ctx, const char *msg)
+{
+    (void)ctx;
+    fprintf(stderr, "fehybrid: note: %s\n", msg);
+}
+
+void cli_factor_ooc_options(int ooc, const char *scratch, int nev, int block)
+{
+    fem_factor_options o = *fem_factor_get_options();
+    if (ooc) o.ooc = 1;
+    if (scratch) o.scratch = scratch;
+    o.lanczos_vectors = fem_fit_lanczos_vectors(nev, block);
+    o.note.fn = note_stderr;
+    o.note.ctx = NULL;
+    fem_factor_set_options(&o);
+}

@@ -23,6 +23,10 @@ int cli_parse_int(const char *s, int *v);
 /* --ordering NAME (amd, metis, nesdis, best): sets the sparse factorisations' ordering for
  * the rest of the run; returns 0, or a usage error (2) naming cmd. */
 int cli_set_ordering(const char *usage, const char *cmd, const char *name);
+/* The out-of-core options of the factorisations (fem_solver.h): ooc 1 forces it (0: auto),
+ * scratch its folder (NULL: the default), nev and block size the Lanczos basis the fit check
+ * counts; notes from the factorisation go to stderr as "fehybrid: note: ...". */
+void cli_factor_ooc_options(int ooc, const char *scratch, int nev, int block);
 /* A case's [structure] ordering (1 amd, 2 metis, 3 nesdis, 4 best; 0 not given), unless
  * --ordering was given. */
 void cli_case_ordering(int index);

@@ -24,9 +24,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 static const char *usage =
-    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--block B] [--lumped-mass] [--ordering NAME] [--json] [-o DIR]";
+    "fehybrid modes MODEL.inp|CASE.toml [--nev N] [--shift S_HZ2] [--block B] [--lumped-mass] [--ordering NAME] [--ooc] [--scratch DIR] [--json] [-o DIR]";
 static const char *help =
     "Natural modes (Lanczos, shift-invert) of an .inp (each *FREQUENCY step, else its own\n"
     "boundary conditions) or of a case's bridge with the hoist hung on it. Frequencies in Hz,\n"
@@ -40,6 +41,13 @@ static const char *help =
     "                  Lanczos)\n"
     "  --lumped-mass   lumped instead of consistent mass matrices (default consistent)\n"
     CLI_ORDERING_HELP
+    "  --ooc           factorise out of core (MUMPS, the factor in files on disk; docs/ooc.md).\n"
+    "                  Default: in core, and out of core by itself (with a note on stderr) when\n"
+    "                  the in-core factor will not fit the memory available and the out-of-core\n"
+    "                  one will. FEHYBRID_OOC=1 forces it too, FEHYBRID_OOC=0 forbids it\n"
+    "  --scratch DIR   folder for the out-of-core factor files (default $FEHYBRID_SCRATCH, else\n"
+    "                  $TMPDIR, else /tmp); a private fehybrid-ooc-XXXXXX folder is made there and\n"
+    "                  removed at the end, on an error and on SIGINT/SIGTERM\n"
     "  -o DIR          write DIR/modes.csv, modes.vtu (mode shapes for ParaView), summary.json\n"
     "                  (default: nothing written)\n"
     "  --json          print one JSON document on stdout, nothing else there\n"
@@ -49,7 +57,8 @@ static const char *help =
 
 typedef struct args {
     const char *model, *dir;
-    int nev, json, has_shift, lumped_mass, block;
+    int nev, json, has_shift, lumped_mass, block, ooc;
+    const char *scratch;
     double shift_hz2;
 } args;
 
@@ -61,11 +70,18 @@ static int parse_args(int argc, char **argv, args *a)
         const char *s = argv[i];
         if (!strcmp(s, "--json")) a->json = 1;
         else if (!strcmp(s, "--lumped-mass")) a->lumped_mass = 1;
+        else if (!strcmp(s, "--ooc")) a->ooc = 1;
         else if (!strcmp(s, "--nev") || !strcmp(s, "--shift") || !strcmp(s, "--block") || !strcmp(s, "-o") ||
-                 !strcmp(s, "--ordering")) {
+                 !strcmp(s, "--ordering") || !strcmp(s, "--scratch")) {
             if (i + 1 >= argc) return cli_usage(usage, "modes: %s needs a value", s);
             const char *v = argv[++i];
             if (!strcmp(s, "-o")) a->dir = v;
+            else if (!strcmp(s, "--scratch")) {
+                struct stat sb;
+                if (stat(v, &sb) != 0 || !S_ISDIR(sb.st_mode))
+                    return cli_usage(usage, "modes: --scratch '%s': not an existing folder", v);
+                a->scratch = v;
+            }
             else if (!strcmp(s, "--ordering")) {
                 if (cli_set_ordering(usage, "modes", v)) return FH_EXIT_BADINPUT;
             }
@@ -113,6 +129,7 @@ int cmd_modes(int argc, char **argv)
     int case_nev = 0;
     rc = load_model(&a, &m, &case_nev, &err);
     if (rc) return cli_report(&err);
+    cli_factor_ooc_options(a.ooc, a.scratch, a.nev ? a.nev : case_nev ? case_nev : 20, a.block);
     pipeline_modes_request req = { .nev = a.nev, .has_shift = a.has_shift, .shift_hz2 = a.shift_hz2,
                                    .lumped_mass = a.lumped_mass, .quiet = a.json, .block = a.block };
     pipeline_modes *an = NULL;

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static fem_factor_options g_opts = { FEM_ORDER_BEST, 0.0, 0 };
+static fem_factor_options g_opts = { FEM_ORDER_BEST, 0.0, 0, 0, NULL, 0.0, { NULL, NULL } };
 
 void fem_factor_set_options(const fem_factor_options *o) { if (o) g_opts = *o; }
 const fem_factor_options *fem_factor_get_options(void) { return &g_opts; }
@@ -68,8 +68,7 @@ double fem_mem_available(const char **source)
     return meminfo_available();
 }
 
-/* "812 MiB", "5.31 GiB". */
-static const char *bytes_text(double b, char *buf, size_t n)
+const char *fem_bytes_text(double b, char *buf, size_t n)
 {
     if (b < 1024.0 * 1024.0) snprintf(buf, n, "%.0f KiB", b / 1024.0);
     else if (b < 1024.0 * 1024.0 * 1024.0) snprintf(buf, n, "%.0f MiB", b / (1024.0 * 1024.0));
@@ -77,19 +76,46 @@ static const char *bytes_text(double b, char *buf, size_t n)
     return buf;
 }
 
-int fem_factor_fit_check(const fem_fit_sizes *sz, fh_error *err)
+double fem_fit_total(const fem_fit_sizes *sz, double *avail, const char **source, int *fits)
 {
     const char *src;
-    double avail = fem_mem_available(&src);
-    if (!(avail > 0) || sz->need <= avail) return 0;
-    char per[96] = "", need[32], have[32];
+    double a = fem_mem_available(&src);
+    int budget = strcmp(src, "MemAvailable in /proc/meminfo") != 0;
+    double total = sz->need + sz->later + (budget ? sz->held : 0.0);
+    if (avail) *avail = a;
+    if (source) *source = src;
+    if (fits) *fits = !(a > 0) || total <= a;
+    return total;
+}
+
+/* Mirrors fem_lanczos.c's lz_alloc (V and MV of m + b vectors, Z and MZ of nwant, MY of the
+ * modes locked, w, z) with m = 2 nwant + 20 + 2 b and nwant = nev + max(3, nev / 10), plus
+ * the nev modes kept by fem_lanczos_solve.c and the check's block of residuals (4). */
+double fem_fit_lanczos_vectors(int nev, int block)
+{
+    if (nev < 1) nev = 20;
+    if (block < 1) block = 4;
+    double nwant = nev + (nev < 30 ? 3 : nev / 10), m = 2 * nwant + 20 + 2 * block;
+    return 2 * (m + block) + 2 * nwant + nev + 2 + nev + 4;
+}
+
+int fem_factor_fit_check(const fem_fit_sizes *sz, fh_error *err)
+{
+    double avail;
+    const char *src;
+    int fits;
+    double total = fem_fit_total(sz, &avail, &src, &fits);
+    if (fits) return 0;
+    char per[96] = "", need[32], have[32], rest[32];
     if (sz->ranks > 1) snprintf(per, sizeof per, " (the largest share of %d MPI ranks)", sz->ranks);
     return fh_fail(err, FH_EXIT_FAILED,
                    "the model will not fit in memory: %d equations, nnz(K) = %.0f; the %s analysis "
                    "(%s ordering) predicts nnz(L) = %.4g entries and %.4g GFLOP; the numeric "
-                   "factorisation needs about %s%s, %s available (%s). Use a coarser "
-                   "mesh, a machine with more memory, another --ordering, or the MPI build across "
-                   "several machines (docs/mpi.md)",
+                   "factorisation needs about %s%s, %s available (%s), and beside it the matrices "
+                   "and the Lanczos basis %s. Use a coarser mesh, a machine with more memory, "
+                   "another --ordering, the out-of-core factorisation (--ooc, docs/ooc.md), or the "
+                   "MPI build across several machines (docs/mpi.md)",
                    sz->n, sz->nnz_a, sz->solver, sz->ordering, sz->nnz_l, sz->flops / 1e9,
-                   bytes_text(sz->need, need, sizeof need), per, bytes_text(avail, have, sizeof have), src);
+                   fem_bytes_text(sz->need, need, sizeof need), per, fem_bytes_text(avail, have, sizeof have), src,
+                   fem_bytes_text(total - sz->need, rest, sizeof rest));
 }

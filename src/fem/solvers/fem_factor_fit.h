@@ -21,9 +21,18 @@ typedef struct fem_fit_sizes {
     double flops;         /* predicted operations of the numeric factorisation */
     double need;          /* predicted bytes of the numeric factorisation (factor + workspace) */
     int ranks;            /* MPI ranks sharing it (1 serial) */
+    double held;          /* bytes the caller already holds (K, M, K - sigma M): counted only
+                             against a stated budget (FEHYBRID_MEM_AVAILABLE, the options), as
+                             MemAvailable, read now, has them taken off already */
+    double later;         /* bytes the caller will allocate beside the factor (the Lanczos basis) */
 } fem_fit_sizes;
 
-/* 0 when sz->need fits the memory available (or none is known), else FH_EXIT_FAILED with
- * the message. */
+/* The bytes sz needs in all against the memory available (what it is compared with) and that
+ * memory (0: unknown); *fits = 1 when it fits or nothing is known. */
+double fem_fit_total(const fem_fit_sizes *sz, double *avail, const char **source, int *fits);
+/* 0 when sz fits the memory available (or none is known), else FH_EXIT_FAILED with the
+ * message. */
 int fem_factor_fit_check(const fem_fit_sizes *sz, fh_error *err);
+/* "812 MiB", "5.31 GiB" into buf. */
+const char *fem_bytes_text(double b, char *buf, size_t n);
 #endif

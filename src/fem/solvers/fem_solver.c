@@ -19,10 +19,13 @@
 #include "fem/solvers/fem_solver.h"
 #include "fem/solvers/fem_factor_fit.h"
 #include "fem/solvers/fem_solver_mumps.h"
+#include "fem/solvers/fem_solver_ooc.h"
 #include "fem/solvers/fem_mpi.h"
 #include <cholmod.h>
 #include <limits.h>
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "util/progress.h"
@@ -38,6 +41,9 @@ struct fem_factor {
     int wide;                /* CHOLMOD's long interface is the one in use (c, L, X, Y, E) */
     cholmod_dense *X, *Y, *E;/* solve workspaces reused across solves */
     fem_mumps *mu;           /* LDLT: the indefinite factorisation */
+    fem_ooc *ooc;            /* LLT out of core (MUMPS; fem_solver_ooc.h), else NULL */
+    double ooc_cap;          /* its working-memory cap, bytes (ICNTL(23)) */
+    double held, later;      /* bytes of K, M, K - sigma M; of the Lanczos basis (fit check) */
     fem_factor_stats st;
     int n;                   /* equations, fixed for the factor's life */
     int use_mumps;           /* LDLT, or any kind across several MPI ranks */
@@ -152,6 +158,48 @@ static double diag_of(const fem_csc *A, int j)
     return p >= 0 ? A->val[p] : 0.0;
 }
 
+/* -1 never out of core, 0 when the in-core factor will not fit, 1 always (fem_solver.h). */
+static int ooc_mode(void)
+{
+    int m = fem_factor_get_options()->ooc;
+    if (m) return m;
+    const char *e = getenv("FEHYBRID_OOC");
+    if (e && !strcmp(e, "1")) return 1;
+    if (e && !strcmp(e, "0")) return -1;
+    return 0;
+}
+
+static fem_factor_method last_method = { "none", 0, 0 };
+const fem_factor_method *fem_factor_last_method(void) { return &last_method; }
+
+static double csc_bytes(const fem_csc *A)
+{
+    return A ? 12.0 * (double)fem_csc_nnz(A) + 4.0 * ((double)A->n + 1) : 0.0;
+}
+
+/* What the fit check counts beside the factor: K, M and K - sigma M; and, for a shifted
+ * factor (the modes), the Lanczos basis. */
+static void set_reserve(fem_factor *F, const fem_csc *K, const fem_csc *M)
+{
+    const fem_factor_options *o = fem_factor_get_options();
+    double vec = o->lanczos_vectors > 0 ? o->lanczos_vectors : FEM_FIT_LANCZOS_DEFAULT;
+    F->held = csc_bytes(K) + (M ? csc_bytes(M) + csc_bytes(F->owned) : 0.0);
+    F->later = M ? 8.0 * vec * (double)K->n : 0.0;
+}
+
+static void tell(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static void tell(const char *fmt, ...)
+{
+    const fh_warn_sink *sink = &fem_factor_get_options()->note;
+    if (!sink->fn) return;
+    char buf[2048];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    sink->fn(sink->ctx, buf);
+}
+
 /* Walks the diagonal of the supernodal LL^T for the smallest pivot L_kk^2 relative to the
  * matrix's own diagonal entry: a value near machine precision is the tell-tale of a
  * mechanism that rounding kept from breaking the factorisation down. */
@@ -195,8 +243,11 @@ static void solve_survey(fem_factor *F)
     F->st.nsuper = (int)L->nsuper;
 }
 
+static int numeric_ooc(fem_factor *F, fh_error *err);
+
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
+    if (F->ooc) return numeric_ooc(F, err);
     double t0 = fh_now();
     int prev = fem_blas_threads(0);
     if (F->wide) cholmod_l_factorize(&F->view, F->L, &F->c);
@@ -221,6 +272,20 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     F->st.flops = F->c.fl;
     F->st.nnz_factor = F->c.lnz;
     if (F->L->is_super) solve_survey(F);
+    last_method.method = "cholmod_in_core";
+    last_method.scratch_bytes = 0;
+    return 0;
+}
+
+/* The out-of-core numeric factorisation (the analysis made by ooc_analyse). */
+static int numeric_ooc(fem_factor *F, fh_error *err)
+{
+    F->ok = 0;
+    int rc = fem_ooc_factorise(F->ooc, F->A, fem_factor_get_options()->scratch, F->ooc_cap, &F->st, err);
+    if (rc) return rc;
+    F->ok = 1;
+    last_method.method = "mumps_out_of_core";
+    last_method.scratch_bytes = fem_ooc_scratch_bytes(F->ooc);
     return 0;
 }
 
@@ -290,24 +355,94 @@ static int symbolic(fem_factor *F, fem_ordering o, fh_error *err)
     return 0;
 }
 
+/* MUMPS' ordering for the out-of-core analysis: the one asked, or for "best" the one
+ * CHOLMOD's analysis chose when it ran (AMD or METIS), else MUMPS' own choice. */
+static int ooc_ordering(const fem_factor *F, int cholmod_ran)
+{
+    fem_ordering o = fem_factor_get_options()->ordering;
+    if (o != FEM_ORDER_BEST) return fem_ooc_mumps_ordering(o);
+    if (cholmod_ran && F->st.ordering == CHOLMOD_AMD) return 0;
+    if (cholmod_ran && (F->st.ordering == CHOLMOD_METIS || F->st.ordering == CHOLMOD_NESDIS)) return 5;
+    return 7;
+}
+
+/* The out-of-core analysis, its fit check (MUMPS' INFOG(26) estimate of all its data with
+ * the factors on disk, plus held, plus the larger of its copy of the pattern, held during
+ * the factorisation only, and the Lanczos basis, allocated after it) and the cap on
+ * its working memory (ICNTL(23)): what is left of the memory, at most 1.5 times the
+ * estimate (MUMPS asks for room above its lower bound INFOG(26)). incore: the in-core
+ * sizes refused (NULL when forced or when CHOLMOD's analysis itself ran out of memory);
+ * why: what sent it here, for the note and the error. */
+static int ooc_analyse(fem_factor *F, const fem_fit_sizes *incore, const char *why, fh_error *err)
+{
+    char reason[2048];
+    snprintf(reason, sizeof reason, "%s", why);
+    fem_ooc_estimate e;
+    int rc = fem_ooc_analyse(F->A, 1, 1, 0, ooc_ordering(F, incore != NULL), &F->ooc, &e, err);
+    if (rc) { fh_error_prefix(err, "%s; out of core: ", reason); return rc; }
+    F->st.analyse_s += e.analyse_s;
+    F->st.ordering = e.ordering;
+    F->st.flops = e.flops;
+    F->st.nnz_factor = e.nnz_l;
+    double own = 8.0 * (double)fem_csc_nnz(F->A);     /* fem_ooc's irn, jcn */
+    F->st.mem_needed = e.ooc_bytes + own;
+    fem_fit_sizes sz = { "MUMPS out-of-core LL^T", fem_ooc_ordering_name(e.ordering), F->n,
+                         (double)fem_csc_nnz(F->A), e.nnz_l, e.flops, e.ooc_bytes, 1, F->held,
+                         fmax(own, F->later) };
+    double avail;
+    const char *src;
+    int fits;
+    double total = fem_fit_total(&sz, &avail, &src, &fits);
+    char b1[32], b2[32], b3[32], b4[32];
+    if (!fits) {
+        fem_ooc_free(F->ooc);
+        F->ooc = NULL;
+        return fh_fail(err, FH_EXIT_FAILED, "%s; out of core it will not fit either: MUMPS' analysis (%s "
+                       "ordering) predicts %s in memory with the factor (%s) on disk, %s in all with the "
+                       "matrices and the Lanczos basis, %s available (%s)", reason, sz.ordering,
+                       fem_bytes_text(e.ooc_bytes + own, b1, sizeof b1), fem_bytes_text(e.factor_bytes, b2, sizeof b2),
+                       fem_bytes_text(total, b3, sizeof b3), fem_bytes_text(avail, b4, sizeof b4), src);
+    }
+    double room = avail > 0 ? avail - (total - e.ooc_bytes) : 0.0;
+    F->ooc_cap = room > 0 ? fmin(room, 1.5 * e.ooc_bytes) : 0.0;
+    if (F->ooc_cap > 0 && F->ooc_cap < e.ooc_bytes) F->ooc_cap = e.ooc_bytes;
+    last_method.mem_counted = total;
+    tell("%s; factorising out of core with MUMPS (%s ordering): %s in memory (%s counted with the "
+         "matrices and the Lanczos basis), the factor's %s written to a folder under %s", reason,
+         sz.ordering, fem_bytes_text(e.ooc_bytes + own, b1, sizeof b1), fem_bytes_text(total, b3, sizeof b3),
+         fem_bytes_text(e.factor_bytes, b2, sizeof b2), fem_ooc_scratch_base(fem_factor_get_options()->scratch));
+    F->analysed = 1;
+    return 0;
+}
+
 /* The ordering and symbolic factorisation of A's pattern (replacing any earlier one), and
- * the check that the numeric factorisation will fit in memory. */
+ * the check that the numeric factorisation will fit in memory; when it will not (or
+ * FEHYBRID_OOC=1 / the options force it), the out-of-core analysis (fem_solver_ooc.c). */
 static int analyse(fem_factor *F, fh_error *err)
 {
     F->analysed = 0;
+    fem_ooc_free(F->ooc);
+    F->ooc = NULL;
+    int mode = ooc_mode();
+    if (mode == 1) { ch_free_factor(F); return ooc_analyse(F, NULL, "forced (--ooc or FEHYBRID_OOC=1)", err); }
     int rc = symbolic(F, fem_factor_get_options()->ordering, err);
     if (rc) return rc;
     if (!F->L) {
-        if (F->c.status == CHOLMOD_OUT_OF_MEMORY || F->c.status == CHOLMOD_TOO_LARGE)
-            return fh_fail(err, FH_EXIT_FAILED, "out of memory in the sparse analysis (ordering) of %d "
-                           "equations, nnz(K) = %zu", F->n, fem_csc_nnz(F->A));
+        if (F->c.status == CHOLMOD_OUT_OF_MEMORY || F->c.status == CHOLMOD_TOO_LARGE) {
+            rc = fh_fail(err, FH_EXIT_FAILED, "out of memory in the sparse analysis (ordering) of %d "
+                         "equations, nnz(K) = %zu", F->n, fem_csc_nnz(F->A));
+            return mode == 0 ? ooc_analyse(F, NULL, err->msg, err) : rc;
+        }
         return fh_fail(err, FH_EXIT_FAILED, "sparse analysis (ordering) failed for n = %d (CHOLMOD "
                        "status %d)", F->n, F->c.status);
     }
     fem_fit_sizes sz = { "CHOLMOD LL^T", cholmod_ordering_name(F->st.ordering), F->n,
-                         (double)fem_csc_nnz(F->A), F->c.lnz, F->c.fl, F->st.mem_needed, 1 };
+                         (double)fem_csc_nnz(F->A), F->c.lnz, F->c.fl, F->st.mem_needed, 1, F->held, F->later };
     rc = fem_factor_fit_check(&sz, err);
-    if (rc) { ch_free_factor(F); return rc; }
+    if (rc) {
+        ch_free_factor(F);
+        return mode == 0 ? ooc_analyse(F, &sz, err->msg, err) : rc;
+    }
     F->analysed = 1;
     return 0;
 }
@@ -338,10 +473,13 @@ int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_
     if (!rc) rc = adopt_matrix(F, owned, A, 0, err);
     else fem_csc_free(owned);
     if (rc) { fem_factor_free(F); return rc; }
+    set_reserve(F, K, M && sigma != 0.0 ? M : NULL);
     if (F->use_mumps) {
         rc = mumps_check_llt(F, fem_mumps_new(F->A, &F->mu, &F->st, err), err);
         if (rc) { fem_factor_free(F); return rc; }
         F->analysed = F->ok = 1;
+        last_method.method = "mumps_in_core";
+        last_method.scratch_bytes = 0;
         *out = F;
         return 0;
     }
@@ -425,6 +563,7 @@ static int cholmod_solve_x(fem_factor *F, const double *B, double *X, int nrhs, 
     if (!F->ok)
         return fh_fail(err, FH_EXIT_FAILED, "solve refused: the last factorisation of this matrix failed");
     if (F->mu) return fem_mumps_solve(F->mu, B, X, nrhs, err);
+    if (F->ooc) return fem_ooc_solve(F->ooc, B, X, nrhs, err);
     cholmod_dense b;
     memset(&b, 0, sizeof b);
     b.nrow = (size_t)F->A->n;
@@ -456,6 +595,7 @@ void fem_factor_free(fem_factor *F)
 {
     if (!F) return;
     fem_mumps_free(F->mu);
+    fem_ooc_free(F->ooc);
     ch_finish(F);
     free(F->lp); free(F->li);
     fem_csc_free(F->owned);

@@ -54,7 +54,33 @@ typedef struct fem_factor_options {
     int index64;           /* 1: CHOLMOD's long (64-bit) interface even where int indices do
                               (tests, measurements; also FEHYBRID_INDEX64=1). 0: int, and long
                               only for a factor too large for it */
+    int ooc;               /* the LLT out of core (MUMPS, factors on disk; docs/ooc.md): 0 auto
+                              (the environment variable FEHYBRID_OOC=1 forces it, =0 forbids it;
+                              else chosen when the in-core factor will not fit and the
+                              out-of-core one will), 1 always, -1 never */
+    const char *scratch;   /* folder for the out-of-core factor files (NULL: $FEHYBRID_SCRATCH,
+                              else $TMPDIR, else /tmp); a private fehybrid-ooc-XXXXXX is made in
+                              it and removed on exit, on error and on SIGINT/SIGTERM/SIGHUP */
+    double lanczos_vectors;/* n-vectors of doubles the caller holds beside a shifted factor (the
+                              Lanczos basis and its companions: fem_fit_lanczos_vectors), counted
+                              by the fit check when M is given; 0: FEM_FIT_LANCZOS_DEFAULT */
+    fh_warn_sink note;     /* told (one line) when a factorisation goes out of core and why; the
+                              CLI prints it on stderr */
 } fem_factor_options;
+#define FEM_FIT_LANCZOS_DEFAULT 244   /* fem_fit_lanczos_vectors(20, 4) */
+
+/* How the last successful factorisation of this process was made, for reports (the modes'
+ * JSON timing): method "cholmod_in_core", "mumps_in_core" or "mumps_out_of_core", and for
+ * the last: the scratch bytes its factor files took, and the bytes the fit check counted. */
+typedef struct fem_factor_method {
+    const char *method;
+    double scratch_bytes;
+    double mem_counted;
+} fem_factor_method;
+const fem_factor_method *fem_factor_last_method(void);
+/* The n-vectors a modes solve of nev modes with Lanczos block b holds (mirrors the
+ * allocations of fem_lanczos.c and fem_lanczos_solve.c, for the fit check). */
+double fem_fit_lanczos_vectors(int nev, int block);
 
 /* Process-wide options every later fem_factor_new / refactor uses (the CLI sets them once,
  * before any factorisation). Without a call: best, memory from the environment. */
