@@ -108,9 +108,13 @@ run: bin/fehybrid $(RUN_MESH)
 test: $(EXE) $(TEST_BIN)
 	@FEHYBRID=$(abspath $(EXE)) BUILD=$(BUILD) bash tests/run.sh $(TEST_BIN)
 
+# BENCH_GIRDER_BIG=1 adds bench/bench_girder_big.sh's hour-long run of the 6-million-equation
+# girder deck (out of core, docs/ooc.md); without it that script only says it was skipped.
+BENCH_GIRDER_BIG ?= 0
 bench: $(EXE) $(BENCH_BIN)
 	@for b in $(BENCH_BIN); do $$b || exit 1; done
-	@for s in bench/bench_*.sh; do bash $$s $(EXE) || exit 1; done
+	@for s in bench/bench_*.sh; do BENCH_GIRDER_BIG=$(BENCH_GIRDER_BIG) BENCH_PREDICT=$(BUILD)/bench/bench_ooc_predict \
+	  bash $$s $(EXE) || exit 1; done
 
 clean:
 	rm -rf build build-san build-mpi build-mpi-san bin out tests/out

@@ -356,14 +356,16 @@ static int symbolic(fem_factor *F, fem_ordering o, fh_error *err)
 }
 
 /* MUMPS' ordering for the out-of-core analysis: the one asked, or for "best" the one
- * CHOLMOD's analysis chose when it ran (AMD or METIS), else MUMPS' own choice. */
+ * CHOLMOD's analysis chose when it ran (AMD or METIS), else AMD (forced out of core: what
+ * CHOLMOD's strategy keeps on the bridges and girders; MUMPS' own choice there, SCOTCH, gave
+ * a 22 % larger factor on the girder at --n 46, bench_ooc_predict). */
 static int ooc_ordering(const fem_factor *F, int cholmod_ran)
 {
     fem_ordering o = fem_factor_get_options()->ordering;
     if (o != FEM_ORDER_BEST) return fem_ooc_mumps_ordering(o);
     if (cholmod_ran && F->st.ordering == CHOLMOD_AMD) return 0;
     if (cholmod_ran && (F->st.ordering == CHOLMOD_METIS || F->st.ordering == CHOLMOD_NESDIS)) return 5;
-    return 7;
+    return 0;
 }
 
 /* The out-of-core analysis, its fit check (MUMPS' INFOG(26) estimate of all its data with
