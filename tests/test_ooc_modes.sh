@@ -4,7 +4,8 @@
 # agree with the in-core CHOLMOD ones to 1e-10 (two libraries, two orderings: only the
 # rounding differs), the JSON timing says which factorisation ran, stderr says why it went
 # out of core, and the scratch folder is left empty: after a normal run, after a run that
-# fails, and after SIGTERM in the middle of the factorisation (a larger deck, --n 20).
+# fails, and after SIGTERM in the middle of the factorisation (a larger deck, --n 20; a
+# process still alive 2 minutes after it counts as hung).
 # Automatic choice: with a memory budget between the out-of-core and the in-core need (both
 # read from the refusal message of a tiny budget) it goes out of core by itself; below both it
 # is refused naming both. A --scratch that is not a folder is exit 2; -h shows the options.
@@ -64,8 +65,10 @@ for _ in $(seq 1 600); do
   if [ -n "$(find "$T/scr_kill" -type f 2>/dev/null | head -1)" ]; then seen=1; break; fi
   sleep 0.05
 done
+sleep 0.5                  # into the factorisation's BLAS (where a fork in the handler hung)
 kill -TERM "$pid" 2> /dev/null
-wait "$pid"; rc=$?
+for _ in $(seq 1 1200); do kill -0 "$pid" 2> /dev/null || break; sleep 0.1; done
+if kill -0 "$pid" 2> /dev/null; then kill -KILL "$pid"; wait "$pid"; rc=hung; else wait "$pid"; rc=$?; fi
 check "sigterm_during_ooc_factorisation_exit_143 (files seen $seen, exit $rc)" [ "$seen$rc" = 1143 ]
 check "scratch_empty_after_sigterm" [ -z "$(ls -A "$T/scr_kill")" ]
 expect_exit "scratch_not_a_folder_exit_2" 2 "modes: --scratch '$T/none': not an existing folder" -- \

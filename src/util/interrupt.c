@@ -1,12 +1,19 @@
 /* The interruption handler (interrupt.h). Only async-signal-safe calls run in the handler:
- * unlink, write, fork/execve/waitpid (to remove a folder with rm -rf, as nftw is not
- * signal-safe), signal and raise. The table of paths is filled outside the handler and
+ * unlink, write, open/openat, the getdents64 system call, unlinkat, close, signal and raise.
+ * A folder is removed by walking it with getdents64 (opendir/nftw allocate, so are not
+ * signal-safe). It used to be removed by fork + execve("rm -rf"), but glibc's fork runs
+ * the atfork handlers, and OpenBLAS' (blas_thread_shutdown_) deadlocks when the signal lands
+ * inside a BLAS call: SIGTERM during a factorisation then hung the process for good
+ * (tests/test_ooc_modes.sh met it). The table of paths is filled outside the handler and
  * each slot's flag is written last, so the handler never reads a half-copied path. */
+#define _DEFAULT_SOURCE   /* syscall */
 #include "util/interrupt.h"
+#include <fcntl.h>
+#include <stdint.h>
+#include <sys/syscall.h>
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #define MAX_CLEANUP 64
@@ -35,20 +42,42 @@ void fh_cleanup_forget(int slot)
 
 static void say(const char *s) { ssize_t r = write(2, s, strlen(s)); (void)r; }
 
-static void remove_tree(const char *dir)
+/* What getdents64 fills (the kernel's struct linux_dirent64). */
+struct dirent64_raw { uint64_t ino; int64_t off; unsigned short reclen; unsigned char type; char name[]; };
+
+/* Removes name (relative to the folder open as parent) and, for a folder, all below it
+ * (at most 16 levels; symbolic links are removed, not followed). Entries are read again
+ * from the start after each pass, as removing them while reading may skip some. */
+static void remove_at(int parent, const char *name, int depth)
 {
-    pid_t pid = fork();
-    if (pid == 0) {
-        char *const argv[] = { "rm", "-rf", "--", (char *)dir, NULL };
-        char *const envp[] = { NULL };
-        execve("/bin/rm", argv, envp);
-        _exit(127);
+    if (unlinkat(parent, name, 0) == 0 || depth > 16) return;
+    int fd = openat(parent, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW);
+    if (fd < 0) return;
+    char buf[4096] __attribute__((aligned(8)));
+    for (int pass = 0, removed = 1; removed && pass < 8; pass++) {
+        removed = 0;
+        lseek(fd, 0, SEEK_SET);
+        long n;
+        while ((n = syscall(SYS_getdents64, fd, buf, sizeof buf)) > 0)
+            for (long off = 0; off < n;) {
+                const struct dirent64_raw *d = (const struct dirent64_raw *)(buf + off);
+                off += d->reclen;
+                if (!strcmp(d->name, ".") || !strcmp(d->name, "..")) continue;
+                remove_at(fd, d->name, depth + 1);
+                removed = 1;
+            }
     }
-    if (pid > 0) { int st; waitpid(pid, &st, 0); }
+    close(fd);
+    unlinkat(parent, name, AT_REMOVEDIR);
 }
+
+static void remove_tree(const char *dir) { remove_at(AT_FDCWD, dir, 0); }
 
 static void on_signal(int sig)
 {
+    static volatile sig_atomic_t busy;
+    if (busy) return;         /* another thread is already cleaning up; it ends the process */
+    busy = 1;
     for (int i = 0; i < MAX_CLEANUP; i++) {
         if (!cleanup[i].used) continue;
         if (cleanup[i].is_dir) remove_tree(cleanup[i].path);
