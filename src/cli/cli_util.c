@@ -1,5 +1,6 @@
 /* CLI helpers (see cli_util.h). */
 #include "cli/cli_util.h"
+#include "fem/eigensolver/fem_lanczos.h"
 #include "fem/solvers/fem_solver.h"
 #include <ctype.h>
 #include <errno.h>
@@ -89,3 +90,20 @@ void cli_case_ordering(int index)
     fem_factor_set_options(&o);
 }
 
+
+static void note_stderr(void *ctx, const char *msg)
+{
+    (void)ctx;
+    fprintf(stderr, "fehybrid: note: %s\n", msg);
+}
+
+void cli_factor_ooc_options(int ooc, const char *scratch, int nev, int block)
+{
+    fem_factor_options o = *fem_factor_get_options();
+    if (ooc) o.ooc = 1;
+    if (scratch) o.scratch = scratch;
+    o.lanczos_vectors = fem_lz_memory_vectors(nev, block);
+    o.note.fn = note_stderr;
+    o.note.ctx = NULL;
+    fem_factor_set_options(&o);
+}

@@ -388,6 +388,29 @@ static void lz_free(lz *L)
     free(L->S); free(L->R); free(L->C); free(L->H); free(L->w); free(L->z);
 }
 
+/* The basis: nwant + max(12, nwant/2) + two blocks. Measured on the 224k-equation girder
+ * (20 modes, blocks of 4): 43 vectors took 176 solves in 9 restarts, the earlier
+ * 2 nwant + 20 + 2b = 74 took the same 176 in 3, so the extra memory (n doubles a vector,
+ * twice with M V: 0.4 GB on the 841k girder) bought nothing; for 50 modes 87 vectors took
+ * 224 solves against 208 for 134. */
+static int basis_width(int nwant, int b)
+{
+    int extra = nwant / 2 > 12 ? nwant / 2 : 12;
+    return nwant + extra + 2 * b;
+}
+
+double fem_lz_memory_vectors(int nev, int block)
+{
+    if (nev < 1) nev = 20;
+    if (block < 1) block = FEM_LZ_BLOCK;
+    if (block > 64) block = 64;
+    int nwant = nev + fem_lz_extra_modes(nev), m = basis_width(nwant, block);
+    /* V and M V (m + b each), Z and M Z (nwant each, the answer written into Z), the modes
+     * kept by fem_lanczos_solve.c (nev, twice while a run's are appended), the checks'
+     * blocks of 8 (two) and w, z */
+    return 2.0 * (m + block) + 2.0 * nwant + 2.0 * nev + 2 * 8 + 2;
+}
+
 /* The block size: in->block (FEM_LZ_BLOCK when 0), at most 64, and no more than the room. */
 static int block_size(const fem_lz_in *in, int room)
 {
@@ -406,13 +429,7 @@ static int lz_alloc(lz *L, const fem_lz_in *in, fh_error *err)
     L->rng = in->seed ? in->seed : 0x9E3779B97F4A7C15ULL;
     int room = L->n - in->nlock;
     L->b = block_size(in, room);
-    /* The basis: nwant + max(12, nwant/2) + two blocks. Measured on the 224k-equation girder
-     * (20 modes, blocks of 4): 43 vectors took 176 solves in 9 restarts, the earlier
-     * 2 nwant + 20 + 2b = 74 took the same 176 in 3, so the extra memory (n doubles a
-     * vector, twice with M V: 0.4 GB on the 841k girder) bought nothing; for 50 modes 87
-     * vectors took 224 solves against 208 for 134. */
-    int extra = in->nwant / 2 > 12 ? in->nwant / 2 : 12;
-    int m = in->nwant + extra + 2 * L->b;
+    int m = basis_width(in->nwant, L->b);
     if (m > room) m = room;
     L->m = m;
     L->zmax = in->nwant;

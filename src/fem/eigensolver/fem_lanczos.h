@@ -38,6 +38,12 @@ typedef struct fem_lz_out {
     double solve_s;           /* wall time in the solves */
 } fem_lz_out;
 
+/* The modes sought beyond nev (their convergence protects the last wanted ones). */
+static inline int fem_lz_extra_modes(int nev) { return nev < 30 ? 3 : nev / 10; }
+/* The n-vectors of doubles a modes solve of nev modes with Lanczos block `block` holds at
+ * its peak (the basis, M times it, the locked set, the answer, the checks' blocks): what the
+ * factorisation's fit check counts beside the factor (fem_factor_options.lanczos_vectors). */
+double fem_lz_memory_vectors(int nev, int block);
 int fem_lz_run(const fem_lz_in *in, fem_lz_out *out, fh_error *err);
 
 /* Rayleigh-Ritz with K and M on the k columns of phi (n x k): rotates them in place to

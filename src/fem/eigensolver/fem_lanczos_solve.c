@@ -224,7 +224,7 @@ static int sturm(const fem_csc *K, const fem_csc *M, run_state *st, double s, in
 static int converge(const fem_csc *K, const fem_csc *M, int count0, int nev, int quiet, run_state *st,
                     fem_modes *md, fh_error *err)
 {
-    int n = K->n, nextra = nev < 30 ? 3 : nev / 10, nwant = nev + nextra;
+    int n = K->n, nextra = fem_lz_extra_modes(nev), nwant = nev + nextra;
     if (nwant > n) nwant = n;
     for (int attempt = 0; attempt < 5; attempt++) {
         if (!st->F) {                     /* freed for the last Sturm count: made again */
