@@ -350,17 +350,6 @@ static int extend_pattern(fem_system *b, int take, int nelem0, const fem_model *
     return 0;
 }
 
-static long extend_find(const fem_csc *A, int row, int col)
-{
-    int lo = A->colptr[col], hi = A->colptr[col + 1] - 1;
-    while (lo <= hi) {
-        int mid = lo + (hi - lo) / 2;
-        if (A->rowind[mid] == row) return mid;
-        if (A->rowind[mid] < row) lo = mid + 1; else hi = mid - 1;
-    }
-    return -1;
-}
-
 /* The new elements' K and M added in element order (fem_system_new's scatter). */
 static int extend_values(int nelem0, const fem_model *m, const fem_assembly_opts *ao, fem_system *s, fh_error *err)
 {
@@ -375,7 +364,7 @@ static int extend_values(int nelem0, const fem_model *m, const fem_assembly_opts
         for (int bb = 0; bb < nd; bb++)
             for (int a = 0; a < nd; a++) {
                 if (eq[a] < 0 || eq[bb] < 0 || eq[a] > eq[bb]) continue;
-                long p = extend_find(s->K, eq[a], eq[bb]);
+                long p = fem_csc_find(s->K, eq[a], eq[bb]);
                 if (p < 0) { rc = fh_fail(err, FH_EXIT_FAILED, "extending the system: entry (%d, %d) is not in the pattern", eq[a], eq[bb]); break; }
                 s->K->val[p] += em->K[a * nd + bb];
                 if (ao->want_mass) s->M->val[p] += em->M[a * nd + bb];

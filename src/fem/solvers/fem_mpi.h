@@ -29,6 +29,12 @@ int fem_mpi_built(void);
 
 #ifdef FEM_MPI_WANT_MUMPS
 #include <dmumps_c.h>
+/* MUMPS' job codes (DMUMPS_STRUC_C.job), for the files that drive it. */
+#define JOB_INIT -1
+#define JOB_END -2
+#define JOB_ANALYSE 1
+#define JOB_FACTORISE 2
+#define JOB_SOLVE 3
 /* The communicator MUMPS instances use (Fortran handle for DMUMPS_STRUC_C.comm_fortran). */
 int fem_mpi_mumps_comm(void);
 /* rank 0's dmumps_c(id) made together with every other rank. *slot names the instance on

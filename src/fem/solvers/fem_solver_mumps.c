@@ -17,11 +17,6 @@
 #include <string.h>
 #include "util/progress.h"
 
-#define JOB_INIT -1
-#define JOB_END -2
-#define JOB_ANALYSE 1
-#define JOB_FACTORISE 2
-#define JOB_SOLVE 3
 
 struct fem_mumps {
     DMUMPS_STRUC_C id;

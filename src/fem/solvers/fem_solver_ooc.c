@@ -21,11 +21,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#define JOB_INIT -1
-#define JOB_END -2
-#define JOB_ANALYSE 1
-#define JOB_FACTORISE 2
-#define JOB_SOLVE 3
 
 struct fem_ooc {
     DMUMPS_STRUC_C id;
