@@ -114,12 +114,21 @@ set = ["simulation.h_s=4e-6"]
 "hoist.m2" = "linspace 1000 3000 6"
 startup.mode = ["loose", "tensioned"]
 EOF
+# Each kill waits for the table to show more cases done (2, 4, 6, then 8 in all), not for a
+# fixed time: on a quiet machine the whole sweep took less than the first fixed delay (0.9 s)
+# and no kill landed mid-sweep.
 partial=0
-for t in 0.9 1.2 0.6 1.5; do
+done_count() { [ -f kill/results.sqlite ] && q kill "SELECT count(*) FROM cases WHERE status = 'done'" 2>/dev/null || echo 0; }
+for target in 2 4 6 8; do
   if [ -f kill/results.sqlite ]; then res=--resume; else res=; fi
   "$FEHYBRID" sweep slow.toml -o kill -j 2 $res >/dev/null 2>&1 & pid=$!
-  sleep "$t"; kill -KILL "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
-  d=$(q kill "SELECT count(*) FROM cases WHERE status = 'done'")
+  for _ in $(seq 1 2400); do
+    kill -0 "$pid" 2>/dev/null || break
+    d=$(done_count); [ "${d:-0}" -ge "$target" ] && break
+    sleep 0.025
+  done
+  kill -KILL "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+  d=$(done_count)
   [ "$d" -gt 0 ] && [ "$d" -lt 12 ] && partial=$((partial + 1))
 done
 "$FEHYBRID" sweep slow.toml -o kill -j 2 --resume >/dev/null 2>&1; rc=$?
