@@ -11,6 +11,7 @@
 #include "fem/solvers/fem_factor_fit.h"
 #define FEM_MPI_WANT_MUMPS
 #include "fem/solvers/fem_mpi.h"
+#include "fem/solvers/fem_solver_ooc.h"
 #include <dmumps_c.h>
 #include <math.h>
 #include <stdlib.h>
@@ -32,29 +33,8 @@ static void call(fem_mumps *mu, int job)
     fem_mpi_dmumps(&mu->id, &mu->slot);
 }
 
-/* ICNTL(7) for the ordering asked (MUMPS has no NESDIS: METIS stands in). */
-static int mumps_ordering(fem_ordering o)
-{
-    switch (o) {
-    case FEM_ORDER_METIS: case FEM_ORDER_NESDIS: return 5;
-    case FEM_ORDER_BEST: return 7;
-    default: return 0;
-    }
-}
-
-static const char *mumps_ordering_name(int icntl7)
-{
-    switch (icntl7) {
-    case 0: return "AMD";
-    case 2: return "AMF";
-    case 3: return "SCOTCH";
-    case 4: return "PORD";
-    case 5: return "METIS";
-    case 6: return "QAMD";
-    default: return "automatic";
-    }
-}
-
+/* ICNTL(7) for an ordering and its name: fem_ooc_mumps_ordering, fem_ooc_ordering_name
+ * (fem_solver_ooc.h), one map for both MUMPS drivers. */
 /* MUMPS reports large counts negated, in millions. */
 static double big_count(MUMPS_INT v) { return v >= 0 ? (double)v : -1e6 * (double)v; }
 
@@ -81,7 +61,7 @@ static int analyse(fem_mumps *mu, const fem_csc *A, fem_factor_stats *st, fh_err
 {
     mu->id.a = A->val;
     /* ICNTL(7) = 1: the order given in PERM_IN (fem_mumps_inertia_with) */
-    mu->id.icntl[6] = mu->id.perm_in ? 1 : mu->icntl7 >= 0 ? mu->icntl7 : mumps_ordering(fem_factor_get_options()->ordering);
+    mu->id.icntl[6] = mu->id.perm_in ? 1 : mu->icntl7 >= 0 ? mu->icntl7 : fem_ooc_mumps_ordering(fem_factor_get_options()->ordering);
     double t0 = fh_now();
     call(mu, JOB_ANALYSE);
     st->analyse_s = fh_now() - t0;
@@ -97,7 +77,7 @@ static int analyse(fem_mumps *mu, const fem_csc *A, fem_factor_stats *st, fh_err
     double per_rank = 1e6 * mu->id.infog[15];
     st->mem_needed = per_rank * (ranks > 1 ? fem_mpi_local_ranks() : 1);
     st->ordering = mu->id.infog[6];
-    fem_fit_sizes sz = { "MUMPS LDL^T", mumps_ordering_name(mu->id.infog[6]), A->n, (double)fem_csc_nnz(A),
+    fem_fit_sizes sz = { "MUMPS LDL^T", fem_ooc_ordering_name(mu->id.infog[6]), A->n, (double)fem_csc_nnz(A),
                          big_count(mu->id.infog[19]), mu->id.rinfog[0], st->mem_needed, ranks, 0, 0 };
     return fem_factor_fit_check(&sz, err);
 }
