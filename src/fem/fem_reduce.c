@@ -66,7 +66,8 @@ static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts 
     mo.has_sigma = 1;       /* sigma = 0: K itself, already factorised for the static part */
     mo.sigma = 0.0;
     mo.factor = F;
-    mo.take_factor = 1;     /* the static part is done: the modes free it before their Sturm count */
+    mo.take_factor = !o->keep_factor;   /* the static part is done: the modes free it before their
+                                           Sturm count, unless the caller keeps it */
     mo.nev = o->nev > 0 ? o->nev : 12;
     if (mo.nev > FEM_REDUCE_MAX_MODES) mo.nev = FEM_REDUCE_MAX_MODES;
     if (mo.nev > s->neq) mo.nev = s->neq;
@@ -155,7 +156,8 @@ int fem_reduce_system(const fem_model *m, const fem_system *s, const fem_reduce_
     if (!rc) {
         r->c1 = 1.0 / r->u_mean;
         rc = modal_part(s, F, o, eq, set->n, r, err);
-        F = NULL;           /* the modal part took it */
+        if (!o->keep_factor) F = NULL;          /* the modal part took it */
+        else if (!rc) { *o->keep_factor = F; F = NULL; }
     }
     fem_factor_free(F);
     if (!rc) r->b1 = 2.0 * o->zeta * sqrt(r->c1 * r->m1);

@@ -17,6 +17,7 @@
 #define FEM_REDUCE_H
 #include "fem/fem_assembly.h"
 #include "fem/fem_model.h"
+#include "fem/solvers/fem_solver.h"
 
 typedef struct fem_reduce_opts {
     const char *nset;          /* node set name */
@@ -29,6 +30,10 @@ typedef struct fem_reduce_opts {
                                   neq, one after the other, extra_x receives the solutions */
     const double *extra_rhs;
     double *extra_x;
+    fem_factor **keep_factor;  /* not NULL: the LL^T of K is handed back here after the modes,
+                                  which then do not free it first (their Sturm count's LDL^T
+                                  sits beside it); a study keeps it to solve with the models it
+                                  builds on the same bridge (fem_bordered.h) */
 } fem_reduce_opts;
 
 #define FEM_REDUCE_MAX_MODES 64

@@ -316,6 +316,10 @@ static int initial_state(run *r, fh_error *err)
     if (ru && ru->Kfac) {
         r->Kfac = ru->Kfac;
         ru->factor_reused = 1;
+    } else if (r->o.factor) {
+        r->Kfac = r->o.factor;
+        r->o.factor = NULL;
+        r->res->factor_given = 1;
     } else if (loaded || r->o.ncase > 0 || r->o.method == FEM_TR_MODAL) {
         double t2 = fh_now();
         rc = fem_static_factorise(r->m, s, &r->Kfac, err);
@@ -831,6 +835,7 @@ static void run_free(run *r)
     fem_newmark_free(r->nm);
     fem_modal_dyn_free(r->mdyn);
     fem_factor_free(r->Kfac);
+    fem_factor_free(r->o.factor);     /* given but not reached */
     fem_modes_free(r->modes);
     free(r->w); free(r->fnext);
     free(r->out_eq); free(r->couple_eq); free(r->couple_out);
@@ -923,6 +928,10 @@ int fem_transient_run(const fem_model *m, int step, const fem_transient_opts *o,
     r.st = &m->step[step];
     r.o = *o;
     if (r.o.reuse) r.o.reuse->system_reused = r.o.reuse->factor_reused = r.o.reuse->modes_reused = 0;
+    if (r.o.factor && (r.o.reuse || !r.o.system || fem_factor_n(r.o.factor) != r.o.system->neq)) {
+        fem_factor_free(r.o.factor);   /* of no use here: K is factorised as without it */
+        r.o.factor = NULL;
+    }
     if (!(r.o.dt > 0)) r.o.dt = r.st->dt;
     if (!(r.o.t_end > 0)) r.o.t_end = r.st->t_end;
     if (!r.o.has_alpha) r.o.hht_alpha = r.st->type == FEM_STEP_DYNAMIC ? r.st->hht_alpha : 0;

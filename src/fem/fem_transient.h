@@ -117,6 +117,11 @@ typedef struct fem_transient_opts {
                                    (fem_system_new(m, step, {lumped_mass, 1}) or the same made
                                    otherwise), used instead of assembling and left to the caller;
                                    ignored when reuse holds one */
+    fem_factor *factor;         /* optional, with `system`: a factor of its K (sigma 0; an LL^T or
+                                   one that solves with it, fem_bordered.h) for the static state,
+                                   the static cases, the modes and the modal static correction,
+                                   instead of factorising K; taken over (the run frees it), and
+                                   freed unused with reuse or without a system */
 } fem_transient_opts;
 
 void fem_transient_opts_default(fem_transient_opts *o);
@@ -159,6 +164,7 @@ typedef struct fem_transient_result {
     double assemble_s, static_s, factor_s, modes_s, integrate_s, total_s;
     double solve_s;             /* direct: time in the step solves */
     int system_given;           /* the system came with the options (nothing assembled here) */
+    int factor_given;           /* and the factor of its K (nothing factorised for it here) */
     int nfactor;                /* factorisations made by this run (the LL^T of K, K_eff's, the
                                    modes' own and their Sturm counts; none for what reuse held) */
 } fem_transient_result;

@@ -42,11 +42,14 @@ int pipeline_reduce_girder_shared(const fh_case *c, int quiet, const fh_warn_sin
             rc = pipeline_shared_free_static_rhs(sh, *bare, sh->g, attach, &f, err);
             if (!rc) { ro->nextra = 2; ro->extra_rhs = f; ro->extra_x = f + 2 * (size_t)sh->bare->neq; }
         }
+        fem_factor_free(sh->Kfac);
+        sh->Kfac = NULL;
+        ro->keep_factor = &sh->Kfac;     /* for the models built on this bridge */
         if (!rc) rc = fem_reduce_system(*bare, sh->bare, ro, r, err);
         if (!rc && f) rc = pipeline_shared_keep_free_static(sh, f + 2 * (size_t)sh->bare->neq, err);
         if (!rc) r->assemble_s = sh->bare->assemble_s;
         free(f);
-        ro->nextra = 0; ro->extra_rhs = NULL; ro->extra_x = NULL;
+        ro->nextra = 0; ro->extra_rhs = NULL; ro->extra_x = NULL; ro->keep_factor = NULL;
     } else {
         rc = fem_reduce(*bare, ro, r, err);
     }

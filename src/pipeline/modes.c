@@ -13,7 +13,7 @@ int pipeline_modes_solve(const fem_model *m, const pipeline_modes_request *a, in
     const fem_step *st = an->step;
     fem_assembly_opts ao = { .lumped_mass = a->lumped_mass, .want_mass = 1 };
     int rc = an->sys ? 0 : fem_system_new(m, st, &ao, &an->sys, err);   /* a study may hand one in */
-    if (rc) return rc;
+    if (rc) { fem_factor_free(a->factor); return rc; }
     fem_modes_opts o = { .nev = 10, .quiet = a->quiet, .block = a->block };
     if (case_nev > 0) o.nev = case_nev;
     if (st && st->nev > 0) o.nev = st->nev;
@@ -27,6 +27,14 @@ int pipeline_modes_solve(const fem_model *m, const pipeline_modes_request *a, in
      * it, found by asking for more until fewer than asked lie in the range. */
     int all_below = st && st->nev == 0 && st->fmax > 0 && a->nev == 0;
     if (all_below) o.nev = 20;
+    if (a->factor && !o.has_sigma && !all_below && fem_factor_n(a->factor) == an->sys->neq) {
+        o.factor = a->factor;   /* K's own factor: the shift-invert at sigma = 0 */
+        o.take_factor = 1;
+        o.has_sigma = 1;
+        o.sigma = 0;
+    } else {
+        fem_factor_free(a->factor);
+    }
     for (;;) {
         rc = fem_modal_solve(m, an->sys, &o, &an->md, err);
         if (rc || !all_below || an->md->nev < o.nev || o.nev >= an->sys->neq) break;

@@ -16,6 +16,9 @@ typedef struct pipeline_modes_request {
     int lumped_mass;        /* lumped (row-sum) instead of consistent mass */
     int quiet;              /* no progress line */
     int block;              /* Lanczos block size (0: the default) */
+    fem_factor *factor;     /* optional: a factor of the system's K (sigma 0) that the modes
+                               take over and free (a study's bordered one, shared_system.h);
+                               used where no shift and no "every mode up to" is asked */
 } pipeline_modes_request;
 
 /* One analysis. Timings: sys->assemble_s, md->factor_s, md->lanczos_s, md->check_s. */

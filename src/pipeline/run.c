@@ -67,6 +67,8 @@ static int structure_stage(fh_case *c, int quiet, const fh_warn_sink *warn, stru
         fem_assembly_opts ao = { 0, 1 };
         rc = pipeline_shared_system_for(&s->shared, s->model, NULL, &ao, 0, &s->an.sys, &s->modes_system_extended, err);
         if (rc) return rc;
+        req.factor = pipeline_shared_factor_for(&s->shared, s->an.sys);   /* no LL^T of its own */
+        s->modes_factor_shared = req.factor != NULL;
     }
     rc = pipeline_modes_solve(s->model, &req, c->structure.nev, &s->an, err);
     s->modes_s = fh_now() - t1;

@@ -28,6 +28,7 @@ typedef struct pipeline_structure {
     /* issue 10: the bare bridge assembled once (held until the transient has used it) */
     pipeline_shared_system shared;
     int modes_system_extended;    /* the hung model's system was extended from the bare one */
+    int modes_factor_shared;      /* and solved with the bare K's LL^T (fem_bordered.h) */
     double read_s, reduce_s, hang_s, modes_s;   /* wall times of the structure stage's parts */
 } pipeline_structure;
 

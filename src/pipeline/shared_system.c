@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include "fem/fem_static.h"
+#include "fem/solvers/fem_bordered.h"
+#include "util/progress.h"
 
 int pipeline_share_enabled(void)
 {
@@ -31,8 +33,9 @@ int pipeline_shared_system_for(pipeline_shared_system *sh, const fem_model *m, c
     *out = NULL;
     *extended = 0;
     if (sh && sh->bare && sh->bare->K && !ao->lumped_mass && sh->bare->nnode == sh->nnode) {
+        if (sh->Kfac) last = 0;   /* the bare K is needed beside the new one for a bordered factor */
         int rc = fem_system_extend(sh->bare, last, sh->nelem, sh->nbc, m, step, ao, out, err);
-        if (last && !sh->bare->K) pipeline_shared_release(sh);   /* its matrices moved into *out */
+        if (last && !sh->bare->K) pipeline_shared_release_bare(sh);   /* its matrices moved into *out */
         if (rc) return rc;
         if (*out) { *extended = 1; sh->extensions++; return 0; }
     }
@@ -79,7 +82,22 @@ int pipeline_shared_keep_free_static(pipeline_shared_system *sh, const double *x
     return 0;
 }
 
-void pipeline_shared_release(pipeline_shared_system *sh)
+fem_factor *pipeline_shared_factor_for(pipeline_shared_system *sh, const fem_system *sys)
+{
+    if (!sh || !sh->Kfac || !sh->bare || !sh->bare->K || !sys || !sys->K) return NULL;
+    double t0 = fh_now();
+    fem_factor *F = NULL;
+    fh_error err = { 0, "" };
+    /* a refusal is no error: the model is not a small change of the bare one, and its own
+     * factorisation follows */
+    if (!sh->zcache) sh->zcache = fem_bordered_cache_new();
+    if (fem_factor_bordered_new(sh->Kfac, sh->bare->K, sys->K, sh->zcache, &F, &err) != 0) return NULL;
+    sh->bordered++;
+    sh->bordered_s += fh_now() - t0;
+    return F;
+}
+
+void pipeline_shared_release_bare(pipeline_shared_system *sh)
 {
     if (!sh) return;
     fem_system_free(sh->bare);
@@ -87,4 +105,14 @@ void pipeline_shared_release(pipeline_shared_system *sh)
     free(sh->free_u_grav);
     free(sh->free_unit);
     sh->free_u_grav = sh->free_unit = NULL;
+}
+
+void pipeline_shared_release(pipeline_shared_system *sh)
+{
+    if (!sh) return;
+    pipeline_shared_release_bare(sh);
+    fem_bordered_cache_free(sh->zcache);
+    sh->zcache = NULL;
+    fem_factor_free(sh->Kfac);
+    sh->Kfac = NULL;
 }

@@ -8,12 +8,18 @@
  * the new elements' matrices in element order, as fem_system_new would after the bare
  * elements: the same additions in the same order, so the same numbers, bit for bit.
  *
+ * One factorisation too: the reduce's LL^T of the bare K is kept (Kfac), and the hung and
+ * drum models' K are solved with it (fem_bordered.h: their K is the bare one changed in
+ * the trolley's rows, 3 per node, with the hoist's equations appended), so that a study
+ * factorises K once where it did three times, at sigma = 0 for all three models' modes.
+ *
  * FEHYBRID_STUDY_SHARE=0 in the environment turns the sharing off (every model assembled
  * by itself, as before), for the tests that show both give the same study. */
 #ifndef FH_PIPELINE_SHARED_SYSTEM_H
 #define FH_PIPELINE_SHARED_SYSTEM_H
 #include "fem/fem_assembly.h"
 #include "fem/fem_model.h"
+#include "fem/solvers/fem_solver.h"
 
 typedef struct pipeline_shared_system {
     fem_system *bare;           /* the bare model's K and M (consistent mass), or NULL */
@@ -25,6 +31,10 @@ typedef struct pipeline_shared_system {
     double *free_u_grav, *free_unit;
     int want_free_static;       /* set by the caller: solve them with the reduce (gravity g) */
     double g;
+    fem_factor *Kfac;           /* the reduce's LL^T of the bare K (sigma 0), or NULL */
+    struct fem_bordered_cache *zcache;  /* its solves for the trolley's rows, made once */
+    int bordered;               /* factors made from it for other models (fem_bordered.h) */
+    double bordered_s;          /* their set-up time */
 } pipeline_shared_system;
 
 /* 1 unless FEHYBRID_STUDY_SHARE=0. */
@@ -46,6 +56,12 @@ int pipeline_shared_free_static_rhs(const pipeline_shared_system *sh, const fem_
                                     double **rhs, fh_error *err);
 /* Keeps the solutions x (2 neq after the right-hand sides) as the full free static vectors. */
 int pipeline_shared_keep_free_static(pipeline_shared_system *sh, const double *x, fh_error *err);
-/* Frees the bare system and the free static vectors (the counters stay). */
+/* A factor of sys's K made from Kfac (fem_factor_bordered_new against the bare K, which
+ * must still be held), or NULL where there is none to make it from or sys is not a small
+ * extension of the bare model (the caller factorises then). */
+fem_factor *pipeline_shared_factor_for(pipeline_shared_system *sh, const fem_system *sys);
+/* Frees the bare system and the free static vectors, not Kfac (the counters stay). */
+void pipeline_shared_release_bare(pipeline_shared_system *sh);
+/* Frees all: the bare system, the free static vectors and Kfac. */
 void pipeline_shared_release(pipeline_shared_system *sh);
 #endif

@@ -105,6 +105,7 @@ static void json_structure(json_writer *w, const fh_case *c, const pipeline_stru
     json_kv_num(w, "hang_s", s->hang_s);
     json_kv_num(w, "modes_s", s->modes_s);
     json_kv_bool(w, "modes_system_extended", s->modes_system_extended);
+    json_kv_bool(w, "modes_factor_shared", s->modes_factor_shared);
     json_end_object(w);
     if (!s->an.md) return;   /* a sweep's case: no modes with the hoist hung */
     json_key(w, "modes");
@@ -134,6 +135,8 @@ static void study_work_json(json_writer *w, const pipeline_study *s)
     json_kv_int(w, "factorisations_reduce", st->red.nfactor);
     json_kv_int(w, "factorisations_structure_modes", f_modes);
     json_kv_int(w, "factorisations_transient", f_tr);
+    json_kv_int(w, "factors_bordered", sh->bordered);   /* solved with the reduce's LL^T instead */
+    json_kv_num(w, "bordered_setup_s", sh->bordered_s);
     json_end_object(w);
 }
 

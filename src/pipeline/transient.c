@@ -496,20 +496,25 @@ static int read_structure(const fh_case *c, const pipeline_transient_opts *o, fe
     return rc;
 }
 
-/* The structure's system from the study's bare one (shared_system.h), which is then freed:
- * the transient is its last user. *sys stays NULL where nothing is shared (the driver
- * assembles). */
+/* The structure's system from the study's bare one (shared_system.h), and a factor of its K
+ * from the bare K's LL^T (*F, NULL where none); the bare system is then freed: the
+ * transient is its last user (the LL^T goes after the run). *sys stays NULL where nothing
+ * is shared (the driver assembles). */
 static int shared_structure(const fh_case *c, const pipeline_transient_opts *o, pipeline_shared_system *sh, build *b,
-                            pipeline_transient_result *r, fem_system **sys, fh_error *err)
+                            pipeline_transient_result *r, fem_system **sys, fem_factor **F, fh_error *err)
 {
     *sys = NULL;
+    *F = NULL;
     r->free_static_shared = b->fs.shared;
     r->free_static_solved = b->fs.solved;
     if (!sh) return 0;
     if (!sh->bare || o->cache || r->drive == FH_TR_DRIVE_DISPLACEMENT) { pipeline_shared_release(sh); return 0; }
     fem_assembly_opts ao = { c->transient.lumped_mass, 1 };
     int rc = pipeline_shared_system_for(sh, b->m, &b->m->step[b->step], &ao, 1, sys, &r->system_extended, err);
-    pipeline_shared_release(sh);
+    if (!rc) *F = pipeline_shared_factor_for(sh, *sys);
+    r->factor_shared = *F != NULL;
+    pipeline_shared_release_bare(sh);
+    if (!*F) pipeline_shared_release(sh);   /* no use for the LL^T any more */
     return rc;
 }
 
@@ -592,7 +597,8 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
     int sets[16];
     if (!rc) rc = find_probes(b.m, c, sets, &r->s_probe, err);
     fem_system *shared_sys = NULL;
-    if (!rc) rc = shared_structure(c, o, sh, &b, r, &shared_sys, err);
+    fem_factor *shared_factor = NULL;
+    if (!rc) rc = shared_structure(c, o, sh, &b, r, &shared_sys, &shared_factor, err);
     snap_ctx sn = { b.m, o->out_dir, b.fs.u, NULL, 0, NULL, 0 };
     fem_transient_opts to;
     fem_transient_opts_default(&to);
@@ -618,6 +624,8 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
         to.amp_acc = b.amp_acc;
         to.quiet = o->quiet;
         to.system = shared_sys;
+        to.factor = shared_factor;      /* taken over by the run */
+        shared_factor = NULL;
         if (o->cache && !rc) rc = sweep_cache_transient(o->cache, c, r->drive, r->method, &to.reuse, err);
         if (o->out_dir) {
             char sub[4200];
@@ -673,6 +681,8 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
         }
     }
     fem_system_free(shared_sys);
+    fem_factor_free(shared_factor);     /* where the run was not reached */
+    if (sh) pipeline_shared_release(sh);  /* the bare K's LL^T: its last user is done */
     free(sn.buf); free(sn.times);
     free(b.amp_vel); free(b.amp_acc);
     free(b.fs.u); free(b.fs.unit);

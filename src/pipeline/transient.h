@@ -47,6 +47,7 @@ typedef struct pipeline_transient_result {
     double hoist_s, total_s;
     long coupling_iterations;       /* coupled: secant iterations over all steps */
     int system_extended;            /* the structure's system was extended from the shared bare one */
+    int factor_shared;              /* and solved with the bare K's LL^T (fem_bordered.h) */
     int free_static_shared;         /* displacement: the free static vectors came from the study's reduce */
     int free_static_solved;         /* displacement: they took an assembly and an LL^T here */
     double read_s;                  /* reading the mesh */

@@ -126,6 +126,7 @@ void pipeline_transient_fe_json(json_writer *w, const fem_transient_result *fe, 
     json_kv_num(w, "nnz_factor", fe->nnz_factor);
     json_kv_int(w, "factorisations", fe->nfactor);
     json_kv_bool(w, "system_given", fe->system_given);
+    json_kv_bool(w, "factor_given", fe->factor_given);
     json_end_object(w);
 }
 
@@ -172,6 +173,7 @@ void pipeline_transient_json(json_writer *w, const fh_case *c, const pipeline_tr
     json_kv_num(w, "hoist_s", r->hoist_s);
     json_kv_num(w, "read_s", r->read_s);
     json_kv_bool(w, "system_extended", r->system_extended);
+    json_kv_bool(w, "factor_shared", r->factor_shared);
     if (r->drive == FH_TR_DRIVE_DISPLACEMENT) json_kv_bool(w, "free_static_shared", r->free_static_shared);
     json_kv_num(w, "wall_s", r->total_s);
     pipeline_transient_fe_json(w, r->fe, dir);

@@ -30,7 +30,12 @@
 
 #define RES_TOL  1e-8
 #define ORTH_TOL 1e-10
-#define LZ_TOL   1e-11
+/* The Lanczos stopping test, |beta s_mi| <= LZ_TOL theta_i, is not the accuracy reported:
+ * each pair leaves purified (one more application of the operator, fem_lanczos.c) and its
+ * true residual is then checked against RES_TOL. Measured on the full bridge (12 modes,
+ * blocks of 4): 1e-9 took 168 solves where 1e-11 took 192, with the largest residual
+ * 5.7e-11 against 5.2e-11, both 175 times inside RES_TOL. */
+#define LZ_TOL   1e-9
 #define TWO_PI   (2 * FH_PI)
 
 static int validate(const fem_csc *K, const fem_csc *M, const fem_modes_opts *o, fh_error *err)

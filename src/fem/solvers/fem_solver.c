@@ -44,6 +44,8 @@ struct fem_factor {
     fem_ss *ss;              /* the own supernodal solve's plan for L's pattern (made at the first solve) */
     fem_mumps *mu;           /* LDLT: the indefinite factorisation */
     fem_ooc *ooc;            /* LLT out of core (MUMPS; fem_solver_ooc.h), else NULL */
+    const fem_factor_ops *ops;/* solves made by another module (fem_factor_from_ops), else NULL */
+    void *ops_ctx;
     double ooc_cap;          /* its working-memory cap, bytes (ICNTL(23)) */
     double held, later;      /* bytes of K, M, K - sigma M; of the Lanczos basis (fit check) */
     fem_factor_stats st;
@@ -519,6 +521,7 @@ int fem_factor_refactor(fem_factor *F, const fem_csc *K, const fem_csc *M, doubl
                         int *bad_col, fh_error *err)
 {
     if (bad_col) *bad_col = -1;
+    if (F->ops) return fh_fail(err, FH_EXIT_FAILED, "re-factorisation of a factor made from another one");
     F->ok = 0;                        /* until this factorisation succeeds */
     if (K->n != F->n)
         return fh_fail(err, FH_EXIT_FAILED, "re-factorisation: %d equations, the factorisation has %d", K->n, F->n);
@@ -597,6 +600,7 @@ int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_err
 {
     if (!F->ok)
         return fh_fail(err, FH_EXIT_FAILED, "solve refused: the last factorisation of this matrix failed");
+    if (F->ops) return F->ops->solve(F->ops_ctx, B, X, nrhs, err);
     if (own_solve(F, B, X, nrhs)) return 0;
     int prev = fem_blas_threads(solve_threads);
     int rc = cholmod_solve_x(F, B, X, nrhs, err);
@@ -612,7 +616,7 @@ static int cholmod_solve_x(fem_factor *F, const double *B, double *X, int nrhs, 
     if (F->ooc) return fem_ooc_solve(F->ooc, B, X, nrhs, err);
     cholmod_dense b;
     memset(&b, 0, sizeof b);
-    b.nrow = (size_t)F->A->n;
+    b.nrow = (size_t)F->n;
     b.ncol = (size_t)nrhs;
     b.nzmax = b.nrow * b.ncol;
     b.d = b.nrow;
@@ -640,6 +644,11 @@ int fem_factor_mechanism_col(const fem_factor *F)
 void fem_factor_free(fem_factor *F)
 {
     if (!F) return;
+    if (F->ops) {
+        F->ops->free(F->ops_ctx);
+        free(F);
+        return;
+    }
     fem_mumps_free(F->mu);
     fem_ooc_free(F->ooc);
     ch_finish(F);
@@ -667,7 +676,26 @@ int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, f
  * whichever interface made L, copied into ints. */
 int fem_factor_order(const fem_factor *F, int *order)
 {
+    if (F->ops) return F->ops->order ? F->ops->order(F->ops_ctx, order) : -1;
     if (!F->L || F->mu || !F->L->Perm) return -1;
     for (size_t k = 0; k < F->L->n; k++) order[k] = (int)ix(F->L->Perm, k, F->wide);
     return 0;
+}
+
+fem_factor *fem_factor_from_ops(int n, const fem_factor_ops *ops, void *ctx, const fem_factor_stats *st)
+{
+    fem_factor *F = calloc(1, sizeof *F);
+    if (!F) return NULL;
+    F->ops = ops;
+    F->ops_ctx = ctx;
+    F->n = n;
+    F->ok = 1;
+    F->st = *st;
+    F->st.zero_pivot_col = F->st.min_pivot_col = -1;
+    return F;
+}
+
+void *fem_factor_ops_ctx(const fem_factor *F, const fem_factor_ops *ops)
+{
+    return F && F->ops == ops ? F->ops_ctx : NULL;
 }

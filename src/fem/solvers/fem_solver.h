@@ -17,7 +17,8 @@
  * distributed MUMPS across all ranks (fem_mpi.h); the interface is the same.
  *
  * When there is no shift (M NULL or sigma 0) K itself is factorised in place: it must
- * stay alive, unchanged, until the factor is freed or re-factorised with another matrix. */
+ * stay alive, unchanged, while the factor is made and re-factorised; solves do not read
+ * it (a study frees the bare K and keeps solving with its LL^T, fem_bordered.h). */
 #ifndef FEM_SOLVER_H
 #define FEM_SOLVER_H
 #include "fem/solvers/fem_sparse.h"
@@ -188,5 +189,18 @@ int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, f
 int fem_factor_order(const fem_factor *F, int *order);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
 int fem_factor_n(const fem_factor *F);
+/* A factor whose solves another module makes (fem_bordered.h: a matrix that differs from a
+ * factorised one in a few rows and columns): fem_factor_solve calls ops->solve, and
+ * fem_factor_order ops->order (NULL: no order); fem_factor_free calls ops->free(ctx). The
+ * stats are the caller's (its own set-up time in factor_s). NULL when out of memory (ctx
+ * is then the caller's to free). Refactorising such a factor is refused. */
+typedef struct fem_factor_ops {
+    int (*solve)(void *ctx, const double *B, double *X, int nrhs, fh_error *err);
+    int (*order)(const void *ctx, int *order);
+    void (*free)(void *ctx);
+} fem_factor_ops;
+fem_factor *fem_factor_from_ops(int n, const fem_factor_ops *ops, void *ctx, const fem_factor_stats *st);
+/* The ctx of a factor made by fem_factor_from_ops with these very ops, else NULL. */
+void *fem_factor_ops_ctx(const fem_factor *F, const fem_factor_ops *ops);
 void fem_factor_free(fem_factor *F);
 #endif

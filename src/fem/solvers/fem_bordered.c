@@ -1,0 +1,329 @@
+/* See fem_bordered.h: solves with an extension of a factorised matrix by its factor and a
+ * dense system of the changed rows and the appended equations. */
+#include "fem/solvers/fem_bordered.h"
+#include <cblas.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "util/progress.h"
+
+/* Z = A0^-1 E for one set P, shared (counted references) by the factors and caches that
+ * hold it: the solve that makes it is most of a bordered factor's set-up. */
+typedef struct zblock {
+    int refs;
+    const fem_factor *base;
+    int n0, r;
+    int *P;               /* r equations of A0, ascending */
+    double *Z;            /* n0 x r */
+} zblock;
+
+struct fem_bordered_cache { zblock *z; };
+
+static void zblock_release(zblock *z)
+{
+    if (!z || --z->refs > 0) return;
+    free(z->P); free(z->Z); free(z);
+}
+
+typedef struct bordered {
+    fem_factor *base;     /* borrowed: the factor of A0 */
+    int n0, n, r, p;      /* A0's equations, A's, changed rows of A0, appended equations */
+    int *P;               /* r equations of A0, ascending */
+    double *Dp;           /* r x r change on P (column-major, symmetric) */
+    double *G;            /* r x p coupling of P to the appended equations */
+    zblock *zb;           /* Z = A0^-1 E (n0 x r), possibly shared */
+    const double *Z;
+    int z_reused;
+    double *LU;           /* (r + p)^2 LU of the bordered system, with its pivots */
+    int *ipiv;
+    double *work;         /* n0 x wcols, and (r + p) x wcols, for the solves */
+    int wcols;
+} bordered;
+
+static const fem_factor_ops bordered_ops;
+
+static void bordered_free(void *ctx)
+{
+    bordered *b = ctx;
+    if (!b) return;
+    free(b->P); free(b->Dp); free(b->G); free(b->LU); free(b->ipiv); free(b->work);
+    zblock_release(b->zb);
+    free(b);
+}
+
+static int oom(fh_error *err) { return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+
+/* Diagonal entry of column j (the last of the column in upper storage), 0 if absent. */
+static double diag_of(const fem_csc *A, int j)
+{
+    int e = A->colptr[j + 1] - 1;
+    return e >= A->colptr[j] && A->rowind[e] == j ? A->val[e] : 0.0;
+}
+
+/* Marks in mark[] (size n0) the rows and columns of A0's block where A differs from A0,
+ * and the rows coupled to appended equations. Returns the count, or -1 when the patterns of
+ * a column cannot be compared (rows out of order). */
+static int mark_changes(const fem_csc *A0, const fem_csc *A, char *mark)
+{
+    int n0 = A0->n, count = 0;
+    for (int j = 0; j < A->n; j++) {
+        int a = A->colptr[j], ae = A->colptr[j + 1];
+        if (j >= n0) {          /* an appended column: its rows in A0's range couple to it */
+            for (; a < ae && A->rowind[a] < n0; a++)
+                if (A->val[a] != 0.0 && !mark[A->rowind[a]]) { mark[A->rowind[a]] = 1; count++; }
+            continue;
+        }
+        int b = A0->colptr[j], be = A0->colptr[j + 1];
+        double dj = fmax(fabs(diag_of(A0, j)), fabs(diag_of(A, j)));
+        while (a < ae || b < be) {
+            int ia = a < ae ? A->rowind[a] : n0, ib = b < be ? A0->rowind[b] : n0;
+            int i = ia < ib ? ia : ib;
+            double va = ia == i ? A->val[a++] : 0.0, vb = ib == i ? A0->val[b++] : 0.0;
+            if (i >= n0) return -1;
+            double tol = 1e-14 * fmax(dj, fmax(fabs(diag_of(A0, i)), fabs(diag_of(A, i))));
+            if (fabs(va - vb) <= tol) continue;
+            if (!mark[i]) { mark[i] = 1; count++; }
+            if (!mark[j]) { mark[j] = 1; count++; }
+        }
+    }
+    return count;
+}
+
+/* Dp, G and D (p x p, into Dfull) from the marked set; pos[] maps A0's equations to P. */
+static void fill_blocks(const fem_csc *A0, const fem_csc *A, bordered *b, const int *pos, double *Dfull)
+{
+    int n0 = b->n0, r = b->r, p = b->p;
+    for (int j = 0; j < A->n; j++) {
+        int a = A->colptr[j], ae = A->colptr[j + 1];
+        if (j >= n0) {
+            for (; a < ae; a++) {
+                int i = A->rowind[a];
+                double v = A->val[a];
+                if (i < n0) {
+                    if (pos[i] >= 0) b->G[(size_t)(j - n0) * r + pos[i]] = v;   /* else an explicit 0 */
+                } else {
+                    Dfull[(size_t)(j - n0) * p + (i - n0)] = v;
+                    Dfull[(size_t)(i - n0) * p + (j - n0)] = v;
+                }
+            }
+            continue;
+        }
+        if (pos[j] < 0) continue;   /* an unchanged column: nothing of it differs */
+        int bb = A0->colptr[j], be = A0->colptr[j + 1];
+        while (a < ae || bb < be) {
+            int ia = a < ae ? A->rowind[a] : n0, ib = bb < be ? A0->rowind[bb] : n0;
+            int i = ia < ib ? ia : ib;
+            double va = ia == i ? A->val[a++] : 0.0, vb = ib == i ? A0->val[bb++] : 0.0;
+            if (pos[i] < 0) continue;
+            double d = va - vb;
+            b->Dp[(size_t)pos[j] * r + pos[i]] = d;
+            b->Dp[(size_t)pos[i] * r + pos[j]] = d;
+        }
+    }
+}
+
+/* Z = A0^-1 E: the cache's when it holds that of the same factor and set, else solved
+ * (one block solve of r right-hand sides) and left in the cache. */
+static int make_z(bordered *b, fem_bordered_cache *cache, fh_error *err)
+{
+    int n0 = b->n0, r = b->r;
+    zblock *z = cache ? cache->z : NULL;
+    if (z && z->base == b->base && z->n0 == n0 && z->r == r && !memcmp(z->P, b->P, sizeof(int) * (size_t)r)) {
+        z->refs++;
+        b->zb = z;
+        b->Z = z->Z;
+        b->z_reused = 1;
+        return 0;
+    }
+    z = calloc(1, sizeof *z);
+    if (!z) return oom(err);
+    *z = (zblock){ 1, b->base, n0, r, malloc(sizeof(int) * ((size_t)r + 1)), calloc((size_t)n0 * r + 1, sizeof(double)) };
+    b->zb = z;
+    if (!z->P || !z->Z) return oom(err);
+    memcpy(z->P, b->P, sizeof(int) * (size_t)r);
+    for (int k = 0; k < r; k++) z->Z[(size_t)k * n0 + b->P[k]] = 1.0;
+    /* many right-hand sides: BLAS-3 in every supernode, where a second thread helps */
+    int prev = fem_blas_solve_threads(2);
+    int rc = r > 0 ? fem_factor_solve(b->base, z->Z, z->Z, r, err) : 0;
+    fem_blas_solve_threads(prev);
+    if (rc) return rc;
+    b->Z = z->Z;
+    if (cache) {
+        zblock_release(cache->z);
+        cache->z = z;
+        z->refs++;
+    }
+    return 0;
+}
+
+/* The bordered system's LU (Z made). */
+static int set_up(bordered *b, const double *Dfull, fh_error *err)
+{
+    int n0 = b->n0, r = b->r, p = b->p, q = r + p;
+    b->LU = calloc((size_t)q * q + 1, sizeof(double));
+    b->ipiv = malloc(sizeof(int) * (size_t)(q + 1));
+    if (!b->LU || !b->ipiv) return oom(err);
+    double *S = malloc(sizeof(double) * ((size_t)r * r + 1));
+    if (!S) return oom(err);
+    for (int c = 0; c < r; c++)
+        for (int k = 0; k < r; k++) S[(size_t)c * r + k] = b->Z[(size_t)c * n0 + b->P[k]];
+    double *L = b->LU;
+    /* top left: I + Dp S */
+    if (r > 0)
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, r, r, r, 1.0, b->Dp, r, S, r, 0.0, L, q);
+    for (int k = 0; k < r; k++) L[(size_t)k * q + k] += 1.0;
+    for (int c = 0; c < p; c++)           /* top right: -G */
+        for (int k = 0; k < r; k++) L[(size_t)(r + c) * q + k] = -b->G[(size_t)c * r + k];
+    for (int c = 0; c < r; c++)           /* bottom left: -G^T S */
+        for (int i = 0; i < p; i++) {
+            double s = 0;
+            for (int k = 0; k < r; k++) s += b->G[(size_t)i * r + k] * S[(size_t)c * r + k];
+            L[(size_t)c * q + r + i] = -s;
+        }
+    for (int c = 0; c < p; c++)           /* bottom right: D */
+        for (int i = 0; i < p; i++) L[(size_t)(r + c) * q + r + i] = Dfull[(size_t)c * p + i];
+    free(S);
+    double anorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', q, q, L, q);
+    int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, q, q, L, q, b->ipiv);
+    double rcond = 0;
+    if (info == 0) LAPACKE_dgecon(LAPACK_COL_MAJOR, '1', q, L, q, anorm, &rcond);
+    if (info != 0 || !(rcond > 1e-13))
+        return fh_fail(err, FH_EXIT_BADINPUT, "the bordered system of the %d changed and %d appended equations "
+                       "is singular (reciprocal condition %.3g)", r, p, rcond);
+    return 0;
+}
+
+static int work_for(bordered *b, int nrhs, fh_error *err)
+{
+    if (nrhs <= b->wcols) return 0;
+    free(b->work);
+    b->work = malloc(sizeof(double) * ((size_t)b->n0 + b->r + b->p) * nrhs);
+    if (!b->work) { b->wcols = 0; return oom(err); }
+    b->wcols = nrhs;
+    return 0;
+}
+
+static int bordered_solve(void *ctx, const double *B, double *X, int nrhs, fh_error *err)
+{
+    bordered *b = ctx;
+    int n0 = b->n0, n = b->n, r = b->r, p = b->p, q = r + p;
+    if (nrhs <= 0) return 0;
+    int rc = work_for(b, nrhs, err);
+    if (rc) return rc;
+    double *U = b->work, *y = b->work + (size_t)n0 * nrhs;
+    for (int c = 0; c < nrhs; c++) memcpy(U + (size_t)c * n0, B + (size_t)c * n, sizeof(double) * n0);
+    for (int c = 0; c < nrhs; c++) {     /* the appended equations' right-hand side, before X overwrites B */
+        double *yc = y + (size_t)c * q;
+        for (int i = 0; i < p; i++) yc[r + i] = B[(size_t)c * n + n0 + i];
+    }
+    rc = fem_factor_solve(b->base, U, U, nrhs, err);
+    if (rc) return rc;
+    double *e = malloc(sizeof(double) * ((size_t)r + 1));
+    if (!e) return oom(err);
+    for (int c = 0; c < nrhs; c++) {
+        double *yc = y + (size_t)c * q, *uc = U + (size_t)c * n0;
+        for (int k = 0; k < r; k++) e[k] = uc[b->P[k]];
+        for (int k = 0; k < r; k++) {
+            double s = 0;
+            for (int l = 0; l < r; l++) s += b->Dp[(size_t)l * r + k] * e[l];
+            yc[k] = s;
+        }
+        for (int i = 0; i < p; i++) {
+            double s = 0;
+            for (int k = 0; k < r; k++) s += b->G[(size_t)i * r + k] * e[k];
+            yc[r + i] -= s;
+        }
+    }
+    free(e);
+    LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', q, nrhs, b->LU, q, b->ipiv, y, q);
+    if (r > 0)   /* U -= Z z */
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nrhs, r, -1.0, b->Z, n0, y, q, 1.0, U, n0);
+    for (int c = 0; c < nrhs; c++) {
+        memcpy(X + (size_t)c * n, U + (size_t)c * n0, sizeof(double) * n0);
+        for (int i = 0; i < p; i++) X[(size_t)c * n + n0 + i] = y[(size_t)c * q + r + i];
+    }
+    return 0;
+}
+
+static int bordered_order(const void *ctx, int *order)
+{
+    const bordered *b = ctx;
+    if (fem_factor_order(b->base, order) != 0) return -1;
+    for (int i = b->n0; i < b->n; i++) order[i] = i;
+    return 0;
+}
+
+static const fem_factor_ops bordered_ops = { bordered_solve, bordered_order, bordered_free };
+
+/* P from the marks, pos[] its inverse; the blocks allocated. */
+static int collect(bordered *b, const char *mark, int count, int *pos, fh_error *err)
+{
+    b->P = malloc(sizeof(int) * ((size_t)count + 1));
+    b->Dp = calloc((size_t)count * count + 1, sizeof(double));
+    b->G = calloc((size_t)count * b->p + 1, sizeof(double));
+    if (!b->P || !b->Dp || !b->G) return oom(err);
+    b->r = 0;
+    for (int i = 0; i < b->n0; i++) {
+        pos[i] = mark[i] ? b->r : -1;
+        if (mark[i]) b->P[b->r++] = i;
+    }
+    return 0;
+}
+
+fem_bordered_cache *fem_bordered_cache_new(void) { return calloc(1, sizeof(fem_bordered_cache)); }
+
+void fem_bordered_cache_free(fem_bordered_cache *c)
+{
+    if (!c) return;
+    zblock_release(c->z);
+    free(c);
+}
+
+int fem_factor_bordered_new(fem_factor *base, const fem_csc *A0, const fem_csc *A, fem_bordered_cache *cache,
+                            fem_factor **out, fh_error *err)
+{
+    *out = NULL;
+    double t0 = fh_now();
+    if (fem_factor_n(base) != A0->n || A->n < A0->n)
+        return fh_fail(err, FH_EXIT_BADINPUT, "a matrix of %d equations is no extension of one of %d", A->n, A0->n);
+    bordered *b = calloc(1, sizeof *b);
+    char *mark = calloc((size_t)A0->n + 1, 1);
+    int *pos = malloc(sizeof(int) * ((size_t)A0->n + 1));
+    double *Dfull = NULL;
+    int rc = 0;
+    if (!b || !mark || !pos) rc = oom(err);
+    if (!rc) {
+        *b = (bordered){ .base = base, .n0 = A0->n, .n = A->n, .p = A->n - A0->n };
+        int count = mark_changes(A0, A, mark);
+        if (count < 0) rc = fh_fail(err, FH_EXIT_BADINPUT, "a column's rows are out of order");
+        else if (count + b->p > FEM_BORDERED_MAX_RANK)
+            rc = fh_fail(err, FH_EXIT_BADINPUT, "%d changed and %d appended equations: more than %d", count, b->p,
+                         FEM_BORDERED_MAX_RANK);
+        if (!rc) rc = collect(b, mark, count, pos, err);
+    }
+    if (!rc && !(Dfull = calloc((size_t)b->p * b->p + 1, sizeof(double)))) rc = oom(err);
+    if (!rc) {
+        fill_blocks(A0, A, b, pos, Dfull);
+        rc = make_z(b, cache, err);
+        if (!rc) rc = set_up(b, Dfull, err);
+    }
+    free(mark); free(pos); free(Dfull);
+    if (rc) { bordered_free(b); return rc; }
+    fem_factor_stats st = *fem_factor_get_stats(base);
+    st.analyse_s = 0;
+    st.factor_s = fh_now() - t0;
+    st.flops = 0;
+    *out = fem_factor_from_ops(b->n, &bordered_ops, b, &st);
+    if (!*out) { bordered_free(b); return oom(err); }
+    return 0;
+}
+
+int fem_bordered_get_info(const fem_factor *F, fem_bordered_info *info)
+{
+    const bordered *b = fem_factor_ops_ctx(F, &bordered_ops);
+    memset(info, 0, sizeof *info);
+    if (!b) return -1;
+    *info = (fem_bordered_info){ b->r, b->p, b->z_reused };
+    return 0;
+}
