@@ -118,15 +118,20 @@ rows = [
     ("  hang the hoist", t["hang_s"]),
     ("  structure modes (hoist hung, %d)" % len(st["modes"]["frequencies_hz"]), t["modes_s"]),
     ("    %s K, M" % ("extend" if t["modes_system_extended"] else "assemble"), m["assemble_s"]),
-    ("    factorise K + c M", m["factor_s"]),
+    ("    %s" % ("bordered on the reduce's LL^T (set-up)" if t.get("modes_factor_shared") else "factorise K + c M"),
+     m["factor_s"]),
     ("    Lanczos (%d block solves)" % m["block_solves"], m["lanczos_s"]),
     ("    checks (Sturm %.1f s)" % m["sturm_s"], m["check_s"]),
     ("  hoist (lumped model)", w["hoist"]),
     ("transient (modal, %s drive, %d modes)" % (tr["drive"], tr["modes_used"]), w["transient"]),
     ("  read the mesh", tr["read_s"]),
     ("  %s K, M" % ("extend" if tr["system_extended"] else "assemble"), tt["assemble_s"]),
-    ("  static state (LL^T of K %.1f s)" % tt["factor_s"], tt["static_s"]),
-    ("  modes (on that LL^T)", tt["modes_s"]),
+    ("  static state (%s)" % ("bordered on the reduce's LL^T" if tr.get("factor_shared")
+                               else "LL^T of K %.1f s" % tt["factor_s"]), tt["static_s"]),
+    ("  modes (on that factor%s)" % ("; %d solves, highest %.1f Hz" % (tt["modes_nsolves"], tt["modes_fmax_hz"])
+                                     if "modes_nsolves" in tt else ""), tt["modes_s"]),
+    ("    Lanczos", tt.get("modes_lanczos_s", 0)),
+    ("    checks (Sturm %.1f s)" % tt.get("modes_sturm_s", 0), tt.get("modes_check_s", 0)),
     ("  integrate", tt["integrate_s"]),
     ("spectra", w["spectra"]),
     ("compare", w["compare"]),
@@ -134,9 +139,11 @@ rows = [
 for name, v in rows: print("  %-46s %8.1f s" % (name, v))
 print("  structure stages together (structure and hoist + transient): %.1f s (aim: under 60 s)"
       % (w["structure_and_hoist"] + w["transient"]))
-print("  work: %d assemblies, %d systems extended from the bare one, %d factorisations (reduce %d, structure modes %d, transient %d)"
+print("  work: %d assemblies, %d systems extended from the bare one, %d factorisations (reduce %d, structure modes %d, transient %d),"
+      " %d models solved with the reduce's LL^T (bordered set-up %.1f s)"
       % (k["assemblies"], k["systems_extended"], k["factorisations"], k["factorisations_reduce"],
-         k["factorisations_structure_modes"], k["factorisations_transient"]))
+         k["factorisations_structure_modes"], k["factorisations_transient"], k.get("factors_bordered", 0),
+         k.get("bordered_setup_s", 0)))
 print("  main frequency of az at S, S1, S2: %s Hz; f1..f3 (hoist hung) %s Hz; reduce f1 %.4f Hz"
       % (", ".join("%.3f" % d["spectra"]["probes"][p]["f_main_hz"] for p in ("S", "S1", "S2")),
          ", ".join("%.4f" % f for f in st["modes"]["frequencies_hz"][:3]), st["reduce"]["f1_hz"]))

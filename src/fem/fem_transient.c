@@ -669,6 +669,11 @@ static int setup_modal(run *r, fh_error *err)
         int rc = fem_modal_solve(r->m, r->s, &mo, &r->modes, err);
         if (rc) return rc;
         r->res->nfactor += r->modes->nfactor;
+        r->res->modes_lanczos_s = r->modes->lanczos_s;
+        r->res->modes_check_s = r->modes->check_s;
+        r->res->modes_sturm_s = r->modes->sturm_s;
+        r->res->modes_nsolves = r->modes->nsolves;
+        r->res->modes_fmax_hz = r->modes->nev ? r->modes->freq_hz[r->modes->nev - 1] : 0;
         r->md = r->modes;
         if (ru) {   /* kept: the run does not own it any more */
             fem_modes_free(ru->modes);

@@ -162,6 +162,10 @@ typedef struct fem_transient_result {
     int nsnapshot;
     double *u0;                 /* 6*nnode initial state */
     double assemble_s, static_s, factor_s, modes_s, integrate_s, total_s;
+    /* the modal method's modes solved here (0 when given or reused): Lanczos, checks, the
+       Sturm count among them, solves, and the highest frequency */
+    double modes_lanczos_s, modes_check_s, modes_sturm_s, modes_fmax_hz;
+    int modes_nsolves;
     double solve_s;             /* direct: time in the step solves */
     int system_given;           /* the system came with the options (nothing assembled here) */
     int factor_given;           /* and the factor of its K (nothing factorised for it here) */

@@ -120,6 +120,13 @@ void pipeline_transient_fe_json(json_writer *w, const fem_transient_result *fe, 
     json_kv_num(w, "static_s", fe->static_s);
     json_kv_num(w, "factor_s", fe->factor_s);
     json_kv_num(w, "modes_s", fe->modes_s);
+    if (fe->modes_nsolves > 0) {
+        json_kv_num(w, "modes_lanczos_s", fe->modes_lanczos_s);
+        json_kv_num(w, "modes_check_s", fe->modes_check_s);
+        json_kv_num(w, "modes_sturm_s", fe->modes_sturm_s);
+        json_kv_int(w, "modes_nsolves", fe->modes_nsolves);
+        json_kv_num(w, "modes_fmax_hz", fe->modes_fmax_hz);
+    }
     json_kv_num(w, "integrate_s", fe->integrate_s);
     json_kv_num(w, "step_solves_s", fe->solve_s);
     json_kv_num(w, "total_s", fe->total_s);
