@@ -3,12 +3,14 @@
  *
  * The study (cases/case_loose.toml on BENCH_BORDERED_MESH, default meshes/bridge_full.inp)
  * builds the bare bridge, the bridge with the drum (the transient's model) and with drum and
- * load hung (the structure modes'). This bench factorises the bare K (CHOLMOD LL^T), makes
- * the drum model's bordered factor (its set-up: one block solve of r right-hand sides for
- * A0^-1 E) and then the hung model's (Z from the cache: no solve), and prints beside them
- * the drum model's own LL^T; then the time of a solve with 1 and 4 right-hand sides by the
- * bare LL^T, by the bordered factor and by the own LL^T (best of 5), and the largest
- * difference between the bordered and the own solutions.
+ * load hung (the structure modes'). Two ways, each printed beside the drum model's own LL^T:
+ *  - general: the bare K's LL^T (AMD), the drum model's bordered factor (its set-up: one
+ *    block solve of r right-hand sides for A0^-1 E) and then the hung model's (Z from the
+ *    cache: no solve);
+ *  - tail (what the study does): the bare K's LL^T with the trolley's rows ordered last
+ *    (CAMD), and both models' factors by refactorising its last block alone.
+ * Then a solve with 1 and 4 right-hand sides by each (best of 5), and the largest difference
+ * between the bordered and the own solutions.
  *
  * Run: build/bench/bench_bordered (make bench). */
 #include <math.h>
@@ -69,7 +71,7 @@ int main(void)
     if (rc || !sd || !sdh) { printf("bench_bordered: %s\n", err.msg); return 1; }
     printf("bench_bordered: %s, bare %d equations, drum model %d, hung model %d\n", mesh, sh.bare->neq, sd->neq,
            sdh->neq);
-    fem_factor *Fb = NULL, *Fd = NULL, *Fh = NULL, *Fo = NULL;
+    fem_factor *Fb = NULL, *Fd = NULL, *Fh = NULL, *Fo = NULL, *Ft = NULL, *Ftd = NULL, *Fth = NULL;
     double t0 = fh_now();
     rc = fem_factor_new(sh.bare->K, NULL, 0, FEM_FACTOR_LLT, &Fb, NULL, &err);
     double t_base = fh_now() - t0;
@@ -83,6 +85,18 @@ int main(void)
     t0 = fh_now();
     if (!rc) rc = fem_factor_new(sd->K, NULL, 0, FEM_FACTOR_LLT, &Fo, NULL, &err);
     double t_own = fh_now() - t0;
+    int *last = NULL, nlast = 0, s = fem_model_find_set(bare, "TROLLEY", 0);
+    if (!rc && s >= 0) rc = pipeline_shared_attach_equations(&sh, bare, s, &last, &nlast, &err);
+    t0 = fh_now();
+    if (!rc) rc = fem_factor_new_last(sh.bare->K, NULL, 0, last, nlast, &Ft, NULL, &err);
+    double t_tail = fh_now() - t0;
+    free(last);
+    t0 = fh_now();
+    if (!rc) rc = fem_factor_bordered_new(Ft, sh.bare->K, sd->K, NULL, &Ftd, &err);
+    double t_tdrum = fh_now() - t0;
+    t0 = fh_now();
+    if (!rc) rc = fem_factor_bordered_new(Ft, sh.bare->K, sdh->K, NULL, &Fth, &err);
+    double t_thung = fh_now() - t0;
     if (rc) { printf("bench_bordered: %s\n", err.msg); return 1; }
     fem_bordered_info bi;
     fem_bordered_get_info(Fd, &bi);
@@ -93,6 +107,13 @@ int main(void)
     printf("  hung model, bordered (r %d, p %d): set-up   %8.2f s (A0^-1 E from the cache: %s)\n", bi.r, bi.p, t_hung,
            bi.z_reused ? "yes" : "no");
     printf("  drum model, its own LL^T                   %8.2f s\n", t_own);
+    const fem_factor_stats *sb = fem_factor_get_stats(Fb), *stl = fem_factor_get_stats(Ft);
+    printf("  LL^T of the bare K, trolley's %d rows last  %8.2f s (nnz(L) %.4g, %.4g GFLOP; AMD: %.4g, %.4g)\n",
+           nlast, t_tail, stl->nnz_factor, stl->flops / 1e9, sb->nnz_factor, sb->flops / 1e9);
+    fem_bordered_get_info(Ftd, &bi);
+    printf("  drum model, tail way (%s): set-up %8.2f s\n", bi.tail ? "its last block" : "NOT the tail", t_tdrum);
+    fem_bordered_get_info(Fth, &bi);
+    printf("  hung model, tail way (%s): set-up %8.2f s\n", bi.tail ? "its last block" : "NOT the tail", t_thung);
     int n = sd->neq, nb = sh.bare->neq;
     double *b = malloc(sizeof(double) * 4 * (size_t)n), *x = malloc(sizeof(double) * 4 * (size_t)n),
            *y = malloc(sizeof(double) * 4 * (size_t)n);
@@ -102,15 +123,19 @@ int main(void)
         double tb = best_solve(Fb, b, y, nrhs);   /* the bare K's own size: the first nb rows */
         (void)nb;
         double td = best_solve(Fd, b, x, nrhs), to = best_solve(Fo, b, y, nrhs);
-        double d = 0, s = 0;
-        for (size_t i = 0; i < (size_t)n * nrhs; i++) { d = fmax(d, fabs(x[i] - y[i])); s = fmax(s, fabs(y[i])); }
-        printf("  solve, %d right-hand side%s: bare %.3f s, bordered %.3f s (x %.3f), own %.3f s; max rel diff %.2g\n",
-               nrhs, nrhs > 1 ? "s" : " ", tb, td, td / tb, to, d / s);
+        double d = 0, sc = 0;
+        for (size_t i = 0; i < (size_t)n * nrhs; i++) { d = fmax(d, fabs(x[i] - y[i])); sc = fmax(sc, fabs(y[i])); }
+        double tt = best_solve(Ftd, b, x, nrhs), dt = 0;
+        for (size_t i = 0; i < (size_t)n * nrhs; i++) dt = fmax(dt, fabs(x[i] - y[i]));
+        printf("  solve, %d right-hand side%s: bare %.3f s, general way %.3f s (x %.3f), tail way %.3f s (x %.3f), "
+               "own %.3f s; max rel diff %.2g, %.2g\n", nrhs, nrhs > 1 ? "s" : " ", tb, td, td / tb, tt, tt / tb, to,
+               d / sc, dt / sc);
     }
-    printf("  study: one LL^T (%.1f s) and set-ups (%.1f s) instead of three LL^T (%.1f s)\n", t_base, t_drum + t_hung,
-           t_base + 2 * t_own);
+    printf("  study: one LL^T (%.1f s) and set-ups (%.1f s general, %.2f s tail) instead of three LL^T (%.1f s)\n",
+           t_tail, t_drum + t_hung, t_tdrum + t_thung, t_base + 2 * t_own);
     free(b); free(x); free(y);
     fem_factor_free(Fd); fem_factor_free(Fh); fem_factor_free(Fo);
+    fem_factor_free(Ftd); fem_factor_free(Fth); fem_factor_free(Ft);
     fem_bordered_cache_free(cache);
     fem_factor_free(Fb);
     fem_system_free(sd); fem_system_free(sdh);

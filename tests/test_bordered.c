@@ -9,7 +9,11 @@
  *  - The hung model's modes with that factor (sigma = 0) against the modes with their own
  *    factorisation (the default shift): the same frequencies, the residual checks passed.
  *  - Refused (FH_EXIT_BADINPUT, no factor) where it cannot work: fewer equations, and an
- *    appended equation with nothing in it (a singular bordered system). */
+ *    appended equation with nothing in it (a singular bordered system).
+ *  - The tail way: with the changed rows ordered last in the base factor
+ *    (fem_factor_new_last), the same solves come from the base factor with its last block
+ *    refactorised (no A0^-1 E), against dense LAPACK and the models' own LL^T, and the base
+ *    factor's own solves are bit for bit what they were. */
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
@@ -79,7 +83,7 @@ static void small_oracle(void)
     fem_factor *F0 = NULL, *F = NULL;
     int rc = fem_factor_new(A0, NULL, 0, FEM_FACTOR_LLT, &F0, NULL, &err);
     if (!rc) rc = fem_factor_bordered_new(F0, A0, A, NULL, &F, &err);
-    fem_bordered_info bi = { -1, -1, -1 };
+    fem_bordered_info bi = { -1, -1, -1, -1 };
     if (F) fem_bordered_get_info(F, &bi);
     int r = bi.r, p = bi.p;
     test_check(!rc && F && r == 3 && p == 3, "a small extension: 3 changed rows, 3 appended equations",
@@ -120,6 +124,26 @@ static void small_oracle(void)
     fem_factor_free(F2);
     fem_csc_free(Asing);
     fem_factor_free(F0);
+
+    /* the tail way: rows 3, 17, 40 ordered last in the base factor */
+    F0 = F = NULL;
+    err.msg[0] = 0;
+    rc = fem_factor_new_last(A0, NULL, 0, rows, 3, &F0, NULL, &err);
+    static double base_before[N0 * NRHS], base_after[N0 * NRHS];
+    if (!rc) rc = fem_factor_solve(F0, b, base_before, NRHS, &err);
+    if (!rc) rc = fem_factor_bordered_new(F0, A0, A, NULL, &F, &err);
+    memset(&bi, 0, sizeof bi);
+    if (F) fem_bordered_get_info(F, &bi);
+    if (F) rc = fem_factor_solve(F, b, x, NRHS, &err);
+    double e3 = F && !rc ? rel_diff(x, xref, N * NRHS) : INFINITY;
+    test_check(bi.tail == 1 && bi.z_reused == 0 && e3 < 1e-12,
+               "rows ordered last: the tail way (last block refactorised), dense LAPACK's solution",
+               "tail %d, max rel diff %.3g %s", bi.tail, e3, err.msg);
+    if (F0) rc = fem_factor_solve(F0, b, base_after, NRHS, &err);
+    test_check(F0 && !rc && !memcmp(base_before, base_after, sizeof base_after),
+               "and the base factor's own solves are bit for bit what they were", "rc %d", rc);
+    fem_factor_free(F);
+    fem_factor_free(F0);
     fem_csc_free(A0); fem_csc_free(A);
 }
 
@@ -130,6 +154,8 @@ static fem_model *read_mesh(void)
     if (fem_inp_read(MESH, NULL, &m, &err)) { printf("# %s\n", err.msg); return NULL; }
     return m;
 }
+
+static int last_tail;   /* the last compare_solves' factor went the tail way */
 
 /* The extension's solve by the bare factor against its own LL^T, 3 right-hand sides. */
 static double compare_solves(fem_factor *Fb, const fem_system *bare, const fem_system *ext, fem_bordered_cache *cache,
@@ -144,11 +170,12 @@ static double compare_solves(fem_factor *Fb, const fem_system *bare, const fem_s
     for (size_t i = 0; i < 3 * (size_t)n; i++) b[i] = cos(0.013 * (double)i) + (i % n >= (size_t)bare->neq ? 1e4 : 0);
     if (!rc) rc = fem_factor_solve(Fx, b, x, 3, &err);
     if (!rc) rc = fem_factor_solve(Fo, b, y, 3, &err);
-    fem_bordered_info bi = { -1, -1, -1 };
+    fem_bordered_info bi = { -1, -1, -1, -1 };
     if (Fx) fem_bordered_get_info(Fx, &bi);
     *r = bi.r;
     *p = bi.p;
     *z_reused = bi.z_reused;
+    last_tail = bi.tail;
     double d = rc ? INFINITY : rel_diff(x, y, 3 * (size_t)n);
     if (rc) printf("# %s\n", err.msg);
     free(b); free(x); free(y);
@@ -211,6 +238,25 @@ static void bridge(void)
                "max rel diff %.3g, factorisations %d (the Sturm count's) %s", worst, m2 ? m2->nfactor : -1, err.msg);
     fem_modes_free(m1); fem_modes_free(m2);
     fem_factor_free(Fb);
+
+    /* the tail way: the trolley's translations ordered last in the bare LL^T */
+    int *last = NULL, nlast = 0;
+    Fb = NULL;
+    rc = s >= 0 ? pipeline_shared_attach_equations(&sh, m, s, &last, &nlast, &err) : 1;
+    if (!rc) rc = fem_factor_new_last(sh.bare->K, NULL, 0, last, nlast, &Fb, NULL, &err);
+    free(last);
+    fem_bordered_cache *c2 = fem_bordered_cache_new();
+    int z3 = -1, z4 = -1;
+    double d3 = Fb ? compare_solves(Fb, sh.bare, sd, c2, &r, &p, &z3) : INFINITY;
+    int t3 = last_tail;
+    double d4 = Fb ? compare_solves(Fb, sh.bare, sdh, c2, &r, &p, &z4) : INFINITY;
+    int t4 = last_tail;
+    test_check(nlast == 3 * ntrolley && t3 == 1 && d3 < 1e-10,
+               "trolley ordered last: the drum model by the tail way, its own LL^T's solution",
+               "%d equations last, tail %d, max rel diff %.3g %s", nlast, t3, d3, err.msg);
+    test_check(t4 == 1 && d4 < 1e-10, "and the hung model", "tail %d, max rel diff %.3g", t4, d4);
+    fem_bordered_cache_free(c2);
+    fem_factor_free(Fb);
     fem_system_free(sd); fem_system_free(sdh);
     pipeline_shared_release(&sh);
     fem_model_free(m); fem_model_free(drum); fem_model_free(hung);
@@ -218,7 +264,7 @@ static void bridge(void)
 
 int main(void)
 {
-    test_plan(8);
+    test_plan(12);
     small_oracle();
     bridge();
     return test_summary();

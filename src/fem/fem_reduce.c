@@ -146,7 +146,7 @@ int fem_reduce_system(const fem_model *m, const fem_system *s, const fem_reduce_
     int rc = set_equations(m, s, set, o->dir, eq, err);
     fem_factor *F = NULL;
     double t0 = fh_now();
-    if (!rc) rc = fem_static_factorise(m, s, &F, err);   /* both parts use it */
+    if (!rc) rc = fem_static_factorise_last(m, s, o->last_eqs, o->nlast, &F, err);   /* both parts use it */
     double t1 = fh_now();
     r->factor_s = t1 - t0;
     if (!rc) r->nfactor = 1;

@@ -30,6 +30,8 @@ typedef struct fem_reduce_opts {
                                   neq, one after the other, extra_x receives the solutions */
     const double *extra_rhs;
     double *extra_x;
+    const int *last_eqs;       /* nlast equations the LL^T orders last (fem_factor_new_last), or NULL */
+    int nlast;
     fem_factor **keep_factor;  /* not NULL: the LL^T of K is handed back here after the modes,
                                   which then do not free it first (their Sturm count's LDL^T
                                   sits beside it); a study keeps it to solve with the models it

@@ -50,6 +50,12 @@ static int mechanism(const fem_model *m, const fem_system *s, int col, fh_error 
 /* Factorises K, turning a breakdown or a vanishing pivot into a named DOF. */
 int fem_static_factorise(const fem_model *m, const fem_system *s, fem_factor **F, fh_error *err)
 {
+    return fem_static_factorise_last(m, s, NULL, 0, F, err);
+}
+
+int fem_static_factorise_last(const fem_model *m, const fem_system *s, const int *last, int nlast, fem_factor **F,
+                              fh_error *err)
+{
     int bad = -1;
     /* A free DOF with nothing on its diagonal (only mass, or a zero spring) is named at once. */
     for (int j = 0; j < s->neq; j++) {
@@ -57,7 +63,7 @@ int fem_static_factorise(const fem_model *m, const fem_system *s, fem_factor **F
         if (p < 0 || !(s->K->val[p] > 0)) return mechanism(m, s, j, err);
     }
     fh_error ferr = { 0, "" };
-    int rc = fem_factor_new(s->K, NULL, 0.0, FEM_FACTOR_LLT, F, &bad, &ferr);
+    int rc = fem_factor_new_last(s->K, NULL, 0.0, last, nlast, F, &bad, &ferr);
     if (rc) {
         if (bad >= 0) return mechanism(m, s, bad, err);
         if (err) *err = ferr;

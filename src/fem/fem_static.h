@@ -19,6 +19,10 @@
 /* The LL^T of s->K (free DOFs of a supported structure). A breakdown, an empty diagonal
  * or a vanishing pivot is FH_EXIT_BADINPUT naming the node and DOF that can move. */
 int fem_static_factorise(const fem_model *m, const fem_system *s, fem_factor **F, fh_error *err);
+/* The same with the nlast equations `last` ordered after all others (fem_factor_new_last):
+ * a study orders the trolley's rows last, where the models it builds on the bridge change it. */
+int fem_static_factorise_last(const fem_model *m, const fem_system *s, const int *last, int nlast, fem_factor **F,
+                              fh_error *err);
 
 typedef struct fem_static_result {
     int step;                   /* index into m->step */

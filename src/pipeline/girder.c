@@ -45,11 +45,17 @@ int pipeline_reduce_girder_shared(const fh_case *c, int quiet, const fh_warn_sin
         fem_factor_free(sh->Kfac);
         sh->Kfac = NULL;
         ro->keep_factor = &sh->Kfac;     /* for the models built on this bridge */
+        int *last = NULL, nlast = 0;     /* where they change it: the attachment set's translations */
+        if (!rc && attach >= 0) rc = pipeline_shared_attach_equations(sh, *bare, attach, &last, &nlast, err);
+        ro->last_eqs = last;
+        ro->nlast = nlast;
         if (!rc) rc = fem_reduce_system(*bare, sh->bare, ro, r, err);
         if (!rc && f) rc = pipeline_shared_keep_free_static(sh, f + 2 * (size_t)sh->bare->neq, err);
         if (!rc) r->assemble_s = sh->bare->assemble_s;
         free(f);
         ro->nextra = 0; ro->extra_rhs = NULL; ro->extra_x = NULL; ro->keep_factor = NULL;
+        free(last);
+        ro->last_eqs = NULL; ro->nlast = 0;
     } else {
         rc = fem_reduce(*bare, ro, r, err);
     }

@@ -94,7 +94,24 @@ fem_factor *pipeline_shared_factor_for(pipeline_shared_system *sh, const fem_sys
     if (fem_factor_bordered_new(sh->Kfac, sh->bare->K, sys->K, sh->zcache, &F, &err) != 0) return NULL;
     sh->bordered++;
     sh->bordered_s += fh_now() - t0;
+    fem_bordered_info bi;
+    if (fem_bordered_get_info(F, &bi) == 0 && bi.tail) sh->bordered_tail++;
     return F;
+}
+
+int pipeline_shared_attach_equations(const pipeline_shared_system *sh, const fem_model *m, int set, int **eq, int *n,
+                                     fh_error *err)
+{
+    const fem_set *a = &m->set[set];
+    *n = 0;
+    *eq = malloc(sizeof(int) * (3 * (size_t)a->n + 1));
+    if (!*eq) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    for (int i = 0; i < a->n; i++)
+        for (int d = 0; d < 3; d++) {
+            int q = sh->bare->eq_of_dof[6 * a->items[i] + d];
+            if (q >= 0) (*eq)[(*n)++] = q;
+        }
+    return 0;
 }
 
 void pipeline_shared_release_bare(pipeline_shared_system *sh)

@@ -34,6 +34,7 @@ typedef struct pipeline_shared_system {
     fem_factor *Kfac;           /* the reduce's LL^T of the bare K (sigma 0), or NULL */
     struct fem_bordered_cache *zcache;  /* its solves for the trolley's rows, made once */
     int bordered;               /* factors made from it for other models (fem_bordered.h) */
+    int bordered_tail;          /* of which by refactorising its last block (no Z) */
     double bordered_s;          /* their set-up time */
 } pipeline_shared_system;
 
@@ -60,6 +61,11 @@ int pipeline_shared_keep_free_static(pipeline_shared_system *sh, const double *x
  * must still be held), or NULL where there is none to make it from or sys is not a small
  * extension of the bare model (the caller factorises then). */
 fem_factor *pipeline_shared_factor_for(pipeline_shared_system *sh, const fem_system *sys);
+/* The bare system's equations of the translations of node set `set`'s nodes (*eq, *n of
+ * them, allocated): the rows the drum's springs change, which the reduce's LL^T orders last
+ * so that the hung and drum models change only its last block (fem_bordered.h). */
+int pipeline_shared_attach_equations(const pipeline_shared_system *sh, const fem_model *m, int set, int **eq, int *n,
+                                     fh_error *err);
 /* Frees the bare system and the free static vectors, not Kfac (the counters stay). */
 void pipeline_shared_release_bare(pipeline_shared_system *sh);
 /* Frees all: the bare system, the free static vectors and Kfac. */

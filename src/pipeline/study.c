@@ -136,6 +136,7 @@ static void study_work_json(json_writer *w, const pipeline_study *s)
     json_kv_int(w, "factorisations_structure_modes", f_modes);
     json_kv_int(w, "factorisations_transient", f_tr);
     json_kv_int(w, "factors_bordered", sh->bordered);   /* solved with the reduce's LL^T instead */
+    json_kv_int(w, "factors_bordered_tail", sh->bordered_tail);   /* by their last block alone */
     json_kv_num(w, "bordered_setup_s", sh->bordered_s);
     json_end_object(w);
 }

@@ -35,6 +35,14 @@ typedef struct bordered {
     zblock *zb;           /* Z = A0^-1 E (n0 x r), possibly shared */
     const double *Z;
     int z_reused;
+    /* the tail way: P is the base factor's last dense block (fem_factor_tail), whose values
+       each solve swaps for chol(L_PP L_PP^T + W), W = Dp - G D^-1 G^T: no Z at all */
+    int tail;
+    double *tx;           /* the block inside the base factor's values, leading dimension tld */
+    int tld;
+    double *Lold, *Lnew;  /* r x r lower: the base's own block, and the refactorised one */
+    double *Dlu;          /* LU of D (p x p), with its pivots */
+    int *dpiv;
     double *LU;           /* (r + p)^2 LU of the bordered system, with its pivots */
     int *ipiv;
     double *work;         /* n0 x wcols, and (r + p) x wcols, for the solves */
@@ -48,6 +56,7 @@ static void bordered_free(void *ctx)
     bordered *b = ctx;
     if (!b) return;
     free(b->P); free(b->Dp); free(b->G); free(b->LU); free(b->ipiv); free(b->work);
+    free(b->Lold); free(b->Lnew); free(b->Dlu); free(b->dpiv);
     zblock_release(b->zb);
     free(b);
 }
@@ -194,6 +203,57 @@ static int set_up(bordered *b, const double *Dfull, fh_error *err)
     return 0;
 }
 
+/* The tail way's set-up, where the base factor's last r columns are P's (ordered last,
+ * fem_factor_new_last): D's LU, W = Dp - G D^-1 G^T in the block's order, and the block's
+ * refactorisation chol(L_PP L_PP^T + W). Returns 1 where it does not apply (no such block,
+ * D singular, or L_PP L_PP^T + W not positive definite: the general way then serves). */
+static int set_up_tail(bordered *b, const double *Dfull, const int *pos, fh_error *err)
+{
+    int r = b->r, p = b->p;
+    if (r < 1) return 1;
+    int *teq = malloc(sizeof(int) * (size_t)r), *tp = malloc(sizeof(int) * (size_t)r), ld = 0;
+    double *x = NULL;
+    if (!teq || !tp) { free(teq); free(tp); return oom(err); }
+    int ok = fem_factor_tail(b->base, r, &x, &ld, teq) == 0;
+    for (int k = 0; ok && k < r; k++) ok = (tp[k] = pos[teq[k]]) >= 0;   /* the block is P, in some order */
+    free(teq);
+    b->Dlu = malloc(sizeof(double) * ((size_t)p * p + 1));
+    b->dpiv = malloc(sizeof(int) * ((size_t)p + 1));
+    double *T = malloc(sizeof(double) * ((size_t)p * r + 1)), *C = calloc((size_t)r * r, sizeof(double));
+    b->Lold = calloc((size_t)r * r, sizeof(double));
+    if (!b->Dlu || !b->dpiv || !T || !C || !b->Lold) { free(tp); free(T); free(C); return oom(err); }
+    if (ok && p > 0) {
+        memcpy(b->Dlu, Dfull, sizeof(double) * (size_t)p * p);
+        ok = LAPACKE_dgetrf(LAPACK_COL_MAJOR, p, p, b->Dlu, p, b->dpiv) == 0;
+    }
+    if (ok && p > 0) {                     /* T = D^-1 G^T (p x r) */
+        for (int k = 0; k < r; k++)
+            for (int i = 0; i < p; i++) T[(size_t)k * p + i] = b->G[(size_t)i * r + k];
+        LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', p, r, b->Dlu, p, b->dpiv, T, p);
+    }
+    for (int j = 0; ok && j < r; j++)      /* the base's own block, its lower triangle */
+        memcpy(b->Lold + (size_t)j * r + j, x + (size_t)j * ld + j, sizeof(double) * (size_t)(r - j));
+    if (ok) {
+        /* C = L L^T + W in the block's order: W[k][l] = Dp - G T at P positions tp[k], tp[l] */
+        cblas_dsyrk(CblasColMajor, CblasLower, CblasNoTrans, r, r, 1.0, b->Lold, r, 0.0, C, r);
+        for (int l = 0; l < r; l++)
+            for (int k = l; k < r; k++) {
+                int a = tp[k], c = tp[l];
+                double w = b->Dp[(size_t)c * r + a];
+                for (int i = 0; i < p; i++) w -= b->G[(size_t)i * r + a] * T[(size_t)c * p + i];
+                C[(size_t)l * r + k] += w;
+            }
+        ok = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', r, C, r) == 0;
+    }
+    free(tp); free(T);
+    if (!ok) { free(C); return 1; }
+    b->Lnew = C;
+    b->tx = x;
+    b->tld = ld;
+    b->tail = 1;
+    return 0;
+}
+
 static int work_for(bordered *b, int nrhs, fh_error *err)
 {
     if (nrhs <= b->wcols) return 0;
@@ -204,11 +264,63 @@ static int work_for(bordered *b, int nrhs, fh_error *err)
     return 0;
 }
 
+/* The r x r lower block at the base factor's tail <- src (r x r lower, leading dimension r). */
+static void put_tail(bordered *b, const double *src)
+{
+    for (int j = 0; j < b->r; j++)
+        memcpy(b->tx + (size_t)j * b->tld + j, src + (size_t)j * b->r + j, sizeof(double) * (size_t)(b->r - j));
+}
+
+/* The tail way: the appended unknowns eliminated (b0 -= G D^-1 bN), one solve with the base
+ * factor whose last block is swapped for this model's and back, then xN = D^-1 (bN - G^T x_P). */
+static int tail_solve(bordered *b, const double *B, double *X, int nrhs, fh_error *err)
+{
+    int n0 = b->n0, n = b->n, r = b->r, p = b->p;
+    double *U = b->work, *y = b->work + (size_t)n0 * nrhs;
+    for (int c = 0; c < nrhs; c++) {
+        memcpy(U + (size_t)c * n0, B + (size_t)c * n, sizeof(double) * n0);
+        for (int i = 0; i < p; i++) y[(size_t)c * p + i] = B[(size_t)c * n + n0 + i];
+    }
+    double *t = y + (size_t)p * nrhs;     /* D^-1 bN */
+    if (p > 0) {
+        memcpy(t, y, sizeof(double) * (size_t)p * nrhs);
+        LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', p, nrhs, b->Dlu, p, b->dpiv, t, p);
+        for (int c = 0; c < nrhs; c++)
+            for (int k = 0; k < r; k++) {
+                double s = 0;
+                for (int i = 0; i < p; i++) s += b->G[(size_t)i * r + k] * t[(size_t)c * p + i];
+                U[(size_t)c * n0 + b->P[k]] -= s;
+            }
+    }
+    put_tail(b, b->Lnew);
+    int rc = fem_factor_solve(b->base, U, U, nrhs, err);
+    put_tail(b, b->Lold);                 /* the base factor as it was, whatever happened */
+    if (rc) return rc;
+    for (int c = 0; c < nrhs; c++) {
+        double *yc = y + (size_t)c * p, *uc = U + (size_t)c * n0;
+        for (int i = 0; i < p; i++) {
+            double s = 0;
+            for (int k = 0; k < r; k++) s += b->G[(size_t)i * r + k] * uc[b->P[k]];
+            yc[i] -= s;
+        }
+    }
+    if (p > 0) LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', p, nrhs, b->Dlu, p, b->dpiv, y, p);
+    for (int c = 0; c < nrhs; c++) {
+        memcpy(X + (size_t)c * n, U + (size_t)c * n0, sizeof(double) * n0);
+        for (int i = 0; i < p; i++) X[(size_t)c * n + n0 + i] = y[(size_t)c * p + i];
+    }
+    return 0;
+}
+
 static int bordered_solve(void *ctx, const double *B, double *X, int nrhs, fh_error *err)
 {
     bordered *b = ctx;
     int n0 = b->n0, n = b->n, r = b->r, p = b->p, q = r + p;
     if (nrhs <= 0) return 0;
+    if (b->tail) {
+        int rc = work_for(b, 2 * nrhs, err);   /* room for U, bN and D^-1 bN */
+        return rc ? rc : tail_solve(b, B, X, nrhs, err);
+    }
     int rc = work_for(b, nrhs, err);
     if (rc) return rc;
     double *U = b->work, *y = b->work + (size_t)n0 * nrhs;
@@ -305,8 +417,9 @@ int fem_factor_bordered_new(fem_factor *base, const fem_csc *A0, const fem_csc *
     if (!rc && !(Dfull = calloc((size_t)b->p * b->p + 1, sizeof(double)))) rc = oom(err);
     if (!rc) {
         fill_blocks(A0, A, b, pos, Dfull);
-        rc = make_z(b, cache, err);
-        if (!rc) rc = set_up(b, Dfull, err);
+        rc = set_up_tail(b, Dfull, pos, err);   /* 1: no tail block here, the general way */
+        if (rc == 1) rc = make_z(b, cache, err);
+        if (!rc && !b->tail) rc = set_up(b, Dfull, err);
     }
     free(mark); free(pos); free(Dfull);
     if (rc) { bordered_free(b); return rc; }
@@ -324,6 +437,6 @@ int fem_bordered_get_info(const fem_factor *F, fem_bordered_info *info)
     const bordered *b = fem_factor_ops_ctx(F, &bordered_ops);
     memset(info, 0, sizeof *info);
     if (!b) return -1;
-    *info = (fem_bordered_info){ b->r, b->p, b->z_reused };
+    *info = (fem_bordered_info){ b->r, b->p, b->z_reused, b->tail };
     return 0;
 }

@@ -55,6 +55,7 @@ void fem_bordered_cache_free(fem_bordered_cache *c);
 typedef struct fem_bordered_info {
     int r, p;          /* changed rows of A0, appended equations */
     int z_reused;      /* Z came from the cache (no solves in the set-up) */
+    int tail;          /* the changed rows are the base factor's last block: refactorised, no Z */
 } fem_bordered_info;
 int fem_bordered_get_info(const fem_factor *F, fem_bordered_info *info);
 #endif

@@ -45,6 +45,7 @@ struct fem_factor {
     fem_mumps *mu;           /* LDLT: the indefinite factorisation */
     fem_ooc *ooc;            /* LLT out of core (MUMPS; fem_solver_ooc.h), else NULL */
     const fem_factor_ops *ops;/* solves made by another module (fem_factor_from_ops), else NULL */
+    int *last, nlast;        /* equations the LL^T orders last (fem_factor_new_last), else 0 */
     void *ops_ctx;
     double ooc_cap;          /* its working-memory cap, bytes (ICNTL(23)) */
     double held, later;      /* bytes of K, M, K - sigma M; of the Lanczos basis (fit check) */
@@ -348,6 +349,32 @@ static int needs_wide(const fem_factor *F)
 
 /* Ordering and symbolic factorisation of A's pattern under o: with the int interface, and
  * again with the long one when needs_wide (or when index64 forces it). */
+/* CAMD with F->last in a constraint set of its own, ordered after every other equation,
+ * and the analysis under that order (postordered: the last set, at the root of the
+ * elimination tree, stays last). NULL (c.status says why) as cholmod_analyze. */
+static cholmod_factor *analyze_last(fem_factor *F)
+{
+    size_t n = (size_t)F->n, w = F->wide ? sizeof(SuiteSparse_long) : sizeof(int);
+    void *cm = calloc(n + 1, w), *perm = malloc((n + 1) * w);
+    cholmod_factor *L = NULL;
+    if (cm && perm) {
+        for (int k = 0; k < F->nlast; k++) {
+            if (F->wide) ((SuiteSparse_long *)cm)[F->last[k]] = 1;
+            else ((int *)cm)[F->last[k]] = 1;
+        }
+        int ok = F->wide ? cholmod_l_camd(&F->view, NULL, 0, cm, perm, &F->c)
+                         : cholmod_camd(&F->view, NULL, 0, cm, perm, &F->c);
+        F->c.nmethods = 1;
+        F->c.method[0].ordering = CHOLMOD_GIVEN;
+        if (ok) L = F->wide ? cholmod_l_analyze_p(&F->view, perm, NULL, 0, &F->c)
+                            : cholmod_analyze_p(&F->view, perm, NULL, 0, &F->c);
+    } else {
+        F->c.status = CHOLMOD_OUT_OF_MEMORY;
+    }
+    free(cm); free(perm);
+    return L;
+}
+
 static int symbolic(fem_factor *F, fem_ordering o, fh_error *err)
 {
     ch_free_factor(F);
@@ -358,7 +385,8 @@ static int symbolic(fem_factor *F, fem_ordering o, fh_error *err)
         int rc = set_view(F, 0, err);
         if (rc) return rc;
         set_ordering(&F->c, o);
-        F->L = wide ? cholmod_l_analyze(&F->view, &F->c) : cholmod_analyze(&F->view, &F->c);
+        if (F->nlast > 0) F->L = analyze_last(F);
+        else F->L = wide ? cholmod_l_analyze(&F->view, &F->c) : cholmod_analyze(&F->view, &F->c);
         if (wide || !needs_wide(F)) break;
         ch_free_factor(F);
         wide = 1;
@@ -476,14 +504,27 @@ static int mumps_check_llt(fem_factor *F, int rc, fh_error *err)
                    "the distributed LDL^T)", F->st.negative_pivots);
 }
 
-int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_kind kind,
-                   fem_factor **out, int *bad_col, fh_error *err)
+static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_kind kind, const int *last,
+                      int nlast, fem_factor **out, int *bad_col, fh_error *err)
 {
     *out = NULL;
     if (bad_col) *bad_col = -1;
     fem_factor *F = calloc(1, sizeof *F);
     if (!F) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     F->kind = kind;
+    if (nlast > 0 && kind == FEM_FACTOR_LLT) {
+        F->last = malloc(sizeof(int) * (size_t)nlast);
+        if (!F->last) { free(F); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+        for (int k = 0; k < nlast; k++) {
+            if (last[k] < 0 || last[k] >= K->n) {
+                free(F->last); free(F);
+                return fh_fail(err, FH_EXIT_FAILED, "factorisation: equation %d to order last is not one of %d",
+                               last[k], K->n);
+            }
+            F->last[k] = last[k];
+        }
+        F->nlast = nlast;
+    }
     ch_start(F, 0);
     F->n = K->n;
     F->use_mumps = kind == FEM_FACTOR_LDLT || fem_mpi_size() > 1;
@@ -505,6 +546,33 @@ int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_
     }
     if ((rc = analyse(F, err)) || (rc = numeric(F, bad_col, err))) { fem_factor_free(F); return rc; }
     *out = F;
+    return 0;
+}
+
+int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_kind kind,
+                   fem_factor **out, int *bad_col, fh_error *err)
+{
+    return factor_new(K, M, sigma, kind, NULL, 0, out, bad_col, err);
+}
+
+int fem_factor_new_last(const fem_csc *K, const fem_csc *M, double sigma, const int *last, int nlast,
+                        fem_factor **out, int *bad_col, fh_error *err)
+{
+    return factor_new(K, M, sigma, FEM_FACTOR_LLT, last, nlast, out, bad_col, err);
+}
+
+int fem_factor_tail(fem_factor *F, int r, double **x, int *ld, int *tail_eq)
+{
+    const cholmod_factor *L = F->L;
+    if (!F->ok || F->ops || F->mu || F->ooc || !L || !L->is_super || r < 1 || r > F->n) return -1;
+    size_t ns = L->nsuper;
+    long long c0 = ix(L->super, ns - 1, F->wide), nrows = ix(L->pi, ns, F->wide) - ix(L->pi, ns - 1, F->wide);
+    long long ncols = F->n - c0;
+    if (nrows != ncols || ncols < r) return -1;     /* the last r columns are not one dense block */
+    double *v = (double *)L->x + ix(L->px, ns - 1, F->wide);
+    *x = v + (size_t)(ncols - r) * (size_t)nrows + (size_t)(ncols - r);
+    *ld = (int)nrows;
+    for (int k = 0; k < r; k++) tail_eq[k] = (int)ix(L->Perm, (size_t)(F->n - r + k), F->wide);
     return 0;
 }
 
@@ -652,7 +720,7 @@ void fem_factor_free(fem_factor *F)
     fem_mumps_free(F->mu);
     fem_ooc_free(F->ooc);
     ch_finish(F);
-    free(F->lp); free(F->li);
+    free(F->lp); free(F->li); free(F->last);
     fem_csc_free(F->owned);
     free(F);
 }

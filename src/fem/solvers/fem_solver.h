@@ -145,6 +145,20 @@ typedef struct fem_factor_stats {
  * *bad_col (if bad_col is not NULL) so the caller can name the node and DOF. */
 int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_kind kind,
                    fem_factor **out, int *bad_col, fh_error *err);
+/* The same LL^T with the nlast equations `last` ordered after all others (CHOLMOD's CAMD,
+ * a constraint set of their own; no AMD/METIS choice), so that a change confined to their
+ * rows touches only the factor's last dense block (fem_bordered.h refactorises just that
+ * block for a study's models built on the bare bridge: on the full bridge, the trolley's
+ * 63 rows cost no fill, 1.987e8 entries and 125 GFLOP either way). Out of core or MUMPS
+ * factors ignore `last`. */
+int fem_factor_new_last(const fem_csc *K, const fem_csc *M, double sigma, const int *last, int nlast,
+                        fem_factor **out, int *bad_col, fh_error *err);
+/* The trailing r x r lower block of an in-core supernodal LL^T when its last r columns lie in
+ * its last supernode with nothing below it (a dense block): *x points into the factor's own
+ * values (column-major, leading dimension *ld; writable, for fem_bordered.c's swaps), and
+ * tail_eq[k] is the equation (original numbering) of the k-th of those columns. 0, or -1
+ * where the factor has no such block. */
+int fem_factor_tail(fem_factor *F, int r, double **x, int *ld, int *tail_eq);
 /* Re-factorises K - sigma*M (a new shift, or new values of K and M), keeping the analysis
  * when the pattern is the previous one's, re-analysing otherwise; K must have the
  * factor's number of equations. Failure (err and, for a matrix that is not positive
