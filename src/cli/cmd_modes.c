@@ -37,8 +37,8 @@ static const char *help =
     "  --nev N         number of modes (default: the *FREQUENCY step's, a case's\n"
     "                  structure.nev, else 10)\n"
     "  --shift S_HZ2   spectral shift in Hz^2, as Abaqus' *FREQUENCY (default: the step's, else 0)\n"
-    "  --block B       Lanczos block size, right-hand sides per solve (default 4; 1: single-vector\n"
-    "                  Lanczos)\n"
+    "  --block B       Lanczos block size, right-hand sides per solve (default 4, and 8 from 21\n"
+    "                  modes on; 1: single-vector Lanczos)\n"
     "  --lumped-mass   lumped instead of consistent mass matrices (default consistent)\n"
     CLI_ORDERING_HELP
     "  --ooc           factorise out of core (MUMPS, the factor in files on disk; docs/ooc.md).\n"

@@ -402,19 +402,20 @@ static int basis_width(int nwant, int b)
 double fem_lz_memory_vectors(int nev, int block)
 {
     if (nev < 1) nev = 20;
-    if (block < 1) block = FEM_LZ_BLOCK;
+    int nwant = nev + fem_lz_extra_modes(nev);
+    if (block < 1) block = fem_lz_default_block(nwant);
     if (block > 64) block = 64;
-    int nwant = nev + fem_lz_extra_modes(nev), m = basis_width(nwant, block);
+    int m = basis_width(nwant, block);
     /* V and M V (m + b each), Z and M Z (nwant each, the answer written into Z), the modes
      * kept by fem_lanczos_solve.c (nev, twice while a run's are appended), the checks'
      * blocks of 8 (two) and w, z */
     return 2.0 * (m + block) + 2.0 * nwant + 2.0 * nev + 2 * 8 + 2;
 }
 
-/* The block size: in->block (FEM_LZ_BLOCK when 0), at most 64, and no more than the room. */
+/* The block size: in->block (fem_lz_default_block when 0), at most 64, and no more than the room. */
 static int block_size(const fem_lz_in *in, int room)
 {
-    int b = in->block > 0 ? in->block : FEM_LZ_BLOCK;
+    int b = in->block > 0 ? in->block : fem_lz_default_block(in->nwant);
     if (b > 64) b = 64;
     if (b > room) b = room;
     return b < 1 ? 1 : b;

@@ -24,7 +24,8 @@ typedef struct fem_modes_opts {
                                the first Lanczos run, so that a test can show the Sturm count
                                catching a missed mode (and the solve recovering it) */
     int block;              /* Lanczos block size, right-hand sides per solve (0: the default,
-                               FEM_LZ_BLOCK; 1: single-vector Lanczos) */
+                               fem_lz_default_block: 4, and 8 from 21 modes on; 1:
+                               single-vector Lanczos) */
 } fem_modes_opts;
 
 typedef struct fem_modes {

@@ -1,0 +1,64 @@
+/* What one transient run holds (fem_transient.c, the driver) and the part of it that
+ * keeps the probe histories and writes the field snapshots (fem_transient_probes.c): the
+ * driver's internals, shared by its two files only. */
+#ifndef FEM_TRANSIENT_RUN_H
+#define FEM_TRANSIENT_RUN_H
+#include "fem/fem_transient.h"
+#include "fem/fem_coupling.h"
+#include "fem/integrators/fem_modal_dyn.h"
+#include "fem/integrators/fem_newmark.h"
+#include "fem/solvers/fem_solver.h"
+
+/* A prescribed coordinate: DOF g moves as scale * a(t) (derivatives from amp_vel/acc). */
+typedef struct presc { int dof, amp; double scale; } presc;
+
+/* Everything one run holds; freed by run_free. */
+typedef struct run {
+    const fem_model *m;
+    const fem_step *st;
+    fem_transient_opts o;
+    fem_system *s;
+    fem_step cstep;            /* the step's constant part: loads without amplitude */
+    fem_cload *ccload;
+    double *fc;                /* neq: constant load f_c */
+    int nshape;                /* load shapes, one per amplitude used by a *CLOAD */
+    int *shape_amp;            /* amplitude index of each */
+    double **shape;            /* neq each */
+    int np;
+    presc *p;
+    int *pdof;
+    fem_coupling *cp;
+    double *up0, *up, *vp, *ap;/* np: prescribed motion at t0 and the current increments */
+    double *shape0;            /* nshape: amplitudes at t0 */
+    fem_csc *C;                /* material damping, or NULL */
+    fem_factor *Kfac;          /* LL^T of K (static start, modal static correction) */
+    fem_modes *modes;          /* owned when computed here */
+    const fem_modes *md;
+    fem_newmark *nm;
+    fem_modal_dyn *mdyn;
+    double *u0_full;           /* 6*nnode */
+    double *case_full;         /* 6*nnode per extra static case */
+    double *w, *fnext;         /* neq */
+    /* outputs: equation / prescribed index of each probe DOF */
+    int nout;                  /* modal: outputs tracked */
+    int *out_eq;
+    int *couple_eq;            /* n: equations of the coupling DOFs */
+    int *couple_out;           /* modal: output index of each */
+    double *peak_w, *peak_v, *peak_a; /* the state at the first probe's peak (neq) */
+    double peak_mag;
+    fem_transient_result *res;
+} run;
+
+/* The probes' histories allocated and their static references (u0, the static cases). */
+int fem_tr_setup_probes(run *r, fh_error *err);
+/* The equations the modal integrator tracks: every probe DOF that is an equation, then the
+ * coupling DOFs. */
+int fem_tr_modal_outputs(run *r, fh_error *err);
+/* One output row of every probe at time t; returns the first probe's |u - u0|. */
+double fem_tr_record_row(run *r, double t);
+/* The whole field at t (totals) handed to the caller's snapshot callback. */
+int fem_tr_snapshot(run *r, int index, double t, const double *w, const double *v, const double *a, fh_error *err);
+/* Current increments as neq vectors (direct: the integrator's; modal: reconstructed into
+ * scratch, 3 neq). */
+void fem_tr_current_state(run *r, double **w, double **v, double **a, double *scratch);
+#endif
