@@ -262,9 +262,30 @@ static void bridge(void)
     fem_model_free(m); fem_model_free(drum); fem_model_free(hung);
 }
 
+/* fem_factor_new_last on the smallest matrices: every equation "last" (no constraint at
+ * all; CAMD itself aborts on a 1-equation set) and 1 of 2. */
+static void tiny(void)
+{
+    double a1[1] = { 2.0 }, a2[4] = { 2.0, -1.0, -1.0, 2.0 }, b[2] = { 1, 1 }, x[2];
+    fem_csc *A1 = csc_of_dense(a1, 1), *A2 = csc_of_dense(a2, 2);
+    fh_error err = { 0, "" };
+    fem_factor *F1 = NULL, *F2 = NULL;
+    int last0 = 0, last1 = 1;
+    int rc1 = fem_factor_new_last(A1, NULL, 0, &last0, 1, &F1, NULL, &err);
+    if (!rc1) rc1 = fem_factor_solve(F1, b, x, 1, &err);
+    double x1 = x[0];
+    int rc2 = fem_factor_new_last(A2, NULL, 0, &last1, 1, &F2, NULL, &err);
+    if (!rc2) rc2 = fem_factor_solve(F2, b, x, 1, &err);
+    test_check(!rc1 && fabs(x1 - 0.5) < 1e-15 && !rc2 && fabs(x[0] - 1) < 1e-15 && fabs(x[1] - 1) < 1e-15,
+               "rows last on 1 and 2 equations: factorised and solved", "%s", err.msg);
+    fem_factor_free(F1); fem_factor_free(F2);
+    fem_csc_free(A1); fem_csc_free(A2);
+}
+
 int main(void)
 {
-    test_plan(12);
+    test_plan(13);
+    tiny();
     small_oracle();
     bridge();
     return test_summary();

@@ -18,8 +18,18 @@
  *     [ I + Dp S   -G ] [ z  ]   [ Dp e         ]
  *     [ -G^T S      D ] [ xN ] = [ bN - G^T e   ]
  * a dense (r + p) system factorised once (LU with partial pivoting; it is not symmetric),
- * then x0 = u0 - Z z. Exact in exact arithmetic; its rounding error is measured against a
- * direct factorisation of A in tests/test_bordered.c. */
+ * then x0 = u0 - Z z: the general way.
+ *
+ * The tail way, taken when P is exactly the base factor's last r columns and they form its
+ * last dense block (fem_factor_new_last orders them there; fem_factor_tail finds them):
+ * eliminating the appended unknowns, A0 + E W E^T with W = Dp - G D^-1 G^T is what remains
+ * to solve, and a change confined to the last block of an LL^T changes only that block:
+ * L_PP' = chol(L_PP L_PP^T + W). Each solve swaps L_PP' into the base factor's values,
+ * solves, and swaps the base's own block back; b0 -= E G D^-1 bN before and
+ * xN = D^-1 (bN - G^T E^T x0) after. No Z, nothing per solve beyond the base's own solve.
+ *
+ * Both are exact in exact arithmetic; their rounding error is measured against dense LAPACK
+ * and a direct factorisation of A in tests/test_bordered.c. */
 #ifndef FEM_BORDERED_H
 #define FEM_BORDERED_H
 #include "fem/solvers/fem_solver.h"

@@ -45,8 +45,8 @@ struct fem_factor {
     fem_mumps *mu;           /* LDLT: the indefinite factorisation */
     fem_ooc *ooc;            /* LLT out of core (MUMPS; fem_solver_ooc.h), else NULL */
     const fem_factor_ops *ops;/* solves made by another module (fem_factor_from_ops), else NULL */
-    int *last, nlast;        /* equations the LL^T orders last (fem_factor_new_last), else 0 */
     void *ops_ctx;
+    int *last, nlast;        /* equations the LL^T orders last (fem_factor_new_last), else 0 */
     double ooc_cap;          /* its working-memory cap, bytes (ICNTL(23)) */
     double held, later;      /* bytes of K, M, K - sigma M; of the Lanczos basis (fit check) */
     fem_factor_stats st;
@@ -347,8 +347,6 @@ static int needs_wide(const fem_factor *F)
     return F->c.lnz > lim || (F->L->is_super && ((double)F->L->xsize > lim || (double)F->L->ssize > lim));
 }
 
-/* Ordering and symbolic factorisation of A's pattern under o: with the int interface, and
- * again with the long one when needs_wide (or when index64 forces it). */
 /* CAMD with F->last in a constraint set of its own, ordered after every other equation,
  * and the analysis under that order (postordered: the last set, at the root of the
  * elimination tree, stays last). NULL (c.status says why) as cholmod_analyze. */
@@ -375,6 +373,9 @@ static cholmod_factor *analyze_last(fem_factor *F)
     return L;
 }
 
+/* Ordering and symbolic factorisation of A's pattern under o (or CAMD with F->last last):
+ * with the int interface, and again with the long one when needs_wide (or when index64
+ * forces it). */
 static int symbolic(fem_factor *F, fem_ordering o, fh_error *err)
 {
     ch_free_factor(F);
@@ -512,7 +513,8 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
     fem_factor *F = calloc(1, sizeof *F);
     if (!F) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     F->kind = kind;
-    if (nlast > 0 && kind == FEM_FACTOR_LLT) {
+    /* all equations last is no constraint (and CAMD aborts on it for n = 1) */
+    if (nlast > 0 && nlast < K->n && kind == FEM_FACTOR_LLT) {
         F->last = malloc(sizeof(int) * (size_t)nlast);
         if (!F->last) { free(F); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
         for (int k = 0; k < nlast; k++) {
