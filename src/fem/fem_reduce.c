@@ -4,7 +4,9 @@
  * (CHOLMOD, with the static solver's mechanism checks) gives the static solve, and the
  * eigensolver is handed the same factor as its shift-invert operator at sigma = 0
  * (fem_modes_opts.factor, handed over with take_factor so that the eigensolver frees it
- * before its Sturm count) instead of factorising K - sigma M itself. The only other
+ * before its Sturm count, unless the caller keeps it: a study solves the models it builds
+ * on the same bridge with it, fem_reduce_opts.keep_factor) instead of factorising
+ * K - sigma M itself. The only other
  * factorisation is the eigensolver's Sturm count (MUMPS LDL^T of K - s M that keeps no
  * factors, fem_inertia, at a shift s just above the modes it accepts). fem_reduce_system
  * does the same on a system the caller assembled (a study assembles its bridge once), and
