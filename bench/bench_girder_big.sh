@@ -17,7 +17,10 @@
 # BENCH_GIRDER_N (0: the predictions only), BENCH_GIRDER_NS (default "24 46 64 80 100 123"), BENCH_GIRDER_DIR (work
 # folder, default $TMPDIR or /tmp: decks of up to 75 MB and the scratch files, tens of GB),
 # BENCH_GIRDER_PREDICTIONS (a file of bench_ooc_predict lines to reuse instead of step 1),
-# BENCH_GIRDER_OPTS (more options for fehybrid modes, e.g. "--ooc" or "--block 8").
+# BENCH_GIRDER_OPTS (more options for fehybrid modes; default "--block 8": out of core every
+# block solve reads the whole factor from disk or page cache, and blocks of 8 took 32 such
+# passes at N = 123 where blocks of 4 take about 48; "--ooc --block 8" also skips CHOLMOD's
+# analysis, as measured in docs/ooc.md).
 set -u
 FEHYBRID="${1:-bin/fehybrid}"
 if [ "${BENCH_GIRDER_BIG:-0}" != 1 ]; then
@@ -78,7 +81,7 @@ PY
 [ "$N" = 0 ] && exit 0     # BENCH_GIRDER_N=0: the predictions only
 inp="$(deck "$N")"
 echo "bench_girder_big: $inp, 20 modes ($(date -u +%H:%M:%S) UTC)"
-/usr/bin/time -v "$FEHYBRID" modes "$inp" --nev 20 --json --scratch "$W/scratch" ${BENCH_GIRDER_OPTS:-} \
+/usr/bin/time -v "$FEHYBRID" modes "$inp" --nev 20 --json --scratch "$W/scratch" ${BENCH_GIRDER_OPTS:---block 8} \
   > "$W/modes.json" 2> "$W/modes.err" &
 pid=$!
 peak=0
