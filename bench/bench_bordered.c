@@ -114,14 +114,13 @@ int main(void)
     printf("  drum model, tail way (%s): set-up %8.2f s\n", bi.tail ? "its last block" : "NOT the tail", t_tdrum);
     fem_bordered_get_info(Fth, &bi);
     printf("  hung model, tail way (%s): set-up %8.2f s\n", bi.tail ? "its last block" : "NOT the tail", t_thung);
-    int n = sd->neq, nb = sh.bare->neq;
+    int n = sd->neq;
     double *b = malloc(sizeof(double) * 4 * (size_t)n), *x = malloc(sizeof(double) * 4 * (size_t)n),
            *y = malloc(sizeof(double) * 4 * (size_t)n);
     if (!b || !x || !y) return 1;
     for (size_t i = 0; i < 4 * (size_t)n; i++) b[i] = cos(0.013 * (double)i);
     for (int nrhs = 1; nrhs <= 4; nrhs += 3) {
-        double tb = best_solve(Fb, b, y, nrhs);   /* the bare K's own size: the first nb rows */
-        (void)nb;
+        double tb = best_solve(Fb, b, y, nrhs);   /* timing only: b read as columns of the bare size */
         double td = best_solve(Fd, b, x, nrhs), to = best_solve(Fo, b, y, nrhs);
         double d = 0, sc = 0;
         for (size_t i = 0; i < (size_t)n * nrhs; i++) { d = fmax(d, fabs(x[i] - y[i])); sc = fmax(sc, fabs(y[i])); }

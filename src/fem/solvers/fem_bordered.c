@@ -45,7 +45,7 @@ typedef struct bordered {
     int *dpiv;
     double *LU;           /* (r + p)^2 LU of the bordered system, with its pivots */
     int *ipiv;
-    double *work;         /* n0 x wcols, and (r + p) x wcols, for the solves */
+    double *work;         /* n0 x wcols, (r + p) x wcols and r more, for the solves */
     int wcols;
 } bordered;
 
@@ -258,7 +258,7 @@ static int work_for(bordered *b, int nrhs, fh_error *err)
 {
     if (nrhs <= b->wcols) return 0;
     free(b->work);
-    b->work = malloc(sizeof(double) * ((size_t)b->n0 + b->r + b->p) * nrhs);
+    b->work = malloc(sizeof(double) * (((size_t)b->n0 + b->r + b->p) * nrhs + b->r));
     if (!b->work) { b->wcols = 0; return oom(err); }
     b->wcols = nrhs;
     return 0;
@@ -331,8 +331,7 @@ static int bordered_solve(void *ctx, const double *B, double *X, int nrhs, fh_er
     }
     rc = fem_factor_solve(b->base, U, U, nrhs, err);
     if (rc) return rc;
-    double *e = malloc(sizeof(double) * ((size_t)r + 1));
-    if (!e) return oom(err);
+    double *e = y + (size_t)q * nrhs;    /* E^T u0 of one column */
     for (int c = 0; c < nrhs; c++) {
         double *yc = y + (size_t)c * q, *uc = U + (size_t)c * n0;
         for (int k = 0; k < r; k++) e[k] = uc[b->P[k]];
@@ -347,7 +346,6 @@ static int bordered_solve(void *ctx, const double *B, double *X, int nrhs, fh_er
             yc[r + i] -= s;
         }
     }
-    free(e);
     LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', q, nrhs, b->LU, q, b->ipiv, y, q);
     if (r > 0)   /* U -= Z z */
         cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nrhs, r, -1.0, b->Z, n0, y, q, 1.0, U, n0);

@@ -25,7 +25,6 @@
 #include <cholmod.h>
 #include <limits.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -192,19 +191,6 @@ static void set_reserve(fem_factor *F, const fem_csc *K, const fem_csc *M)
     double vec = o->lanczos_vectors > 0 ? o->lanczos_vectors : FEM_FIT_LANCZOS_DEFAULT;
     F->held = csc_bytes(K) + (M ? csc_bytes(M) + csc_bytes(F->owned) : 0.0);
     F->later = M ? 8.0 * vec * (double)K->n : 0.0;
-}
-
-static void tell(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static void tell(const char *fmt, ...)
-{
-    const fh_warn_sink *sink = &fem_factor_get_options()->note;
-    if (!sink->fn) return;
-    char buf[2048];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    sink->fn(sink->ctx, buf);
 }
 
 /* Walks the diagonal of the supernodal LL^T for the smallest pivot L_kk^2 relative to the
@@ -456,7 +442,7 @@ static int ooc_analyse(fem_factor *F, const fem_fit_sizes *incore, const char *w
     F->ooc_cap = room > 0 ? fmin(room, 1.5 * e.ooc_bytes) : 0.0;
     if (F->ooc_cap > 0 && F->ooc_cap < e.ooc_bytes) F->ooc_cap = e.ooc_bytes;
     last_method.mem_counted = total;
-    tell("%s; factorising out of core with MUMPS (%s ordering): %s in memory (%s counted with the "
+    fh_warn(&fem_factor_get_options()->note, "%s; factorising out of core with MUMPS (%s ordering): %s in memory (%s counted with the "
          "matrices and the Lanczos basis), the factor's %s written to a folder under %s", reason,
          sz.ordering, fem_bytes_text(e.ooc_bytes + own, b1, sizeof b1), fem_bytes_text(total, b3, sizeof b3),
          fem_bytes_text(e.factor_bytes, b2, sizeof b2), fem_ooc_scratch_base(fem_factor_get_options()->scratch));
