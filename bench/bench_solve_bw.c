@@ -163,9 +163,9 @@ static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err
            bytes / 1e9);
     printf("  bound = bytes / bandwidth: triad 1 thread %.1f ms, triad 2 threads %.1f ms, read 2 threads %.1f ms\n",
            1e3 * bytes / bw->triad[0], 1e3 * bytes / bw->triad[1], 1e3 * bytes / bw->read[1]);
-    double *B = malloc(sizeof(double) * (size_t)n * 4), *X = malloc(sizeof(double) * (size_t)n * 4);
+    double *B = malloc(sizeof(double) * (size_t)n * 8), *X = malloc(sizeof(double) * (size_t)n * 8);
     if (!B || !X) { free(B); free(X); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
-    for (size_t i = 0; i < (size_t)n * 4; i++) B[i] = sin(0.37 * (double)i);
+    for (size_t i = 0; i < (size_t)n * 8; i++) B[i] = sin(0.37 * (double)i);
     int reps = env_int("BENCH_SOLVE_BW_REPS", 5), rc = 0, prev = fem_blas_solve_threads(0);
     int profile = env_int("BENCH_SOLVE_BW_PROFILE", 0);
     if (profile > 0) {          /* for perf: only that many CHOLMOD solves of BENCH_SOLVE_BW_NRHS */
@@ -183,7 +183,7 @@ static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err
         int th = 1 + way % 2;
         fem_solve_code prev_code = fem_solve_set(way < 2 ? FEM_SOLVE_CHOLMOD : FEM_SOLVE_OWN, th);
         fem_blas_solve_threads(th);
-        for (int nrhs = 1; nrhs <= 4 && !rc; nrhs += 3) {
+        for (int nrhs = 1; nrhs <= 8 && !rc; nrhs *= nrhs == 1 ? 4 : 2) {
             double cpu = 0, t = best_solve(F, B, X, nrhs, reps, &cpu, err);
             if (t < 0) { rc = FH_EXIT_FAILED; break; }
             char what[64];

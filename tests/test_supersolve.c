@@ -1,43 +1,53 @@
 /* fehybrid's own supernodal substitutions (src/fem/solvers/fem_supersolve.c) against dense
- * LAPACK (dposv) on a 2-D grid Laplacian with random weights (n = 900, many supernodes, a
- * tree that splits for two threads): every count of right-hand sides the chunking has a
- * path for (1, 2, 3, 4, 5, 8, 9), on one and two threads, CHOLMOD's int and long
- * interfaces; and through fem_factor_solve (fem_solve_set(FEM_SOLVE_OWN)) on the same matrix. */
+ * LAPACK (dposv) on grid Laplacians with random weights: a 2-D grid (n = 900, many small
+ * supernodes, a tree that splits for two threads) and a 3-D one (n = 1000, supernodes of
+ * tens of columns, so every kernel's column blocks of four, their narrower last block and
+ * long runs of rows below them are used): every count of right-hand sides the chunking has
+ * a path for (1, 2, 3, 4, 5, 8, 9), on one and two threads, CHOLMOD's int and long
+ * interfaces, with the plain C kernels and with the AVX2 ones (skipped, and counted so,
+ * only on a processor without AVX2/FMA); and through fem_factor_solve (FEM_SOLVE_OWN, the
+ * default) on the 2-D matrix. */
 #include <cholmod.h>
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
 #include "fem/solvers/fem_solver.h"
 #include "fem/solvers/fem_supersolve.h"
+#include "fem/solvers/fem_supersolve_kern.h"
 #include "testlib.h"
 
-enum { G = 30, N = G * G, MAXR = 9 };
+enum { G = 30, N = G * G, G3 = 10, MAXR = 9 };
+
+static int n_of;   /* the order of the matrix being tested: N or G3^3 */
 
 static unsigned long rng = 2026;
 static double urand(void) { rng = rng * 6364136223846793005UL + 1442695040888963407UL; return (rng >> 11) * (1.0 / 9007199254740992.0); }
 
-/* Upper triangle of a weighted grid Laplacian plus a small diagonal, and its dense copy. */
-static fem_csc *grid(double *D)
+/* Upper triangle of a weighted grid Laplacian (g x g, or g x g x g when three) plus a small
+ * diagonal, and its dense copy D (n x n). */
+static fem_csc *grid(double *D, int g, int three)
 {
-    memset(D, 0, sizeof(double) * N * N);
-    for (int y = 0; y < G; y++)
-        for (int x = 0; x < G; x++) {
-            int i = x + G * y, nb[2] = { x + 1 < G ? i + 1 : -1, y + 1 < G ? i + G : -1 };
-            for (int k = 0; k < 2; k++)
-                if (nb[k] >= 0) {
-                    double w = 0.5 + urand();
-                    D[i * N + nb[k]] = D[nb[k] * N + i] = -w;
-                    D[i * N + i] += w;
-                    D[nb[k] * N + nb[k]] += w;
-                }
-            D[i * N + i] += 0.01;
-        }
+    int n = three ? g * g * g : g * g;
+    n_of = n;
+    memset(D, 0, sizeof(double) * (size_t)n * n);
+    for (int i = 0; i < n; i++) {
+        int x = i % g, y = (i / g) % g, z = i / (g * g);
+        int nb[3] = { x + 1 < g ? i + 1 : -1, y + 1 < g ? i + g : -1, three && z + 1 < g ? i + g * g : -1 };
+        for (int k = 0; k < 3; k++)
+            if (nb[k] >= 0) {
+                double w = 0.5 + urand();
+                D[(size_t)i * n + nb[k]] = D[(size_t)nb[k] * n + i] = -w;
+                D[(size_t)i * n + i] += w;
+                D[(size_t)nb[k] * n + nb[k]] += w;
+            }
+        D[(size_t)i * n + i] += 0.01;
+    }
     size_t nnz = 0;
-    for (int j = 0; j < N; j++) for (int i = 0; i <= j; i++) nnz += D[i * N + j] != 0;
-    fem_csc *A = fem_csc_new(N, nnz);
+    for (int j = 0; j < n; j++) for (int i = 0; i <= j; i++) nnz += D[(size_t)i * n + j] != 0;
+    fem_csc *A = fem_csc_new(n, nnz);
     size_t q = 0;
-    for (int j = 0; j < N; j++) {
-        for (int i = 0; i <= j; i++) if (D[i * N + j] != 0) { A->rowind[q] = i; A->val[q++] = D[i * N + j]; }
+    for (int j = 0; j < n; j++) {
+        for (int i = 0; i <= j; i++) if (D[(size_t)i * n + j] != 0) { A->rowind[q] = i; A->val[q++] = D[(size_t)i * n + j]; }
         A->colptr[j + 1] = (int)q;
     }
     return A;
@@ -47,13 +57,15 @@ static fem_csc *grid(double *D)
 static double rel_diff(const double *x, const double *xd, int nrhs)
 {
     double d = 0, m = 0;
-    for (int i = 0; i < N * nrhs; i++) { d = fmax(d, fabs(x[i] - xd[i])); m = fmax(m, fabs(xd[i])); }
+    for (int i = 0; i < n_of * nrhs; i++) { d = fmax(d, fabs(x[i] - xd[i])); m = fmax(m, fabs(xd[i])); }
     return d / m;
 }
 
-/* The plan's solves with CHOLMOD's factor of A (int or long interface) on 1 and 2 threads. */
-static void direct(const fem_csc *A, int wide, const double *B, const double *Xd, int *split)
+/* The plan's solves with CHOLMOD's factor of A (int or long interface) on 1 and 2 threads,
+ * with the kernels set by fem_ss_set_simd; returns the largest supernode's column count. */
+static int direct(const fem_csc *A, int wide, const double *B, const double *Xd, const char *what, int *split)
 {
+    int n = A->n, widest = 0;
     cholmod_common c;
     wide ? cholmod_l_start(&c) : cholmod_start(&c);
     c.print = 0;
@@ -61,12 +73,12 @@ static void direct(const fem_csc *A, int wide, const double *B, const double *Xd
     c.final_ll = 1;
     cholmod_sparse v = { 0 };
     SuiteSparse_long *lp = NULL, *li = NULL;
-    v.nrow = v.ncol = N;
+    v.nrow = v.ncol = (size_t)n;
     v.nzmax = fem_csc_nnz(A);
     v.p = A->colptr; v.i = A->rowind; v.x = A->val;
     if (wide) {
-        lp = malloc(sizeof *lp * (N + 1)); li = malloc(sizeof *li * v.nzmax);
-        for (int j = 0; j <= N; j++) lp[j] = A->colptr[j];
+        lp = malloc(sizeof *lp * (size_t)(n + 1)); li = malloc(sizeof *li * v.nzmax);
+        for (int j = 0; j <= n; j++) lp[j] = A->colptr[j];
         for (size_t p = 0; p < v.nzmax; p++) li[p] = A->rowind[p];
         v.p = lp; v.i = li;
     }
@@ -74,53 +86,91 @@ static void direct(const fem_csc *A, int wide, const double *B, const double *Xd
     v.sorted = v.packed = 1;
     cholmod_factor *L = wide ? cholmod_l_analyze(&v, &c) : cholmod_analyze(&v, &c);
     int ok = L && (wide ? cholmod_l_factorize(&v, L, &c) : cholmod_factorize(&v, L, &c)) && L->is_super;
+    for (size_t s = 0; ok && s < L->nsuper; s++) {
+        long k1 = wide ? ((SuiteSparse_long *)L->super)[s] : ((int *)L->super)[s];
+        long k2 = wide ? ((SuiteSparse_long *)L->super)[s + 1] : ((int *)L->super)[s + 1];
+        if (k2 - k1 > widest) widest = (int)(k2 - k1);
+    }
     static const int nr[7] = { 1, 2, 3, 4, 5, 8, 9 };
-    static double X[N * MAXR];
+    double *X = malloc(sizeof(double) * (size_t)n * MAXR);
     for (int th = 1; th <= 2; th++) {
-        fem_ss *p = ok ? fem_ss_new(L, wide, th) : NULL;
+        fem_ss *p = ok && X ? fem_ss_new(L, wide, th) : NULL;
         double worst = p ? 0 : INFINITY;
         for (int q = 0; p && q < 7; q++) {
-            memset(X, 0, sizeof X);
+            memset(X, 0, sizeof(double) * (size_t)n * MAXR);
             if (fem_ss_solve(p, L, B, X, nr[q])) { worst = INFINITY; break; }
             worst = fmax(worst, rel_diff(X, Xd, nr[q]));
         }
-        if (th == 2 && p) *split = fem_ss_threads_used(p);
-        char name[96];
-        snprintf(name, sizeof name, "%s interface, %d thread%s: 1..9 right-hand sides match dposv to 1e-12",
-                 wide ? "long" : "int", th, th > 1 ? "s" : "");
-        test_check(worst < 1e-12, name, "largest relative difference %.3g, %zu supernodes", worst,
-                   L ? L->nsuper : 0);
+        if (th == 2 && p && split) *split = fem_ss_threads_used(p);
+        char name[160];
+        snprintf(name, sizeof name, "%s, %s kernels, %s interface, %d thread%s: 1..9 right-hand sides match dposv to 1e-12",
+                 what, p ? fem_ss_kernels(p) : "no", wide ? "long" : "int", th, th > 1 ? "s" : "");
+        test_check(worst < 1e-12, name, "largest relative difference %.3g, %zu supernodes, the widest %d columns",
+                   worst, L ? L->nsuper : 0, widest);
         fem_ss_free(p);
     }
+    free(X);
     if (L) wide ? cholmod_l_free_factor(&L, &c) : cholmod_free_factor(&L, &c);
     wide ? cholmod_l_finish(&c) : cholmod_finish(&c);
     free(lp); free(li);
+    return widest;
+}
+
+/* One matrix: its dense oracle, then the plan's solves with both kernel sets. */
+static void one_matrix(int g, int three, int *split, int *widest)
+{
+    int n = three ? g * g * g : g * g;
+    double *D = malloc(sizeof(double) * (size_t)n * n), *B = malloc(sizeof(double) * (size_t)n * MAXR);
+    double *Xd = malloc(sizeof(double) * (size_t)n * MAXR);
+    fem_csc *A = grid(D, g, three);
+    for (int i = 0; i < n * MAXR; i++) B[i] = urand() - 0.5;
+    memcpy(Xd, B, sizeof(double) * (size_t)n * MAXR);
+    /* B and X: n x 9, column after column (LAPACK column-major, leading dimension n) */
+    int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'U', n, MAXR, D, n, Xd, n);
+    char what[64];
+    snprintf(what, sizeof what, "%d-D grid, n = %d", three ? 3 : 2, n);
+    char name[96];
+    snprintf(name, sizeof name, "%s: dense oracle dposv", what);
+    test_check(info == 0, name, "info %d", info);
+    for (int simd = 0; simd <= 1; simd++) {
+        if (simd && !fem_ssk_have_simd()) {
+            for (int k = 0; k < 4; k++) test_skip("AVX2 kernels", "this processor has no AVX2/FMA");
+            continue;
+        }
+        int prev = fem_ss_set_simd(simd);
+        *widest = direct(A, 0, B, Xd, what, simd ? NULL : split);
+        direct(A, 1, B, Xd, what, NULL);
+        fem_ss_set_simd(prev);
+    }
+    fem_csc_free(A);
+    free(D); free(B); free(Xd);
 }
 
 int main(void)
 {
-    test_plan(7);
-    static double D[N * N], Dc[N * N], B[N * MAXR], Xd[N * MAXR];
-    fem_csc *A = grid(D);
+    test_plan(22);
+    int split = 0, widest2 = 0, widest3 = 0;
+    one_matrix(G, 0, &split, &widest2);
+    test_check(split == 2, "the 2-D grid's supernodal tree splits for two threads", "threads used %d", split);
+    one_matrix(G3, 1, &split, &widest3);
+    test_check(widest3 >= 20, "the 3-D grid has supernodes of many column blocks", "the widest %d columns",
+               widest3);
+
+    /* through fem_factor_solve, the own solve being the default for a supernodal LL^T */
+    static double D[N * N], Dc[N * N], B[N * MAXR], Xd[N * MAXR], X[N * MAXR];
+    fem_csc *A = grid(D, G, 0);
     for (int i = 0; i < N * MAXR; i++) B[i] = urand() - 0.5;
     memcpy(Dc, D, sizeof D);
     memcpy(Xd, B, sizeof B);
-    /* B and X: n x 9, column after column (LAPACK column-major, leading dimension n) */
     int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'U', N, MAXR, Dc, N, Xd, N);
-    test_check(info == 0, "dense oracle dposv", "info %d", info);
-    int split = 0;
-    direct(A, 0, B, Xd, &split);
-    test_check(split == 2, "the grid's supernodal tree splits for two threads", "threads used %d", split);
-    direct(A, 1, B, Xd, &split);
-
     fh_error err;
     fem_factor *F = NULL;
-    static double X[N * MAXR];
-    fem_solve_set(FEM_SOLVE_OWN, 2);
+    fem_solve_code prev = fem_solve_set(FEM_SOLVE_OWN, 2);
     int rc = fem_factor_new(A, NULL, 0, FEM_FACTOR_LLT, &F, NULL, &err);
     if (!rc) rc = fem_factor_solve(F, B, X, MAXR, &err);
-    test_check(rc == 0 && rel_diff(X, Xd, MAXR) < 1e-12, "fem_factor_solve with FEM_SOLVE_OWN matches dposv",
+    test_check(info == 0 && rc == 0 && rel_diff(X, Xd, MAXR) < 1e-12, "fem_factor_solve with FEM_SOLVE_OWN matches dposv",
                "rc %d, largest relative difference %.3g", rc, rc ? 0 : rel_diff(X, Xd, MAXR));
+    test_check(prev == FEM_SOLVE_OWN, "the own solve is the default", "fem_solve_set returned %d", (int)prev);
     fem_factor_free(F);
     fem_csc_free(A);
     return test_summary();

@@ -627,11 +627,13 @@ int fem_blas_solve_threads(int n)
 
 static int cholmod_solve_x(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err);
 
-/* Which code solves with a supernodal LL^T (fem_solver.h, fem_supersolve.h): CHOLMOD's by
- * default: on the loaded 2-core machine of issue 10 the own solve was not yet faster
- * (bench/bench_solve_bw.c, docs/solve_bandwidth.md); FEM_SOLVE_THREADS for the own one. */
+/* Which code solves with a supernodal LL^T (fem_solver.h, fem_supersolve.h): the own one by
+ * default, on FEM_SOLVE_THREADS threads. With its AVX2 kernels it measured, on the quiet
+ * 2-core machine and the full bridge (bench/bench_solve_bw.c, docs/solve_bandwidth.md),
+ * 140 ms for one right-hand side against CHOLMOD's 243-282 ms, and 255 ms for eight against
+ * 538-721 ms. CHOLMOD's still serves simplicial factors and the out-of-core ones. */
 #define FEM_SOLVE_THREADS 2
-static fem_solve_code solve_code = FEM_SOLVE_CHOLMOD;
+static fem_solve_code solve_code = FEM_SOLVE_OWN;
 static int own_threads = FEM_SOLVE_THREADS;
 
 fem_solve_code fem_solve_set(fem_solve_code code, int threads)

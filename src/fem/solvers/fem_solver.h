@@ -184,13 +184,12 @@ int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_err
 int fem_blas_threads(int n);
 /* The BLAS threads CHOLMOD's solves use (1 unless changed; n <= 0 only asks); returns the previous. */
 int fem_blas_solve_threads(int n);
-/* Which code solves with an LL^T (issue 10, bench/bench_solve_bw.c): FEM_SOLVE_CHOLMOD, the
- * default, cholmod_solve2 on fem_blas_solve_threads BLAS threads, or FEM_SOLVE_OWN,
- * fehybrid's supernodal substitutions over CHOLMOD's factor (fem_supersolve.h: the factor
- * streamed once per pass for up to 8 right-hand sides, on 1 or 2 threads; it falls back on
- * CHOLMOD's when out of memory; not yet faster where measured). threads: the own solve's
- * (1 or 2; <= 0 keeps it, default 2). Process-wide, like the options; returns the previous
- * code. */
+/* Which code solves with a supernodal LL^T (issue 10, bench/bench_solve_bw.c): FEM_SOLVE_OWN,
+ * the default, fehybrid's supernodal substitutions over CHOLMOD's factor (fem_supersolve.h:
+ * the factor streamed once per pass for up to 8 right-hand sides by AVX2 kernels, on 1 or 2
+ * threads; it falls back on CHOLMOD's when out of memory), or FEM_SOLVE_CHOLMOD,
+ * cholmod_solve2 on fem_blas_solve_threads BLAS threads. threads: the own solve's (1 or 2;
+ * <= 0 keeps it, default 2). Process-wide, like the options; returns the previous code. */
 typedef enum { FEM_SOLVE_OWN = 0, FEM_SOLVE_CHOLMOD = 1 } fem_solve_code;
 fem_solve_code fem_solve_set(fem_solve_code code, int threads);
 /* The symbolic analysis alone of A's LL^T under ordering o (no numeric factorisation, no

@@ -18,9 +18,10 @@
  * the buffers folded into Y and the serial supernodes done; back: the serial supernodes
  * first, then the tasks in parallel (a supernode reads only its ancestors' rows, writes only
  * its own). Each thread writes only rows of its own tasks, so no two write the same row. */
-/* The kernels' loops must vectorise and unroll (the library's -O2 leaves them scalar). */
+/* The scatter and gather loops must vectorise and unroll (the library's -O2 leaves them scalar). */
 #pragma GCC optimize("O3")
 #include "fem/solvers/fem_supersolve.h"
+#include "fem/solvers/fem_supersolve_kern.h"
 #include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -45,11 +46,25 @@ struct fem_ss {
     task tasks[2][MAXTASK];
     int ntask[2];
     double *Y, *E[2], *U[2];       /* workspace for NR = 8 */
+    const fem_ssk *kern;           /* the supernode kernels: AVX2 where the processor has it */
 };
+
+static int fem_ss_simd = 1;    /* plans made from now on take the AVX2 kernels where they can */
+
+int fem_ss_set_simd(int on)
+{
+    int prev = fem_ss_simd;
+    fem_ss_simd = on;
+    return prev;
+}
+
+const char *fem_ss_kernels(const fem_ss *p) { return p->kern->name; }
 
 static int64_t at(const void *a, size_t k, int wide) { return wide ? ((const int64_t *)a)[k] : ((const int *)a)[k]; }
 
-/* ---- the kernels, one supernode each; NR is a constant in every instance ---- */
+/* ---- one supernode: the kernel (fem_supersolve_kern.c), then the scatter or the gather ---- */
+
+static int nr_slot(int NR) { return NR == 8 ? 3 : NR == 4 ? 2 : NR == 2 ? 1 : 0; }
 
 static inline __attribute__((always_inline)) void fwd_super(const fem_ss *p, const double *restrict Lx, int s,
                                                             double *restrict Y, double *restrict E,
@@ -57,39 +72,12 @@ static inline __attribute__((always_inline)) void fwd_super(const fem_ss *p, con
 {
     int64_t k1 = p->super[s], nscol = p->super[s + 1] - k1, psi = p->pi[s], nsrow = p->pi[s + 1] - psi;
     int64_t nb = nsrow - nscol;
-    const double *restrict L = Lx + p->px[s];
-    double *y1 = Y + k1 * NR;
-    for (int64_t j = 0; j < nscol; j++) {           /* the diagonal block's triangle */
-        const double *c = L + j * nsrow;
-        for (int r = 0; r < NR; r++) y1[j * NR + r] /= c[j];
-        for (int64_t i = j + 1; i < nscol; i++)
-            for (int r = 0; r < NR; r++) y1[i * NR + r] -= c[i] * y1[j * NR + r];
-    }
-    if (nb == 0) return;
-    memset(E, 0, sizeof(double) * (size_t)(nb * NR));
-    int64_t j = 0;
-    for (; j + 4 <= nscol; j += 4) {                /* E += L2 z1, four columns at a time */
-        const double *restrict c0 = L + j * nsrow + nscol, *restrict c1 = c0 + nsrow;
-        const double *restrict c2 = c1 + nsrow, *restrict c3 = c2 + nsrow;
-        double z[4][8];
-        for (int q = 0; q < 4; q++)
-            for (int r = 0; r < NR; r++) z[q][r] = y1[(j + q) * NR + r];
-        for (int64_t i = 0; i < nb; i++)
-            for (int r = 0; r < NR; r++)
-                E[i * NR + r] += c0[i] * z[0][r] + c1[i] * z[1][r] + c2[i] * z[2][r] + c3[i] * z[3][r];
-    }
-    for (; j < nscol; j++) {
-        const double *c = L + j * nsrow + nscol;
-        double z[8];
-        for (int r = 0; r < NR; r++) z[r] = y1[j * NR + r];
-        for (int64_t i = 0; i < nb; i++)
-            for (int r = 0; r < NR; r++) E[i * NR + r] += c[i] * z[r];
-    }
+    p->kern->fwd[nr_slot(NR)](Lx + p->px[s], nsrow, nscol, nb, Y + k1 * NR, E);   /* E = -L21 z1 */
     const int *rows = p->s_idx + psi + nscol;
     for (int64_t i = 0; i < nb; i++) {
         int row = rows[i], u = U ? p->serial_of[row] : -1;
         double *t = u >= 0 ? U + (size_t)u * NR : Y + (size_t)row * NR;
-        for (int r = 0; r < NR; r++) t[r] -= E[i * NR + r];
+        for (int r = 0; r < NR; r++) t[r] += E[i * NR + r];
     }
 }
 
@@ -98,47 +86,20 @@ static inline __attribute__((always_inline)) void back_super(const fem_ss *p, co
 {
     int64_t k1 = p->super[s], nscol = p->super[s + 1] - k1, psi = p->pi[s], nsrow = p->pi[s + 1] - psi;
     int64_t nb = nsrow - nscol;
-    const double *restrict L = Lx + p->px[s];
-    double *y1 = Y + k1 * NR;
-    if (nb > 0) {
-        const int *rows = p->s_idx + psi + nscol;
-        for (int64_t i = 0; i < nb; i++)
-            for (int r = 0; r < NR; r++) E[i * NR + r] = Y[(size_t)rows[i] * NR + r];
-        for (int64_t j = 0; j < nscol; j++) {       /* z1 -= L2^T E */
-            const double *c = L + j * nsrow + nscol;
-            if (NR == 1) {                           /* four partial sums: no chain of dependent adds */
-                double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
-                int64_t i = 0;
-                for (; i + 4 <= nb; i += 4) {
-                    a0 += c[i] * E[i]; a1 += c[i + 1] * E[i + 1]; a2 += c[i + 2] * E[i + 2]; a3 += c[i + 3] * E[i + 3];
-                }
-                for (; i < nb; i++) a0 += c[i] * E[i];
-                y1[j] -= (a0 + a1) + (a2 + a3);
-            } else {
-                double a[8] = { 0 };
-                for (int64_t i = 0; i < nb; i++)
-                    for (int r = 0; r < NR; r++) a[r] += c[i] * E[i * NR + r];
-                for (int r = 0; r < NR; r++) y1[j * NR + r] -= a[r];
-            }
-        }
-    }
-    for (int64_t j = nscol - 1; j >= 0; j--) {      /* the triangle, backwards */
-        const double *c = L + j * nsrow;
-        for (int64_t i = j + 1; i < nscol; i++)
-            for (int r = 0; r < NR; r++) y1[j * NR + r] -= c[i] * y1[i * NR + r];
-        for (int r = 0; r < NR; r++) y1[j * NR + r] /= c[j];
-    }
+    const int *rows = p->s_idx + psi + nscol;
+    for (int64_t i = 0; i < nb; i++)
+        for (int r = 0; r < NR; r++) E[i * NR + r] = Y[(size_t)rows[i] * NR + r];
+    p->kern->back[nr_slot(NR)](Lx + p->px[s], nsrow, nscol, nb, Y + k1 * NR, E);
 }
 
 /* A range of supernodes, upwards (fwd) or downwards, for one NR. */
-#define CLONES __attribute__((target_clones("arch=haswell", "default")))
 #define RANGE_FN(NRV)                                                                                  \
-    CLONES static void fwd_range_##NRV(const fem_ss *p, const double *Lx, const int *list, int lo, int hi, \
+    static void fwd_range_##NRV(const fem_ss *p, const double *Lx, const int *list, int lo, int hi,    \
                                 double *Y, double *E, double *U)                                      \
     {                                                                                                  \
         for (int k = lo; k <= hi; k++) fwd_super(p, Lx, list ? list[k] : k, Y, E, U, NRV);            \
     }                                                                                                  \
-    CLONES static void back_range_##NRV(const fem_ss *p, const double *Lx, const int *list, int lo, int hi,\
+    static void back_range_##NRV(const fem_ss *p, const double *Lx, const int *list, int lo, int hi,   \
                                  double *Y, double *E)                                                \
     {                                                                                                  \
         for (int k = hi; k >= lo; k--) back_super(p, Lx, list ? list[k] : k, Y, E, NRV);              \
@@ -347,6 +308,7 @@ fem_ss *fem_ss_new(const cholmod_factor *L, int wide, int nthreads)
     } else p->s_idx = L->s;
     if (L->Perm) { if (wide) p->perm_l = L->Perm; else p->perm_i = L->Perm; }
     p->asked = nthreads;
+    p->kern = fem_ssk_pick(fem_ss_simd);
     p->nthreads = nthreads > 1 && ns > 1 ? 2 : 1;
     int *parent = ok ? malloc(sizeof(int) * (size_t)(ns ? ns : 1)) : NULL;
     double *w = ok ? malloc(sizeof(double) * (size_t)(ns ? ns : 1)) : NULL;

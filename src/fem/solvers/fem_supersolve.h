@@ -1,5 +1,5 @@
 /* Private to fem_solver.c: the forward and back substitutions of CHOLMOD's supernodal LL^T,
- * our own beside cholmod_solve2 (issue 10; opt-in, fem_solve_set). Why: a solve is bound by
+ * our own beside cholmod_solve2 (issue 10; the default, fem_solve_set). Why: a solve is bound by
  * reading the factor from memory; CHOLMOD's read it at half to a third of the machine's
  * bandwidth with one right-hand side, and with four half its time went to OpenBLAS packing
  * the factor's blocks for dgemm/dtrsm before using them (docs/solve_bandwidth.md). Here the right-hand sides are
@@ -24,4 +24,9 @@ int fem_ss_solve(fem_ss *p, const cholmod_factor *L, const double *B, double *X,
 int fem_ss_threads(const fem_ss *p);
 int fem_ss_threads_used(const fem_ss *p);
 void fem_ss_free(fem_ss *p);
+/* Plans made after this call use the AVX2/FMA kernels (on: 1, the default, where the
+ * processor has them) or the plain C ones (0, for tests); returns the previous setting. */
+int fem_ss_set_simd(int on);
+/* "avx2" or "c": the kernels the plan uses. */
+const char *fem_ss_kernels(const fem_ss *p);
 #endif

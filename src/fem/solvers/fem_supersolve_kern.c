@@ -1,0 +1,384 @@
+/* The supernode kernels of fem_supersolve.c, in plain C and in AVX2/FMA intrinsics (see
+ * fem_supersolve_kern.h for the contract). Both builds follow the same steps in the same
+ * order, so they agree to rounding (tests/test_supersolve.c runs both against LAPACK).
+ *
+ * Column blocks of four: q < cb are the block's columns; a block narrower than four (the
+ * last of a supernode) points its missing columns at the first one and multiplies them by
+ * zero, so the inner loops have no branches. Rows are updated as t_i -= sum_q L[i,q] z_q
+ * (forward) or dotted as acc_q += sum_i L[i,q] s_i (back); with eight right-hand sides a row
+ * is two 4-wide registers and the four columns' z (or acc) eight more, which fits the
+ * sixteen AVX registers; with one right-hand side the loops run down the columns instead
+ * (four rows a register), so L is read in the order it is stored either way. */
+#include "fem/solvers/fem_supersolve_kern.h"
+#include <string.h>
+
+/* ---- plain C, NR a constant in every instance ---- */
+
+static inline __attribute__((always_inline)) void block_cols(const double *L, int64_t ld, int64_t nscol, int64_t jb,
+                                                             const double *c[4], int *cb)
+{
+    *cb = nscol - jb < 4 ? (int)(nscol - jb) : 4;
+    for (int q = 0; q < 4; q++) c[q] = L + (jb + (q < *cb ? q : 0)) * ld;
+}
+
+static inline __attribute__((always_inline)) void fwd_c(const double *L, int64_t ld, int64_t nscol, int64_t nb,
+                                                        double *restrict y, double *restrict E, int NR)
+{
+    for (int64_t jb = 0; jb < nscol; jb += 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        for (int q = 0; q < cb; q++) {              /* the 4 x 4 triangle */
+            double *yq = y + (jb + q) * NR;
+            for (int r = 0; r < NR; r++) yq[r] /= c[q][jb + q];
+            for (int q2 = q + 1; q2 < cb; q2++)
+                for (int r = 0; r < NR; r++) y[(jb + q2) * NR + r] -= c[q][jb + q2] * yq[r];
+        }
+        double z[4][8];
+        for (int q = 0; q < 4; q++)
+            for (int r = 0; r < NR; r++) z[q][r] = q < cb ? y[(jb + q) * NR + r] : 0.0;
+        for (int64_t i = jb + cb; i < nscol; i++)  /* the rest of the diagonal block */
+            for (int r = 0; r < NR; r++)
+                y[i * NR + r] -= c[0][i] * z[0][r] + c[1][i] * z[1][r] + c[2][i] * z[2][r] + c[3][i] * z[3][r];
+        for (int64_t i = 0; i < nb; i++) {          /* L21 */
+            int64_t k = nscol + i;
+            for (int r = 0; r < NR; r++) {
+                double s = c[0][k] * z[0][r] + c[1][k] * z[1][r] + c[2][k] * z[2][r] + c[3][k] * z[3][r];
+                E[i * NR + r] = (jb ? E[i * NR + r] : 0.0) - s;
+            }
+        }
+    }
+}
+
+static inline __attribute__((always_inline)) void back_c(const double *L, int64_t ld, int64_t nscol, int64_t nb,
+                                                         double *restrict y, const double *restrict E, int NR)
+{
+    for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        double a[4][8] = { { 0 } };
+        for (int64_t i = jb + cb; i < nscol; i++)
+            for (int q = 0; q < 4; q++)
+                for (int r = 0; r < NR; r++) a[q][r] += c[q][i] * y[i * NR + r];
+        for (int64_t i = 0; i < nb; i++)
+            for (int q = 0; q < 4; q++)
+                for (int r = 0; r < NR; r++) a[q][r] += c[q][nscol + i] * E[i * NR + r];
+        for (int q = cb - 1; q >= 0; q--) {         /* the 4 x 4 triangle, backwards */
+            double *yq = y + (jb + q) * NR;
+            for (int r = 0; r < NR; r++) yq[r] -= a[q][r];
+            for (int q2 = q + 1; q2 < cb; q2++)
+                for (int r = 0; r < NR; r++) yq[r] -= c[q][jb + q2] * y[(jb + q2) * NR + r];
+            for (int r = 0; r < NR; r++) yq[r] /= c[q][jb + q];
+        }
+    }
+}
+
+#define C_KERNELS(NRV)                                                                                   \
+    static void fwd_c_##NRV(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, double *E) \
+    {                                                                                                    \
+        fwd_c(L, ld, nscol, nb, y, E, NRV);                                                              \
+    }                                                                                                    \
+    static void back_c_##NRV(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y,          \
+                             const double *E)                                                            \
+    {                                                                                                    \
+        back_c(L, ld, nscol, nb, y, E, NRV);                                                             \
+    }
+C_KERNELS(1)
+C_KERNELS(2)
+C_KERNELS(4)
+C_KERNELS(8)
+
+static const fem_ssk kernels_c = { { fwd_c_1, fwd_c_2, fwd_c_4, fwd_c_8 },
+                                   { back_c_1, back_c_2, back_c_4, back_c_8 }, "c" };
+
+/* ---- AVX2 / FMA ---- */
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define AVX __attribute__((target("avx2,fma")))
+#define AVX_INLINE static inline __attribute__((always_inline, target("avx2,fma")))
+
+/* Eight right-hand sides: a row is two registers (lo, hi). */
+AVX_INLINE void tri8_fwd(const double *const c[4], int cb, int64_t jb, double *y)
+{
+    for (int q = 0; q < cb; q++) {
+        double *yq = y + (jb + q) * 8;
+        __m256d d = _mm256_set1_pd(c[q][jb + q]);
+        __m256d lo = _mm256_div_pd(_mm256_loadu_pd(yq), d), hi = _mm256_div_pd(_mm256_loadu_pd(yq + 4), d);
+        _mm256_storeu_pd(yq, lo);
+        _mm256_storeu_pd(yq + 4, hi);
+        for (int q2 = q + 1; q2 < cb; q2++) {
+            double *t = y + (jb + q2) * 8;
+            __m256d l = _mm256_set1_pd(c[q][jb + q2]);
+            _mm256_storeu_pd(t, _mm256_fnmadd_pd(l, lo, _mm256_loadu_pd(t)));
+            _mm256_storeu_pd(t + 4, _mm256_fnmadd_pd(l, hi, _mm256_loadu_pd(t + 4)));
+        }
+    }
+}
+
+/* t_i -= sum_q c_q[i] z_q for i < count (t: count rows of 8); init: t starts at zero. */
+AVX_INLINE void upd8(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
+                     const __m256d *z, double *t, int init)
+{
+    __m256d z0 = z[0], z1 = z[1], z2 = z[2], z3 = z[3], z4 = z[4], z5 = z[5], z6 = z[6], z7 = z[7];
+    for (int64_t i = 0; i < count; i++, t += 8) {
+        __m256d a = init ? _mm256_setzero_pd() : _mm256_loadu_pd(t);
+        __m256d b = init ? _mm256_setzero_pd() : _mm256_loadu_pd(t + 4);
+        __m256d l = _mm256_broadcast_sd(c0 + i);
+        a = _mm256_fnmadd_pd(l, z0, a); b = _mm256_fnmadd_pd(l, z1, b);
+        l = _mm256_broadcast_sd(c1 + i);
+        a = _mm256_fnmadd_pd(l, z2, a); b = _mm256_fnmadd_pd(l, z3, b);
+        l = _mm256_broadcast_sd(c2 + i);
+        a = _mm256_fnmadd_pd(l, z4, a); b = _mm256_fnmadd_pd(l, z5, b);
+        l = _mm256_broadcast_sd(c3 + i);
+        a = _mm256_fnmadd_pd(l, z6, a); b = _mm256_fnmadd_pd(l, z7, b);
+        _mm256_storeu_pd(t, a);
+        _mm256_storeu_pd(t + 4, b);
+    }
+}
+
+/* acc_q += sum_i c_q[i] s_i for i < count (s: count rows of 8). */
+AVX_INLINE void dot8(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
+                     const double *s, __m256d *acc)
+{
+    __m256d a0 = acc[0], a1 = acc[1], a2 = acc[2], a3 = acc[3], a4 = acc[4], a5 = acc[5], a6 = acc[6], a7 = acc[7];
+    for (int64_t i = 0; i < count; i++, s += 8) {
+        __m256d lo = _mm256_loadu_pd(s), hi = _mm256_loadu_pd(s + 4);
+        __m256d l = _mm256_broadcast_sd(c0 + i);
+        a0 = _mm256_fmadd_pd(l, lo, a0); a1 = _mm256_fmadd_pd(l, hi, a1);
+        l = _mm256_broadcast_sd(c1 + i);
+        a2 = _mm256_fmadd_pd(l, lo, a2); a3 = _mm256_fmadd_pd(l, hi, a3);
+        l = _mm256_broadcast_sd(c2 + i);
+        a4 = _mm256_fmadd_pd(l, lo, a4); a5 = _mm256_fmadd_pd(l, hi, a5);
+        l = _mm256_broadcast_sd(c3 + i);
+        a6 = _mm256_fmadd_pd(l, lo, a6); a7 = _mm256_fmadd_pd(l, hi, a7);
+    }
+    acc[0] = a0; acc[1] = a1; acc[2] = a2; acc[3] = a3; acc[4] = a4; acc[5] = a5; acc[6] = a6; acc[7] = a7;
+}
+
+AVX static void fwd_avx_8(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, double *E)
+{
+    for (int64_t jb = 0; jb < nscol; jb += 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        tri8_fwd(c, cb, jb, y);
+        __m256d z[8];
+        for (int q = 0; q < 4; q++) {
+            z[2 * q] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 8) : _mm256_setzero_pd();
+            z[2 * q + 1] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 8 + 4) : _mm256_setzero_pd();
+        }
+        int64_t i0 = jb + cb;
+        upd8(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 8, 0);
+        if (jb) upd8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 0);
+        else upd8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 1);
+    }
+}
+
+AVX static void back_avx_8(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
+{
+    for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m256d acc[8];
+        for (int k = 0; k < 8; k++) acc[k] = _mm256_setzero_pd();
+        int64_t i0 = jb + cb;
+        dot8(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 8, acc);
+        dot8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
+        for (int q = cb - 1; q >= 0; q--) {
+            double *yq = y + (jb + q) * 8;
+            __m256d lo = _mm256_sub_pd(_mm256_loadu_pd(yq), acc[2 * q]);
+            __m256d hi = _mm256_sub_pd(_mm256_loadu_pd(yq + 4), acc[2 * q + 1]);
+            for (int q2 = q + 1; q2 < cb; q2++) {
+                __m256d l = _mm256_set1_pd(c[q][jb + q2]);
+                lo = _mm256_fnmadd_pd(l, _mm256_loadu_pd(y + (jb + q2) * 8), lo);
+                hi = _mm256_fnmadd_pd(l, _mm256_loadu_pd(y + (jb + q2) * 8 + 4), hi);
+            }
+            __m256d d = _mm256_set1_pd(c[q][jb + q]);
+            _mm256_storeu_pd(yq, _mm256_div_pd(lo, d));
+            _mm256_storeu_pd(yq + 4, _mm256_div_pd(hi, d));
+        }
+    }
+}
+
+/* Four right-hand sides: a row is one register. */
+AVX_INLINE void upd4(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
+                     const __m256d *z, double *t, int init)
+{
+    __m256d z0 = z[0], z1 = z[1], z2 = z[2], z3 = z[3];
+    for (int64_t i = 0; i < count; i++, t += 4) {
+        __m256d a = init ? _mm256_setzero_pd() : _mm256_loadu_pd(t);
+        a = _mm256_fnmadd_pd(_mm256_broadcast_sd(c0 + i), z0, a);
+        a = _mm256_fnmadd_pd(_mm256_broadcast_sd(c1 + i), z1, a);
+        a = _mm256_fnmadd_pd(_mm256_broadcast_sd(c2 + i), z2, a);
+        a = _mm256_fnmadd_pd(_mm256_broadcast_sd(c3 + i), z3, a);
+        _mm256_storeu_pd(t, a);
+    }
+}
+
+AVX_INLINE void dot4(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
+                     const double *s, __m256d *acc)
+{
+    __m256d a0 = acc[0], a1 = acc[1], a2 = acc[2], a3 = acc[3];
+    for (int64_t i = 0; i < count; i++, s += 4) {
+        __m256d v = _mm256_loadu_pd(s);
+        a0 = _mm256_fmadd_pd(_mm256_broadcast_sd(c0 + i), v, a0);
+        a1 = _mm256_fmadd_pd(_mm256_broadcast_sd(c1 + i), v, a1);
+        a2 = _mm256_fmadd_pd(_mm256_broadcast_sd(c2 + i), v, a2);
+        a3 = _mm256_fmadd_pd(_mm256_broadcast_sd(c3 + i), v, a3);
+    }
+    acc[0] = a0; acc[1] = a1; acc[2] = a2; acc[3] = a3;
+}
+
+AVX static void fwd_avx_4(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, double *E)
+{
+    for (int64_t jb = 0; jb < nscol; jb += 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        for (int q = 0; q < cb; q++) {
+            double *yq = y + (jb + q) * 4;
+            __m256d v = _mm256_div_pd(_mm256_loadu_pd(yq), _mm256_set1_pd(c[q][jb + q]));
+            _mm256_storeu_pd(yq, v);
+            for (int q2 = q + 1; q2 < cb; q2++) {
+                double *t = y + (jb + q2) * 4;
+                _mm256_storeu_pd(t, _mm256_fnmadd_pd(_mm256_set1_pd(c[q][jb + q2]), v, _mm256_loadu_pd(t)));
+            }
+        }
+        __m256d z[4];
+        for (int q = 0; q < 4; q++) z[q] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 4) : _mm256_setzero_pd();
+        int64_t i0 = jb + cb;
+        upd4(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 4, 0);
+        if (jb) upd4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 0);
+        else upd4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 1);
+    }
+}
+
+AVX static void back_avx_4(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
+{
+    for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m256d acc[4] = { _mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd() };
+        int64_t i0 = jb + cb;
+        dot4(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 4, acc);
+        dot4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
+        for (int q = cb - 1; q >= 0; q--) {
+            double *yq = y + (jb + q) * 4;
+            __m256d v = _mm256_sub_pd(_mm256_loadu_pd(yq), acc[q]);
+            for (int q2 = q + 1; q2 < cb; q2++)
+                v = _mm256_fnmadd_pd(_mm256_set1_pd(c[q][jb + q2]), _mm256_loadu_pd(y + (jb + q2) * 4), v);
+            _mm256_storeu_pd(yq, _mm256_div_pd(v, _mm256_set1_pd(c[q][jb + q])));
+        }
+    }
+}
+
+/* One right-hand side: the loops run down the four columns, four rows a register. */
+AVX_INLINE void upd1(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
+                     const double *z, double *t, int init)
+{
+    __m256d z0 = _mm256_set1_pd(z[0]), z1 = _mm256_set1_pd(z[1]), z2 = _mm256_set1_pd(z[2]), z3 = _mm256_set1_pd(z[3]);
+    int64_t i = 0;
+    for (; i + 4 <= count; i += 4) {
+        __m256d a = init ? _mm256_setzero_pd() : _mm256_loadu_pd(t + i);
+        a = _mm256_fnmadd_pd(_mm256_loadu_pd(c0 + i), z0, a);
+        a = _mm256_fnmadd_pd(_mm256_loadu_pd(c1 + i), z1, a);
+        a = _mm256_fnmadd_pd(_mm256_loadu_pd(c2 + i), z2, a);
+        a = _mm256_fnmadd_pd(_mm256_loadu_pd(c3 + i), z3, a);
+        _mm256_storeu_pd(t + i, a);
+    }
+    for (; i < count; i++) {
+        double a = init ? 0.0 : t[i];
+        a = __builtin_fma(-c0[i], z[0], a);
+        a = __builtin_fma(-c1[i], z[1], a);
+        a = __builtin_fma(-c2[i], z[2], a);
+        a = __builtin_fma(-c3[i], z[3], a);
+        t[i] = a;
+    }
+}
+
+AVX_INLINE double hsum(__m256d v)
+{
+    __m128d s = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+    return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+}
+
+AVX_INLINE void dot1(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
+                     const double *s, double *acc)
+{
+    __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, a3 = a0;
+    int64_t i = 0;
+    for (; i + 4 <= count; i += 4) {
+        __m256d v = _mm256_loadu_pd(s + i);
+        a0 = _mm256_fmadd_pd(_mm256_loadu_pd(c0 + i), v, a0);
+        a1 = _mm256_fmadd_pd(_mm256_loadu_pd(c1 + i), v, a1);
+        a2 = _mm256_fmadd_pd(_mm256_loadu_pd(c2 + i), v, a2);
+        a3 = _mm256_fmadd_pd(_mm256_loadu_pd(c3 + i), v, a3);
+    }
+    double r0 = hsum(a0), r1 = hsum(a1), r2 = hsum(a2), r3 = hsum(a3);
+    for (; i < count; i++) {
+        r0 = __builtin_fma(c0[i], s[i], r0);
+        r1 = __builtin_fma(c1[i], s[i], r1);
+        r2 = __builtin_fma(c2[i], s[i], r2);
+        r3 = __builtin_fma(c3[i], s[i], r3);
+    }
+    acc[0] += r0; acc[1] += r1; acc[2] += r2; acc[3] += r3;
+}
+
+AVX static void fwd_avx_1(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, double *E)
+{
+    for (int64_t jb = 0; jb < nscol; jb += 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        double z[4] = { 0, 0, 0, 0 };
+        for (int q = 0; q < cb; q++) {
+            y[jb + q] /= c[q][jb + q];
+            for (int q2 = q + 1; q2 < cb; q2++) y[jb + q2] -= c[q][jb + q2] * y[jb + q];
+            z[q] = y[jb + q];
+        }
+        int64_t i0 = jb + cb;
+        upd1(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0, 0);
+        if (jb) upd1(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 0);
+        else upd1(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 1);
+    }
+}
+
+AVX static void back_avx_1(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
+{
+    for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        double acc[4] = { 0, 0, 0, 0 };
+        int64_t i0 = jb + cb;
+        dot1(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0, acc);
+        dot1(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
+        for (int q = cb - 1; q >= 0; q--) {
+            double v = y[jb + q] - acc[q];
+            for (int q2 = q + 1; q2 < cb; q2++) v -= c[q][jb + q2] * y[jb + q2];
+            y[jb + q] = v / c[q][jb + q];
+        }
+    }
+}
+
+static const fem_ssk kernels_avx = { { fwd_avx_1, fwd_c_2, fwd_avx_4, fwd_avx_8 },
+                                     { back_avx_1, back_c_2, back_avx_4, back_avx_8 }, "avx2" };
+
+int fem_ssk_have_simd(void)
+{
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+
+const fem_ssk *fem_ssk_pick(int simd)
+{
+    return simd && fem_ssk_have_simd() ? &kernels_avx : &kernels_c;
+}
+#else
+int fem_ssk_have_simd(void) { return 0; }
+const fem_ssk *fem_ssk_pick(int simd) { (void)simd; return &kernels_c; }
+#endif

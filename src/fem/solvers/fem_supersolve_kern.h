@@ -1,0 +1,33 @@
+/* Private to fem_supersolve.c: the per-supernode kernels of the substitutions, in two
+ * builds of the same blocked algorithm, one in plain C and one in AVX2/FMA intrinsics that
+ * is picked at run time where the processor has them (fem_ssk_pick). Why intrinsics: the
+ * compiler left the plain loops as SSE2 shuffles (docs/solve_bandwidth.md), at a third of
+ * what the memory allows; with eight right-hand sides a supernode's block must be worked on
+ * by FMAs on whole rows (two 4-wide registers a row) for the pass to stay bound by reading L.
+ *
+ * One supernode: L is its dense column-major block (nsrow = nscol + nb rows, leading
+ * dimension ld = nsrow), y its nscol rows of the right-hand sides and E nb rows, each row
+ * NR values side by side (the right-hand sides interleaved).
+ *   fwd:  y <- L11^-1 y, then E = -L21 y (written, not added: E need not be cleared).
+ *   back: y <- L11^-T (y - L21^T E).
+ * Both go through the columns four at a time: the 4 x 4 triangle, then every row below it
+ * (the rest of the diagonal block and L21) updated, or dotted, with those four columns. */
+#ifndef FEM_SUPERSOLVE_KERN_H
+#define FEM_SUPERSOLVE_KERN_H
+#include <stdint.h>
+
+typedef void (*fem_ssk_fwd)(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, double *E);
+typedef void (*fem_ssk_back)(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E);
+
+typedef struct fem_ssk {
+    fem_ssk_fwd fwd[4];    /* NR = 1, 2, 4, 8 */
+    fem_ssk_back back[4];
+    const char *name;      /* "avx2" or "c" */
+} fem_ssk;
+
+/* The kernels: simd 1 asks for AVX2/FMA (given only where the processor has them), 0 for
+ * the plain C ones. */
+const fem_ssk *fem_ssk_pick(int simd);
+/* Whether this processor (and this build) has the AVX2/FMA kernels. */
+int fem_ssk_have_simd(void);
+#endif
