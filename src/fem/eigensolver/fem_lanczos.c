@@ -30,6 +30,7 @@
  * singular M); later vectors are kept M-orthogonal to them and the rotation no longer
  * carries them. */
 #include "fem/eigensolver/fem_lanczos.h"
+#include "fem/eigensolver/fem_lz_blas.h"
 #include <cblas.h>
 #include <float.h>
 #include <lapacke.h>
@@ -56,8 +57,10 @@ typedef struct lz {
     double *C;            /* (m + b + nlock + zmax) x b Gram-Schmidt coefficients */
     double *H;            /* (m + b) x b coefficients of W against the basis */
     double *w, *z;        /* n work vectors */
+    fem_csc_work *mwork;  /* the products with M: their interleaved buffers, kept */
     uint64_t rng;
     int nsolves, nblocks;
+    int cholqr, cholqr_failed;   /* blocks orthonormalised by Cholesky QR; second passes that failed (undone) */
     double solve_s;       /* wall time in the solves */
     fh_error *err;
 } lz;
@@ -98,9 +101,9 @@ static void proj(lz *L, const double *Q, const double *MQ, int q, double *W, dou
     if (q <= 0 || nb <= 0) return;
     int n = L->n;
     double *C = L->C;
-    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, q, nb, n, 1.0, Q, n, MW, n, 0.0, C, q);
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nb, q, -1.0, Q, n, C, q, 1.0, W, n);
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nb, q, -1.0, MQ, n, C, q, 1.0, MW, n);
+    fem_lz_gemm_tn(n, q, nb, Q, MW, C);
+    fem_lz_gemm_nn(n, q, nb, -1.0, Q, C, W);
+    fem_lz_gemm_nn(n, q, nb, -1.0, MQ, C, MW);
     if (acc) for (size_t i = 0; i < (size_t)q * nb; i++) acc[i] += C[i];
 }
 
@@ -122,8 +125,8 @@ static void proj_w(lz *L, const double *Q, const double *MQ, int q, double *W, i
     if (q <= 0 || nb <= 0) return;
     int n = L->n;
     double *C = L->C;
-    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, q, nb, n, 1.0, MQ, n, W, n, 0.0, C, q);
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nb, q, -1.0, Q, n, C, q, 1.0, W, n);
+    fem_lz_gemm_tn(n, q, nb, MQ, W, C);
+    fem_lz_gemm_nn(n, q, nb, -1.0, Q, C, W);
     if (acc) for (size_t i = 0; i < (size_t)q * nb; i++) acc[i] += C[i];
     if (ss)
         for (int c = 0; c < nb; c++)
@@ -142,7 +145,7 @@ static void orth_against_all(lz *L, double *W, double *MW, int nb, int nv, doubl
         proj_w(L, L->Z, L->MZ, L->nz, W, nb, NULL, sq);
         proj_w(L, L->V, L->MV, nv, W, nb, H, sq);
     }
-    fem_csc_symm(L->M, W, MW, nb);
+    fem_csc_symm_w(L->M, W, MW, nb, L->mwork);
     for (int c = 0; c < nb; c++) {
         double r = cblas_ddot(L->n, W + (size_t)c * L->n, 1, MW + (size_t)c * L->n, 1);
         norm0[c] = sqrt(ss[c] + (r > 0 ? r : 0));
@@ -170,6 +173,56 @@ static int fresh(lz *L, double *w, double *z, int nv)
     return 0;
 }
 
+/* The block's own orthonormalisation, when it is well conditioned: Cholesky QR twice in
+ * the M inner product (G = W^T M W = R1^T R1, W <- W R1^-1, then once more, R = R2 R1), two
+ * dgemm and two dtrsm over the block where the column-by-column Gram-Schmidt below reads
+ * the growing block once per column and pass (for 8 columns about 230 vector passes
+ * against 32). Cholesky QR loses orthogonality as eps cond(W)^2, and the second pass brings
+ * that back to rounding while cond(W) is below about 1e7; it is taken only when no column
+ * lost more than a tenth of its norm to the columns before it (R1_cc^2 >= 0.81 G_cc), so
+ * cond(W) is small and M W, carried through the same triangular solves, stays exact to
+ * rounding (the column-by-column way recomputes M w for such columns). Otherwise, or when a
+ * Cholesky fails (the second one: its pass is undone), returns 0 with W and M W as they came
+ * (to rounding); 1 when done (R filled, all nb columns kept). */
+static int orth_within_cholqr(lz *L, int nv, int nb)
+{
+    int n = L->n, b = L->b;
+    double *W = col(L, nv), *MW = mcol(L, nv);
+    double G[64 * 64], R1[64 * 64];
+    if (nb < 2 || nb > 64) return 0;
+    for (int pass = 0; pass < 2; pass++) {
+        double *Gp = pass == 0 ? R1 : G;
+        fem_lz_gemm_tn(n, nb, nb, W, MW, Gp);
+        double diag[64];
+        for (int c = 0; c < nb; c++) diag[c] = Gp[(size_t)c * nb + c];
+        for (int c = 0; c < nb; c++)          /* symmetrise: the upper triangle is what LAPACK reads */
+            for (int r = 0; r < c; r++) Gp[(size_t)c * nb + r] = 0.5 * (Gp[(size_t)c * nb + r] + Gp[(size_t)r * nb + c]);
+        if (LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'U', nb, Gp, nb) != 0) {
+            if (pass == 1) {                  /* undo the first pass: back to W and M W as they came */
+                cblas_dtrmm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, n, nb, 1.0, R1, nb, W, n);
+                cblas_dtrmm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, n, nb, 1.0, R1, nb, MW, n);
+                L->cholqr_failed++;
+            }
+            return 0;
+        }
+        for (int c = 0; c < nb; c++) {
+            for (int r = c + 1; r < nb; r++) Gp[(size_t)c * nb + r] = 0.0;   /* dpotrf leaves the lower part */
+            double rc = Gp[(size_t)c * nb + c];
+            if (pass == 0 && !(rc * rc >= 0.81 * diag[c])) return 0;
+        }
+        fem_lz_trsm(n, nb, Gp, W);
+        fem_lz_trsm(n, nb, Gp, MW);
+    }
+    memset(L->R, 0, (size_t)b * b * sizeof *L->R);
+    for (int c = 0; c < nb; c++)              /* R = R2 R1, both upper triangular */
+        for (int r = 0; r <= c; r++) {
+            double v = 0;
+            for (int k = r; k <= c; k++) v += G[(size_t)k * nb + r] * R1[(size_t)c * nb + k];
+            L->R[(size_t)c * b + r] = v;
+        }
+    return 1;
+}
+
 /* Orthonormalises the nb columns at V[:, nv..] (M V alongside), already M-orthogonal to
  * everything before them, among themselves: W = Q R with R (b x b, R[a + c b]) upper
  * trapezoidal. A column that lost most of its norm there is orthogonalised again against
@@ -186,6 +239,7 @@ static int fresh(lz *L, double *w, double *z, int nv)
 static int orth_within(lz *L, int nv, int nb, const double *norm0, double *H)
 {
     int n = L->n, a = 0;
+    if (orth_within_cholqr(L, nv, nb)) { L->cholqr++; return nb; }
     memset(L->R, 0, (size_t)L->b * L->b * sizeof *L->R);
     for (int c = 0; c < nb; c++) {
         double *w = col(L, nv + a), *z = mcol(L, nv + a);
@@ -386,6 +440,7 @@ static void lz_free(lz *L)
 {
     free(L->V); free(L->MV); free(L->MY); free(L->Z); free(L->MZ); free(L->T); free(L->theta);
     free(L->S); free(L->R); free(L->C); free(L->H); free(L->w); free(L->z);
+    fem_csc_work_free(L->mwork);
 }
 
 /* The basis: nwant + max(12, nwant/2) + two blocks. Measured on the 224k-equation girder
@@ -408,8 +463,8 @@ double fem_lz_memory_vectors(int nev, int block)
     int m = basis_width(nwant, block);
     /* V and M V (m + b each), Z and M Z (nwant each, the answer written into Z), the modes
      * kept by fem_lanczos_solve.c (nev, twice while a run's are appended), the checks'
-     * blocks of 8 (two) and w, z */
-    return 2.0 * (m + block) + 2.0 * nwant + 2.0 * nev + 2 * 8 + 2;
+     * blocks of 8 (two), w, z and the M products' buffers (3 x 8) */
+    return 2.0 * (m + block) + 2.0 * nwant + 2.0 * nev + 2 * 8 + 2 + 3 * 8;
 }
 
 /* The block size: in->block (fem_lz_default_block when 0), at most 64, and no more than the room. */
@@ -448,7 +503,8 @@ static int lz_alloc(lz *L, const fem_lz_in *in, fh_error *err)
     L->H = calloc(((size_t)m + b) * b, sizeof(double));
     L->w = malloc(n * sizeof(double));
     L->z = malloc(n * sizeof(double));
-    if (!L->V || !L->MV || !L->MY || !L->Z || !L->MZ || !L->T || !L->theta || !L->S || !L->R || !L->C ||
+    L->mwork = fem_csc_work_new(L->n);
+    if (!L->mwork || !L->V || !L->MV || !L->MY || !L->Z || !L->MZ || !L->T || !L->theta || !L->S || !L->R || !L->C ||
         !L->H || !L->w || !L->z) {
         lz_free(L);
         return fh_fail(err, FH_EXIT_FAILED, "out of memory for a Lanczos basis of %d vectors of %d "
@@ -468,7 +524,7 @@ static int start_block(lz *L)
         double *r = col(L, c);
         for (int i = 0; i < n; i++) r[i] = rnd(L);
     }
-    fem_csc_symm(L->M, col(L, 0), mcol(L, 0), b);
+    fem_csc_symm_w(L->M, col(L, 0), mcol(L, 0), b, L->mwork);
     if (solve(L, mcol(L, 0), col(L, 0), b)) return -1;   /* the random columns are not needed after */
     orth_against_all(L, col(L, 0), mcol(L, 0), b, 0, NULL, norm0);
     return orth_within(L, 0, b, norm0, NULL);

@@ -65,10 +65,10 @@ enum { NB = 8 };
 
 /* Z = A phi[:, j0..j0+nb-1] (K in long double when precise: see residual_ld). */
 static void products(const fem_csc *A, int n, const double *phi, int j0, int nb, int precise_k,
-                     const fem_csc *M, long double *acc, double *Z)
+                     const fem_csc *M, long double *acc, double *Z, fem_csc_work *w)
 {
     const double *P = phi + (size_t)j0 * n;
-    if (!precise_k) { fem_csc_symm(A, P, Z, nb); return; }
+    if (!precise_k) { fem_csc_symm_w(A, P, Z, nb, w); return; }
     for (int c = 0; c < nb; c++) residual_ld(A, M, P + (size_t)c * n, 0.0, acc, Z + (size_t)c * n);
 }
 
@@ -80,15 +80,16 @@ int fem_lz_rayleigh_ritz(const fem_csc *K, const fem_csc *M, double *phi, int k,
     double *G = malloc((size_t)k * k * sizeof *G), *H = malloc((size_t)k * k * sizeof *H);
     double *Z = malloc((size_t)n * NB * sizeof *Z);
     long double *acc = malloc((size_t)n * sizeof *acc);
-    if (!G || !H || !Z || !acc) {
-        free(G); free(H); free(Z); free(acc);
+    fem_csc_work *w = fem_csc_work_new(0);
+    if (!G || !H || !Z || !acc || !w) {
+        free(G); free(H); free(Z); free(acc); fem_csc_work_free(w);
         return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     }
     for (int j0 = 0; j0 < k; j0 += NB) {
         int nb = k - j0 < NB ? k - j0 : NB;
-        products(M, n, phi, j0, nb, 0, M, acc, Z);
+        products(M, n, phi, j0, nb, 0, M, acc, Z, w);
         cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, k, nb, n, 1.0, phi, n, Z, n, 0.0, G + (size_t)j0 * k, k);
-        products(K, n, phi, j0, nb, precise, M, acc, Z);     /* K phi without rounding loss if precise */
+        products(K, n, phi, j0, nb, precise, M, acc, Z, w);  /* K phi without rounding loss if precise */
         cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, k, nb, n, 1.0, phi, n, Z, n, 0.0, H + (size_t)j0 * k, k);
     }
     for (int j = 0; j < k; j++)          /* symmetrise: the upper triangle is what LAPACK reads */
@@ -97,7 +98,7 @@ int fem_lz_rayleigh_ritz(const fem_csc *K, const fem_csc *M, double *phi, int k,
             H[(size_t)j * k + i] = 0.5 * (H[(size_t)j * k + i] + H[(size_t)i * k + j]);
         }
     int info = LAPACKE_dsygv(LAPACK_COL_MAJOR, 1, 'V', 'U', k, H, k, G, k, lambda);
-    free(G); free(Z); free(acc);
+    free(G); free(Z); free(acc); fem_csc_work_free(w);
     if (info != 0) {
         free(H);
         return fh_fail(err, FH_EXIT_FAILED, "the Lanczos vectors are not independent in the mass "
@@ -128,14 +129,15 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
     double *R = malloc((size_t)n * NB * sizeof *R), *Z = malloc((size_t)n * NB * sizeof *Z);
     double *g = malloc((size_t)(k ? k : 1) * NB * sizeof *g);
     long double *acc = malloc((size_t)n * sizeof *acc);
-    if (!R || !Z || !g || !acc) {
-        free(R); free(Z); free(g); free(acc);
+    fem_csc_work *w = fem_csc_work_new(0);
+    if (!R || !Z || !g || !acc || !w) {
+        free(R); free(Z); free(g); free(acc); fem_csc_work_free(w);
         return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     }
     double pp[NB];
     for (int j0 = 0; j0 < k && !rc; j0 += NB) {
         int nb = k - j0 < NB ? k - j0 : NB;
-        fem_csc_symm(M, phi + (size_t)j0 * n, Z, nb);                 /* M phi_j */
+        fem_csc_symm_w(M, phi + (size_t)j0 * n, Z, nb, w);            /* M phi_j */
         cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, k, nb, n, 1.0, phi, n, Z, n, 0.0, g, k);
         for (int c = 0; c < nb; c++) {
             int j = j0 + c;
@@ -151,14 +153,14 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
         }
         rc = fem_factor_solve(F, R, R, nb, err);
         if (rc) break;
-        fem_csc_symm(M, R, Z, nb);                                     /* M y */
+        fem_csc_symm_w(M, R, Z, nb, w);                                /* M y */
         for (int c = 0; c < nb; c++) {
             double yy = cblas_ddot(n, R + (size_t)c * n, 1, Z + (size_t)c * n, 1);
             res[j0 + c] = pp[c] > 0 ? sqrt(fabs(yy) / pp[c]) : INFINITY;
         }
     }
     *orth = worst;
-    free(R); free(Z); free(g); free(acc);
+    free(R); free(Z); free(g); free(acc); fem_csc_work_free(w);
     return rc ? FH_EXIT_FAILED : 0;
 }
 

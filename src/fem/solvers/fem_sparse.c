@@ -36,56 +36,6 @@ fem_csc *fem_csc_copy(const fem_csc *A)
     return B;
 }
 
-/* Column j holds A(i,j) for i <= j; each off-diagonal entry also stands for A(j,i). */
-/* y = A x for G interleaved columns (x[i G + c]); called with G = 1. Two accumulators for
- * the column's own sum (even and odd entries): with one, each entry waits for the previous
- * addition (4 cycles), and that, not reading A, bounded the product (full bridge's M:
- * 32 ms a product before, 22 ms after). The diagonal, when present, is a column's last
- * entry (rows sorted, upper triangle). Measured too: G = 4 columns in one pass over A, laid
- * out row by row, was no faster than four passes (the transposes cost what the shared
- * reads of A saved), so fem_csc_symm goes column by column. */
-static inline __attribute__((always_inline)) void symm_rows(const fem_csc *A, const double *x, double *y, const int G)
-{
-    int n = A->n;
-    memset(y, 0, (size_t)n * G * sizeof *y);
-    for (int j = 0; j < n; j++) {
-        double xj[8], s0[8], s1[8];
-        const double *xr = x + (size_t)j * G;
-        for (int c = 0; c < G; c++) { xj[c] = xr[c]; s0[c] = s1[c] = 0; }
-        int p = A->colptr[j], e = A->colptr[j + 1];
-        int diag = e > p && A->rowind[e - 1] == j;
-        if (diag) e--;
-        for (; p + 1 < e; p += 2) {
-            size_t i0 = (size_t)A->rowind[p], i1 = (size_t)A->rowind[p + 1];
-            double a0 = A->val[p], a1 = A->val[p + 1];
-            double *y0 = y + i0 * G, *y1 = y + i1 * G;
-            const double *x0 = x + i0 * G, *x1 = x + i1 * G;
-            for (int c = 0; c < G; c++) { y0[c] += a0 * xj[c]; s0[c] += a0 * x0[c]; }
-            for (int c = 0; c < G; c++) { y1[c] += a1 * xj[c]; s1[c] += a1 * x1[c]; }
-        }
-        if (p < e) {
-            size_t i0 = (size_t)A->rowind[p];
-            double a0 = A->val[p];
-            for (int c = 0; c < G; c++) { y[i0 * G + c] += a0 * xj[c]; s0[c] += a0 * x[i0 * G + c]; }
-        }
-        double dj = diag ? A->val[e] : 0.0;
-        double *yj = y + (size_t)j * G;
-        for (int c = 0; c < G; c++) yj[c] += s0[c] + s1[c] + dj * xj[c];
-    }
-}
-
-void fem_csc_symv(const fem_csc *A, const double *x, double *y)
-{
-    symm_rows(A, x, y, 1);      /* one column: the row-by-row layout is x itself */
-}
-
-int fem_csc_symm(const fem_csc *A, const double *X, double *Y, int nb)
-{
-    size_t n = (size_t)A->n;
-    for (int c = 0; c < nb; c++) symm_rows(A, X + (size_t)c * n, Y + (size_t)c * n, 1);
-    return 0;
-}
-
 /* Merges two sorted columns; used twice, first to count, then to fill. */
 fem_csc *fem_csc_add(const fem_csc *A, double alpha, const fem_csc *B)
 {

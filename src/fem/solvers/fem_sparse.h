@@ -24,10 +24,23 @@ fem_csc *fem_csc_new(int n, size_t nnz);
 fem_csc *fem_csc_copy(const fem_csc *A);
 void fem_csc_free(fem_csc *A);
 size_t fem_csc_nnz(const fem_csc *A);
-/* y = A x for the symmetric matrix (both triangles implied). */
+/* The products (fem_csc_symm.c). y = A x for the symmetric matrix (both triangles implied). */
 void fem_csc_symv(const fem_csc *A, const double *x, double *y);
-/* Y = A X for nb columns (column-major, leading dimension n); Y may not be X. Returns 0. */
+/* Y = A X for nb columns (column-major, leading dimension n); Y may not be X. Returns 0
+ * (short of memory for its buffers it goes one column at a time on one thread). */
 int fem_csc_symm(const fem_csc *A, const double *X, double *Y, int nb);
+/* Workspace that a caller making many products keeps between them (the Lanczos run): the
+ * interleaved copies of up to eight columns of n rows (3 x 8 n doubles, reserved here;
+ * NULL when out of memory; n = 0: reserved at the first product), so that no product
+ * allocates fresh pages that the kernel must zero. */
+typedef struct fem_csc_work fem_csc_work;
+fem_csc_work *fem_csc_work_new(int n);
+void fem_csc_work_free(fem_csc_work *w);
+/* fem_csc_symm with the caller's workspace (NULL: one made and freed for this call). */
+int fem_csc_symm_w(const fem_csc *A, const double *X, double *Y, int nb, fem_csc_work *w);
+/* For tests: products from now on use the AVX2/FMA kernels (on, the default, where the
+ * processor has them) or the plain C ones; returns whether the AVX2 ones were in use. */
+int fem_csc_symm_set_simd(int on);
 /* C = A + alpha B for two matrices of the same pattern or different ones (new matrix);
  * NULL when out of memory or when C would hold more than INT_MAX entries. */
 fem_csc *fem_csc_add(const fem_csc *A, double alpha, const fem_csc *B);

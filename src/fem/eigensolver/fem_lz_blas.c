@@ -1,0 +1,104 @@
+/* The Lanczos basis' tall, thin products (Gram-Schmidt against the basis, the block's
+ * Cholesky QR) split by rows between two threads, each calling BLAS on its half with one
+ * BLAS thread. Why: these products read the whole basis (n x q, hundreds of MB) for a few
+ * flops an entry, so one thread is bound by what one core can pull from memory (31 GB/s
+ * here against 40 for two), and OpenBLAS' own threads, once started, spin in sched_yield
+ * between calls, taking the core that the next block solve's second thread needs
+ * (fem_solver.c keeps the solves and the Lanczos vector work at one BLAS thread for that
+ * reason). A thread of our own lives for one call. A^T B is the sum of the two halves'
+ * products; the other two write disjoint rows. Small products (under SPLIT_WORK entries of
+ * A) stay on the calling thread. */
+#include "fem/eigensolver/fem_lz_blas.h"
+#include <cblas.h>
+#include <pthread.h>
+#include <stdlib.h>
+
+#define SPLIT_WORK 2000000.0
+
+typedef enum { OP_TN, OP_NN, OP_TRSM } op_kind;
+
+typedef struct part {
+    op_kind op;
+    int r0, rows, n, q, nb;
+    double alpha;
+    const double *A, *B;
+    double *C;              /* OP_TN: this part's q x nb result */
+    double *W;
+} part;
+
+static void run_part(const part *p)
+{
+    const double *A = p->A + p->r0;
+    switch (p->op) {
+    case OP_TN:
+        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, p->q, p->nb, p->rows, 1.0, A, p->n, p->B + p->r0, p->n,
+                    0.0, p->C, p->q);
+        break;
+    case OP_NN:
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, p->rows, p->nb, p->q, p->alpha, A, p->n, p->B, p->q,
+                    1.0, p->W + p->r0, p->n);
+        break;
+    case OP_TRSM:
+        cblas_dtrsm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, p->rows, p->nb, 1.0, p->B,
+                    p->nb, p->W + p->r0, p->n);
+        break;
+    }
+}
+
+static void *part_thread(void *arg)
+{
+    run_part(arg);
+    return NULL;
+}
+
+/* Runs p over all n rows: in two halves on two threads when its work (entries of A) is big
+ * enough and a thread can be started, else whole here. second: the second half's part,
+ * with its own result C1 for OP_TN. Returns whether it was split. */
+static int run_split(part p, double work, double *C1)
+{
+    p.r0 = 0;
+    p.rows = p.n;
+    if (work >= SPLIT_WORK && p.n >= 2 && (p.op != OP_TN || C1)) {
+        part second = p;
+        int h = p.n / 2;
+        second.r0 = h;
+        second.rows = p.n - h;
+        if (p.op == OP_TN) second.C = C1;
+        p.rows = h;
+        pthread_t th;
+        if (pthread_create(&th, NULL, part_thread, &second) == 0) {
+            run_part(&p);
+            pthread_join(th, NULL);
+            return 1;
+        }
+        p.rows = p.n;
+    }
+    run_part(&p);
+    return 0;
+}
+
+void fem_lz_gemm_tn(int n, int q, int nb, const double *A, const double *B, double *C)
+{
+    if (q <= 0 || nb <= 0) return;
+    size_t m = (size_t)q * nb;
+    double work = (double)n * q;
+    double *C1 = work >= SPLIT_WORK ? malloc(m * sizeof *C1) : NULL;
+    part p = { OP_TN, 0, 0, n, q, nb, 1.0, A, B, C, NULL };
+    if (run_split(p, work, C1))
+        for (size_t k = 0; k < m; k++) C[k] += C1[k];
+    free(C1);
+}
+
+void fem_lz_gemm_nn(int n, int q, int nb, double alpha, const double *A, const double *C, double *W)
+{
+    if (q <= 0 || nb <= 0) return;
+    part p = { OP_NN, 0, 0, n, q, nb, alpha, A, C, NULL, W };
+    run_split(p, (double)n * q, NULL);
+}
+
+void fem_lz_trsm(int n, int nb, const double *R, double *W)
+{
+    if (nb <= 0) return;
+    part p = { OP_TRSM, 0, 0, n, 0, nb, 1.0, NULL, R, NULL, W };
+    run_split(p, (double)n * nb, NULL);
+}

@@ -1,0 +1,276 @@
+/* The symmetric products Y = A X of an upper-triangle compressed-column matrix (see
+ * fem_sparse.h). Every Lanczos step multiplies a block of b vectors by M, and the checks do
+ * the same by K and M, so on the full bridge (23 million entries in M's upper triangle) the
+ * products cost as much as the block solves once those were fast.
+ *
+ * Why it is laid out this way:
+ * - One column of X: the entries of column j add a_ij x_j into y_i (the entry below the
+ *   diagonal that a_ij stands for) and a_ij x_i into y_j. Two accumulators for y_j: with
+ *   one, each entry waits for the previous addition, and that, not reading A, bounded the
+ *   product.
+ * - Several columns: A is read once for up to eight of them, with X and Y interleaved (row
+ *   i's eight values side by side, two AVX registers), so each entry of A costs a broadcast
+ *   and four FMAs instead of a pass over A per column. The transposes in and out read and
+ *   write 8 n values, a fraction of A's 12 bytes an entry.
+ * - Two threads: the columns are split where A's entries are halved. The second thread's
+ *   columns reach rows of the first one's (their entries below the diagonal), so it adds
+ *   into a buffer of its own, added in at the end; the indexed loads and stores, not the
+ *   bandwidth, bound one thread. */
+#include "fem/solvers/fem_sparse.h"
+#include <pthread.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SYMM_SPLIT_NNZ 1000000    /* below it one thread: a thread start costs more */
+#define G_MAX 8
+
+struct fem_csc_work {
+    size_t cap;                   /* doubles in each buffer */
+    double *xi, *yi, *y1;         /* interleaved X, Y of the first thread, Y of the second */
+};
+
+static int work_reserve(fem_csc_work *w, size_t need);
+
+fem_csc_work *fem_csc_work_new(int n)
+{
+    fem_csc_work *w = calloc(1, sizeof *w);
+    if (w && n > 0 && work_reserve(w, (size_t)n * G_MAX)) { free(w); return NULL; }
+    return w;
+}
+
+void fem_csc_work_free(fem_csc_work *w)
+{
+    if (!w) return;
+    free(w->xi); free(w->yi); free(w->y1); free(w);
+}
+
+static int work_reserve(fem_csc_work *w, size_t need)
+{
+    if (w->cap >= need) return 0;
+    free(w->xi); free(w->yi); free(w->y1);
+    w->xi = malloc(need * sizeof(double));
+    w->yi = malloc(need * sizeof(double));
+    w->y1 = malloc(need * sizeof(double));
+    w->cap = w->xi && w->yi && w->y1 ? need : 0;
+    return w->cap ? 0 : -1;
+}
+
+/* ---- kernels: y += A x over columns j0 .. j1-1, G values a row ---- */
+
+static void cols_1(const fem_csc *A, const double *x, double *y, int j0, int j1)
+{
+    for (int j = j0; j < j1; j++) {
+        double xj = x[j], s0 = 0, s1 = 0;
+        int p = A->colptr[j], e = A->colptr[j + 1];
+        int diag = e > p && A->rowind[e - 1] == j;
+        if (diag) e--;
+        for (; p + 1 < e; p += 2) {
+            int i0 = A->rowind[p], i1 = A->rowind[p + 1];
+            double a0 = A->val[p], a1 = A->val[p + 1];
+            y[i0] += a0 * xj; s0 += a0 * x[i0];
+            y[i1] += a1 * xj; s1 += a1 * x[i1];
+        }
+        if (p < e) {
+            int i0 = A->rowind[p];
+            double a0 = A->val[p];
+            y[i0] += a0 * xj; s0 += a0 * x[i0];
+        }
+        y[j] += s0 + s1 + (diag ? A->val[e] * xj : 0.0);
+    }
+}
+
+static inline __attribute__((always_inline)) void cols_g_c(const fem_csc *A, const double *restrict x,
+                                                           double *restrict y, int j0, int j1, const int G)
+{
+    for (int j = j0; j < j1; j++) {
+        double xj[G_MAX], s[G_MAX];
+        for (int c = 0; c < G; c++) { xj[c] = x[(size_t)j * G + c]; s[c] = 0; }
+        int p = A->colptr[j], e = A->colptr[j + 1];
+        int diag = e > p && A->rowind[e - 1] == j;
+        if (diag) e--;
+        for (; p < e; p++) {
+            size_t i = (size_t)A->rowind[p];
+            double a = A->val[p];
+            for (int c = 0; c < G; c++) { y[i * G + c] += a * xj[c]; s[c] += a * x[i * G + c]; }
+        }
+        double d = diag ? A->val[e] : 0.0;
+        for (int c = 0; c < G; c++) y[(size_t)j * G + c] += s[c] + d * xj[c];
+    }
+}
+
+static void cols_8_c(const fem_csc *A, const double *x, double *y, int j0, int j1) { cols_g_c(A, x, y, j0, j1, 8); }
+static void cols_4_c(const fem_csc *A, const double *x, double *y, int j0, int j1) { cols_g_c(A, x, y, j0, j1, 4); }
+
+typedef void (*cols_fn)(const fem_csc *A, const double *x, double *y, int j0, int j1);
+static cols_fn cols_8 = cols_8_c, cols_4 = cols_4_c;
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+__attribute__((target("avx2,fma"))) static void cols_8_avx(const fem_csc *A, const double *x, double *y, int j0,
+                                                            int j1)
+{
+    for (int j = j0; j < j1; j++) {
+        const double *xr = x + (size_t)j * 8;
+        __m256d xl = _mm256_loadu_pd(xr), xh = _mm256_loadu_pd(xr + 4);
+        __m256d sl = _mm256_setzero_pd(), sh = _mm256_setzero_pd();
+        int p = A->colptr[j], e = A->colptr[j + 1];
+        int diag = e > p && A->rowind[e - 1] == j;
+        if (diag) e--;
+        for (; p < e; p++) {
+            size_t i = (size_t)A->rowind[p];
+            __m256d a = _mm256_broadcast_sd(A->val + p);
+            double *yr = y + i * 8;
+            const double *xi = x + i * 8;
+            _mm256_storeu_pd(yr, _mm256_fmadd_pd(a, xl, _mm256_loadu_pd(yr)));
+            _mm256_storeu_pd(yr + 4, _mm256_fmadd_pd(a, xh, _mm256_loadu_pd(yr + 4)));
+            sl = _mm256_fmadd_pd(a, _mm256_loadu_pd(xi), sl);
+            sh = _mm256_fmadd_pd(a, _mm256_loadu_pd(xi + 4), sh);
+        }
+        __m256d d = _mm256_set1_pd(diag ? A->val[e] : 0.0);
+        double *yj = y + (size_t)j * 8;
+        _mm256_storeu_pd(yj, _mm256_add_pd(_mm256_loadu_pd(yj), _mm256_fmadd_pd(d, xl, sl)));
+        _mm256_storeu_pd(yj + 4, _mm256_add_pd(_mm256_loadu_pd(yj + 4), _mm256_fmadd_pd(d, xh, sh)));
+    }
+}
+
+__attribute__((target("avx2,fma"))) static void cols_4_avx(const fem_csc *A, const double *x, double *y, int j0,
+                                                            int j1)
+{
+    for (int j = j0; j < j1; j++) {
+        __m256d xj = _mm256_loadu_pd(x + (size_t)j * 4), s = _mm256_setzero_pd();
+        int p = A->colptr[j], e = A->colptr[j + 1];
+        int diag = e > p && A->rowind[e - 1] == j;
+        if (diag) e--;
+        for (; p < e; p++) {
+            size_t i = (size_t)A->rowind[p];
+            __m256d a = _mm256_broadcast_sd(A->val + p);
+            _mm256_storeu_pd(y + i * 4, _mm256_fmadd_pd(a, xj, _mm256_loadu_pd(y + i * 4)));
+            s = _mm256_fmadd_pd(a, _mm256_loadu_pd(x + i * 4), s);
+        }
+        __m256d d = _mm256_set1_pd(diag ? A->val[e] : 0.0);
+        double *yj = y + (size_t)j * 4;
+        _mm256_storeu_pd(yj, _mm256_add_pd(_mm256_loadu_pd(yj), _mm256_fmadd_pd(d, xj, s)));
+    }
+}
+
+static int simd_wanted = 1;
+
+static void pick_kernels(void)
+{
+    __builtin_cpu_init();
+    int simd = simd_wanted && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    cols_8 = simd ? cols_8_avx : cols_8_c;
+    cols_4 = simd ? cols_4_avx : cols_4_c;
+}
+
+int fem_csc_symm_set_simd(int on)
+{
+    int prev = simd_wanted;
+    simd_wanted = on;
+    pick_kernels();
+    return prev && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+#else
+static void pick_kernels(void) {}
+int fem_csc_symm_set_simd(int on) { (void)on; return 0; }
+#endif
+
+/* ---- the two threads ---- */
+
+typedef struct half { const fem_csc *A; const double *x; double *y; int j0, j1, G; } half;
+
+static void run_half(const half *h)
+{
+    if (h->G == 8) cols_8(h->A, h->x, h->y, h->j0, h->j1);
+    else if (h->G == 4) cols_4(h->A, h->x, h->y, h->j0, h->j1);
+    else cols_1(h->A, h->x, h->y, h->j0, h->j1);
+}
+
+static void *half_thread(void *arg)
+{
+    run_half(arg);
+    return NULL;
+}
+
+/* The first column past half of A's entries. */
+static int split_column(const fem_csc *A)
+{
+    size_t half_nnz = fem_csc_nnz(A) / 2;
+    int lo = 0, hi = A->n;
+    while (lo < hi) {
+        int mid = lo + (hi - lo) / 2;
+        if ((size_t)A->colptr[mid] < half_nnz) lo = mid + 1; else hi = mid;
+    }
+    return lo;
+}
+
+/* y = A x for G interleaved values a row (y n G, zeroed here); y1 (n G) is the second
+ * thread's buffer, NULL for one thread. */
+static void product(const fem_csc *A, const double *x, double *y, double *y1, int G)
+{
+    size_t m = (size_t)A->n * G;
+    memset(y, 0, m * sizeof *y);
+    half h0 = { A, x, y, 0, A->n, G }, h1 = h0;
+    pthread_t th;
+    int started = 0;
+    if (y1) {
+        memset(y1, 0, m * sizeof *y1);
+        h0.j1 = h1.j0 = split_column(A);
+        h1.y = y1;
+        started = pthread_create(&th, NULL, half_thread, &h1) == 0;
+        if (!started) h0.j1 = A->n;
+    }
+    run_half(&h0);
+    if (started) {
+        pthread_join(th, NULL);
+        for (size_t k = 0; k < m; k++) y[k] += y1[k];
+    }
+}
+
+int fem_csc_symm_w(const fem_csc *A, const double *X, double *Y, int nb, fem_csc_work *w)
+{
+    if (nb <= 0) return 0;
+    pick_kernels();
+    size_t n = (size_t)A->n;
+    int threads = fem_csc_nnz(A) > SYMM_SPLIT_NNZ;
+    fem_csc_work *own = w ? NULL : fem_csc_work_new(0);
+    fem_csc_work *ws = w ? w : own;
+    int G = nb >= 8 ? 8 : nb >= 4 ? 4 : 1;
+    if (!ws || work_reserve(ws, n * (size_t)G)) {   /* no room: one column at a time, one thread */
+        for (int c = 0; c < nb; c++) product(A, X + (size_t)c * n, Y + (size_t)c * n, NULL, 1);
+        fem_csc_work_free(own);
+        return 0;
+    }
+    for (int c0 = 0; c0 < nb;) {
+        int g = nb - c0 >= 8 ? 8 : nb - c0 >= 4 ? 4 : 1;
+        const double *Xc = X + (size_t)c0 * n;
+        double *Yc = Y + (size_t)c0 * n;
+        if (g == 1) {                  /* one column: no transposes */
+            product(A, Xc, Yc, threads ? ws->y1 : NULL, 1);
+        } else {
+            for (size_t i = 0; i < n; i++)
+                for (int c = 0; c < g; c++) ws->xi[i * g + c] = Xc[(size_t)c * n + i];
+            product(A, ws->xi, ws->yi, threads ? ws->y1 : NULL, g);
+            for (int c = 0; c < g; c++)
+                for (size_t i = 0; i < n; i++) Yc[(size_t)c * n + i] = ws->yi[i * g + c];
+        }
+        c0 += g;
+    }
+    fem_csc_work_free(own);
+    return 0;
+}
+
+int fem_csc_symm(const fem_csc *A, const double *X, double *Y, int nb)
+{
+    return fem_csc_symm_w(A, X, Y, nb, NULL);
+}
+
+/* One column without a workspace: the second thread's buffer is the only allocation, and
+ * when it cannot be had, one thread does it all. */
+void fem_csc_symv(const fem_csc *A, const double *x, double *y)
+{
+    double *y1 = fem_csc_nnz(A) > SYMM_SPLIT_NNZ ? malloc((size_t)A->n * sizeof *y1) : NULL;
+    product(A, x, y, y1, 1);
+    free(y1);
+}
