@@ -363,20 +363,11 @@ static int converged_count(lz *L, int s0, int ms, int bn, int nw, double tol)
     return nc;
 }
 
-/* X[:, 0..k-1] <- X[:, 0..ms-1] S[:, 0..k-1] for X = V or M V, in blocks of rows. */
+/* X[:, 0..k-1] <- X[:, 0..ms-1] S[:, 0..k-1] for X = V or M V (fem_lz_blas.c: in blocks of
+ * rows, on two threads). */
 static int rotate_basis(lz *L, double *X, int ms, int k)
 {
-    const int B = 256;
-    double *tmp = malloc((size_t)B * k * sizeof *tmp);
-    if (!tmp) return fh_fail(L->err, FH_EXIT_FAILED, "out of memory");
-    for (int r0 = 0; r0 < L->n; r0 += B) {
-        int nb = L->n - r0 < B ? L->n - r0 : B;
-        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nb, k, ms, 1.0, X + r0, L->n,
-                    L->S, ms, 0.0, tmp, nb);
-        for (int c = 0; c < k; c++)
-            memcpy(X + (size_t)c * L->n + r0, tmp + (size_t)c * nb, (size_t)nb * sizeof *tmp);
-    }
-    free(tmp);
+    if (fem_lz_rotate(L->n, ms, k, L->S, X)) return fh_fail(L->err, FH_EXIT_FAILED, "out of memory");
     return 0;
 }
 

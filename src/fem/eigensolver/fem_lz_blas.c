@@ -12,10 +12,13 @@
 #include <cblas.h>
 #include <pthread.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define SPLIT_WORK 2000000.0
 
-typedef enum { OP_TN, OP_NN, OP_TRSM } op_kind;
+typedef enum { OP_TN, OP_NN, OP_TRSM, OP_ROTATE } op_kind;
+
+enum { ROTATE_ROWS = 256 };
 
 typedef struct part {
     op_kind op;
@@ -24,6 +27,7 @@ typedef struct part {
     const double *A, *B;
     double *C;              /* OP_TN: this part's q x nb result */
     double *W;
+    double *tmp;            /* OP_ROTATE: ROTATE_ROWS x nb of this part's own */
 } part;
 
 static void run_part(const part *p)
@@ -37,6 +41,15 @@ static void run_part(const part *p)
     case OP_NN:
         cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, p->rows, p->nb, p->q, p->alpha, A, p->n, p->B, p->q,
                     1.0, p->W + p->r0, p->n);
+        break;
+    case OP_ROTATE:         /* W = X (n x q), q = ms, nb = k, B = S */
+        for (int r0 = p->r0; r0 < p->r0 + p->rows; r0 += ROTATE_ROWS) {
+            int nr = p->r0 + p->rows - r0 < ROTATE_ROWS ? p->r0 + p->rows - r0 : ROTATE_ROWS;
+            cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nr, p->nb, p->q, 1.0, p->W + r0, p->n, p->B,
+                        p->q, 0.0, p->tmp, nr);
+            for (int c = 0; c < p->nb; c++)
+                memcpy(p->W + (size_t)c * p->n + r0, p->tmp + (size_t)c * nr, (size_t)nr * sizeof *p->tmp);
+        }
         break;
     case OP_TRSM:
         cblas_dtrsm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, p->rows, p->nb, 1.0, p->B,
@@ -58,12 +71,13 @@ static int run_split(part p, double work, double *C1)
 {
     p.r0 = 0;
     p.rows = p.n;
-    if (work >= SPLIT_WORK && p.n >= 2 && (p.op != OP_TN || C1)) {
+    if (work >= SPLIT_WORK && p.n >= 2 && ((p.op != OP_TN && p.op != OP_ROTATE) || C1)) {
         part second = p;
         int h = p.n / 2;
         second.r0 = h;
         second.rows = p.n - h;
         if (p.op == OP_TN) second.C = C1;
+        if (p.op == OP_ROTATE) second.tmp = C1;
         p.rows = h;
         pthread_t th;
         if (pthread_create(&th, NULL, part_thread, &second) == 0) {
@@ -83,7 +97,7 @@ void fem_lz_gemm_tn(int n, int q, int nb, const double *A, const double *B, doub
     size_t m = (size_t)q * nb;
     double work = (double)n * q;
     double *C1 = work >= SPLIT_WORK ? malloc(m * sizeof *C1) : NULL;
-    part p = { OP_TN, 0, 0, n, q, nb, 1.0, A, B, C, NULL };
+    part p = { OP_TN, 0, 0, n, q, nb, 1.0, A, B, C, NULL, NULL };
     if (run_split(p, work, C1))
         for (size_t k = 0; k < m; k++) C[k] += C1[k];
     free(C1);
@@ -92,13 +106,25 @@ void fem_lz_gemm_tn(int n, int q, int nb, const double *A, const double *B, doub
 void fem_lz_gemm_nn(int n, int q, int nb, double alpha, const double *A, const double *C, double *W)
 {
     if (q <= 0 || nb <= 0) return;
-    part p = { OP_NN, 0, 0, n, q, nb, alpha, A, C, NULL, W };
+    part p = { OP_NN, 0, 0, n, q, nb, alpha, A, C, NULL, W, NULL };
     run_split(p, (double)n * q, NULL);
 }
 
 void fem_lz_trsm(int n, int nb, const double *R, double *W)
 {
     if (nb <= 0) return;
-    part p = { OP_TRSM, 0, 0, n, 0, nb, 1.0, NULL, R, NULL, W };
+    part p = { OP_TRSM, 0, 0, n, 0, nb, 1.0, NULL, R, NULL, W, NULL };
     run_split(p, (double)n * nb, NULL);
+}
+
+int fem_lz_rotate(int n, int ms, int k, const double *S, double *X)
+{
+    if (k <= 0) return 0;
+    size_t m = (size_t)ROTATE_ROWS * k;
+    double *tmp = malloc(2 * m * sizeof *tmp);
+    if (!tmp) return -1;
+    part p = { OP_ROTATE, 0, 0, n, ms, k, 1.0, NULL, S, NULL, X, tmp };
+    run_split(p, (double)n * ms, tmp + m);
+    free(tmp);
+    return 0;
 }

@@ -205,6 +205,69 @@ static int split_column(const fem_csc *A)
     return lo;
 }
 
+/* Two halves of a job, the second on a thread of its own (both here if none can be had). */
+typedef void (*job_fn)(void *);
+typedef struct job { job_fn fn; void *arg; } job;
+
+static void *job_thread(void *arg)
+{
+    job *j = arg;
+    j->fn(j->arg);
+    return NULL;
+}
+
+static void run_two(job_fn fn, void *a0, void *a1)
+{
+    job j = { fn, a1 };
+    pthread_t th;
+    int started = pthread_create(&th, NULL, job_thread, &j) == 0;
+    fn(a0);
+    if (started) pthread_join(th, NULL);
+    else fn(a1);
+}
+
+/* The product of one chunk of g columns, each step split in two: the transpose into
+ * interleaved rows (by rows), the product (by columns of A, the second half into y1), and
+ * the sum and transpose back (by rows). */
+typedef struct chunk {
+    const fem_csc *A;
+    const double *X;      /* n x g, column-major */
+    double *Y;
+    fem_csc_work *w;
+    int g, r0, r1;        /* this half's rows */
+    half h;               /* this half's columns of A */
+    int step;
+} chunk;
+
+static void chunk_step(void *arg)
+{
+    chunk *c = arg;
+    size_t n = (size_t)c->A->n, g = (size_t)c->g;
+    double *xi = c->w->xi, *yi = c->w->yi, *y1 = c->w->y1;
+    if (c->step == 0) {
+        for (size_t i = (size_t)c->r0; i < (size_t)c->r1; i++)
+            for (size_t k = 0; k < g; k++) xi[i * g + k] = c->X[k * n + i];
+        memset(yi + (size_t)c->r0 * g, 0, (size_t)(c->r1 - c->r0) * g * sizeof *yi);
+        memset(y1 + (size_t)c->r0 * g, 0, (size_t)(c->r1 - c->r0) * g * sizeof *y1);
+    } else if (c->step == 1) {
+        run_half(&c->h);
+    } else {
+        for (size_t i = (size_t)c->r0; i < (size_t)c->r1; i++)
+            for (size_t k = 0; k < g; k++) c->Y[k * n + i] = yi[i * g + k] + y1[i * g + k];
+    }
+}
+
+static void chunk_two_threads(const fem_csc *A, const double *X, double *Y, fem_csc_work *w, int g)
+{
+    int h = split_column(A), rh = A->n / 2;
+    chunk c0 = { A, X, Y, w, g, 0, rh, { A, w->xi, w->yi, 0, h, g }, 0 };
+    chunk c1 = { A, X, Y, w, g, rh, A->n, { A, w->xi, w->y1, h, A->n, g }, 0 };
+    for (int step = 0; step < 3; step++) {
+        c0.step = c1.step = step;
+        run_two(chunk_step, &c0, &c1);
+    }
+}
+
 /* y = A x for G interleaved values a row (y n G, zeroed here); y1 (n G) is the second
  * thread's buffer, NULL for one thread. */
 static void product(const fem_csc *A, const double *x, double *y, double *y1, int G)
@@ -248,10 +311,12 @@ int fem_csc_symm_w(const fem_csc *A, const double *X, double *Y, int nb, fem_csc
         double *Yc = Y + (size_t)c0 * n;
         if (g == 1) {                  /* one column: no transposes */
             product(A, Xc, Yc, threads ? ws->y1 : NULL, 1);
+        } else if (threads) {
+            chunk_two_threads(A, Xc, Yc, ws, g);
         } else {
             for (size_t i = 0; i < n; i++)
                 for (int c = 0; c < g; c++) ws->xi[i * g + c] = Xc[(size_t)c * n + i];
-            product(A, ws->xi, ws->yi, threads ? ws->y1 : NULL, g);
+            product(A, ws->xi, ws->yi, NULL, g);
             for (int c = 0; c < g; c++)
                 for (size_t i = 0; i < n; i++) Yc[(size_t)c * n + i] = ws->yi[i * g + c];
         }
