@@ -171,6 +171,16 @@ AVX static void fwd_avx_8(const double *L, int64_t ld, int64_t nscol, int64_t nb
         }
         int64_t i0 = jb + cb;
         upd8(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 8, 0);
+    }
+    for (int64_t jb = 0; jb < nscol; jb += 4) {     /* L21, once z is final: no chain through the triangles */
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m256d z[8];
+        for (int q = 0; q < 4; q++) {
+            z[2 * q] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 8) : _mm256_setzero_pd();
+            z[2 * q + 1] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 8 + 4) : _mm256_setzero_pd();
+        }
         if (jb) upd8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 0);
         else upd8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 1);
     }
@@ -178,6 +188,19 @@ AVX static void fwd_avx_8(const double *L, int64_t ld, int64_t nscol, int64_t nb
 
 AVX static void back_avx_8(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
 {
+    for (int64_t jb = 0; jb < nscol && nb > 0; jb += 4) {   /* y -= L21^T E first: E is final */
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m256d acc[8];
+        for (int k = 0; k < 8; k++) acc[k] = _mm256_setzero_pd();
+        dot8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
+        for (int q = 0; q < cb; q++) {
+            double *yq = y + (jb + q) * 8;
+            _mm256_storeu_pd(yq, _mm256_sub_pd(_mm256_loadu_pd(yq), acc[2 * q]));
+            _mm256_storeu_pd(yq + 4, _mm256_sub_pd(_mm256_loadu_pd(yq + 4), acc[2 * q + 1]));
+        }
+    }
     for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
         const double *c[4];
         int cb;
@@ -186,7 +209,6 @@ AVX static void back_avx_8(const double *L, int64_t ld, int64_t nscol, int64_t n
         for (int k = 0; k < 8; k++) acc[k] = _mm256_setzero_pd();
         int64_t i0 = jb + cb;
         dot8(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 8, acc);
-        dot8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
         for (int q = cb - 1; q >= 0; q--) {
             double *yq = y + (jb + q) * 8;
             __m256d lo = _mm256_sub_pd(_mm256_loadu_pd(yq), acc[2 * q]);
@@ -251,6 +273,13 @@ AVX static void fwd_avx_4(const double *L, int64_t ld, int64_t nscol, int64_t nb
         for (int q = 0; q < 4; q++) z[q] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 4) : _mm256_setzero_pd();
         int64_t i0 = jb + cb;
         upd4(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 4, 0);
+    }
+    for (int64_t jb = 0; jb < nscol; jb += 4) {     /* L21, once z is final */
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m256d z[4];
+        for (int q = 0; q < 4; q++) z[q] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 4) : _mm256_setzero_pd();
         if (jb) upd4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 0);
         else upd4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 1);
     }
@@ -258,6 +287,15 @@ AVX static void fwd_avx_4(const double *L, int64_t ld, int64_t nscol, int64_t nb
 
 AVX static void back_avx_4(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
 {
+    for (int64_t jb = 0; jb < nscol && nb > 0; jb += 4) {   /* y -= L21^T E first: E is final */
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m256d acc[4] = { _mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd() };
+        dot4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
+        for (int q = 0; q < cb; q++)
+            _mm256_storeu_pd(y + (jb + q) * 4, _mm256_sub_pd(_mm256_loadu_pd(y + (jb + q) * 4), acc[q]));
+    }
     for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
         const double *c[4];
         int cb;
@@ -265,7 +303,6 @@ AVX static void back_avx_4(const double *L, int64_t ld, int64_t nscol, int64_t n
         __m256d acc[4] = { _mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd() };
         int64_t i0 = jb + cb;
         dot4(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 4, acc);
-        dot4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
         for (int q = cb - 1; q >= 0; q--) {
             double *yq = y + (jb + q) * 4;
             __m256d v = _mm256_sub_pd(_mm256_loadu_pd(yq), acc[q]);
@@ -342,6 +379,13 @@ AVX static void fwd_avx_1(const double *L, int64_t ld, int64_t nscol, int64_t nb
         }
         int64_t i0 = jb + cb;
         upd1(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0, 0);
+    }
+    for (int64_t jb = 0; jb < nscol; jb += 4) {     /* L21, once z is final */
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        double z[4] = { 0, 0, 0, 0 };
+        for (int q = 0; q < cb; q++) z[q] = y[jb + q];
         if (jb) upd1(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 0);
         else upd1(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 1);
     }
@@ -349,6 +393,14 @@ AVX static void fwd_avx_1(const double *L, int64_t ld, int64_t nscol, int64_t nb
 
 AVX static void back_avx_1(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
 {
+    for (int64_t jb = 0; jb < nscol && nb > 0; jb += 4) {   /* y -= L21^T E first: E is final */
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        double acc[4] = { 0, 0, 0, 0 };
+        dot1(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
+        for (int q = 0; q < cb; q++) y[jb + q] -= acc[q];
+    }
     for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
         const double *c[4];
         int cb;
@@ -356,7 +408,6 @@ AVX static void back_avx_1(const double *L, int64_t ld, int64_t nscol, int64_t n
         double acc[4] = { 0, 0, 0, 0 };
         int64_t i0 = jb + cb;
         dot1(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0, acc);
-        dot1(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
         for (int q = cb - 1; q >= 0; q--) {
             double v = y[jb + q] - acc[q];
             for (int q2 = q + 1; q2 < cb; q2++) v -= c[q][jb + q2] * y[jb + q2];
