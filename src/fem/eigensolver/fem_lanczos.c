@@ -178,17 +178,20 @@ static int fresh(lz *L, double *w, double *z, int nv)
  * dgemm and two dtrsm over the block where the column-by-column Gram-Schmidt below reads
  * the growing block once per column and pass (for 8 columns about 230 vector passes
  * against 32). Cholesky QR loses orthogonality as eps cond(W)^2, and the second pass brings
- * that back to rounding while cond(W) is below about 1e7; it is taken only when no column
- * lost more than a tenth of its norm to the columns before it (R1_cc^2 >= 0.81 G_cc), so
- * cond(W) is small and M W, carried through the same triangular solves, stays exact to
- * rounding (the column-by-column way recomputes M w for such columns). Otherwise, or when a
- * Cholesky fails (the second one: its pass is undone), returns 0 with W and M W as they came
- * (to rounding); 1 when done (R filled, all nb columns kept). */
+ * that back to rounding while cond(W) is below about 1e7. It is taken only where the
+ * column-by-column way would not go back to the basis: no column lost more than half its
+ * norm to the columns before it (R1_cc >= 0.5 sqrt(G_cc)), so cond(W) is small. M W is
+ * carried through the same triangular solves; where a column lost more than a tenth of its
+ * norm that is no longer exact to rounding, and M W is then made again (as the
+ * column-by-column way does for such a column). Otherwise, or when a Cholesky fails (the
+ * second one: its pass is undone), returns 0 with W and M W as they came (to rounding); 1
+ * when done (R filled, all nb columns kept). */
 static int orth_within_cholqr(lz *L, int nv, int nb)
 {
     int n = L->n, b = L->b;
     double *W = col(L, nv), *MW = mcol(L, nv);
     double G[64 * 64], R1[64 * 64];
+    int cancelled = 0;
     if (nb < 2 || nb > 64) return 0;
     for (int pass = 0; pass < 2; pass++) {
         double *Gp = pass == 0 ? R1 : G;
@@ -208,11 +211,13 @@ static int orth_within_cholqr(lz *L, int nv, int nb)
         for (int c = 0; c < nb; c++) {
             for (int r = c + 1; r < nb; r++) Gp[(size_t)c * nb + r] = 0.0;   /* dpotrf leaves the lower part */
             double rc = Gp[(size_t)c * nb + c];
-            if (pass == 0 && !(rc * rc >= 0.81 * diag[c])) return 0;
+            if (pass == 0 && !(rc * rc >= 0.25 * diag[c])) return 0;
+            if (pass == 0 && rc * rc < 0.81 * diag[c]) cancelled = 1;
         }
         fem_lz_trsm(n, nb, Gp, W);
         fem_lz_trsm(n, nb, Gp, MW);
     }
+    if (cancelled) fem_csc_symm_w(L->M, W, MW, nb, L->mwork);
     memset(L->R, 0, (size_t)b * b * sizeof *L->R);
     for (int c = 0; c < nb; c++)              /* R = R2 R1, both upper triangular */
         for (int r = 0; r <= c; r++) {
@@ -387,13 +392,14 @@ static int restart(lz *L, int s0, int ms, int bn, int k, int nl, int *s0_out, in
     double g[64];
     if (rotate_basis(L, L->V, ms, k) || rotate_basis(L, L->MV, ms, k)) return -1;
     for (int i = 0; i < nl; i++) {
-        double *zc = L->Z + (size_t)L->nz * n;
+        double *zc = L->Z + (size_t)(L->nz + i) * n;
         memcpy(zc, col(L, i), (size_t)n * sizeof *zc);
         coupling(L, s0, ms, bn, i, g);
         purify(L, zc, ms, bn, g, L->theta[i]);
-        fem_csc_symv(L->M, zc, L->MZ + (size_t)L->nz * n);
-        L->nz++;
     }
+    if (nl > 0)                          /* M Z of the newly locked, eight at a time */
+        fem_csc_symm_w(L->M, L->Z + (size_t)L->nz * n, L->MZ + (size_t)L->nz * n, nl, L->mwork);
+    L->nz += nl;
     if (nl > 0 && ka > 0) {
         memmove(col(L, 0), col(L, nl), (size_t)n * ka * sizeof(double));
         memmove(mcol(L, 0), mcol(L, nl), (size_t)n * ka * sizeof(double));

@@ -18,7 +18,7 @@
 
 typedef enum { OP_TN, OP_NN, OP_TRSM, OP_ROTATE } op_kind;
 
-enum { ROTATE_ROWS = 256 };
+enum { ROTATE_ROWS = 2048 };   /* per dgemm call: fewer, larger calls (OpenBLAS packs per call) */
 
 typedef struct part {
     op_kind op;
