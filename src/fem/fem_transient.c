@@ -572,16 +572,22 @@ static int integrate(run *r, fh_error *err)
             double mag = fem_tr_record_row(r, t);
             next_out += out_dt;
             if (o->snapshot && o->snapshot_peak && mag > r->peak_mag) {
-                double *w, *v, *a;
-                fem_tr_current_state(r, &w, &v, &a, scratch);
-                if (!r->peak_w) {
-                    r->peak_w = malloc(sizeof(double) * 3 * (size_t)(n + 1));
-                    if (!r->peak_w) { rc = oom(err); break; }
-                    r->peak_v = r->peak_w + n; r->peak_a = r->peak_w + 2 * n;
+                if (r->mdyn) {          /* the modal state only: expanded once, after the loop */
+                    if (!r->peak_modal) r->peak_modal = malloc(sizeof(double) * (fem_modal_dyn_state_len(r->mdyn) + 1));
+                    if (!r->peak_modal) { rc = oom(err); break; }
+                    fem_modal_dyn_state_get(r->mdyn, r->peak_modal);
+                } else {
+                    double *w, *v, *a;
+                    fem_tr_current_state(r, &w, &v, &a, scratch);
+                    if (!r->peak_w) {
+                        r->peak_w = malloc(sizeof(double) * 3 * (size_t)(n + 1));
+                        if (!r->peak_w) { rc = oom(err); break; }
+                        r->peak_v = r->peak_w + n; r->peak_a = r->peak_w + 2 * n;
+                    }
+                    memcpy(r->peak_w, w, sizeof(double) * (size_t)n);
+                    memcpy(r->peak_v, v, sizeof(double) * (size_t)n);
+                    memcpy(r->peak_a, a, sizeof(double) * (size_t)n);
                 }
-                memcpy(r->peak_w, w, sizeof(double) * (size_t)n);
-                memcpy(r->peak_v, v, sizeof(double) * (size_t)n);
-                memcpy(r->peak_a, a, sizeof(double) * (size_t)n);
                 r->peak_mag = mag;
                 res->t_peak = t;
             }
@@ -595,6 +601,14 @@ static int integrate(run *r, fh_error *err)
     }
     fh_progress_end(&pr);
     res->integrate_s = fh_now() - t1;
+    if (!rc && r->peak_modal && !r->peak_w) {
+        r->peak_w = malloc(sizeof(double) * 3 * (size_t)(n + 1));
+        if (!r->peak_w) rc = oom(err);
+        else {
+            r->peak_v = r->peak_w + n; r->peak_a = r->peak_w + 2 * n;
+            fem_modal_dyn_full_of(r->mdyn, r->peak_modal, r->peak_w, r->peak_v, r->peak_a);
+        }
+    }
     if (!rc && o->snapshot && o->snapshot_peak && r->peak_w) {
         /* the peak state was taken with the prescribed motion of its own time */
         prescribed_at(r, res->t_peak, incremental);
@@ -623,6 +637,7 @@ static void run_free(run *r)
     free(r->w); free(r->fnext);
     free(r->out_eq); free(r->couple_eq); free(r->couple_out);
     free(r->peak_w);
+    free(r->peak_modal);
     free(r->case_full);
     fem_system_free(r->s);
 }

@@ -45,6 +45,8 @@ typedef struct run {
     int *couple_eq;            /* n: equations of the coupling DOFs */
     int *couple_out;           /* modal: output index of each */
     double *peak_w, *peak_v, *peak_a; /* the state at the first probe's peak (neq) */
+    double *peak_modal;               /* the modal path's peak, kept small until the end
+                                         (fem_modal_dyn_state_get), then expanded once */
     double peak_mag;
     fem_transient_result *res;
 } run;

@@ -16,6 +16,7 @@
  * (the mode displacement method). With all modes the two are the same and both equal the
  * direct integration. Modal damping ratios (zeta) damp the relative motion only. */
 #include "fem/integrators/fem_modal_dyn.h"
+#include <cblas.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -637,14 +638,12 @@ int fem_modal_dyn_reactions(const fem_modal_dyn *d, double *r_p, fh_error *err)
     return 0;
 }
 
+/* y = Phi m + R x + S p: the modes in one pass over Phi (dgemv), not one pass over y a mode. */
 static void full_one(const fem_modal_dyn *d, const double *m, const double *x, const double *p, double *y)
 {
     int n = d->neq;
-    memset(y, 0, (size_t)n * sizeof *y);
-    for (int j = 0; j < d->nm; j++) {
-        const double *pj = d->md->phi + (size_t)j * n;
-        for (int i = 0; i < n; i++) y[i] += pj[i] * m[j];
-    }
+    if (d->nm > 0) cblas_dgemv(CblasColMajor, CblasNoTrans, n, d->nm, 1.0, d->md->phi, n, m, 1, 0.0, y, 1);
+    else memset(y, 0, (size_t)n * sizeof *y);
     if (!d->corr) return;
     for (int c = 0; c < d->ncol; c++) {
         const double *r = corr_col(d, c);
@@ -654,6 +653,30 @@ static void full_one(const fem_modal_dyn *d, const double *m, const double *x, c
         const double *s = d->S + (size_t)q * n;
         for (int i = 0; i < n; i++) y[i] += s[i] * p[q];
     }
+}
+
+size_t fem_modal_dyn_state_len(const fem_modal_dyn *d)
+{
+    return 3 * ((size_t)d->nm + (size_t)d->ncol + (size_t)d->np);
+}
+
+void fem_modal_dyn_state_get(const fem_modal_dyn *d, double *s)
+{
+    const double *part[9] = { d->q, d->v, d->a, d->x, d->xv, d->xa, d->up, d->vp, d->ap };
+    int len[9] = { d->nm, d->nm, d->nm, d->ncol, d->ncol, d->ncol, d->np, d->np, d->np };
+    for (int k = 0; k < 9; k++) {
+        if (len[k]) memcpy(s, part[k], sizeof(double) * (size_t)len[k]);
+        s += len[k];
+    }
+}
+
+void fem_modal_dyn_full_of(const fem_modal_dyn *d, const double *s, double *u, double *v, double *a)
+{
+    size_t nm = (size_t)d->nm, nc = (size_t)d->ncol, np = (size_t)d->np;
+    const double *q = s, *x = s + 3 * nm, *p = s + 3 * (nm + nc);
+    if (u) full_one(d, q, x, p, u);
+    if (v) full_one(d, q + nm, x + nc, p + np, v);
+    if (a) full_one(d, q + 2 * nm, x + 2 * nc, p + 2 * np, a);
 }
 
 void fem_modal_dyn_full(const fem_modal_dyn *d, double *u, double *v, double *a)

@@ -106,4 +106,11 @@ void fem_modal_dyn_output(const fem_modal_dyn *d, int i, double *u, double *v, d
 int fem_modal_dyn_reactions(const fem_modal_dyn *d, double *r_p, fh_error *err);
 /* Full neq vectors of the current state (any of them NULL to skip). */
 void fem_modal_dyn_full(const fem_modal_dyn *d, double *u, double *v, double *a);
+/* What fem_modal_dyn_full expands, kept small: the modal coordinates, the correction
+ * amplitudes and the enforced motion of u, v and a (fem_modal_dyn_state_len doubles), to
+ * hold a moment's state (the transient's peak) and expand it later with
+ * fem_modal_dyn_full_of, which gives what fem_modal_dyn_full gave at that moment. */
+size_t fem_modal_dyn_state_len(const fem_modal_dyn *d);
+void fem_modal_dyn_state_get(const fem_modal_dyn *d, double *s);
+void fem_modal_dyn_full_of(const fem_modal_dyn *d, const double *s, double *u, double *v, double *a);
 #endif
