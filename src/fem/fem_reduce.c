@@ -61,8 +61,10 @@ static int static_part(const fem_system *s, fem_factor *F, const int *eq, int n,
     return rc;
 }
 
-static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts *o, const int *eq, int n,
-                      fem_reduce_result *r, fh_error *err)
+/* final = 0: a larger search follows when no mode takes half the flexibility; then this
+ * one only reports that (r->share = 0), without choosing. */
+static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts *o, int nev, int final,
+                      const int *eq, int n, fem_reduce_result *r, fh_error *err)
 {
     fem_modes_opts mo = { 0 };
     mo.has_sigma = 1;       /* sigma = 0: K itself, already factorised for the static part */
@@ -70,18 +72,18 @@ static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts 
     mo.factor = F;
     mo.take_factor = !o->keep_factor;   /* the static part is done: the modes free it before their
                                            Sturm count, unless the caller keeps it */
-    mo.nev = o->nev > 0 ? o->nev : 12;
+    mo.nev = nev;
     if (mo.nev > FEM_REDUCE_MAX_MODES) mo.nev = FEM_REDUCE_MAX_MODES;
     if (mo.nev > s->neq) mo.nev = s->neq;
     mo.quiet = o->quiet;
     fem_modes *md = NULL;
     double t0 = fh_now();
     int rc = fem_modes_solve(s->K, s->M, &mo, &md, err);
-    r->modes_s = fh_now() - t0;
+    r->modes_s += fh_now() - t0;
     if (rc) return rc;
-    r->lanczos_s = md->lanczos_s;
-    r->check_s = md->check_s;
-    r->sturm_s = md->sturm_s;
+    r->lanczos_s += md->lanczos_s;
+    r->check_s += md->check_s;
+    r->sturm_s += md->sturm_s;
     r->nfactor += md->nfactor;
     r->nmodes = md->nev;
     r->share_sum = 0;
@@ -94,6 +96,11 @@ static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts 
         r->share_sum += r->shares[j];
         if (best < 0 || r->shares[j] > r->shares[best]) best = j;
         if (first < 0 && r->shares[j] >= 0.5) first = j;
+    }
+    if (first < 0 && !final) {
+        fem_modes_free(md);
+        r->share = 0;
+        return 0;
     }
     int j = first >= 0 ? first : best;
     if (j < 0 || !(md->omega2[j] > 0)) {
@@ -157,9 +164,21 @@ int fem_reduce_system(const fem_model *m, const fem_system *s, const fem_reduce_
     r->static_s = fh_now() - t1;
     if (!rc) {
         r->c1 = 1.0 / r->u_mean;
-        rc = modal_part(s, F, o, eq, set->n, r, err);
+        int nev = o->nev > 0 ? o->nev : 12, more = o->nev_more > nev;
+        rc = modal_part(s, F, o, nev, !more, eq, set->n, r, err);
         if (!o->keep_factor) F = NULL;          /* the modal part took it */
-        else if (!rc) { *o->keep_factor = F; F = NULL; }
+        /* none of the first nev took half the flexibility: the mode may be further up (a
+         * mode with share >= 1/2 is the only one, so one found among the first nev is the
+         * answer of any larger search) */
+        if (!rc && more && !(r->share >= 0.5)) {
+            if (!F) rc = fem_static_factorise_last(m, s, o->last_eqs, o->nlast, &F, err);
+            if (!rc) {
+                r->nfactor += !o->keep_factor;
+                rc = modal_part(s, F, o, o->nev_more, 1, eq, set->n, r, err);
+                if (!o->keep_factor) F = NULL;
+            }
+        }
+        if (!rc && o->keep_factor) { *o->keep_factor = F; F = NULL; }
     }
     fem_factor_free(F);
     if (!rc) r->b1 = 2.0 * o->zeta * sqrt(r->c1 * r->m1);

@@ -24,6 +24,8 @@ typedef struct fem_reduce_opts {
     int dir;                   /* 1, 2 or 3 (x, y, z) */
     double zeta;               /* damping ratio for b1 */
     int nev;                   /* modes searched (0: 12) */
+    int nev_more;              /* > nev: searched again with this many when none of the first
+                                  nev takes half of the flexibility (a study asks few first) */
     int quiet;                 /* no progress line from the eigensolver */
     int nextra;                /* extra right-hand sides solved with the LL^T of K before the
                                   modes take it (0: none): extra_rhs holds nextra vectors of

@@ -32,7 +32,8 @@ int pipeline_reduce_girder_shared(const fh_case *c, int quiet, const fh_warn_sin
     ro->nset = c->structure.attach;
     ro->dir = 3;
     ro->zeta = h->b1 / (2.0 * sqrt(h->c1 * h->m1));
-    ro->nev = 0;
+    ro->nev = PIPELINE_REDUCE_NEV;
+    ro->nev_more = PIPELINE_REDUCE_NEV_MORE;
     ro->quiet = quiet;
     if (sh) {
         rc = pipeline_shared_assemble(sh, *bare, err);

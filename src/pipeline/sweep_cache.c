@@ -197,14 +197,16 @@ int sweep_cache_reduce(sweep_cache *c, const fh_case *cs, int quiet, const fh_wa
     const lumped_params *p = &cs->hoist;
     double zeta = p->b1 / (2.0 * sqrt(p->c1 * p->m1));
     char key[8192];
-    snprintf(key, sizeof key, "what=reduce\nmesh=%016llx\nattach=%s\ndir=3\nzeta=%.17g\nnev=0\n", mh, attach_of(cs), zeta);
+    snprintf(key, sizeof key, "what=reduce\nmesh=%016llx\nattach=%s\ndir=3\nzeta=%.17g\nnev=%d\nnev_more=%d\n", mh,
+             attach_of(cs), zeta, PIPELINE_REDUCE_NEV, PIPELINE_REDUCE_NEV_MORE);
     file_head h;
     unsigned char *pl;
     if (!read_blob(c, key, "reduce.bin", KIND_REDUCE, &h, &pl)) {
         if (h.payload_len == sizeof *r) {
             memcpy(r, pl, sizeof *r);
             free(pl);
-            ro->nset = cs->structure.attach; ro->dir = 3; ro->zeta = zeta; ro->nev = 0; ro->quiet = quiet;
+            ro->nset = cs->structure.attach; ro->dir = 3; ro->zeta = zeta; ro->nev = PIPELINE_REDUCE_NEV;
+            ro->nev_more = PIPELINE_REDUCE_NEV_MORE; ro->quiet = quiet;
             c->st.reduce_hit = 1;
             return 0;
         }
