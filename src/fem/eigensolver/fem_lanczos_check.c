@@ -7,6 +7,7 @@
 #include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -58,6 +59,41 @@ static void residual_ld(const fem_csc *K, const fem_csc *M, const double *x, dou
     for (int i = 0; i < K->n; i++) r[i] = (double)acc[i];
 }
 
+/* residual_ld for nb columns of P (lambda[c], or 0 when lambda is NULL) into R, the columns
+ * dealt to two threads (the second with its own long double accumulator, acc2; one thread
+ * when acc2 is NULL or no thread can be had): each column is a whole pass over K (and M) in
+ * x87 arithmetic, which one core does at a fraction of the memory's speed. */
+typedef struct ld_cols {
+    const fem_csc *K, *M;
+    const double *P;
+    const double *lambda;
+    double *R;
+    long double *acc;
+    int c0, c1, step;
+} ld_cols;
+
+static void *ld_cols_run(void *arg)
+{
+    const ld_cols *t = arg;
+    size_t n = (size_t)t->K->n;
+    for (int c = t->c0; c < t->c1; c += t->step)
+        residual_ld(t->K, t->M, t->P + (size_t)c * n, t->lambda ? t->lambda[c] : 0.0, t->acc, t->R + (size_t)c * n);
+    return NULL;
+}
+
+static void residuals_ld(const fem_csc *K, const fem_csc *M, const double *P, const double *lambda, int nb,
+                         double *R, long double *acc, long double *acc2)
+{
+    ld_cols a = { K, M, P, lambda, R, acc, 0, nb, 2 }, b = a;
+    b.acc = acc2;
+    b.c0 = 1;
+    pthread_t th;
+    int started = acc2 && nb > 1 && pthread_create(&th, NULL, ld_cols_run, &b) == 0;
+    if (!started) a.step = 1;
+    ld_cols_run(&a);
+    if (started) pthread_join(th, NULL);
+}
+
 /* Columns are taken NB at a time: their products with M (and K) into an n x NB block, then
  * one dgemm with phi for their k coefficients each, so that phi is read once a block rather
  * than once a column. */
@@ -65,11 +101,11 @@ enum { NB = 8 };
 
 /* Z = A phi[:, j0..j0+nb-1] (K in long double when precise: see residual_ld). */
 static void products(const fem_csc *A, int n, const double *phi, int j0, int nb, int precise_k,
-                     const fem_csc *M, long double *acc, double *Z, fem_csc_work *w)
+                     const fem_csc *M, long double *acc, long double *acc2, double *Z, fem_csc_work *w)
 {
     const double *P = phi + (size_t)j0 * n;
     if (!precise_k) { fem_csc_symm_w(A, P, Z, nb, w); return; }
-    for (int c = 0; c < nb; c++) residual_ld(A, M, P + (size_t)c * n, 0.0, acc, Z + (size_t)c * n);
+    residuals_ld(A, M, P, NULL, nb, Z, acc, acc2);
 }
 
 int fem_lz_rayleigh_ritz(const fem_csc *K, const fem_csc *M, double *phi, int k, double *lambda,
@@ -80,16 +116,17 @@ int fem_lz_rayleigh_ritz(const fem_csc *K, const fem_csc *M, double *phi, int k,
     double *G = malloc((size_t)k * k * sizeof *G), *H = malloc((size_t)k * k * sizeof *H);
     double *Z = malloc((size_t)n * NB * sizeof *Z);
     long double *acc = malloc((size_t)n * sizeof *acc);
+    long double *acc2 = precise ? malloc((size_t)n * sizeof *acc2) : NULL;   /* NULL: one thread */
     fem_csc_work *w = fem_csc_work_new(0);
     if (!G || !H || !Z || !acc || !w) {
-        free(G); free(H); free(Z); free(acc); fem_csc_work_free(w);
+        free(G); free(H); free(Z); free(acc); free(acc2); fem_csc_work_free(w);
         return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     }
     for (int j0 = 0; j0 < k; j0 += NB) {
         int nb = k - j0 < NB ? k - j0 : NB;
-        products(M, n, phi, j0, nb, 0, M, acc, Z, w);
+        products(M, n, phi, j0, nb, 0, M, acc, acc2, Z, w);
         cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, k, nb, n, 1.0, phi, n, Z, n, 0.0, G + (size_t)j0 * k, k);
-        products(K, n, phi, j0, nb, precise, M, acc, Z, w);  /* K phi without rounding loss if precise */
+        products(K, n, phi, j0, nb, precise, M, acc, acc2, Z, w);  /* K phi without rounding loss if precise */
         cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, k, nb, n, 1.0, phi, n, Z, n, 0.0, H + (size_t)j0 * k, k);
     }
     for (int j = 0; j < k; j++)          /* symmetrise: the upper triangle is what LAPACK reads */
@@ -98,7 +135,7 @@ int fem_lz_rayleigh_ritz(const fem_csc *K, const fem_csc *M, double *phi, int k,
             H[(size_t)j * k + i] = 0.5 * (H[(size_t)j * k + i] + H[(size_t)i * k + j]);
         }
     int info = LAPACKE_dsygv(LAPACK_COL_MAJOR, 1, 'V', 'U', k, H, k, G, k, lambda);
-    free(G); free(Z); free(acc); fem_csc_work_free(w);
+    free(G); free(Z); free(acc); free(acc2); fem_csc_work_free(w);
     if (info != 0) {
         free(H);
         return fh_fail(err, FH_EXIT_FAILED, "the Lanczos vectors are not independent in the mass "
@@ -129,9 +166,10 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
     double *R = malloc((size_t)n * NB * sizeof *R), *Z = malloc((size_t)n * NB * sizeof *Z);
     double *g = malloc((size_t)(k ? k : 1) * NB * sizeof *g);
     long double *acc = malloc((size_t)n * sizeof *acc);
+    long double *acc2 = precise ? malloc((size_t)n * sizeof *acc2) : NULL;   /* NULL: one thread */
     fem_csc_work *w = fem_csc_work_new(0);
     if (!R || !Z || !g || !acc || !w) {
-        free(R); free(Z); free(g); free(acc); fem_csc_work_free(w);
+        free(R); free(Z); free(g); free(acc); free(acc2); fem_csc_work_free(w);
         return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     }
     double pp[NB];
@@ -146,10 +184,12 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
                 if (!(e <= worst)) worst = e;     /* a NaN wins */
             }
             const double *pj = phi + (size_t)j * n, *z = Z + (size_t)c * n;
-            double *r = R + (size_t)c * n;
             pp[c] = cblas_ddot(n, pj, 1, z, 1);
-            if (precise) residual_ld(K, M, pj, lambda[j], acc, r);
-            else { fem_csc_symv(K, pj, r); cblas_daxpy(n, -lambda[j], z, 1, r, 1); }
+        }
+        if (precise) residuals_ld(K, M, phi + (size_t)j0 * n, lambda + j0, nb, R, acc, acc2);
+        else {
+            fem_csc_symm_w(K, phi + (size_t)j0 * n, R, nb, w);
+            for (int c = 0; c < nb; c++) cblas_daxpy(n, -lambda[j0 + c], Z + (size_t)c * n, 1, R + (size_t)c * n, 1);
         }
         rc = fem_factor_solve(F, R, R, nb, err);
         if (rc) break;
@@ -160,7 +200,7 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
         }
     }
     *orth = worst;
-    free(R); free(Z); free(g); free(acc); fem_csc_work_free(w);
+    free(R); free(Z); free(g); free(acc); free(acc2); fem_csc_work_free(w);
     return rc ? FH_EXIT_FAILED : 0;
 }
 
