@@ -3,7 +3,8 @@
  * at TROLLEY, where the mode that takes it is not the first, the reduction found with 6 modes,
  * and the one found with 1 mode first (so that the second search runs), are the one found
  * by a plain search of 12: the same mode, the same m1 and f1 (to the rounding of different
- * Lanczos runs on the same factor), with 6, 12 and 12 modes found. */
+ * Lanczos runs on the same factor), with 6, 12 and 12 modes found; the first search takes
+ * no Sturm count (its answer does not depend on it), the second does. */
 #include <math.h>
 #include <string.h>
 #include "fem/fem_reduce.h"
@@ -49,9 +50,10 @@ int main(void)
         test_close("6 then 12: f1 as with 12", few.f1_hz, plain.f1_hz, 1e-9);
         test_close("1 then 12: m1 as with 12", one.m1, plain.m1, 1e-9);
         test_close("1 then 12: f1 as with 12", one.f1_hz, plain.f1_hz, 1e-9);
-        /* the first search's Sturm count, and the LL^T made again (not kept) for the second */
-        test_check(one.nfactor == plain.nfactor + 2, "1 then 12: two factorisations more than one search of 12",
-                   "factorisations %d against %d", one.nfactor, plain.nfactor);
+        /* the first search takes no Sturm count; the LL^T is made again (not kept) for the second */
+        test_check(few.nfactor == plain.nfactor - 1 && one.nfactor == plain.nfactor + 1,
+                   "6 then 12: no Sturm count; 1 then 12: the LL^T once more",
+                   "factorisations %d and %d against %d", few.nfactor, one.nfactor, plain.nfactor);
     }
     fem_model_free(m);
     return test_summary();

@@ -49,8 +49,10 @@ print(t["factorisations"], w, e["study_work"])
 assert t["factorisations"] == 1 and t["system_given"] and t["factor_given"] and d["transient"]["system_extended"]
 assert d["transient"]["factor_shared"] and d["structure"]["timing"]["modes_factor_shared"]
 assert d["structure"]["timing"]["modes_system_extended"]
-assert w["factorisations"] == 4 and w["factors_bordered"] == 2 and w["factorisations_structure_modes"] == 1
-assert e["study_work"]["factorisations"] == 6 and e["study_work"]["factors_bordered"] == 0
+# the reduce's first search takes no Sturm count (src/fem/fem_reduce.h, nev_more): 1 LL^T and
+# the two Sturm counts, against 3 LL^T and the same two counts
+assert w["factorisations"] == 3 and w["factors_bordered"] == 2 and w["factorisations_structure_modes"] == 1
+assert e["study_work"]["factorisations"] == 5 and e["study_work"]["factors_bordered"] == 0
 PY
 # every number of summary.json that is not a time, and every CSV, to 1e-9
 cat > "$out/same.py" <<'PY'
@@ -135,15 +137,15 @@ check "force: the probe histories agree to 1e-9" \
 disp=(--set 'transient.drive="displacement"' --set transient.end_s=0.3 --set structure.nev=4)
 run dshared 1 "${disp[@]}"; rc1=$?
 run dalone 0 "${disp[@]}"; rc2=$?
-check "displacement: the free static vectors come from the reduce's LL^T (2 assemblies, 4 factorisations against 4 and 6)" py dshared dalone <<PY
+check "displacement: the free static vectors come from the reduce's LL^T (2 assemblies, 3 factorisations against 4 and 5)" py dshared dalone <<PY
 import json, sys
 assert $rc1 == 0 and $rc2 == 0
 a = json.load(open(sys.argv[1] + "/" + sys.argv[2] + "/summary.json"))
 b = json.load(open(sys.argv[1] + "/" + sys.argv[3] + "/summary.json"))
 print(a["study_work"], b["study_work"])
 assert a["transient"]["free_static_shared"] and not b["transient"]["free_static_shared"]
-assert (a["study_work"]["assemblies"], a["study_work"]["factorisations"]) == (2, 4)
-assert (b["study_work"]["assemblies"], b["study_work"]["factorisations"]) == (4, 6)
+assert (a["study_work"]["assemblies"], a["study_work"]["factorisations"]) == (2, 3)
+assert (b["study_work"]["assemblies"], b["study_work"]["factorisations"]) == (4, 5)
 PY
 check "displacement: summary.json and the probe histories agree to 1e-9" bash -c \
   "python3 '$out/same.py' '$out' dshared dalone json && python3 '$out/same.py' '$out' dshared dalone transient/probe_S.csv,transient/probe_S2.csv"

@@ -73,6 +73,7 @@ static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts 
     mo.take_factor = !o->keep_factor;   /* the static part is done: the modes free it before their
                                            Sturm count, unless the caller keeps it */
     mo.nev = nev;
+    mo.no_sturm = !final;   /* see fem_reduce_opts.nev_more: the first search needs no count */
     if (mo.nev > FEM_REDUCE_MAX_MODES) mo.nev = FEM_REDUCE_MAX_MODES;
     if (mo.nev > s->neq) mo.nev = s->neq;
     mo.quiet = o->quiet;

@@ -25,7 +25,11 @@ typedef struct fem_reduce_opts {
     double zeta;               /* damping ratio for b1 */
     int nev;                   /* modes searched (0: 12) */
     int nev_more;              /* > nev: searched again with this many when none of the first
-                                  nev takes half of the flexibility (a study asks few first) */
+                                  nev takes half of the flexibility (a study asks few first).
+                                  The first search then takes no Sturm count: a mode that takes
+                                  half is the answer whatever modes were missed (the shares of
+                                  all modes add up to at most 1, so no other can), and it is
+                                  checked by its residual; the second search is checked in full */
     int quiet;                 /* no progress line from the eigensolver */
     int nextra;                /* extra right-hand sides solved with the LL^T of K before the
                                   modes take it (0: none): extra_rhs holds nextra vectors of

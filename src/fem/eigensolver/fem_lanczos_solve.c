@@ -146,6 +146,7 @@ typedef struct run_state {
     int own;          /* F is this solve's to free (made here, or handed over with take_factor) */
     int drop;         /* fem_modes_opts.test_drop_mode */
     int *order;       /* the LL^T's fill-reducing order, kept for the Sturm counts (NULL: none) */
+    int no_sturm;     /* fem_modes_opts.no_sturm */
 } run_state;
 
 /* The testing hook: forgets mode k (1-based) of those found. */
@@ -252,6 +253,11 @@ static int converge(const fem_csc *K, const fem_csc *M, int count0, int nev, int
             continue;
         }
         if (residual_check(K, M, st, md, err)) return FH_EXIT_FAILED;
+        if (st->no_sturm) {               /* the caller needs no completeness */
+            md->sturm_count = -1;
+            md->sturm_shift = 0;
+            return 0;
+        }
         int expect, cnt;
         double s = sturm_shift(st->lam, st->nhave, nev, st->exhausted, st->c, &expect), s_used;
         if (sturm(K, M, st, s, &cnt, &s_used, md, err)) return FH_EXIT_FAILED;
@@ -327,7 +333,7 @@ int fem_modes_solve_eq(const fem_csc *K, const fem_csc *M, const fem_modes_opts 
     fem_modes *md = calloc(1, sizeof *md);
     if (!md) { if (opts->take_factor) fem_factor_free(given); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
     run_state st = { NULL, NULL, NULL, 0, 0, 0, c, 0, opts->block, sigma, given, opts->take_factor,
-                     opts->test_drop_mode, NULL };
+                     opts->test_drop_mode, NULL, opts->no_sturm };
     if (given && (!opts->has_sigma || fem_factor_n(given) != K->n))
         rc = fh_fail(err, FH_EXIT_FAILED, "modes: a factorisation given without its shift, or of another size");
     else if (!given) {

@@ -23,6 +23,9 @@ typedef struct fem_modes_opts {
     int test_drop_mode;     /* testing only (0: off): forget found mode number k (1-based) after
                                the first Lanczos run, so that a test can show the Sturm count
                                catching a missed mode (and the solve recovering it) */
+    int no_sturm;           /* 1: no Sturm count (sturm_count -1): for a caller whose use of the
+                               modes needs no proof that none was missed (fem_reduce's first
+                               search); residuals and M-orthonormality are checked as always */
     int block;              /* Lanczos block size, right-hand sides per solve (0: the default,
                                fem_lz_default_block: 4, and 8 from 21 modes on; 1:
                                single-vector Lanczos) */
