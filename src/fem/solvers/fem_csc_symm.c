@@ -58,13 +58,22 @@ static int work_reserve(fem_csc_work *w, size_t need)
 
 /* ---- kernels: y += A x over columns j0 .. j1-1, G values a row ---- */
 
+/* Column j's entries above the diagonal, p .. e-1; returns whether it has a diagonal entry
+ * (then at e: rows sorted, upper triangle). */
+static inline int column_span(const fem_csc *A, int j, int *p, int *e)
+{
+    *p = A->colptr[j];
+    *e = A->colptr[j + 1];
+    int diag = *e > *p && A->rowind[*e - 1] == j;
+    if (diag) (*e)--;
+    return diag;
+}
+
 static void cols_1(const fem_csc *A, const double *x, double *y, int j0, int j1)
 {
     for (int j = j0; j < j1; j++) {
         double xj = x[j], s0 = 0, s1 = 0;
-        int p = A->colptr[j], e = A->colptr[j + 1];
-        int diag = e > p && A->rowind[e - 1] == j;
-        if (diag) e--;
+        int p, e, diag = column_span(A, j, &p, &e);
         for (; p + 1 < e; p += 2) {
             int i0 = A->rowind[p], i1 = A->rowind[p + 1];
             double a0 = A->val[p], a1 = A->val[p + 1];
@@ -86,9 +95,7 @@ static inline __attribute__((always_inline)) void cols_g_c(const fem_csc *A, con
     for (int j = j0; j < j1; j++) {
         double xj[G_MAX], s[G_MAX];
         for (int c = 0; c < G; c++) { xj[c] = x[(size_t)j * G + c]; s[c] = 0; }
-        int p = A->colptr[j], e = A->colptr[j + 1];
-        int diag = e > p && A->rowind[e - 1] == j;
-        if (diag) e--;
+        int p, e, diag = column_span(A, j, &p, &e);
         for (; p < e; p++) {
             size_t i = (size_t)A->rowind[p];
             double a = A->val[p];
@@ -114,9 +121,7 @@ __attribute__((target("avx2,fma"))) static void cols_8_avx(const fem_csc *A, con
         const double *xr = x + (size_t)j * 8;
         __m256d xl = _mm256_loadu_pd(xr), xh = _mm256_loadu_pd(xr + 4);
         __m256d sl = _mm256_setzero_pd(), sh = _mm256_setzero_pd();
-        int p = A->colptr[j], e = A->colptr[j + 1];
-        int diag = e > p && A->rowind[e - 1] == j;
-        if (diag) e--;
+        int p, e, diag = column_span(A, j, &p, &e);
         for (; p < e; p++) {
             size_t i = (size_t)A->rowind[p];
             __m256d a = _mm256_broadcast_sd(A->val + p);
@@ -139,9 +144,7 @@ __attribute__((target("avx2,fma"))) static void cols_4_avx(const fem_csc *A, con
 {
     for (int j = j0; j < j1; j++) {
         __m256d xj = _mm256_loadu_pd(x + (size_t)j * 4), s = _mm256_setzero_pd();
-        int p = A->colptr[j], e = A->colptr[j + 1];
-        int diag = e > p && A->rowind[e - 1] == j;
-        if (diag) e--;
+        int p, e, diag = column_span(A, j, &p, &e);
         for (; p < e; p++) {
             size_t i = (size_t)A->rowind[p];
             __m256d a = _mm256_broadcast_sd(A->val + p);
