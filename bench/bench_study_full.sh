@@ -81,7 +81,7 @@ awk -v rw="$r_wall" -v rr="$r_rss" -v rc="$r_cpu" -v mw="$m_wall" -v mr="$m_rss"
   printf "\nThe study'"'"'s structure stages on %s\n", mesh
   printf "load average (1, 5, 15 min) at the start %s, at the end %s, on 2 cores\n", load0, load1
   printf "  %-44s %10s %10s %12s\n", "stage", "wall", "CPU", "peak RSS"
-  printf "  %-44s %8.1f s %8.1f s %9.0f MB\n", "reduce (static + 12 modes + checks)", rw, rc, rr
+  printf "  %-44s %8.1f s %8.1f s %9.0f MB\n", "reduce (static + modes + checks)", rw, rc, rr
   printf "  %-44s %8.1f s %8.1f s %9.0f MB\n", "modes with the hoist hung (+ checks)", mw, mc, mr
   printf "  %-44s %8.1f s %8.1f s %9.0f MB\n", "modal transient (its modes included)", tw, tc, tr
   peak = rr > mr ? rr : mr; if (tr > peak) peak = tr
@@ -113,8 +113,8 @@ rows = [
     ("    assemble K, M", t["reduce_assemble_s"]),
     ("    LL^T of K", t["reduce_factor_s"]),
     ("    static solve", t["reduce_static_s"]),
-    ("    12 modes: Lanczos", t["reduce_lanczos_s"]),
-    ("    12 modes: checks (Sturm %.1f s)" % t["reduce_sturm_s"], t["reduce_check_s"]),
+    ("    %d modes: Lanczos" % t.get("reduce_modes", 0), t["reduce_lanczos_s"]),
+    ("    %d modes: checks (Sturm %.1f s)" % (t.get("reduce_modes", 0), t["reduce_sturm_s"]), t["reduce_check_s"]),
     ("  hang the hoist", t["hang_s"]),
     ("  structure modes (hoist hung, %d)" % len(st["modes"]["frequencies_hz"]), t["modes_s"]),
     ("    %s K, M" % ("extend" if t["modes_system_extended"] else "assemble"), m["assemble_s"]),

@@ -102,6 +102,7 @@ static void json_structure(json_writer *w, const fh_case *c, const pipeline_stru
     json_kv_num(w, "reduce_check_s", s->red.check_s);
     json_kv_num(w, "reduce_sturm_s", s->red.sturm_s);
     json_kv_int(w, "reduce_factorisations", s->red.nfactor);
+    json_kv_int(w, "reduce_modes", s->red.nmodes);
     json_kv_num(w, "hang_s", s->hang_s);
     json_kv_num(w, "modes_s", s->modes_s);
     json_kv_bool(w, "modes_system_extended", s->modes_system_extended);
