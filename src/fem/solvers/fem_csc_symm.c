@@ -159,7 +159,7 @@ __attribute__((target("avx2,fma"))) static void cols_4_avx(const fem_csc *A, con
 
 static int simd_wanted = 1;
 
-static void pick_kernels(void)
+static void choose_kernels(void)
 {
     __builtin_cpu_init();
     int simd = simd_wanted && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
@@ -171,9 +171,12 @@ int fem_csc_symm_set_simd(int on)
 {
     int prev = simd_wanted;
     simd_wanted = on;
-    pick_kernels();
+    choose_kernels();
     return prev && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 }
+/* The processor's kernels, chosen once (the first product; threads may race to it). */
+static pthread_once_t kernels_once = PTHREAD_ONCE_INIT;
+static void pick_kernels(void) { pthread_once(&kernels_once, choose_kernels); }
 #else
 static void pick_kernels(void) {}
 int fem_csc_symm_set_simd(int on) { (void)on; return 0; }
