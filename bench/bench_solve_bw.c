@@ -15,8 +15,9 @@
  * 2. For each mesh (BENCH_SOLVE_BW_MESHES, space separated: paths, or girder:N for the
  *    girder deck of `fehybrid mesh girder --n N`, written to DIR; default girder:46 and
  *    meshes/bridge_full.inp when present): one LL^T of K + c M (c = (2 pi 0.1 Hz)^2, as the
- *    modes), then one solve of 1 and of 4 right-hand sides (best of BENCH_SOLVE_BW_REPS = 5
- *    after one warm-up) on 1 and 2 BLAS threads (fem_blas_solve_threads), against the bound
+ *    modes), then one solve of 1, 4 and 8 right-hand sides (best of BENCH_SOLVE_BW_REPS = 5
+ *    after one warm-up) by CHOLMOD on 1 and 2 BLAS threads (fem_blas_solve_threads) and by
+ *    fehybrid's own solve (the default, fem_supersolve.h) on 1 and 2 threads, against the bound
  *    at the triad bandwidth of 1 thread and of 2 (and at the read bandwidth).
  * 3. The Sturm count at s (BENCH_SOLVE_BW_SHIFT_HZ, else 34.065 Hz on the girder (the modes' own shift for 20 modes) and 41.2 Hz on
  *    the bridge; (2 pi f)^2) with MUMPS' LDL^T, factors discarded, under each setting of
@@ -31,7 +32,7 @@
  *    and flops, the peak RSS rise. Every setting must give the same count.
  *
  * BENCH_SOLVE_BW_PROFILE=N: after the factorisation only N CHOLMOD solves of BENCH_SOLVE_BW_NRHS
- * (1..4) right-hand sides, then the next mesh (for `perf record`).
+ * (1..8) right-hand sides, then the next mesh (for `perf record`).
  *
  * Run: build/bench/bench_solve_bw (make bench). The LL^T of the girder n = 46 holds about
  * 2.5 GB; the bench frees it before the Sturm counts. */
@@ -170,10 +171,11 @@ static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err
     int profile = env_int("BENCH_SOLVE_BW_PROFILE", 0);
     if (profile > 0) {          /* for perf: only that many CHOLMOD solves of BENCH_SOLVE_BW_NRHS */
         int nrhs = env_int("BENCH_SOLVE_BW_NRHS", 1);
-        fem_solve_set(FEM_SOLVE_CHOLMOD, 0);
+        fem_solve_code was = fem_solve_set(FEM_SOLVE_CHOLMOD, 0);
         double t0 = fh_now();
-        for (int r = 0; r < profile && !rc; r++) rc = fem_factor_solve(F, B, X, nrhs > 4 ? 4 : nrhs, err);
+        for (int r = 0; r < profile && !rc; r++) rc = fem_factor_solve(F, B, X, nrhs > 8 ? 8 : nrhs, err);
         printf("  %d solves of %d: %.1f ms each\n", profile, nrhs, 1e3 * (fh_now() - t0) / profile);
+        fem_solve_set(was, 0);
         free(B); free(X);
         return rc ? rc : -1;
     }
