@@ -7,8 +7,9 @@
  * zero, so the inner loops have no branches. Rows are updated as t_i -= sum_q L[i,q] z_q
  * (forward) or dotted as acc_q += sum_i L[i,q] s_i (back); with eight right-hand sides a row
  * is two 4-wide registers and the four columns' z (or acc) eight more, which fits the
- * sixteen AVX registers; with one right-hand side the loops run down the columns instead
- * (four rows a register), so L is read in the order it is stored either way. */
+ * sixteen AVX registers (with four and two, one register of 4 or 2); with one right-hand
+ * side the loops run down the columns instead (four rows a register), so L is read in the
+ * order it is stored either way. */
 #include "fem/solvers/fem_supersolve_kern.h"
 #include <string.h>
 
@@ -313,6 +314,94 @@ AVX static void back_avx_4(const double *L, int64_t ld, int64_t nscol, int64_t n
     }
 }
 
+/* Two right-hand sides: a row is one 2-wide register. */
+AVX_INLINE void upd2(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
+                     const __m128d *z, double *t, int init)
+{
+    __m128d z0 = z[0], z1 = z[1], z2 = z[2], z3 = z[3];
+    for (int64_t i = 0; i < count; i++, t += 2) {
+        __m128d a = init ? _mm_setzero_pd() : _mm_loadu_pd(t);
+        a = _mm_fnmadd_pd(_mm_set1_pd(c0[i]), z0, a);
+        a = _mm_fnmadd_pd(_mm_set1_pd(c1[i]), z1, a);
+        a = _mm_fnmadd_pd(_mm_set1_pd(c2[i]), z2, a);
+        a = _mm_fnmadd_pd(_mm_set1_pd(c3[i]), z3, a);
+        _mm_storeu_pd(t, a);
+    }
+}
+
+AVX_INLINE void dot2(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
+                     const double *s, __m128d *acc)
+{
+    __m128d a0 = acc[0], a1 = acc[1], a2 = acc[2], a3 = acc[3];
+    for (int64_t i = 0; i < count; i++, s += 2) {
+        __m128d v = _mm_loadu_pd(s);
+        a0 = _mm_fmadd_pd(_mm_set1_pd(c0[i]), v, a0);
+        a1 = _mm_fmadd_pd(_mm_set1_pd(c1[i]), v, a1);
+        a2 = _mm_fmadd_pd(_mm_set1_pd(c2[i]), v, a2);
+        a3 = _mm_fmadd_pd(_mm_set1_pd(c3[i]), v, a3);
+    }
+    acc[0] = a0; acc[1] = a1; acc[2] = a2; acc[3] = a3;
+}
+
+AVX static void fwd_avx_2(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, double *E)
+{
+    for (int64_t jb = 0; jb < nscol; jb += 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        for (int q = 0; q < cb; q++) {
+            double *yq = y + (jb + q) * 2;
+            __m128d v = _mm_div_pd(_mm_loadu_pd(yq), _mm_set1_pd(c[q][jb + q]));
+            _mm_storeu_pd(yq, v);
+            for (int q2 = q + 1; q2 < cb; q2++) {
+                double *t = y + (jb + q2) * 2;
+                _mm_storeu_pd(t, _mm_fnmadd_pd(_mm_set1_pd(c[q][jb + q2]), v, _mm_loadu_pd(t)));
+            }
+        }
+        __m128d z[4];
+        for (int q = 0; q < 4; q++) z[q] = q < cb ? _mm_loadu_pd(y + (jb + q) * 2) : _mm_setzero_pd();
+        int64_t i0 = jb + cb;
+        upd2(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 2, 0);
+    }
+    for (int64_t jb = 0; jb < nscol; jb += 4) {     /* L21, once z is final */
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m128d z[4];
+        for (int q = 0; q < 4; q++) z[q] = q < cb ? _mm_loadu_pd(y + (jb + q) * 2) : _mm_setzero_pd();
+        if (jb) upd2(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 0);
+        else upd2(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 1);
+    }
+}
+
+AVX static void back_avx_2(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
+{
+    for (int64_t jb = 0; jb < nscol && nb > 0; jb += 4) {   /* y -= L21^T E first: E is final */
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m128d acc[4] = { _mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd() };
+        dot2(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
+        for (int q = 0; q < cb; q++)
+            _mm_storeu_pd(y + (jb + q) * 2, _mm_sub_pd(_mm_loadu_pd(y + (jb + q) * 2), acc[q]));
+    }
+    for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m128d acc[4] = { _mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd() };
+        int64_t i0 = jb + cb;
+        dot2(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 2, acc);
+        for (int q = cb - 1; q >= 0; q--) {
+            double *yq = y + (jb + q) * 2;
+            __m128d v = _mm_sub_pd(_mm_loadu_pd(yq), acc[q]);
+            for (int q2 = q + 1; q2 < cb; q2++)
+                v = _mm_fnmadd_pd(_mm_set1_pd(c[q][jb + q2]), _mm_loadu_pd(y + (jb + q2) * 2), v);
+            _mm_storeu_pd(yq, _mm_div_pd(v, _mm_set1_pd(c[q][jb + q])));
+        }
+    }
+}
+
 /* One right-hand side: the loops run down the four columns, four rows a register. */
 AVX_INLINE void upd1(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
                      const double *z, double *t, int init)
@@ -416,8 +505,8 @@ AVX static void back_avx_1(const double *L, int64_t ld, int64_t nscol, int64_t n
     }
 }
 
-static const fem_ssk kernels_avx = { { fwd_avx_1, fwd_c_2, fwd_avx_4, fwd_avx_8 },
-                                     { back_avx_1, back_c_2, back_avx_4, back_avx_8 }, "avx2" };
+static const fem_ssk kernels_avx = { { fwd_avx_1, fwd_avx_2, fwd_avx_4, fwd_avx_8 },
+                                     { back_avx_1, back_avx_2, back_avx_4, back_avx_8 }, "avx2" };
 
 int fem_ssk_have_simd(void)
 {
