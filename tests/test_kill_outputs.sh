@@ -14,15 +14,22 @@ study() { "$F" "$CASE" -o "$1" --set structure.nev=4 >/dev/null 2>&1; }
 transient() { "$F" transient "$CASE" -o "$1" --set transient.snapshot_every=500 >/dev/null 2>&1; }
 
 # kills KIND OUT: 20 runs of KIND into OUT killed at random moments within 1.3 x the time
-# of a whole run; prints "BAD LANDED" (checks of the folder that failed, kills that hit a
-# running process)
+# of a whole run (within its first second when it is longer); prints "BAD LANDED" (checks of
+# the folder that failed, kills that hit a running process)
+# The whole run's time is the shortest of three: one slowed by a busy machine (a run in CI
+# beside other jobs) would spread the kills past the end of the later runs, and too few
+# would land mid-run.
 kills() {
-  local kind="$1" out="$2" bad=0 landed=0 t0 t1 ms
-  t0=$(date +%s%N); $kind "$out"; t1=$(date +%s%N)
-  ms=$(( (t1 - t0) / 1000000 )); [ "$ms" -lt 20 ] && ms=20
+  local kind="$1" out="$2" bad=0 landed=0 t0 t1 ms=0 r
+  for r in 1 2 3; do
+    t0=$(date +%s%N); $kind "$out"; t1=$(date +%s%N)
+    r=$(( (t1 - t0) / 1000000 )); { [ "$ms" -eq 0 ] || [ "$r" -lt "$ms" ]; } && ms=$r
+  done
+  [ "$ms" -lt 20 ] && ms=20
   for k in $(seq 20); do
     $kind "$out" & local pid=$!
-    local wait_ms=$(( RANDOM % (ms * 13 / 10) ))
+    local span=$(( ms * 13 / 10 )); [ "$span" -gt 1000 ] && span=1000   # a long run: its first second
+    local wait_ms=$(( RANDOM % span ))
     sleep "$(printf '0.%03d' "$wait_ms")" 2>/dev/null || sleep 0.1
     kill -0 "$pid" 2>/dev/null && landed=$((landed + 1))
     kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
