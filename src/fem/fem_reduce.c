@@ -8,7 +8,8 @@
  * on the same bridge with it, fem_reduce_opts.keep_factor) instead of factorising
  * K - sigma M itself. The only other
  * factorisation is the eigensolver's Sturm count (MUMPS LDL^T of K - s M that keeps no
- * factors, fem_inertia, at a shift s just above the modes it accepts). fem_reduce_system
+ * factors, fem_inertia, at a shift s just above the modes it accepts), which a two-stage
+ * search (fem_reduce_opts.nev_more, a study's) leaves out of its first stage. fem_reduce_system
  * does the same on a system the caller assembled (a study assembles its bridge once), and
  * solves the caller's extra right-hand sides with the LL^T before the modes take it (the
  * study's free static vectors for the displacement drive, on the same K). */
