@@ -60,7 +60,6 @@ typedef struct lz {
     fem_csc_work *mwork;  /* the products with M: their interleaved buffers, kept */
     uint64_t rng;
     int nsolves, nblocks;
-    int cholqr, cholqr_failed;   /* blocks orthonormalised by Cholesky QR; second passes that failed (undone) */
     double solve_s;       /* wall time in the solves */
     fh_error *err;
 } lz;
@@ -204,7 +203,6 @@ static int orth_within_cholqr(lz *L, int nv, int nb)
             if (pass == 1) {                  /* undo the first pass: back to W and M W as they came */
                 cblas_dtrmm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, n, nb, 1.0, R1, nb, W, n);
                 cblas_dtrmm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, n, nb, 1.0, R1, nb, MW, n);
-                L->cholqr_failed++;
             }
             return 0;
         }
@@ -244,7 +242,7 @@ static int orth_within_cholqr(lz *L, int nv, int nb)
 static int orth_within(lz *L, int nv, int nb, const double *norm0, double *H)
 {
     int n = L->n, a = 0;
-    if (orth_within_cholqr(L, nv, nb)) { L->cholqr++; return nb; }
+    if (orth_within_cholqr(L, nv, nb)) return nb;
     memset(L->R, 0, (size_t)L->b * L->b * sizeof *L->R);
     for (int c = 0; c < nb; c++) {
         double *w = col(L, nv + a), *z = mcol(L, nv + a);

@@ -4,6 +4,7 @@
  * Sturm count of an LDL^T that proves nothing below the highest mode was missed. */
 #include "fem/solvers/fem_inertia.h"
 #include "fem/eigensolver/fem_lanczos.h"
+#include "fem/eigensolver/fem_lz_blas.h"
 #include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
@@ -11,21 +12,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* phi <- phi X (n x k times k x k), in blocks of rows. */
+/* phi <- phi X (n x k times k x k): the basis rotation of fem_lz_blas.c. */
 static int rotate(double *phi, int n, int k, const double *X)
 {
-    const int B = 256;
-    double *tmp = malloc((size_t)B * k * sizeof *tmp);
-    if (!tmp) return -1;
-    for (int r0 = 0; r0 < n; r0 += B) {
-        int nb = n - r0 < B ? n - r0 : B;
-        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nb, k, k, 1.0, phi + r0, n, X, k,
-                    0.0, tmp, nb);
-        for (int c = 0; c < k; c++)
-            memcpy(phi + (size_t)c * n + r0, tmp + (size_t)c * nb, (size_t)nb * sizeof *tmp);
-    }
-    free(tmp);
-    return 0;
+    return fem_lz_rotate(n, k, k, X, phi);
 }
 
 /* acc += alpha A x for the symmetric matrix stored by its upper triangle, in long double. */
