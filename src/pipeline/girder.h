@@ -7,9 +7,6 @@
 #include "case/case.h"
 #include "fem/fem_reduce.h"
 
-/* Reads the case's mesh into *bare and reduces it at structure.attach in z, with the
- * damping ratio the case's own m1, c1, b1 imply. Bad input (no mesh named, no such set,
- * a mechanism) is FH_EXIT_BADINPUT naming the key, file or node. */
 /* The reduction's modes: the first few, and more only when none of them takes half of the
  * flexibility at the trolley (fem_reduce_opts.nev_more). Only that mode is used (m1, f1), and
  * a mode with share >= 1/2 is the only one, so a search of 6 finds the answer a search of 12
@@ -18,6 +15,9 @@
 #define PIPELINE_REDUCE_NEV 6
 #define PIPELINE_REDUCE_NEV_MORE 12
 
+/* Reads the case's mesh into *bare and reduces it at structure.attach in z, with the
+ * damping ratio the case's own m1, c1, b1 imply. Bad input (no mesh named, no such set,
+ * a mechanism) is FH_EXIT_BADINPUT naming the key, file or node. */
 int pipeline_reduce_girder(const fh_case *c, int quiet, const fh_warn_sink *warn, fem_model **bare,
                            fem_reduce_opts *ro, fem_reduce_result *r, fh_error *err);
 /* The same, the bare bridge assembled once into sh (shared_system.h) and reduced on that
