@@ -7,14 +7,25 @@
  * (fem_solver.c keeps the solves and the Lanczos vector work at one BLAS thread for that
  * reason). A thread of our own lives for one call. A^T B is the sum of the two halves'
  * products; the other two write disjoint rows. Small products (under SPLIT_WORK entries of
- * A) stay on the calling thread. */
+ * A) stay on the calling thread.
+ *
+ * A^T B and W += A C with at most OWN_MAX_NB columns go through fem_lz_kern.c's own
+ * kernels where the processor has AVX2: they read A once where dgemm reads it twice. On the
+ * full bridge (n = 836,819, q = 60, two threads; build/bench/bench_lz_products) A^T B /
+ * W += A C took, against OpenBLAS 0.3.21's Haswell kernels, 8.4 / 12.7 ms against 14.6 / 13.0
+ * for one column, 15.1 / 10.3 against 19.7 / 17.1 for four, and 22.6 / 19.9 against
+ * 21.6 / 19.2 for eight: with eight the flops, not the reading, bound the product, and
+ * OpenBLAS' AVX-512 kernels, where it uses them, are twice as wide. The restart's rotation
+ * (q x k, k up to q) and the triangular solve stay on BLAS. */
 #include "fem/eigensolver/fem_lz_blas.h"
+#include "fem/eigensolver/fem_lz_kern.h"
 #include <cblas.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define SPLIT_WORK 2000000.0
+#define OWN_MAX_NB 4
 
 typedef enum { OP_TN, OP_NN, OP_TRSM, OP_ROTATE } op_kind;
 
@@ -28,17 +39,40 @@ typedef struct part {
     double *C;              /* OP_TN: this part's q x nb result */
     double *W;
     double *tmp;            /* OP_ROTATE: ROTATE_ROWS x nb of this part's own */
+    const double *S;        /* OP_NN with the own kernel: alpha C^T (q x nb row by row); NULL: dgemm */
 } part;
+
+/* Whether the own kernels serve A^T B and W += A C of nb columns: where the processor has
+ * them and nb <= OWN_MAX_NB, unless a test or bench asked otherwise (fem_lz_set_simd: 0
+ * BLAS, 2 the own kernels at every width). */
+static int simd_wanted = 1, simd_on = -1;
+static pthread_once_t simd_once = PTHREAD_ONCE_INIT;
+static void choose_simd(void) { simd_on = fem_lzk_have_simd(); }
+static int use_simd(int nb)
+{
+    pthread_once(&simd_once, choose_simd);
+    return simd_on && (simd_wanted == 2 || (simd_wanted == 1 && nb <= OWN_MAX_NB));
+}
+
+int fem_lz_set_simd(int mode)
+{
+    pthread_once(&simd_once, choose_simd);
+    int prev = simd_on ? simd_wanted : 0;
+    simd_wanted = mode;
+    return prev;
+}
 
 static void run_part(const part *p)
 {
     const double *A = p->A + p->r0;
     switch (p->op) {
     case OP_TN:
+        if (use_simd(p->nb) && fem_lzk_tn(p->rows, p->q, p->nb, A, p->n, p->B + p->r0, p->n, p->C) == 0) break;
         cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, p->q, p->nb, p->rows, 1.0, A, p->n, p->B + p->r0, p->n,
                     0.0, p->C, p->q);
         break;
     case OP_NN:
+        if (p->S) { fem_lzk_nn(p->rows, p->q, p->nb, A, p->n, p->S, p->W + p->r0, p->n); break; }
         cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, p->rows, p->nb, p->q, p->alpha, A, p->n, p->B, p->q,
                     1.0, p->W + p->r0, p->n);
         break;
@@ -97,7 +131,7 @@ void fem_lz_gemm_tn(int n, int q, int nb, const double *A, const double *B, doub
     size_t m = (size_t)q * nb;
     double work = (double)n * q;
     double *C1 = work >= SPLIT_WORK ? malloc(m * sizeof *C1) : NULL;
-    part p = { OP_TN, 0, 0, n, q, nb, 1.0, A, B, C, NULL, NULL };
+    part p = { OP_TN, 0, 0, n, q, nb, 1.0, A, B, C, NULL, NULL, NULL };
     if (run_split(p, work, C1))
         for (size_t k = 0; k < m; k++) C[k] += C1[k];
     free(C1);
@@ -106,14 +140,19 @@ void fem_lz_gemm_tn(int n, int q, int nb, const double *A, const double *B, doub
 void fem_lz_gemm_nn(int n, int q, int nb, double alpha, const double *A, const double *C, double *W)
 {
     if (q <= 0 || nb <= 0) return;
-    part p = { OP_NN, 0, 0, n, q, nb, alpha, A, C, NULL, W, NULL };
+    double *S = use_simd(nb) ? malloc((size_t)q * nb * sizeof *S) : NULL;
+    if (S)                  /* the own kernel reads alpha C row by row */
+        for (int j = 0; j < q; j++)
+            for (int c = 0; c < nb; c++) S[(size_t)j * nb + c] = alpha * C[(size_t)c * q + j];
+    part p = { OP_NN, 0, 0, n, q, nb, alpha, A, C, NULL, W, NULL, S };
     run_split(p, (double)n * q, NULL);
+    free(S);
 }
 
 void fem_lz_trsm(int n, int nb, const double *R, double *W)
 {
     if (nb <= 0) return;
-    part p = { OP_TRSM, 0, 0, n, 0, nb, 1.0, NULL, R, NULL, W, NULL };
+    part p = { OP_TRSM, 0, 0, n, 0, nb, 1.0, NULL, R, NULL, W, NULL, NULL };
     run_split(p, (double)n * nb, NULL);
 }
 
@@ -123,7 +162,7 @@ int fem_lz_rotate(int n, int ms, int k, const double *S, double *X)
     size_t m = (size_t)ROTATE_ROWS * k;
     double *tmp = malloc(2 * m * sizeof *tmp);
     if (!tmp) return -1;
-    part p = { OP_ROTATE, 0, 0, n, ms, k, 1.0, NULL, S, NULL, X, tmp };
+    part p = { OP_ROTATE, 0, 0, n, ms, k, 1.0, NULL, S, NULL, X, tmp, NULL };
     run_split(p, (double)n * ms, tmp + m);
     free(tmp);
     return 0;

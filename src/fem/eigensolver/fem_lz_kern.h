@@ -1,0 +1,23 @@
+/* Private to fem_lz_blas.c: the two tall, thin products of block Gram-Schmidt on a row
+ * range, in AVX2/FMA intrinsics, picked at run time where the processor has them.
+ *
+ * Why not dgemm: these products are A^T B and W += A C with A the Lanczos basis (n x q,
+ * hundreds of MB) and B, W a block of at most 8 columns. Each entry of A is used for 2 nb
+ * flops, so the product is bound by reading A once, and OpenBLAS' dgemm reads it twice (it
+ * packs A into a buffer, then multiplies the buffer): on the full bridge (n = 836,819,
+ * q = 60, nb = 8, two threads) it moved 17-18 GB/s of A where the machine streams 40. These
+ * kernels read A once, in row chunks that keep B (or W) in cache.
+ *
+ *   tn:  C = A^T B   (A rows x q, B rows x nb, C q x nb written, leading dimension q)
+ *   nn:  W += A S    (S q x nb given row by row: S[j nb + c]; W rows x nb)
+ * lda, ldb, ldw are the leading dimensions of A, B, W (n: the caller offsets the pointers
+ * to the row range). */
+#ifndef FEM_LZ_KERN_H
+#define FEM_LZ_KERN_H
+
+/* Whether this processor (and this build) has the AVX2/FMA kernels. */
+int fem_lzk_have_simd(void);
+/* 0 when done, -1 when out of memory (nothing written). */
+int fem_lzk_tn(int rows, int q, int nb, const double *A, long lda, const double *B, long ldb, double *C);
+void fem_lzk_nn(int rows, int q, int nb, const double *A, long lda, const double *S, double *W, long ldw);
+#endif

@@ -1,0 +1,97 @@
+/* The Lanczos basis' Gram-Schmidt products of src/fem/eigensolver/fem_lz_blas.c, C = A^T B
+ * (fem_lz_gemm_tn) and W += alpha A C (fem_lz_gemm_nn), against their definitions summed in
+ * long double, under each of fem_lz_set_simd's modes: BLAS, the default (the own AVX2
+ * kernels of fem_lz_kern.c up to four columns), and the own kernels at every width. The
+ * shapes reach every path of the kernels: 1 to 9 columns (four at a time, then one at a
+ * time), an odd and an even number of basis columns (the kernels pair them), row counts that
+ * are not a multiple of 4 or 8 (the tails), one thread (small) and two (over 2e6 entries of
+ * A, split by rows; A^T B then adds the two halves). The leading dimension is odd, as the
+ * bridge's 836,819, so that no column is aligned. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "fem/eigensolver/fem_lz_blas.h"
+#include "fem/solvers/fem_solver.h"
+#include "testlib.h"
+
+static unsigned long rng = 4242;
+static double urand(void) { rng = rng * 6364136223846793005UL + 1442695040888963407UL; return (rng >> 11) * (1.0 / 9007199254740992.0) - 0.5; }
+
+/* Largest |C - A^T B| over the largest |A^T B|. */
+static double tn_error(int n, int q, int nb, const double *A, const double *B, const double *C)
+{
+    double worst = 0, scale = 0;
+    for (int c = 0; c < nb; c++)
+        for (int j = 0; j < q; j++) {
+            long double s = 0;
+            for (int i = 0; i < n; i++) s += (long double)A[(size_t)j * n + i] * B[(size_t)c * n + i];
+            scale = fmax(scale, fabs((double)s));
+            worst = fmax(worst, fabs(C[(size_t)c * q + j] - (double)s));
+        }
+    return scale > 0 ? worst / scale : worst;
+}
+
+/* Largest |W1 - (W0 + alpha A C)| over the largest |W0 + alpha A C|. */
+static double nn_error(int n, int q, int nb, double alpha, const double *A, const double *C, const double *W0,
+                       const double *W1)
+{
+    double worst = 0, scale = 0;
+    for (int c = 0; c < nb; c++)
+        for (int i = 0; i < n; i++) {
+            long double s = W0[(size_t)c * n + i];
+            for (int j = 0; j < q; j++) s += (long double)alpha * A[(size_t)j * n + i] * C[(size_t)c * q + j];
+            scale = fmax(scale, fabs((double)s));
+            worst = fmax(worst, fabs(W1[(size_t)c * n + i] - (double)s));
+        }
+    return scale > 0 ? worst / scale : worst;
+}
+
+static const char *mode_name(int mode) { return mode == 0 ? "BLAS" : mode == 1 ? "default" : "own kernels"; }
+
+/* Both products of one shape under one mode: two checks. */
+static void one(int n, int q, int nb, int mode)
+{
+    double *A = malloc(sizeof(double) * (size_t)n * q), *B = malloc(sizeof(double) * (size_t)n * nb);
+    double *C = malloc(sizeof(double) * (size_t)q * nb), *W = malloc(sizeof(double) * (size_t)n * nb);
+    for (size_t k = 0; k < (size_t)n * q; k++) A[k] = urand();
+    for (size_t k = 0; k < (size_t)n * nb; k++) B[k] = urand();
+    for (size_t k = 0; k < (size_t)q * nb; k++) C[k] = NAN;        /* every entry must be written */
+    char name[160];
+    fem_lz_gemm_tn(n, q, nb, A, B, C);
+    double e = tn_error(n, q, nb, A, B, C);
+    snprintf(name, sizeof name, "%s: A^T B, n = %d, q = %d, %d column%s", mode_name(mode), n, q, nb, nb > 1 ? "s" : "");
+    test_check(e < 1e-13, name, "largest error %.3g of the largest entry", e);
+    memcpy(W, B, sizeof(double) * (size_t)n * nb);
+    for (size_t k = 0; k < (size_t)q * nb; k++) C[k] = urand();
+    fem_lz_gemm_nn(n, q, nb, -0.75, A, C, W);
+    e = nn_error(n, q, nb, -0.75, A, C, B, W);
+    snprintf(name, sizeof name, "%s: W += alpha A C, n = %d, q = %d, %d column%s", mode_name(mode), n, q, nb,
+             nb > 1 ? "s" : "");
+    test_check(e < 1e-13, name, "largest error %.3g of the largest entry", e);
+    free(A); free(B); free(C); free(W);
+}
+
+int main(void)
+{
+    /* small, one thread: every width 1..9, q odd and even, rows 1003 (tails of 3 and 3) */
+    static const int widths[] = { 1, 2, 3, 4, 5, 7, 8, 9 };
+    enum { NW = sizeof widths / sizeof widths[0] };
+    test_plan(3 * (NW * 2 * 2 + 2 * 2));
+    fem_blas_threads(1);                        /* as the Lanczos run */
+    for (int mode = 0; mode < 3; mode++) {
+        fem_lz_set_simd(mode);
+        if (mode > 0 && fem_lz_set_simd(mode) == 0) {    /* it answers 0 where there are none */
+            for (int k = 0; k < NW * 2 * 2 + 2 * 2; k++) test_skip("own Gram-Schmidt kernels", "this processor has no AVX2/FMA");
+            continue;
+        }
+        for (int w = 0; w < NW; w++) {
+            one(1003, 13, widths[w], mode);
+            one(1003, 6, widths[w], mode);
+        }
+        /* two threads: n q above 2e6, an odd n; 4 and 8 columns */
+        one(100001, 21, 4, mode);
+        one(100001, 21, 8, mode);
+    }
+    fem_lz_set_simd(1);
+    return test_summary();
+}
