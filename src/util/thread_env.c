@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #define MARK "FEHYBRID_THREAD_ENV"
+#define KEEP_FREED_BYTES "68719476736"    /* 64 GiB: freed memory stays in the process (thread_env.h) */
 
 /* Valgrind runs the program under its own loader: an execv would leave the tool behind. */
 static int under_valgrind(void)
@@ -21,14 +22,15 @@ static int set_default(const char *name, const char *value)
     return setenv(name, value, 0) == 0;
 }
 
-/* Adds glibc.malloc.hugetlb=1 to GLIBC_TUNABLES unless a hugetlb tunable is there. */
-static int add_tunable(void)
+/* Appends name=value to GLIBC_TUNABLES unless a tunable of that name is there; returns 1
+ * if it added it. */
+static int add_tunable(const char *name, const char *value)
 {
     const char *t = getenv("GLIBC_TUNABLES");
-    if (t && strstr(t, "glibc.malloc.hugetlb")) return 0;
+    if (t && strstr(t, name)) return 0;
     char buf[1024];
-    int n = t && *t ? snprintf(buf, sizeof buf, "%s:glibc.malloc.hugetlb=1", t)
-                    : snprintf(buf, sizeof buf, "glibc.malloc.hugetlb=1");
+    int n = t && *t ? snprintf(buf, sizeof buf, "%s:%s=%s", t, name, value)
+                    : snprintf(buf, sizeof buf, "%s=%s", name, value);
     if (n <= 0 || (size_t)n >= sizeof buf) return 0;
     return setenv("GLIBC_TUNABLES", buf, 1) == 0;
 }
@@ -39,7 +41,9 @@ void fh_thread_env_reexec(char **argv)
     if (mark || under_valgrind()) return;          /* done once already, or turned off (=0) */
     int changed = set_default("OMP_WAIT_POLICY", "PASSIVE");
     changed |= set_default("OMP_THREAD_LIMIT", "1");
-    changed |= add_tunable();
+    changed |= add_tunable("glibc.malloc.hugetlb", "1");
+    changed |= add_tunable("glibc.malloc.mmap_max", "0");
+    changed |= add_tunable("glibc.malloc.trim_threshold", KEEP_FREED_BYTES);
     setenv(MARK, "1", 1);
     if (!changed) return;
     fflush(NULL);

@@ -18,7 +18,21 @@
  *                             (pthreads, not OpenMP) still threads the dense kernels;
  *   GLIBC_TUNABLES glibc.malloc.hugetlb=1   large allocations (factors, Lanczos bases) get
  *                             transparent huge pages where the kernel offers them on request:
- *                             907,000 page faults became 20,000 on the full bridge's factor. */
+ *                             907,000 page faults became 20,000 on the full bridge's factor;
+ *   GLIBC_TUNABLES glibc.malloc.mmap_max=0, glibc.malloc.trim_threshold=64 GiB
+ *                             memory freed stays in the process and serves the next large
+ *                             allocation, instead of going back to the system with munmap:
+ *                             a page the process touches for the first time costs far more
+ *                             than a reused one, and on a virtual machine that hands free
+ *                             memory back to its host (virtio-balloon free page reporting,
+ *                             as the machines this project is measured on) it costs a host
+ *                             fault too: there a first touch ran at 0.7 GB/s against 30 GB/s
+ *                             for a reused page. A study frees and allocates again about
+ *                             13 GB of factors, Sturm counts and Lanczos bases; on the girder
+ *                             n = 46 (`fehybrid modes DECK --nev 20`) the Sturm count, made
+ *                             after the LL^T is freed, took 7.2 s against 9.9 s, the whole
+ *                             run 36.5 s against 41.2 s, at 3.90 GB of peak memory against
+ *                             3.78 GB (22 December). */
 #ifndef FH_THREAD_ENV_H
 #define FH_THREAD_ENV_H
 

@@ -1,0 +1,54 @@
+/* The start-up restart's malloc settings (util/thread_env.h): after fh_thread_env_reexec the
+ * process runs with glibc.malloc.mmap_max=0 and a trim threshold of 64 GiB, so that a large
+ * block comes from the heap rather than a mapping of its own, and memory freed is handed
+ * to the next allocation instead of back to the system. Seen from inside the restarted
+ * process: a 64 MB block lies between the end of the program's data and the heap's end
+ * (sbrk), and after free a page of it that was written is still mapped and resident
+ * (mincore; a block glibc had mapped by itself is unmapped by free). Without the restart
+ * (FEHYBRID_THREAD_ENV=0), or with a glibc that ignores those tunables, both fail. AddressSanitizer's own allocator does neither, so under
+ * SAN=1 the two checks are skipped (and counted). */
+#define _DEFAULT_SOURCE
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+#include <unistd.h>
+#include "util/thread_env.h"
+#include "testlib.h"
+
+extern char end;     /* the end of the program's data: the heap starts above it */
+
+#if defined(__SANITIZE_ADDRESS__)
+#define UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define UNDER_ASAN 1
+#endif
+#endif
+
+int main(int argc, char **argv)
+{
+    (void)argc;
+    fh_thread_env_reexec(argv);
+    test_plan(2);
+#ifdef UNDER_ASAN
+    test_skip("a 64 MB block comes from the heap", "AddressSanitizer's allocator");
+    test_skip("memory freed stays in the process", "AddressSanitizer's allocator");
+#else
+    const size_t size = (size_t)64 << 20;
+    char *p = malloc(size);
+    uintptr_t heap_end = (uintptr_t)sbrk(0), heap_start = (uintptr_t)&end;
+    int in_heap = p && (uintptr_t)p >= heap_start && (uintptr_t)p + size <= heap_end;
+    test_check(in_heap, "a 64 MB block comes from the heap, not a mapping of its own (glibc.malloc.mmap_max=0)",
+               "block at %p, heap from %p to %p", (void *)p, (void *)heap_start, (void *)heap_end);
+    long page = sysconf(_SC_PAGESIZE);
+    uintptr_t mid = p ? ((uintptr_t)p + size / 2) & ~(uintptr_t)(page - 1) : 0;
+    if (p) memset((void *)mid, 1, (size_t)page);
+    free(p);
+    unsigned char resident = 0;
+    int mapped = p && mincore((void *)mid, (size_t)page, &resident) == 0;
+    test_check(mapped && (resident & 1), "memory freed stays in the process (a page of the freed block is still resident)",
+               "mincore: %s, resident %d", mapped ? "mapped" : "not mapped", resident & 1);
+#endif
+    return test_summary();
+}
