@@ -200,6 +200,38 @@ static int residual_check(const fem_csc *K, const fem_csc *M, run_state *st, fem
     return rc;
 }
 
+/* One step of subspace iteration on the pairs found, X = (K - sigma M)^-1 M phi, then
+ * Rayleigh-Ritz, and their residuals again. Why: the Lanczos stopping test bounds each pair's
+ * residual in the shifted-inverted operator's terms, and on an ill-conditioned model (the
+ * slender clamped-free beam of tests/test_beam_frequencies.c, residuals 2-5e-9 against
+ * RES_TOL 1e-8) the purified pair's true residual lies close enough to RES_TOL that the
+ * rounding of the Gram-Schmidt products decides on which side. Inverse iteration shrinks each
+ * pair's error by (lambda_i - sigma) / (lambda_next - sigma), far below 1 for the modes of a
+ * shift below them all; it runs only where a check would fail. */
+static int refine(const fem_csc *K, const fem_csc *M, run_state *st, fem_modes *md, fh_error *err)
+{
+    int n = K->n, k = st->nhave;
+    double t0 = fh_now();
+    double *X = malloc((size_t)n * (k ? k : 1) * sizeof *X);
+    if (!X) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    int rc = fem_csc_symm(M, st->phi, X, k) ? fh_fail(err, FH_EXIT_FAILED, "out of memory") : 0;
+    if (!rc) rc = fem_factor_solve(st->F, X, X, k, err);
+    if (!rc) {
+        memcpy(st->phi, X, (size_t)n * k * sizeof *X);
+        rc = fem_lz_rayleigh_ritz(K, M, st->phi, k, st->lam, st->rigid, err);
+    }
+    free(X);
+    md->check_s += fh_now() - t0;
+    return rc ? FH_EXIT_FAILED : residual_check(K, M, st, md, err);
+}
+
+static int any_residual_above(const run_state *st, double tol)
+{
+    for (int i = 0; i < st->nhave; i++)
+        if (!(st->res[i] <= tol)) return 1;
+    return 0;
+}
+
 /* The Sturm count at s. The factorisation of the solves is freed first when it is this
  * solve's own (it is made again only if the count finds a mode missed): so the count's
  * LDL^T never sits in memory beside the LL^T. */
@@ -253,6 +285,8 @@ static int converge(const fem_csc *K, const fem_csc *M, int count0, int nev, int
             continue;
         }
         if (residual_check(K, M, st, md, err)) return FH_EXIT_FAILED;
+        for (int r = 0; r < 2 && any_residual_above(st, RES_TOL); r++)
+            if (refine(K, M, st, md, err)) return FH_EXIT_FAILED;
         if (st->no_sturm) {               /* the caller needs no completeness */
             md->sturm_count = -1;
             md->sturm_shift = 0;
