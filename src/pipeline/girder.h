@@ -9,10 +9,12 @@
 
 /* The reduction's modes: the first few, and more only when none of them takes half of the
  * flexibility at the trolley (fem_reduce_opts.nev_more). Only that mode is used (m1, f1), and
- * a mode with share >= 1/2 is the only one, so a search of 6 finds the answer a search of 12
- * finds whenever it lies among the first 6; on the full bridge it is the second (4.81 Hz),
- * and the 6-mode search costs about half of the 12. */
-#define PIPELINE_REDUCE_NEV 6
+ * a mode with share >= 1/2 is the only one, so a search of 3 finds the answer a search of 12
+ * finds whenever it lies among the first 3. A crane girder's first modes are its lateral
+ * and vertical bending (and torsion); on the full bridge the answer is the second mode
+ * (4.81 Hz, share 0.979). `fehybrid reduce meshes/bridge_full.inp --at TROLLEY --nev N`
+ * (every check on) took 21.5 s for 3 modes against 29.7 s for 6 on 22 December. */
+#define PIPELINE_REDUCE_NEV 3
 #define PIPELINE_REDUCE_NEV_MORE 12
 
 /* Reads the case's mesh into *bare and reduces it at structure.attach in z, with the
