@@ -32,7 +32,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fail_if(m == NULL, "reader succeeded without a model");
     /* small models go on to the element routines (degenerate shapes reach them here) */
     if (m->nnode <= 4000 && m->nelem <= 4000) {
-        fem_assembly_opts ao = { 0, 1 };
+        fem_assembly_opts ao = { 0, 1, 0 };
         fem_system *s = NULL;
         err = (fh_error){ 0, "" };
         const fem_step *st = m->nstep ? &m->step[0] : NULL;

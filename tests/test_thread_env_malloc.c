@@ -5,7 +5,9 @@
  * process: a 64 MB block lies between the end of the program's data and the heap's end
  * (sbrk), and after free a page of it that was written is still mapped and resident
  * (mincore; a block glibc had mapped by itself is unmapped by free). Without the restart
- * (FEHYBRID_THREAD_ENV=0), or with a glibc that ignores those tunables, both fail. AddressSanitizer's own allocator does neither, so under
+ * (FEHYBRID_THREAD_ENV=0), or with a glibc that ignores those tunables, both fail. The
+ * third check is what util/prefault.h builds on: a block touched on a helper thread and
+ * freed is what the next allocation of its size gets, every page already resident. AddressSanitizer's own allocator does neither, so under
  * SAN=1 the two checks are skipped (and counted). */
 #define _DEFAULT_SOURCE
 #include <stdint.h>
@@ -13,6 +15,7 @@
 #include <string.h>
 #include <sys/mman.h>
 #include <unistd.h>
+#include "util/prefault.h"
 #include "util/thread_env.h"
 #include "testlib.h"
 
@@ -30,10 +33,11 @@ int main(int argc, char **argv)
 {
     (void)argc;
     fh_thread_env_reexec(argv);
-    test_plan(2);
+    test_plan(3);
 #ifdef UNDER_ASAN
     test_skip("a 64 MB block comes from the heap", "AddressSanitizer's allocator");
     test_skip("memory freed stays in the process", "AddressSanitizer's allocator");
+    test_skip("a block touched by fh_prefault serves the next allocation", "AddressSanitizer's allocator");
 #else
     const size_t size = (size_t)64 << 20;
     char *p = malloc(size);
@@ -49,6 +53,18 @@ int main(int argc, char **argv)
     int mapped = p && mincore((void *)mid, (size_t)page, &resident) == 0;
     test_check(mapped && (resident & 1), "memory freed stays in the process (a page of the freed block is still resident)",
                "mincore: %s, resident %d", mapped ? "mapped" : "not mapped", resident & 1);
+    /* util/prefault.h: a block touched on a helper thread, then freed, is what the next
+     * allocation of that size gets, every page of it already resident */
+    fh_prefault_finish(fh_prefault_start(size));
+    char *r = malloc(size);
+    size_t npages = size / (size_t)page, in = 0;
+    unsigned char *vec = malloc(npages + 1);
+    if (r && vec && mincore((void *)(((uintptr_t)r + (size_t)page - 1) & ~(uintptr_t)(page - 1)), size - (size_t)page, vec) == 0)
+        for (size_t k = 0; k + 1 < npages; k++) in += vec[k] & 1;
+    test_check(npages > 1 && in == npages - 1, "a block touched by fh_prefault serves the next allocation, already resident",
+               "%zu of %zu pages resident", in, npages - 1);
+    free(vec);
+    free(r);
 #endif
     return test_summary();
 }

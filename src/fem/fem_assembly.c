@@ -11,12 +11,14 @@
 #include "fem/fem_assembly.h"
 #include "fem/fem_assembly_internal.h"
 #include "fem/elements/fem_element.h"
+#include "util/prefault.h"
 #include "util/progress.h"
 #include <math.h>
 #include <stdio.h>
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static const char *dof_label[6] = { "ux", "uy", "uz", "rx", "ry", "rz" };
 
@@ -354,11 +356,26 @@ static void scatter(fem_system *s, const fem_elmat *em, int want_M)
     }
 }
 
+/* The bytes a factorisation of K (nnz entries in its upper triangle) is expected to take
+ * fresh, for fem_assembly_opts.prefault_factor: the factor, about 8.7 entries an entry of K on
+ * the shell meshes of this project with the orders the solvers use (full bridge 1.99e8 for
+ * 2.3e7, girder n = 46 2.18e8 for 2.5e7), and the matrices made on the way (K - sigma M and
+ * CHOLMOD's permuted copy of it, 12 bytes an entry each): 8.7 * 8 + 24, about 96 bytes an
+ * entry of K. At most half the memory the system has free, and nothing under 256 MB (no gain
+ * worth a thread). */
+static size_t factor_bytes_expected(size_t nnz)
+{
+    size_t bytes = nnz * 96;
+    long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0 && bytes > (size_t)pages * (size_t)page / 2) bytes = (size_t)pages * (size_t)page / 2;
+    return bytes >= ((size_t)256 << 20) ? bytes : 0;
+}
+
 int fem_system_new(const fem_model *m, const fem_step *step, const fem_assembly_opts *opts,
                    fem_system **out, fh_error *err)
 {
     double t0 = fh_now();
-    fem_assembly_opts defo = { 0, 0 };
+    fem_assembly_opts defo = { 0, 0, 0 };
     if (!opts) opts = &defo;
     *out = NULL;
     fem_system *s = calloc(1, sizeof *s);
@@ -375,12 +392,14 @@ int fem_system_new(const fem_model *m, const fem_step *step, const fem_assembly_
     }
     fem_elmat *em = malloc(sizeof *em);
     if (!em) { fem_system_free(s); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
-    for (int e = 0; e < m->nelem; e++) {
+    fh_prefault *pf = opts->prefault_factor ? fh_prefault_start(factor_bytes_expected(fem_csc_nnz(s->K))) : NULL;
+    for (int e = 0; e < m->nelem && rc == 0; e++) {
         rc = fem_elmat_compute(m, e, opts->lumped_mass, 1, opts->want_mass, em, err);
-        if (rc) { free(em); fem_system_free(s); return rc; }
-        scatter(s, em, opts->want_mass);
+        if (!rc) scatter(s, em, opts->want_mass);
     }
+    fh_prefault_finish(pf);
     free(em);
+    if (rc) { fem_system_free(s); return rc; }
     s->assemble_s = fh_now() - t0;
     *out = s;
     return 0;

@@ -13,6 +13,8 @@
 typedef struct fem_assembly_opts {
     int lumped_mass;        /* 0: consistent mass (default), 1: lumped */
     int want_mass;          /* assemble M too */
+    int prefault_factor;    /* 1: a factorisation of K follows; touch the memory its factor will
+                             * take on another core meanwhile (fem_assembly.c, util/prefault.h) */
 } fem_assembly_opts;
 
 typedef struct fem_system {

@@ -11,7 +11,7 @@ int pipeline_modes_solve(const fem_model *m, const pipeline_modes_request *a, in
                          pipeline_modes *an, fh_error *err)
 {
     const fem_step *st = an->step;
-    fem_assembly_opts ao = { .lumped_mass = a->lumped_mass, .want_mass = 1 };
+    fem_assembly_opts ao = { .lumped_mass = a->lumped_mass, .want_mass = 1, .prefault_factor = a->factor == NULL };
     int rc = an->sys ? 0 : fem_system_new(m, st, &ao, &an->sys, err);   /* a study may hand one in */
     if (rc) { fem_factor_free(a->factor); return rc; }
     fem_modes_opts o = { .nev = 10, .quiet = a->quiet, .block = a->block };
