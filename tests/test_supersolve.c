@@ -4,9 +4,9 @@
  * tens of columns, so every kernel's column blocks of four, their narrower last block and
  * long runs of rows below them are used): every count of right-hand sides the chunking has
  * a path for (1, 2, 3, 4, 5, 8, 9), on one and two threads, CHOLMOD's int and long
- * interfaces, with the plain C kernels and with the AVX2 ones (skipped, and counted so,
- * only on a processor without AVX2/FMA); and through fem_factor_solve (FEM_SOLVE_OWN, the
- * default) on the 2-D matrix. */
+ * interfaces, with the plain C kernels, the AVX2 ones and the AVX-512 one of eight
+ * right-hand sides (each skipped, and counted so, only on a processor without it); and
+ * through fem_factor_solve (FEM_SOLVE_OWN, the default) on the 2-D matrix. */
 #include <cholmod.h>
 #include <lapacke.h>
 #include <stdlib.h>
@@ -132,9 +132,10 @@ static void one_matrix(int g, int three, int *split, int *widest)
     char name[96];
     snprintf(name, sizeof name, "%s: dense oracle dposv", what);
     test_check(info == 0, name, "info %d", info);
-    for (int simd = 0; simd <= 1; simd++) {
-        if (simd && !fem_ssk_have_simd()) {
-            for (int k = 0; k < 4; k++) test_skip("AVX2 kernels", "this processor has no AVX2/FMA");
+    for (int simd = 0; simd <= 2; simd++) {     /* fem_ss_set_simd: C, AVX2, AVX-512 for 8 */
+        if ((simd == 1 && !fem_ssk_have_simd()) || (simd == 2 && !fem_ssk_have_avx512())) {
+            for (int k = 0; k < 4; k++)
+                test_skip(simd == 1 ? "AVX2 kernels" : "AVX-512 kernel", "this processor does not have it");
             continue;
         }
         int prev = fem_ss_set_simd(simd);
@@ -148,7 +149,7 @@ static void one_matrix(int g, int three, int *split, int *widest)
 
 int main(void)
 {
-    test_plan(22);
+    test_plan(30);
     int split = 0, widest2 = 0, widest3 = 0;
     one_matrix(G, 0, &split, &widest2);
     test_check(split == 2, "the 2-D grid's supernodal tree splits for two threads", "threads used %d", split);

@@ -49,7 +49,7 @@ struct fem_ss {
     const fem_ssk *kern;           /* the supernode kernels: AVX2 where the processor has it */
 };
 
-static int fem_ss_simd = 1;    /* plans made from now on take the AVX2 kernels where they can */
+static int fem_ss_simd = 2;    /* plans made from now on take the widest kernels the processor has */
 
 int fem_ss_set_simd(int on)
 {

@@ -24,9 +24,11 @@ int fem_ss_solve(fem_ss *p, const cholmod_factor *L, const double *B, double *X,
 int fem_ss_threads(const fem_ss *p);
 int fem_ss_threads_used(const fem_ss *p);
 void fem_ss_free(fem_ss *p);
-/* Plans made after this call use the AVX2/FMA kernels (on: 1, the default, where the
- * processor has them) or the plain C ones (0, for tests); returns the previous setting. */
+/* Plans made after this call use the widest kernels the processor has (2, the default:
+ * AVX-512F for eight right-hand sides, AVX2/FMA for fewer), AVX2/FMA throughout (1) or the
+ * plain C ones (0), for tests and benches (fem_supersolve_kern.h); returns the previous
+ * setting. */
 int fem_ss_set_simd(int on);
-/* "avx2" or "c": the kernels the plan uses. */
+/* "avx512", "avx2" or "c": the kernels the plan uses. */
 const char *fem_ss_kernels(const fem_ss *p);
 #endif

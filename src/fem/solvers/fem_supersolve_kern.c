@@ -508,6 +508,135 @@ AVX static void back_avx_1(const double *L, int64_t ld, int64_t nscol, int64_t n
 static const fem_ssk kernels_avx = { { fwd_avx_1, fwd_avx_2, fwd_avx_4, fwd_avx_8 },
                                      { back_avx_1, back_avx_2, back_avx_4, back_avx_8 }, "avx2" };
 
+/* ---- AVX-512: eight right-hand sides, a row one register ----
+ * With eight right-hand sides the AVX2 kernels above are bound by their instructions, not by
+ * reading L (docs/solve_bandwidth.md: a solve of 8 took 2x one of 1 on the full bridge): each
+ * entry of L costs a broadcast and two FMAs on the two halves of a row. With 8-wide
+ * registers a row is one register, and an entry one broadcast and one FMA. The same
+ * blocked algorithm as fwd_avx_8 / back_avx_8; the dot products go over two rows at a time
+ * into two sets of accumulators, so that no FMA waits on the one before it. Picked where
+ * the processor has AVX-512F; fewer right-hand sides keep the AVX2 kernels. */
+#define AVX512 __attribute__((target("avx512f,avx2,fma")))
+#define AVX512_INLINE static inline __attribute__((always_inline, target("avx512f,avx2,fma")))
+
+AVX512_INLINE void tri8z_fwd(const double *const c[4], int cb, int64_t jb, double *y)
+{
+    for (int q = 0; q < cb; q++) {
+        double *yq = y + (jb + q) * 8;
+        __m512d v = _mm512_div_pd(_mm512_loadu_pd(yq), _mm512_set1_pd(c[q][jb + q]));
+        _mm512_storeu_pd(yq, v);
+        for (int q2 = q + 1; q2 < cb; q2++) {
+            double *t = y + (jb + q2) * 8;
+            _mm512_storeu_pd(t, _mm512_fnmadd_pd(_mm512_set1_pd(c[q][jb + q2]), v, _mm512_loadu_pd(t)));
+        }
+    }
+}
+
+/* t_i -= sum_q c_q[i] z_q for i < count (t: count rows of 8); init: t starts at zero. */
+AVX512_INLINE void upd8z(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
+                         const __m512d *z, double *t, int init)
+{
+    __m512d z0 = z[0], z1 = z[1], z2 = z[2], z3 = z[3];
+    for (int64_t i = 0; i < count; i++, t += 8) {
+        __m512d a = init ? _mm512_setzero_pd() : _mm512_loadu_pd(t);
+        a = _mm512_fnmadd_pd(_mm512_set1_pd(c0[i]), z0, a);
+        a = _mm512_fnmadd_pd(_mm512_set1_pd(c1[i]), z1, a);
+        a = _mm512_fnmadd_pd(_mm512_set1_pd(c2[i]), z2, a);
+        a = _mm512_fnmadd_pd(_mm512_set1_pd(c3[i]), z3, a);
+        _mm512_storeu_pd(t, a);
+    }
+}
+
+/* acc_q += sum_i c_q[i] s_i for i < count (s: count rows of 8). */
+AVX512_INLINE void dot8z(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
+                         const double *s, __m512d *acc)
+{
+    __m512d a0 = acc[0], a1 = acc[1], a2 = acc[2], a3 = acc[3];
+    __m512d b0 = _mm512_setzero_pd(), b1 = b0, b2 = b0, b3 = b0;
+    int64_t i = 0;
+    for (; i + 1 < count; i += 2, s += 16) {
+        __m512d u = _mm512_loadu_pd(s), v = _mm512_loadu_pd(s + 8);
+        a0 = _mm512_fmadd_pd(_mm512_set1_pd(c0[i]), u, a0); b0 = _mm512_fmadd_pd(_mm512_set1_pd(c0[i + 1]), v, b0);
+        a1 = _mm512_fmadd_pd(_mm512_set1_pd(c1[i]), u, a1); b1 = _mm512_fmadd_pd(_mm512_set1_pd(c1[i + 1]), v, b1);
+        a2 = _mm512_fmadd_pd(_mm512_set1_pd(c2[i]), u, a2); b2 = _mm512_fmadd_pd(_mm512_set1_pd(c2[i + 1]), v, b2);
+        a3 = _mm512_fmadd_pd(_mm512_set1_pd(c3[i]), u, a3); b3 = _mm512_fmadd_pd(_mm512_set1_pd(c3[i + 1]), v, b3);
+    }
+    if (i < count) {
+        __m512d u = _mm512_loadu_pd(s);
+        a0 = _mm512_fmadd_pd(_mm512_set1_pd(c0[i]), u, a0);
+        a1 = _mm512_fmadd_pd(_mm512_set1_pd(c1[i]), u, a1);
+        a2 = _mm512_fmadd_pd(_mm512_set1_pd(c2[i]), u, a2);
+        a3 = _mm512_fmadd_pd(_mm512_set1_pd(c3[i]), u, a3);
+    }
+    acc[0] = _mm512_add_pd(a0, b0); acc[1] = _mm512_add_pd(a1, b1);
+    acc[2] = _mm512_add_pd(a2, b2); acc[3] = _mm512_add_pd(a3, b3);
+}
+
+AVX512_INLINE void load_rows8z(const double *y, int64_t jb, int cb, __m512d *z)
+{
+    for (int q = 0; q < 4; q++) z[q] = q < cb ? _mm512_loadu_pd(y + (jb + q) * 8) : _mm512_setzero_pd();
+}
+
+AVX512 static void fwd_avx512_8(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, double *E)
+{
+    for (int64_t jb = 0; jb < nscol; jb += 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        tri8z_fwd(c, cb, jb, y);
+        __m512d z[4];
+        load_rows8z(y, jb, cb, z);
+        int64_t i0 = jb + cb;
+        upd8z(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 8, 0);
+    }
+    for (int64_t jb = 0; jb < nscol; jb += 4) {     /* L21, once z is final */
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m512d z[4];
+        load_rows8z(y, jb, cb, z);
+        upd8z(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, jb == 0);
+    }
+}
+
+AVX512 static void back_avx512_8(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
+{
+    for (int64_t jb = 0; jb < nscol && nb > 0; jb += 4) {   /* y -= L21^T E first: E is final */
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m512d acc[4] = { _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd() };
+        dot8z(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
+        for (int q = 0; q < cb; q++) {
+            double *yq = y + (jb + q) * 8;
+            _mm512_storeu_pd(yq, _mm512_sub_pd(_mm512_loadu_pd(yq), acc[q]));
+        }
+    }
+    for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
+        const double *c[4];
+        int cb;
+        block_cols(L, ld, nscol, jb, c, &cb);
+        __m512d acc[4] = { _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd() };
+        int64_t i0 = jb + cb;
+        dot8z(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 8, acc);
+        for (int q = cb - 1; q >= 0; q--) {
+            double *yq = y + (jb + q) * 8;
+            __m512d v = _mm512_sub_pd(_mm512_loadu_pd(yq), acc[q]);
+            for (int q2 = q + 1; q2 < cb; q2++)
+                v = _mm512_fnmadd_pd(_mm512_set1_pd(c[q][jb + q2]), _mm512_loadu_pd(y + (jb + q2) * 8), v);
+            _mm512_storeu_pd(yq, _mm512_div_pd(v, _mm512_set1_pd(c[q][jb + q])));
+        }
+    }
+}
+
+static const fem_ssk kernels_avx512 = { { fwd_avx_1, fwd_avx_2, fwd_avx_4, fwd_avx512_8 },
+                                        { back_avx_1, back_avx_2, back_avx_4, back_avx512_8 }, "avx512" };
+
+int fem_ssk_have_avx512(void)
+{
+    return fem_ssk_have_simd() && __builtin_cpu_supports("avx512f");
+}
+
 int fem_ssk_have_simd(void)
 {
     __builtin_cpu_init();
@@ -516,9 +645,11 @@ int fem_ssk_have_simd(void)
 
 const fem_ssk *fem_ssk_pick(int simd)
 {
+    if (simd >= 2 && fem_ssk_have_avx512()) return &kernels_avx512;
     return simd && fem_ssk_have_simd() ? &kernels_avx : &kernels_c;
 }
 #else
 int fem_ssk_have_simd(void) { return 0; }
+int fem_ssk_have_avx512(void) { return 0; }
 const fem_ssk *fem_ssk_pick(int simd) { (void)simd; return &kernels_c; }
 #endif

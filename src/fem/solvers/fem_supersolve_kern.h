@@ -22,12 +22,14 @@ typedef void (*fem_ssk_back)(const double *L, int64_t ld, int64_t nscol, int64_t
 typedef struct fem_ssk {
     fem_ssk_fwd fwd[4];    /* NR = 1, 2, 4, 8 */
     fem_ssk_back back[4];
-    const char *name;      /* "avx2" or "c" */
+    const char *name;      /* "avx512", "avx2" or "c" */
 } fem_ssk;
 
-/* The kernels: simd 1 asks for AVX2/FMA (given only where the processor has them), 0 for
- * the plain C ones. */
+/* The kernels: simd 2 asks for AVX-512F with eight right-hand sides and AVX2/FMA with
+ * fewer, 1 for AVX2/FMA throughout, 0 for the plain C ones; each is given only where the
+ * processor has it, else the next one down. */
 const fem_ssk *fem_ssk_pick(int simd);
-/* Whether this processor (and this build) has the AVX2/FMA kernels. */
+/* Whether this processor (and this build) has the AVX2/FMA kernels, and the AVX-512F one. */
 int fem_ssk_have_simd(void);
+int fem_ssk_have_avx512(void);
 #endif
