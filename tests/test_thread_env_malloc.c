@@ -54,15 +54,19 @@ int main(int argc, char **argv)
     test_check(mapped && (resident & 1), "memory freed stays in the process (a page of the freed block is still resident)",
                "mincore: %s, resident %d", mapped ? "mapped" : "not mapped", resident & 1);
     /* util/prefault.h: a block touched on a helper thread, then freed, is what the next
-     * allocation of that size gets, every page of it already resident */
-    fh_prefault_finish(fh_prefault_start(size));
-    char *r = malloc(size);
-    size_t npages = size / (size_t)page, in = 0;
+     * allocation of that size gets, every page of it already resident. 320 MB: above the
+     * 256 MB under which fh_prefault_start does nothing, and fresh heap, untouched before. */
+    const size_t big = (size_t)320 << 20;
+    fh_prefault *pf = fh_prefault_start(big);
+    fh_prefault_finish(pf);
+    char *r = malloc(big);
+    size_t npages = big / (size_t)page, in = 0;
     unsigned char *vec = malloc(npages + 1);
-    if (r && vec && mincore((void *)(((uintptr_t)r + (size_t)page - 1) & ~(uintptr_t)(page - 1)), size - (size_t)page, vec) == 0)
+    if (pf && r && vec &&
+        mincore((void *)(((uintptr_t)r + (size_t)page - 1) & ~(uintptr_t)(page - 1)), big - (size_t)page, vec) == 0)
         for (size_t k = 0; k + 1 < npages; k++) in += vec[k] & 1;
     test_check(npages > 1 && in == npages - 1, "a block touched by fh_prefault serves the next allocation, already resident",
-               "%zu of %zu pages resident", in, npages - 1);
+               "%s, %zu of %zu pages resident", pf ? "prefaulted" : "fh_prefault_start declined", in, npages - 1);
     free(vec);
     free(r);
 #endif

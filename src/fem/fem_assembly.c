@@ -18,7 +18,6 @@
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 static const char *dof_label[6] = { "ux", "uy", "uz", "rx", "ry", "rz" };
 
@@ -361,17 +360,8 @@ static void scatter(fem_system *s, const fem_elmat *em, int want_M)
  * the shell meshes of this project with the orders the solvers use (full bridge 1.99e8 for
  * 2.3e7, girder n = 46 2.18e8 for 2.5e7), and the matrices made on the way (K - sigma M and
  * CHOLMOD's permuted copy of it, 12 bytes an entry each): 8.7 * 8 + 24, about 96 bytes an
- * entry of K. Nothing under 256 MB (no gain worth a thread), and nothing when that is more
- * than a quarter of the memory the system has free: a model that large may go out of core
- * (fem_factor_fit.h), and memory touched for a factor that is not made in memory would only
- * stand idle in the process. */
-static size_t factor_bytes_expected(size_t nnz)
-{
-    size_t bytes = nnz * 96;
-    long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-    if (pages > 0 && page > 0 && bytes > (size_t)pages * (size_t)page / 4) return 0;
-    return bytes >= ((size_t)256 << 20) ? bytes : 0;
-}
+ * entry of K. fh_prefault_start leaves out blocks too small to pay or too large to hold. */
+static size_t factor_bytes_expected(size_t nnz) { return nnz * 96; }
 
 int fem_system_new(const fem_model *m, const fem_step *step, const fem_assembly_opts *opts,
                    fem_system **out, fh_error *err)

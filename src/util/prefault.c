@@ -2,6 +2,7 @@
 #include "util/prefault.h"
 #include <pthread.h>
 #include <stdlib.h>
+#include <unistd.h>
 #include "util/progress.h"
 
 struct fh_prefault {
@@ -20,9 +21,20 @@ static void *touch(void *arg)
     return NULL;
 }
 
+/* Whether a block of bytes is worth a thread and safe to hold: 256 MB at least, and at most
+ * a quarter of the memory the system has free (a model that large may go out of core,
+ * fem_factor_fit.h, and memory touched for a factor not made in memory would only stand
+ * idle in the process). */
+static int worth_it(size_t bytes)
+{
+    long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0 && bytes > (size_t)pages * (size_t)page / 4) return 0;
+    return bytes >= ((size_t)256 << 20);
+}
+
 fh_prefault *fh_prefault_start(size_t bytes)
 {
-    if (bytes == 0) return NULL;
+    if (!worth_it(bytes)) return NULL;
     fh_prefault *p = malloc(sizeof *p);
     if (!p) return NULL;
     p->bytes = bytes;

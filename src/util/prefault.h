@@ -18,8 +18,9 @@
 
 typedef struct fh_prefault fh_prefault;
 
-/* Allocates bytes and starts touching them on a thread of their own; NULL when bytes is 0,
- * or when the memory or the thread cannot be had (then nothing is held). */
+/* Allocates bytes and starts touching them on a thread of their own; NULL (nothing held)
+ * under 256 MB, over a quarter of the memory the system has free, or when the memory or the
+ * thread cannot be had. */
 fh_prefault *fh_prefault_start(size_t bytes);
 /* Waits for the thread, frees the block and the handle (NULL: nothing). Returns the seconds
  * the caller waited. */
