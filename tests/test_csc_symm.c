@@ -74,11 +74,12 @@ static void one(int n, int per_col, const char *what)
     test_check(e < 1e-13, name, "largest error %.3g of the largest entry", e);
     /* 1 and 3: one column at a time; 4, 5: four interleaved (+1); 8, 13: eight (+4 +1) */
     static const int nbs[5] = { 1, 3, 5, 8, 13 };
-    fem_csc_work *w = fem_csc_work_new(n);
+    fem_csc_work *w = fem_csc_work_new(n, 0);
+    fem_csc_work *w4 = fem_csc_work_new(n, 4);   /* groups of four at most: 13 = 4 + 4 + 4 + 1 */
     for (int simd = 1; simd >= 0; simd--) {
         int had = fem_csc_symm_set_simd(simd);
         if (simd && !had) {
-            for (int k = 0; k < 5; k++) test_skip("AVX2 product kernels", "this processor has no AVX2/FMA");
+            for (int k = 0; k < 6; k++) test_skip("AVX2 product kernels", "this processor has no AVX2/FMA");
             continue;
         }
         for (int k = 0; k < 5; k++) {
@@ -89,16 +90,22 @@ static void one(int n, int per_col, const char *what)
                      simd ? "AVX2" : "C", k % 2 ? "_w" : "", nbs[k], nbs[k] > 1 ? "s" : "");
             test_check(e < 1e-13, name, "largest error %.3g of the largest entry", e);
         }
+        for (size_t q = 0; q < (size_t)n * 13; q++) Y[q] = NAN;
+        e = fem_csc_symm_w(A, X, Y, 13, w4) ? INFINITY : worst_error(A, X, Y, 13);
+        snprintf(name, sizeof name, "%s, %s kernels: fem_csc_symm_w of 13 columns through a workspace of width 4 "
+                 "matches the definition", what, simd ? "AVX2" : "C");
+        test_check(e < 1e-13, name, "largest error %.3g of the largest entry", e);
     }
     fem_csc_symm_set_simd(1);
     fem_csc_work_free(w);
+    fem_csc_work_free(w4);
     free(X); free(Y);
     fem_csc_free(A);
 }
 
 int main(void)
 {
-    test_plan(22);
+    test_plan(26);
     one(500, 12, "small matrix, one thread");
     one(60000, 24, "large matrix, two threads");
     return test_summary();

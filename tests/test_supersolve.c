@@ -93,6 +93,10 @@ static int direct(const fem_csc *A, int wide, const double *B, const double *Xd,
     }
     static const int nr[7] = { 1, 2, 3, 4, 5, 8, 9 };
     double *X = malloc(sizeof(double) * (size_t)n * MAXR);
+    /* the solves read the values packed: a copy of CHOLMOD's layout kept to compare after */
+    fem_ss *p0 = ok ? fem_ss_new(L, wide, 1) : NULL;
+    double *x0 = p0 ? malloc(sizeof(double) * L->xsize) : NULL;
+    if (x0) { memcpy(x0, L->x, sizeof(double) * L->xsize); fem_ss_pack(p0, L->x); }
     for (int th = 1; th <= 2; th++) {
         fem_ss *p = ok && X ? fem_ss_new(L, wide, th) : NULL;
         double worst = p ? 0 : INFINITY;
@@ -109,6 +113,24 @@ static int direct(const fem_csc *A, int wide, const double *B, const double *Xd,
                    worst, L ? L->nsuper : 0, widest);
         fem_ss_free(p);
     }
+    /* back to CHOLMOD's layout: the values as they were, and CHOLMOD's own solve reads them */
+    double back = INFINITY;
+    if (x0) {
+        fem_ss_unpack(p0, L->x);
+        int same = !memcmp(x0, L->x, sizeof(double) * L->xsize);
+        cholmod_dense b = { 0 };
+        b.nrow = b.d = (size_t)n; b.ncol = 1; b.nzmax = (size_t)n; b.x = (void *)B;
+        b.xtype = CHOLMOD_REAL; b.dtype = CHOLMOD_DOUBLE;
+        cholmod_dense *Y = wide ? cholmod_l_solve(CHOLMOD_A, L, &b, &c) : cholmod_solve(CHOLMOD_A, L, &b, &c);
+        if (same && Y) back = rel_diff(Y->x, Xd, 1);
+        if (Y) wide ? cholmod_l_free_dense(&Y, &c) : cholmod_free_dense(&Y, &c);
+    }
+    char name[160];
+    snprintf(name, sizeof name, "%s, %s interface: packed and unpacked, the values are CHOLMOD's again bit for bit, "
+             "and its solve matches dposv", what, wide ? "long" : "int");
+    test_check(back < 1e-12, name, "relative difference %.3g", back);
+    fem_ss_free(p0);
+    free(x0);
     free(X);
     if (L) wide ? cholmod_l_free_factor(&L, &c) : cholmod_free_factor(&L, &c);
     wide ? cholmod_l_finish(&c) : cholmod_finish(&c);
@@ -134,7 +156,7 @@ static void one_matrix(int g, int three, int *split, int *widest)
     test_check(info == 0, name, "info %d", info);
     for (int simd = 0; simd <= 2; simd++) {     /* fem_ss_set_simd: C, AVX2, AVX-512 for 8 */
         if ((simd == 1 && !fem_ssk_have_simd()) || (simd == 2 && !fem_ssk_have_avx512())) {
-            for (int k = 0; k < 4; k++)
+            for (int k = 0; k < 6; k++)
                 test_skip(simd == 1 ? "AVX2 kernels" : "AVX-512 kernel", "this processor does not have it");
             continue;
         }
@@ -149,7 +171,7 @@ static void one_matrix(int g, int three, int *split, int *widest)
 
 int main(void)
 {
-    test_plan(30);
+    test_plan(43);
     int split = 0, widest2 = 0, widest3 = 0;
     one_matrix(G, 0, &split, &widest2);
     test_check(split == 2, "the 2-D grid's supernodal tree splits for two threads", "threads used %d", split);
@@ -172,6 +194,27 @@ int main(void)
     test_check(info == 0 && rc == 0 && rel_diff(X, Xd, MAXR) < 1e-12, "fem_factor_solve with FEM_SOLVE_OWN matches dposv",
                "rc %d, largest relative difference %.3g", rc, rc ? 0 : rel_diff(X, Xd, MAXR));
     test_check(prev == FEM_SOLVE_OWN, "the own solve is the default", "fem_solve_set returned %d", (int)prev);
+    /* the factor's values packed by the own solve go back for CHOLMOD's, packed again for
+     * the own one, and a refactorisation (K + I: the dense oracle again) starts from CHOLMOD's */
+    double d[4];
+    fem_solve_set(FEM_SOLVE_CHOLMOD, 0);
+    d[0] = rc || fem_factor_solve(F, B, X, MAXR, &err) ? INFINITY : rel_diff(X, Xd, MAXR);
+    fem_solve_set(FEM_SOLVE_OWN, 0);
+    d[1] = rc || fem_factor_solve(F, B, X, 3, &err) ? INFINITY : rel_diff(X, Xd, 3);
+    fem_csc *Id = fem_csc_new(N, N);
+    for (int j = 0; j < N; j++) { Id->rowind[j] = j; Id->val[j] = 1.0; Id->colptr[j + 1] = j + 1; }
+    for (int j = 0; j < N; j++) D[(size_t)j * N + j] += 1.0;
+    memcpy(Xd, B, sizeof B);
+    info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'U', N, MAXR, D, N, Xd, N);
+    int rc2 = rc ? rc : fem_factor_refactor(F, A, Id, -1.0, NULL, &err);
+    d[2] = rc2 || fem_factor_solve(F, B, X, MAXR, &err) ? INFINITY : rel_diff(X, Xd, MAXR);
+    fem_solve_set(FEM_SOLVE_CHOLMOD, 0);
+    d[3] = rc2 || fem_factor_solve(F, B, X, 2, &err) ? INFINITY : rel_diff(X, Xd, 2);
+    fem_solve_set(FEM_SOLVE_OWN, 0);
+    test_check(info == 0 && d[0] < 1e-12 && d[1] < 1e-12 && d[2] < 1e-12 && d[3] < 1e-12,
+               "own, CHOLMOD's, own, refactorised own and CHOLMOD's solves with one factor match dposv",
+               "largest relative differences %.3g %.3g %.3g %.3g", d[0], d[1], d[2], d[3]);
+    fem_csc_free(Id);
     fem_factor_free(F);
     fem_csc_free(A);
     return test_summary();

@@ -378,9 +378,8 @@ int fem_system_new(const fem_model *m, const fem_step *step, const fem_assembly_
     s->K = build_pattern(m, s, 1, err);
     if (!s->K) { fem_system_free(s); return err && err->code ? err->code : FH_EXIT_FAILED; }
     if (opts->want_mass) {
-        s->M = fem_csc_copy(s->K);
+        s->M = fem_csc_new_sharing(s->K);   /* M on K's pattern, the pattern held once */
         if (!s->M) { fem_system_free(s); return fh_fail(err, FH_EXIT_FAILED, "out of memory for M"); }
-        memset(s->M->val, 0, sizeof(double) * fem_csc_nnz(s->M));
     }
     fem_elmat *em = malloc(sizeof *em);
     if (!em) { fem_system_free(s); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }

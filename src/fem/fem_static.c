@@ -291,14 +291,15 @@ static int new_neighbours(const fem_model *m, const fem_system *s, int nelem0, i
 
 /* An n x n matrix for nnz entries with its first nnz0 columns' worth (colptr up to n0, rowind
  * and val up to nnz0) from A: A's own arrays grown in place when take (A is emptied), else
- * copies; the values past nnz0 zeroed. rowind is A's pattern unless rowind_from is given. */
+ * copies (always for a pattern A shares with another matrix); the values past nnz0 zeroed.
+ * rowind is A's pattern unless rowind_from is given. */
 static fem_csc *csc_grow(fem_csc *A, int take, int n, int n0, size_t nnz, const fem_csc *rowind_from)
 {
     size_t nnz0 = fem_csc_nnz(A);
     fem_csc *B = calloc(1, sizeof *B);
     if (!B) return NULL;
     B->n = n;
-    if (take) {
+    if (take && !A->pattern_refs) {
         B->colptr = realloc(A->colptr, sizeof(int) * ((size_t)n + 1));
         if (B->colptr) A->colptr = NULL;
         B->rowind = realloc(A->rowind, sizeof(int) * (nnz + 1));
@@ -320,6 +321,15 @@ static fem_csc *csc_grow(fem_csc *A, int take, int n, int n0, size_t nnz, const 
         memcpy(B->rowind + nnz0, rowind_from->rowind + nnz0, sizeof(int) * (nnz - nnz0));
     }
     return B;
+}
+
+/* The grown M: on the grown K's pattern (shared, as fem_system_new makes it), the base's
+ * values first (its columns come first in K's), zeros after. */
+static fem_csc *share_grown(const fem_csc *M0, fem_csc *K)
+{
+    fem_csc *M = fem_csc_new_sharing(K);
+    if (M) memcpy(M->val, M0->val, sizeof(double) * fem_csc_nnz(M0));
+    return M;
 }
 
 /* K's pattern: the base's columns, then each new node's as build_pattern makes them (the
@@ -394,7 +404,7 @@ int fem_system_extend(fem_system *base, int take, int nelem0, int nbc0, const fe
     int ok = 0, rc = extend_numbers(base, nelem0, m, s, &ok, err);
     if (!rc && ok) rc = extend_pattern(base, take, nelem0, m, s, err);
     if (!rc && ok && ao->want_mass) {
-        s->M = csc_grow(base->M, take, s->neq, base->neq, fem_csc_nnz(s->K), s->K);
+        s->M = share_grown(base->M, s->K);
         if (!s->M) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory for M");
     }
     if (take && ok) {   /* what is left of the base's matrices (a failed grow) goes */

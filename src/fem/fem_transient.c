@@ -146,9 +146,8 @@ static int material_damping(run *r, fh_error *err)
     int any = 0;
     for (int i = 0; i < m->nmat; i++) if (m->mat[i].has_damping) any = 1;
     if (!any) return 0;
-    r->C = fem_csc_copy(r->s->K);
+    r->C = fem_csc_new_sharing(r->s->K);
     if (!r->C) return oom(err);
-    memset(r->C->val, 0, sizeof(double) * fem_csc_nnz(r->C));
     fem_elmat *em = malloc(sizeof *em);
     if (!em) return oom(err);
     for (int e = 0; e < m->nelem; e++) {

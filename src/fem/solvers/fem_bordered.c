@@ -38,8 +38,7 @@ typedef struct bordered {
     /* the tail way: P is the base factor's last dense block (fem_factor_tail), whose values
        each solve swaps for chol(L_PP L_PP^T + W), W = Dp - G D^-1 G^T: no Z at all */
     int tail;
-    double *tx;           /* the block inside the base factor's values, leading dimension tld */
-    int tld;
+    double **tcol;        /* the block inside the base factor's values: column j from its diagonal */
     double *Lold, *Lnew;  /* r x r lower: the base's own block, and the refactorised one */
     double *Dlu;          /* LU of D (p x p), with its pivots */
     int *dpiv;
@@ -56,7 +55,7 @@ static void bordered_free(void *ctx)
     bordered *b = ctx;
     if (!b) return;
     free(b->P); free(b->Dp); free(b->G); free(b->LU); free(b->ipiv); free(b->work);
-    free(b->Lold); free(b->Lnew); free(b->Dlu); free(b->dpiv);
+    free(b->Lold); free(b->Lnew); free(b->Dlu); free(b->dpiv); free(b->tcol);
     zblock_release(b->zb);
     free(b);
 }
@@ -211,17 +210,17 @@ static int set_up_tail(bordered *b, const double *Dfull, const int *pos, fh_erro
 {
     int r = b->r, p = b->p;
     if (r < 1) return 1;
-    int *teq = malloc(sizeof(int) * (size_t)r), *tp = malloc(sizeof(int) * (size_t)r), ld = 0;
-    double *x = NULL;
-    if (!teq || !tp) { free(teq); free(tp); return oom(err); }
-    int ok = fem_factor_tail(b->base, r, &x, &ld, teq) == 0;
+    int *teq = malloc(sizeof(int) * (size_t)r), *tp = malloc(sizeof(int) * (size_t)r);
+    double **tcol = malloc(sizeof(double *) * (size_t)r);
+    if (!teq || !tp || !tcol) { free(teq); free(tp); free(tcol); return oom(err); }
+    int ok = fem_factor_tail(b->base, r, tcol, teq) == 0;
     for (int k = 0; ok && k < r; k++) ok = (tp[k] = pos[teq[k]]) >= 0;   /* the block is P, in some order */
     free(teq);
     b->Dlu = malloc(sizeof(double) * ((size_t)p * p + 1));
     b->dpiv = malloc(sizeof(int) * ((size_t)p + 1));
     double *T = malloc(sizeof(double) * ((size_t)p * r + 1)), *C = calloc((size_t)r * r, sizeof(double));
     b->Lold = calloc((size_t)r * r, sizeof(double));
-    if (!b->Dlu || !b->dpiv || !T || !C || !b->Lold) { free(tp); free(T); free(C); return oom(err); }
+    if (!b->Dlu || !b->dpiv || !T || !C || !b->Lold) { free(tp); free(T); free(C); free(tcol); return oom(err); }
     if (ok && p > 0) {
         memcpy(b->Dlu, Dfull, sizeof(double) * (size_t)p * p);
         ok = LAPACKE_dgetrf(LAPACK_COL_MAJOR, p, p, b->Dlu, p, b->dpiv) == 0;
@@ -232,7 +231,7 @@ static int set_up_tail(bordered *b, const double *Dfull, const int *pos, fh_erro
         LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', p, r, b->Dlu, p, b->dpiv, T, p);
     }
     for (int j = 0; ok && j < r; j++)      /* the base's own block, its lower triangle */
-        memcpy(b->Lold + (size_t)j * r + j, x + (size_t)j * ld + j, sizeof(double) * (size_t)(r - j));
+        memcpy(b->Lold + (size_t)j * r + j, tcol[j], sizeof(double) * (size_t)(r - j));
     if (ok) {
         /* C = L L^T + W in the block's order: W[k][l] = Dp - G T at P positions tp[k], tp[l] */
         cblas_dsyrk(CblasColMajor, CblasLower, CblasNoTrans, r, r, 1.0, b->Lold, r, 0.0, C, r);
@@ -246,10 +245,9 @@ static int set_up_tail(bordered *b, const double *Dfull, const int *pos, fh_erro
         ok = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', r, C, r) == 0;
     }
     free(tp); free(T);
-    if (!ok) { free(C); return 1; }
+    if (!ok) { free(C); free(tcol); return 1; }
     b->Lnew = C;
-    b->tx = x;
-    b->tld = ld;
+    b->tcol = tcol;
     b->tail = 1;
     return 0;
 }
@@ -268,7 +266,7 @@ static int work_for(bordered *b, int nrhs, fh_error *err)
 static void put_tail(bordered *b, const double *src)
 {
     for (int j = 0; j < b->r; j++)
-        memcpy(b->tx + (size_t)j * b->tld + j, src + (size_t)j * b->r + j, sizeof(double) * (size_t)(b->r - j));
+        memcpy(b->tcol[j], src + (size_t)j * b->r + j, sizeof(double) * (size_t)(b->r - j));
 }
 
 /* The tail way: the appended unknowns eliminated (b0 -= G D^-1 bN), one solve with the base

@@ -27,15 +27,21 @@
 
 struct fem_csc_work {
     size_t cap;                   /* doubles in each buffer */
+    int gmax;                     /* widest group of columns it serves; 0: any (grows) */
     double *xi, *yi, *y1;         /* interleaved X, Y of the first thread, Y of the second */
 };
 
 static int work_reserve(fem_csc_work *w, size_t need);
 
-fem_csc_work *fem_csc_work_new(int n)
+/* The group width a product takes for nb columns: 8, 4 or 1. */
+static int group_of(int nb) { return nb >= 8 ? 8 : nb >= 4 ? 4 : 1; }
+
+fem_csc_work *fem_csc_work_new(int n, int width)
 {
     fem_csc_work *w = calloc(1, sizeof *w);
-    if (w && n > 0 && work_reserve(w, (size_t)n * G_MAX)) { free(w); return NULL; }
+    if (!w) return NULL;
+    w->gmax = width > 0 ? group_of(width) : 0;
+    if (n > 0 && work_reserve(w, (size_t)n * (w->gmax ? w->gmax : G_MAX))) { free(w); return NULL; }
     return w;
 }
 
@@ -303,16 +309,17 @@ int fem_csc_symm_w(const fem_csc *A, const double *X, double *Y, int nb, fem_csc
     pick_kernels();
     size_t n = (size_t)A->n;
     int threads = fem_csc_nnz(A) > SYMM_SPLIT_NNZ;
-    fem_csc_work *own = w ? NULL : fem_csc_work_new(0);
+    fem_csc_work *own = w ? NULL : fem_csc_work_new(0, 0);
     fem_csc_work *ws = w ? w : own;
-    int G = nb >= 8 ? 8 : nb >= 4 ? 4 : 1;
+    int gcap = ws && ws->gmax ? ws->gmax : G_MAX;
+    int G = group_of(nb < gcap ? nb : gcap);
     if (!ws || work_reserve(ws, n * (size_t)G)) {   /* no room: one column at a time, one thread */
         for (int c = 0; c < nb; c++) product(A, X + (size_t)c * n, Y + (size_t)c * n, NULL, 1);
         fem_csc_work_free(own);
         return 0;
     }
     for (int c0 = 0; c0 < nb;) {
-        int g = nb - c0 >= 8 ? 8 : nb - c0 >= 4 ? 4 : 1;
+        int g = group_of(nb - c0 < G ? nb - c0 : G);
         const double *Xc = X + (size_t)c0 * n;
         double *Yc = Y + (size_t)c0 * n;
         if (g == 1) {                  /* one column: no transposes */

@@ -41,6 +41,10 @@ struct fem_factor {
     int wide;                /* CHOLMOD's long interface is the one in use (c, L, X, Y, E) */
     cholmod_dense *X, *Y, *E;/* solve workspaces reused across solves */
     fem_ss *ss;              /* the own supernodal solve's plan for L's pattern (made at the first solve) */
+    int packed;              /* L's values are in the plan's packed layout (fem_ss_pack), L->xsize
+                                shrunk to it; xsize_full is CHOLMOD's */
+    size_t xsize_full;
+    int layout_fixed;        /* pointers into L's values are out (fem_factor_tail): never moved again */
     fem_mumps *mu;           /* LDLT: the indefinite factorisation */
     fem_ooc *ooc;            /* LLT out of core (MUMPS; fem_solver_ooc.h), else NULL */
     const fem_factor_ops *ops;/* solves made by another module (fem_factor_from_ops), else NULL */
@@ -72,6 +76,7 @@ static void ch_free_factor(fem_factor *F)
 {
     fem_ss_free(F->ss);
     F->ss = NULL;
+    F->packed = F->layout_fixed = 0;
     if (!F->L) return;
     if (F->wide) cholmod_l_free_factor(&F->L, &F->c);
     else cholmod_free_factor(&F->L, &F->c);
@@ -178,9 +183,12 @@ static int ooc_mode(void)
 static fem_factor_method last_method = { "none", 0, 0 };
 const fem_factor_method *fem_factor_last_method(void) { return &last_method; }
 
-static double csc_bytes(const fem_csc *A)
+/* A's bytes: its values, and its pattern unless it shares K's (counted with K). */
+static double csc_bytes(const fem_csc *A, const fem_csc *K)
 {
-    return A ? 12.0 * (double)fem_csc_nnz(A) + 4.0 * ((double)A->n + 1) : 0.0;
+    if (!A) return 0.0;
+    double pattern = A != K && fem_csc_same_arrays(A, K) ? 0.0 : 4.0 * (double)fem_csc_nnz(A) + 4.0 * ((double)A->n + 1);
+    return 8.0 * (double)fem_csc_nnz(A) + pattern;
 }
 
 /* What the fit check counts beside the factor: K, M and K - sigma M; and, for a shifted
@@ -189,7 +197,7 @@ static void set_reserve(fem_factor *F, const fem_csc *K, const fem_csc *M)
 {
     const fem_factor_options *o = fem_factor_get_options();
     double vec = o->lanczos_vectors > 0 ? o->lanczos_vectors : FEM_FIT_LANCZOS_DEFAULT;
-    F->held = csc_bytes(K) + (M ? csc_bytes(M) + csc_bytes(F->owned) : 0.0);
+    F->held = csc_bytes(K, K) + (M ? csc_bytes(M, K) + csc_bytes(F->owned, K) : 0.0);
     F->later = M ? 8.0 * vec * (double)K->n : 0.0;
 }
 
@@ -247,11 +255,54 @@ static void release_values(fem_factor *F)
     F->view.x = NULL;
 }
 
+/* L->x (CHOLMOD's array, F->wide's interface) resized to nx doubles; 0 when done. */
+static int resize_values(fem_factor *F, size_t nx)
+{
+    cholmod_factor *L = F->L;
+    size_t have = L->xsize;
+    void *x = F->wide ? cholmod_l_realloc(nx, sizeof(double), L->x, &have, &F->c)
+                      : cholmod_realloc(nx, sizeof(double), L->x, &have, &F->c);
+    if (!x || have != nx) return -1;
+    L->x = x;
+    L->xsize = nx;
+    return 0;
+}
+
+/* The own solve's layout: the values packed (fem_ss_pack) and the zeros CHOLMOD kept above
+ * the diagonal blocks given back to the heap. Where the shrink cannot be had, the values
+ * are packed all the same, in the array as it is. */
+static void pack_values(fem_factor *F)
+{
+    if (F->packed || F->layout_fixed || !F->ss) return;
+    size_t full = F->L->xsize, used = (size_t)fem_ss_packed_entries(F->ss);
+    fem_ss_pack(F->ss, F->L->x);
+    F->xsize_full = full;
+    F->packed = 1;
+    if (used < full) resize_values(F, used ? used : 1);
+}
+
+/* Back to CHOLMOD's layout before CHOLMOD reads L (keep: the values moved back) or
+ * refactorises it (only the room made again). */
+static int unpack_values(fem_factor *F, int keep, fh_error *err)
+{
+    if (!F->packed) return 0;
+    if (F->layout_fixed)
+        return fh_fail(err, FH_EXIT_FAILED, "the factor's values are in use in the packed layout");
+    if (F->L->xsize < F->xsize_full && resize_values(F, F->xsize_full))
+        return fh_fail(err, FH_EXIT_FAILED, "out of memory for the factor's values (%.0f MB)",
+                       8.0 * (double)F->xsize_full / 1e6);
+    if (keep) fem_ss_unpack(F->ss, F->L->x);
+    F->packed = 0;
+    return 0;
+}
+
 static int numeric_ooc(fem_factor *F, fh_error *err);
+static void pack_for_own_solve(fem_factor *F);
 
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
     if (F->ooc) return numeric_ooc(F, err);
+    if (unpack_values(F, 0, err)) return FH_EXIT_FAILED;
     double t0 = fh_now();
     int prev = fem_blas_threads(0);
     if (F->wide) cholmod_l_factorize(&F->view, F->L, &F->c);
@@ -277,6 +328,12 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     F->st.nnz_factor = F->c.lnz;
     if (F->L->is_super) solve_survey(F);
     release_values(F);
+    /* CHOLMOD's workspace (Flag, Head, Iwork: 20 MB on the 841k girder) is made again by
+     * whatever needs it; freed here, it leaves one hole with the released values, where the
+     * Lanczos basis fits instead of on fresh pages */
+    if (F->wide) cholmod_l_free_work(&F->c);
+    else cholmod_free_work(&F->c);
+    pack_for_own_solve(F);
     last_method.method = "cholmod_in_core";
     last_method.scratch_bytes = 0;
     return 0;
@@ -549,24 +606,10 @@ int fem_factor_new_last(const fem_csc *K, const fem_csc *M, double sigma, const 
     return factor_new(K, M, sigma, FEM_FACTOR_LLT, last, nlast, out, bad_col, err);
 }
 
-int fem_factor_tail(fem_factor *F, int r, double **x, int *ld, int *tail_eq)
-{
-    const cholmod_factor *L = F->L;
-    if (!F->ok || F->ops || F->mu || F->ooc || !L || !L->is_super || r < 1 || r > F->n) return -1;
-    size_t ns = L->nsuper;
-    long long c0 = ix(L->super, ns - 1, F->wide), nrows = ix(L->pi, ns, F->wide) - ix(L->pi, ns - 1, F->wide);
-    long long ncols = F->n - c0;
-    if (nrows != ncols || ncols < r) return -1;     /* the last r columns are not one dense block */
-    double *v = (double *)L->x + ix(L->px, ns - 1, F->wide);
-    *x = v + (size_t)(ncols - r) * (size_t)nrows + (size_t)(ncols - r);
-    *ld = (int)nrows;
-    for (int k = 0; k < r; k++) tail_eq[k] = (int)ix(L->Perm, (size_t)(F->n - r + k), F->wide);
-    return 0;
-}
-
 static int same_pattern(const fem_csc *a, const fem_csc *b)
 {
     if (a->n != b->n || fem_csc_nnz(a) != fem_csc_nnz(b)) return 0;
+    if (fem_csc_same_arrays(a, b)) return 1;
     return !memcmp(a->colptr, b->colptr, ((size_t)a->n + 1) * sizeof *a->colptr) &&
            !memcmp(a->rowind, b->rowind, fem_csc_nnz(a) * sizeof *a->rowind);
 }
@@ -644,14 +687,53 @@ fem_solve_code fem_solve_set(fem_solve_code code, int threads)
     return prev;
 }
 
-/* The own solve, when it serves this factor: a supernodal LL^T and the plan (re)made for
- * the thread count asked; 1 when it solved, 0 to fall back on CHOLMOD's. */
-static int own_solve(fem_factor *F, const double *B, double *X, int nrhs)
+/* The own solve's plan for a supernodal LL^T, (re)made for the thread count asked; 1 when
+ * there is one. */
+static int own_plan(fem_factor *F)
 {
-    if (solve_code != FEM_SOLVE_OWN || F->mu || !F->L || !F->L->is_super) return 0;
+    if (F->mu || F->ooc || !F->L || !F->L->is_super) return 0;
     if (F->ss && fem_ss_threads(F->ss) != own_threads) { fem_ss_free(F->ss); F->ss = NULL; }
     if (!F->ss) F->ss = fem_ss_new(F->L, F->wide, own_threads);
-    return F->ss && fem_ss_solve(F->ss, F->L, B, X, nrhs) == 0;
+    return F->ss != NULL;
+}
+
+/* Packed now, not at the first solve, where the own solve will serve: what the packing
+ * gives back then lies at the top of the heap before the Lanczos basis is allocated. */
+static void pack_for_own_solve(fem_factor *F)
+{
+    if (solve_code == FEM_SOLVE_OWN && own_plan(F)) pack_values(F);
+}
+
+/* The own solve, when it serves this factor: asked for (the default), or the values already
+ * packed and held so (CHOLMOD's cannot read them). 1 when it solved, 0 to fall back on
+ * CHOLMOD's. */
+static int own_solve(fem_factor *F, const double *B, double *X, int nrhs)
+{
+    int forced = F->packed && F->layout_fixed;
+    if ((solve_code != FEM_SOLVE_OWN && !forced) || !own_plan(F)) return 0;
+    pack_values(F);
+    if (!F->packed) return 0;
+    return fem_ss_solve(F->ss, F->L, B, X, nrhs) == 0;
+}
+
+int fem_factor_tail(fem_factor *F, int r, double **cols, int *tail_eq)
+{
+    const cholmod_factor *L = F->L;
+    if (!F->ok || F->ops || F->mu || F->ooc || !L || !L->is_super || r < 1 || r > F->n) return -1;
+    size_t ns = L->nsuper;
+    long long c0 = ix(L->super, ns - 1, F->wide), nrows = ix(L->pi, ns, F->wide) - ix(L->pi, ns - 1, F->wide);
+    long long ncols = F->n - c0;
+    if (nrows != ncols || ncols < r) return -1;     /* the last r columns are not one dense block */
+    if (solve_code == FEM_SOLVE_OWN && own_plan(F)) pack_values(F);   /* the layout the solves will read */
+    F->layout_fixed = 1;
+    double *v = (double *)L->x + (F->packed ? (size_t)(fem_ss_packed_entries(F->ss) - nrows * (nrows + 1) / 2)
+                                            : (size_t)ix(L->px, ns - 1, F->wide));
+    for (int j = 0; j < r; j++) {                   /* column c of the last supernode, from its diagonal */
+        long long c = ncols - r + j;
+        cols[j] = v + (F->packed ? c * nrows - c * (c - 1) / 2 : c * nrows + c);
+    }
+    for (int k = 0; k < r; k++) tail_eq[k] = (int)ix(L->Perm, (size_t)(F->n - r + k), F->wide);
+    return 0;
 }
 
 int fem_factor_solve(fem_factor *F, const double *B, double *X, int nrhs, fh_error *err)
@@ -672,6 +754,7 @@ static int cholmod_solve_x(fem_factor *F, const double *B, double *X, int nrhs, 
         return fh_fail(err, FH_EXIT_FAILED, "solve refused: the last factorisation of this matrix failed");
     if (F->mu) return fem_mumps_solve(F->mu, B, X, nrhs, err);
     if (F->ooc) return fem_ooc_solve(F->ooc, B, X, nrhs, err);
+    if (unpack_values(F, 1, err)) return FH_EXIT_FAILED;
     cholmod_dense b;
     memset(&b, 0, sizeof b);
     b.nrow = (size_t)F->n;

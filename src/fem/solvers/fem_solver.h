@@ -154,11 +154,13 @@ int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_
 int fem_factor_new_last(const fem_csc *K, const fem_csc *M, double sigma, const int *last, int nlast,
                         fem_factor **out, int *bad_col, fh_error *err);
 /* The trailing r x r lower block of an in-core supernodal LL^T when its last r columns lie in
- * its last supernode with nothing below it (a dense block): *x points into the factor's own
- * values (column-major, leading dimension *ld; writable, for fem_bordered.c's swaps), and
- * tail_eq[k] is the equation (original numbering) of the k-th of those columns. 0, or -1
- * where the factor has no such block. */
-int fem_factor_tail(fem_factor *F, int r, double **x, int *ld, int *tail_eq);
+ * its last supernode with nothing below it (a dense block): cols[j] (r of them) points into
+ * the factor's own values at the diagonal of the block's column j, its r - j entries down
+ * to the last row side by side (writable, for fem_bordered.c's swaps), and tail_eq[k] is
+ * the equation (original numbering) of the k-th of those columns. The values then stay
+ * where they are for the factor's life (solves read them as they are). 0, or -1 where the
+ * factor has no such block. */
+int fem_factor_tail(fem_factor *F, int r, double **cols, int *tail_eq);
 /* Re-factorises K - sigma*M (a new shift, or new values of K and M), keeping the analysis
  * when the pattern is the previous one's, re-analysing otherwise; K must have the
  * factor's number of equations. Failure (err and, for a matrix that is not positive

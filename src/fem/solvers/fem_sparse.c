@@ -20,7 +20,51 @@ fem_csc *fem_csc_new(int n, size_t nnz)
 void fem_csc_free(fem_csc *A)
 {
     if (!A) return;
-    free(A->colptr); free(A->rowind); free(A->val); free(A);
+    if (!A->pattern_refs || --*A->pattern_refs == 0) {
+        free(A->colptr); free(A->rowind); free(A->pattern_refs);
+    }
+    free(A->val); free(A);
+}
+
+/* A matrix of values zero on A's pattern, whose count pattern_refs already exists. */
+static fem_csc *share_counted(const fem_csc *A)
+{
+    size_t nnz = fem_csc_nnz(A);
+    fem_csc *B = calloc(1, sizeof *B);
+    double *val = calloc(nnz ? nnz : 1, sizeof *val);
+    if (!B || !val) { free(B); free(val); return NULL; }
+    B->n = A->n;
+    B->colptr = A->colptr;
+    B->rowind = A->rowind;
+    B->val = val;
+    B->pattern_refs = A->pattern_refs;
+    ++*A->pattern_refs;
+    return B;
+}
+
+fem_csc *fem_csc_new_sharing(fem_csc *A)
+{
+    if (!A->pattern_refs) {
+        A->pattern_refs = malloc(sizeof *A->pattern_refs);
+        if (!A->pattern_refs) return NULL;
+        *A->pattern_refs = 1;
+    }
+    return share_counted(A);
+}
+
+int fem_csc_same_arrays(const fem_csc *A, const fem_csc *B)
+{
+    return A->n == B->n && A->colptr == B->colptr && A->rowind == B->rowind;
+}
+
+/* A + alpha B when both hold one pattern: entry by entry, the pattern shared once more. */
+static fem_csc *add_shared(const fem_csc *A, double alpha, const fem_csc *B)
+{
+    fem_csc *C = share_counted(A);
+    if (!C) return NULL;
+    size_t nnz = fem_csc_nnz(A);
+    for (size_t p = 0; p < nnz; p++) C->val[p] = A->val[p] + alpha * B->val[p];
+    return C;
 }
 
 size_t fem_csc_nnz(const fem_csc *A) { return (size_t)A->colptr[A->n]; }
@@ -40,6 +84,7 @@ fem_csc *fem_csc_copy(const fem_csc *A)
 fem_csc *fem_csc_add(const fem_csc *A, double alpha, const fem_csc *B)
 {
     if (!A || !B || A->n != B->n) return NULL;
+    if (A->pattern_refs && fem_csc_same_arrays(A, B)) return add_shared(A, alpha, B);
     int n = A->n;
     size_t nnz = 0;
     for (int j = 0; j < n; j++) {

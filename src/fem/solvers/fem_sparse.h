@@ -17,11 +17,20 @@ typedef struct fem_csc {
     int *colptr;     /* n+1 */
     int *rowind;     /* nnz */
     double *val;     /* nnz */
+    int *pattern_refs;/* NULL: colptr and rowind are this matrix's own; else they are shared,
+                        and this is the count of the matrices that hold them */
 } fem_csc;
 
 /* Allocates an n x n matrix with room for nnz entries (colptr zeroed). */
 fem_csc *fem_csc_new(int n, size_t nnz);
 fem_csc *fem_csc_copy(const fem_csc *A);
+/* A new matrix of A's pattern, values zero, that shares A's colptr and rowind instead of
+ * copying them: M beside K, K - sigma M beside both (4 bytes an entry each: 93 MB on the
+ * 841k-equation girder). The pattern is freed with the last matrix that holds it, and
+ * must not change while it is shared. NULL when out of memory. */
+fem_csc *fem_csc_new_sharing(fem_csc *A);
+/* Whether A and B hold one pattern (the same arrays, not merely equal ones). */
+int fem_csc_same_arrays(const fem_csc *A, const fem_csc *B);
 void fem_csc_free(fem_csc *A);
 size_t fem_csc_nnz(const fem_csc *A);
 /* The products (fem_csc_symm.c). y = A x for the symmetric matrix (both triangles implied). */
@@ -30,19 +39,23 @@ void fem_csc_symv(const fem_csc *A, const double *x, double *y);
  * (short of memory for its buffers it goes one column at a time on one thread). */
 int fem_csc_symm(const fem_csc *A, const double *X, double *Y, int nb);
 /* Workspace that a caller making many products keeps between them (the Lanczos run): the
- * interleaved copies of up to eight columns of n rows (3 x 8 n doubles, reserved here;
- * NULL when out of memory; n = 0: reserved at the first product), so that no product
- * allocates fresh pages that the kernel must zero. */
+ * interleaved copies of a group of columns of n rows (3 x g n doubles, reserved here; NULL
+ * when out of memory; n = 0: reserved at the first product), so that no product allocates
+ * fresh pages that the kernel must zero. width > 0: products through it take groups of at
+ * most 8, 4 or 1 columns as width allows (a Lanczos run with blocks of four reserves 3 x 4
+ * n, 81 MB on the 841k girder, not 3 x 8 n); width <= 0: groups of up to eight, the
+ * buffers grown as needed. */
 typedef struct fem_csc_work fem_csc_work;
-fem_csc_work *fem_csc_work_new(int n);
+fem_csc_work *fem_csc_work_new(int n, int width);
 void fem_csc_work_free(fem_csc_work *w);
 /* fem_csc_symm with the caller's workspace (NULL: one made and freed for this call). */
 int fem_csc_symm_w(const fem_csc *A, const double *X, double *Y, int nb, fem_csc_work *w);
 /* For tests: products from now on use the AVX2/FMA kernels (on, the default, where the
  * processor has them) or the plain C ones; returns whether the AVX2 ones were in use. */
 int fem_csc_symm_set_simd(int on);
-/* C = A + alpha B for two matrices of the same pattern or different ones (new matrix);
- * NULL when out of memory or when C would hold more than INT_MAX entries. */
+/* C = A + alpha B for two matrices of the same pattern or different ones (new matrix; it
+ * shares A's pattern when A and B share theirs); NULL when out of memory or when C would
+ * hold more than INT_MAX entries. */
 fem_csc *fem_csc_add(const fem_csc *A, double alpha, const fem_csc *B);
 /* Position of entry (i, j), i <= j, in val[], or -1 if not in the pattern. */
 long fem_csc_find(const fem_csc *A, int i, int j);

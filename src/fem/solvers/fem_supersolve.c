@@ -3,7 +3,11 @@
  * Layout: CHOLMOD's supernode s holds columns k1 = super[s] .. k2-1 (nscol of them) of L as
  * one dense column-major block of nsrow rows (leading dimension nsrow) at x + px[s]; its
  * row indices are s_idx[pi[s] ..], the first nscol of them k1 .. k2-1. Supernodes are
- * numbered children before parents. The right-hand sides are worked on in chunks of NR
+ * numbered children before parents. The solves read the values packed (fem_ss_pack): each
+ * column from its diagonal down, the supernodes one after the other from x + pxp[s]. The
+ * upper triangles of the diagonal blocks that CHOLMOD stores as zeros are 12 % of its
+ * values on the 841k-equation girder (235 MB); packed, that memory goes back to the heap
+ * for the Lanczos basis, and a solve reads the same entries as before. The right-hand sides are worked on in chunks of NR
  * (8, 4, 2 or 1) interleaved: Y[k NR + r] is row k of right-hand side r, permuted (y = P b).
  *
  * Forward (L z = y), supernode by supernode upwards: the diagonal block's triangle by
@@ -34,6 +38,7 @@ typedef struct task { int lo, hi; } task;   /* supernodes lo .. hi, a whole subt
 struct fem_ss {
     int n, nsuper, nthreads, asked; /* threads used; asked for */
     int64_t *super, *pi, *px;      /* nsuper + 1 each, whichever interface made L */
+    int64_t *pxp;                  /* nsuper + 1: where supernode s starts in the packed values */
     const int *s_idx;              /* row indices (L->s, or own copy for the long interface) */
     int *s_own;
     const int64_t *perm_l;         /* L->Perm of the long interface, or NULL */
@@ -45,7 +50,9 @@ struct fem_ss {
     int *ser;
     task tasks[2][MAXTASK];
     int ntask[2];
-    double *Y, *E[2], *U[2];       /* workspace for NR = 8 */
+    double *Y, *E[2], *U[2];       /* workspace: Y for ynr right-hand sides (made at the first
+                                      solve, for as many as it has, up to 8), E and U for 8 */
+    int ynr;
     const fem_ssk *kern;           /* the supernode kernels: AVX2 where the processor has it */
 };
 
@@ -72,7 +79,7 @@ static inline __attribute__((always_inline)) void fwd_super(const fem_ss *p, con
 {
     int64_t k1 = p->super[s], nscol = p->super[s + 1] - k1, psi = p->pi[s], nsrow = p->pi[s + 1] - psi;
     int64_t nb = nsrow - nscol;
-    p->kern->fwd[nr_slot(NR)](Lx + p->px[s], nsrow, nscol, nb, Y + k1 * NR, E);   /* E = -L21 z1 */
+    p->kern->fwd[nr_slot(NR)](Lx + p->pxp[s], nsrow, nscol, nb, Y + k1 * NR, E);   /* E = -L21 z1 */
     const int *rows = p->s_idx + psi + nscol;
     for (int64_t i = 0; i < nb; i++) {
         int row = rows[i], u = U ? p->serial_of[row] : -1;
@@ -89,7 +96,7 @@ static inline __attribute__((always_inline)) void back_super(const fem_ss *p, co
     const int *rows = p->s_idx + psi + nscol;
     for (int64_t i = 0; i < nb; i++)
         for (int r = 0; r < NR; r++) E[i * NR + r] = Y[(size_t)rows[i] * NR + r];
-    p->kern->back[nr_slot(NR)](Lx + p->px[s], nsrow, nscol, nb, Y + k1 * NR, E);
+    p->kern->back[nr_slot(NR)](Lx + p->pxp[s], nsrow, nscol, nb, Y + k1 * NR, E);
 }
 
 /* A range of supernodes, upwards (fwd) or downwards, for one NR. */
@@ -181,10 +188,22 @@ static void solve_chunk(fem_ss *p, const double *Lx, int nr)
     }
 }
 
+/* Y for nr interleaved right-hand sides: made, or widened, here. */
+static int reserve_y(fem_ss *p, int nr)
+{
+    if (p->ynr >= nr) return 0;
+    free(p->Y);
+    p->Y = malloc(sizeof(double) * (size_t)(p->n ? p->n : 1) * (size_t)nr);
+    p->ynr = p->Y ? nr : 0;
+    return p->Y ? 0 : -1;
+}
+
 int fem_ss_solve(fem_ss *p, const cholmod_factor *L, const double *B, double *X, int nrhs)
 {
     const double *Lx = L->x;
     size_t n = (size_t)p->n;
+    int widest = nrhs >= 8 ? 8 : nrhs >= 4 ? 4 : nrhs >= 2 ? 2 : 1;
+    if (nrhs > 0 && reserve_y(p, widest)) return -1;
     for (int r0 = 0; r0 < nrhs;) {
         int left = nrhs - r0, nr = left >= 8 ? 8 : left >= 4 ? 4 : left >= 2 ? 2 : 1;
         for (size_t k = 0; k < n; k++) {             /* y = P b, interleaved */
@@ -293,11 +312,17 @@ fem_ss *fem_ss_new(const cholmod_factor *L, int wide, int nthreads)
     p->super = malloc(sizeof(int64_t) * (size_t)(ns + 1));
     p->pi = malloc(sizeof(int64_t) * (size_t)(ns + 1));
     p->px = malloc(sizeof(int64_t) * (size_t)(ns + 1));
-    ok = p->super && p->pi && p->px;
+    p->pxp = malloc(sizeof(int64_t) * (size_t)(ns + 1));
+    ok = p->super && p->pi && p->px && p->pxp;
     for (int s = 0; ok && s <= ns; s++) {
         p->super[s] = at(L->super, (size_t)s, wide);
         p->pi[s] = at(L->pi, (size_t)s, wide);
         p->px[s] = at(L->px, (size_t)s, wide);
+    }
+    for (int s = 0; ok && s <= ns; s++) {
+        int64_t nscol = s < ns ? p->super[s + 1] - p->super[s] : 0, nsrow = s < ns ? p->pi[s + 1] - p->pi[s] : 0;
+        if (s == 0) p->pxp[0] = 0;
+        if (s < ns) p->pxp[s + 1] = p->pxp[s] + nscol * nsrow - nscol * (nscol - 1) / 2;
     }
     if (ok && wide) {
         size_t m = (size_t)p->pi[ns];
@@ -328,10 +353,9 @@ fem_ss *fem_ss_new(const cholmod_factor *L, int wide, int nthreads)
     free(parent); free(w); free(col_super);
     if (ok) {
         size_t e = (size_t)(p->maxesize ? p->maxesize : 1) * 8;
-        p->Y = malloc(sizeof(double) * (size_t)(p->n ? p->n : 1) * 8);
         p->E[0] = malloc(sizeof(double) * e);
         p->E[1] = malloc(sizeof(double) * e);
-        ok = p->Y && p->E[0] && p->E[1];
+        ok = p->E[0] && p->E[1];
         if (ok && p->nthreads > 1) {
             p->U[0] = malloc(sizeof(double) * (size_t)(p->nser_cols ? p->nser_cols : 1) * 8);
             p->U[1] = malloc(sizeof(double) * (size_t)(p->nser_cols ? p->nser_cols : 1) * 8);
@@ -342,13 +366,51 @@ fem_ss *fem_ss_new(const cholmod_factor *L, int wide, int nthreads)
     return p;
 }
 
+int64_t fem_ss_packed_entries(const fem_ss *p) { return p->pxp[p->nsuper]; }
+
+/* Supernode s's column j: nsrow - j entries from row j, in CHOLMOD's layout and packed. */
+static double *dense_col(const fem_ss *p, double *x, int s, int64_t j)
+{
+    return x + p->px[s] + j * (p->pi[s + 1] - p->pi[s]) + j;
+}
+
+static double *packed_col(const fem_ss *p, double *x, int s, int64_t j)
+{
+    int64_t nsrow = p->pi[s + 1] - p->pi[s];
+    return x + p->pxp[s] + j * nsrow - j * (j - 1) / 2;
+}
+
+/* Packed positions never lie after CHOLMOD's (pxp[s] <= px[s], and within a supernode column
+ * j moves back by j (j + 1) / 2), so packing goes forwards and unpacking backwards, each
+ * column moved once (memmove: a column may overlap its own old place). */
+void fem_ss_pack(const fem_ss *p, double *x)
+{
+    for (int s = 0; s < p->nsuper; s++) {
+        int64_t nscol = p->super[s + 1] - p->super[s], nsrow = p->pi[s + 1] - p->pi[s];
+        for (int64_t j = 0; j < nscol; j++)
+            memmove(packed_col(p, x, s, j), dense_col(p, x, s, j), sizeof(double) * (size_t)(nsrow - j));
+    }
+}
+
+void fem_ss_unpack(const fem_ss *p, double *x)
+{
+    for (int s = p->nsuper - 1; s >= 0; s--) {
+        int64_t nscol = p->super[s + 1] - p->super[s], nsrow = p->pi[s + 1] - p->pi[s];
+        for (int64_t j = nscol - 1; j >= 0; j--) {
+            double *d = dense_col(p, x, s, j);
+            memmove(d, packed_col(p, x, s, j), sizeof(double) * (size_t)(nsrow - j));
+            memset(d - j, 0, sizeof(double) * (size_t)j);   /* the zeros above the diagonal */
+        }
+    }
+}
+
 int fem_ss_threads(const fem_ss *p) { return p->asked; }
 int fem_ss_threads_used(const fem_ss *p) { return p->nthreads; }
 
 void fem_ss_free(fem_ss *p)
 {
     if (!p) return;
-    free(p->super); free(p->pi); free(p->px); free(p->s_own);
+    free(p->super); free(p->pi); free(p->px); free(p->pxp); free(p->s_own);
     free(p->serial_of); free(p->ser);
     free(p->Y); free(p->E[0]); free(p->E[1]); free(p->U[0]); free(p->U[1]);
     free(p);

@@ -10,6 +10,7 @@
 #ifndef FEM_SUPERSOLVE_H
 #define FEM_SUPERSOLVE_H
 #include <cholmod.h>
+#include <stdint.h>
 
 typedef struct fem_ss fem_ss;
 
@@ -17,9 +18,18 @@ typedef struct fem_ss fem_ss;
  * for nthreads (1 or 2) and the workspace; NULL when out of memory or L is not supernodal.
  * L's pattern must not change while the plan lives (its values may: a refactorisation). */
 fem_ss *fem_ss_new(const cholmod_factor *L, int wide, int nthreads);
-/* X = A^-1 B where P A P^T = L L^T; B and X n x nrhs, column after column; X may be B.
- * Returns 0, or -1 when out of memory (nothing written to X). */
+/* X = A^-1 B where P A P^T = L L^T, L's values packed (fem_ss_pack); B and X n x nrhs,
+ * column after column; X may be B. Returns 0, or -1 when out of memory (nothing written to
+ * X). */
 int fem_ss_solve(fem_ss *p, const cholmod_factor *L, const double *B, double *X, int nrhs);
+/* The layout the solves read: L's values (x, CHOLMOD's array) packed in place, each
+ * supernode's columns from the diagonal down, without the upper triangle of the diagonal
+ * block, so that only the first fem_ss_packed_entries(p) doubles of x are in use and the
+ * rest may be given back (realloc); and back to CHOLMOD's layout (x again with room for
+ * L->xsize doubles; the upper triangles zeroed) before CHOLMOD reads or refactorises L. */
+void fem_ss_pack(const fem_ss *p, double *x);
+void fem_ss_unpack(const fem_ss *p, double *x);
+int64_t fem_ss_packed_entries(const fem_ss *p);
 /* The threads the plan was made for, and those it uses (1 where the tree does not split). */
 int fem_ss_threads(const fem_ss *p);
 int fem_ss_threads_used(const fem_ss *p);

@@ -15,11 +15,18 @@
 
 /* ---- plain C, NR a constant in every instance ---- */
 
+/* Column j of the packed block (fem_supersolve_kern.h) as a pointer that row i indexes: its
+ * first entry, row j, lies j nsrow - j (j - 1) / 2 entries in. Only rows i >= j are read. */
+static inline __attribute__((always_inline)) const double *packed_col(const double *L, int64_t nsrow, int64_t j)
+{
+    return L + j * nsrow - j * (j + 1) / 2;
+}
+
 static inline __attribute__((always_inline)) void block_cols(const double *L, int64_t ld, int64_t nscol, int64_t jb,
                                                              const double *c[4], int *cb)
 {
     *cb = nscol - jb < 4 ? (int)(nscol - jb) : 4;
-    for (int q = 0; q < 4; q++) c[q] = L + (jb + (q < *cb ? q : 0)) * ld;
+    for (int q = 0; q < 4; q++) c[q] = packed_col(L, ld, jb + (q < *cb ? q : 0));
 }
 
 static inline __attribute__((always_inline)) void fwd_c(const double *L, int64_t ld, int64_t nscol, int64_t nb,

@@ -5,9 +5,11 @@
  * what the memory allows; with eight right-hand sides a supernode's block must be worked on
  * by FMAs on whole rows (two 4-wide registers a row) for the pass to stay bound by reading L.
  *
- * One supernode: L is its dense column-major block (nsrow = nscol + nb rows, leading
- * dimension ld = nsrow), y its nscol rows of the right-hand sides and E nb rows, each row
- * NR values side by side (the right-hand sides interleaved).
+ * One supernode: L is its block of nsrow = nscol + nb rows (ld = nsrow) in the packed layout
+ * of fem_ss_pack: column by column, column j from its diagonal down (rows j .. nsrow - 1),
+ * without the zeros above the diagonal that CHOLMOD's dense block keeps; y its nscol rows
+ * of the right-hand sides and E nb rows, each row NR values side by side (the right-hand
+ * sides interleaved).
  *   fwd:  y <- L11^-1 y, then E = -L21 y (written, not added: E need not be cleared).
  *   back: y <- L11^-T (y - L21^T E).
  * Both go through the columns four at a time: the 4 x 4 triangle, then every row below it
