@@ -28,7 +28,11 @@
  * leave the basis for a locked set, purified (Ericsson-Ruhe: y + Q R s_last / theta =
  * A y / theta without another solve, which removes components along the null space of a
  * singular M); later vectors are kept M-orthogonal to them and the rotation no longer
- * carries them. */
+ * carries them. The locked set is V's first columns: after the rotation the vectors to lock
+ * are the basis' first ones, so locking moves the basis' start past them and copies nothing,
+ * and one array holds locked vectors, basis and next block (the answer is that array,
+ * shrunk to it), where a set of its own beside a basis of fixed width took 310 MB more on
+ * the 841k girder. */
 #include "fem/eigensolver/fem_lanczos.h"
 #include "fem/eigensolver/fem_lz_blas.h"
 #include <cblas.h>
@@ -47,9 +51,10 @@ typedef struct lz {
     const double *Y;      /* external vectors to stay M-orthogonal to (n x nlock) */
     double *MY;
     int nlock;
-    double *Z, *MZ;       /* locked Ritz vectors found in this run (n x zmax) */
-    int nz, zmax;
-    double *V, *MV;       /* n x (m + b): basis, and M times it (an M inner product costs no matvec) */
+    int nz;               /* locked Ritz vectors found in this run: V's first nz columns */
+    int cols;             /* columns of V and M V: locked, then the basis, then the next block */
+    double *V, *MV;       /* n x cols: the locked vectors, the basis and the next block, and M
+                             times them (an M inner product costs no matvec) */
     double *T;            /* m x m projected matrix, column-major */
     double *theta;        /* m Ritz values, descending */
     double *S;            /* ms x ms Ritz vectors of T, column i for theta[i] */
@@ -64,8 +69,21 @@ typedef struct lz {
     fh_error *err;
 } lz;
 
-static double *col(lz *L, int j) { return L->V + (size_t)j * (size_t)L->n; }
-static double *mcol(lz *L, int j) { return L->MV + (size_t)j * (size_t)L->n; }
+/* Column j of the basis (and of M times it): the basis starts after the locked vectors, so
+ * that locking a Ritz vector moves nothing (it is the first of the basis after the
+ * rotation), and the locked ones are one block with the basis for the projections. */
+static double *col(lz *L, int j) { return L->V + ((size_t)L->nz + (size_t)j) * (size_t)L->n; }
+static double *mcol(lz *L, int j) { return L->MV + ((size_t)L->nz + (size_t)j) * (size_t)L->n; }
+static double *locked(lz *L) { return L->V; }
+static double *mlocked(lz *L) { return L->MV; }
+
+/* The widest the basis may grow now: what V has left beside the locked vectors and the
+ * next block, and at most m (T's size). */
+static int room(const lz *L)
+{
+    int r = L->cols - L->b - L->nz;
+    return r < L->m ? r : L->m;
+}
 
 static double rnd(lz *L)
 {
@@ -111,8 +129,8 @@ static void proj(lz *L, const double *Q, const double *MQ, int q, double *W, dou
 static void proj_all(lz *L, double *W, double *MW, int nb, int nv, double *H)
 {
     proj(L, L->Y, L->MY, L->nlock, W, MW, nb, NULL);
-    proj(L, L->Z, L->MZ, L->nz, W, MW, nb, NULL);
-    proj(L, L->V, L->MV, nv, W, MW, nb, H);
+    proj(L, locked(L), mlocked(L), L->nz, W, MW, nb, NULL);
+    proj(L, col(L, 0), mcol(L, 0), nv, W, MW, nb, H);
 }
 
 /* One block Gram-Schmidt pass of W alone against Q: C = (M Q)^T W = Q^T M W, W -= Q C, with
@@ -141,8 +159,8 @@ static void orth_against_all(lz *L, double *W, double *MW, int nb, int nv, doubl
     for (int pass = 0; pass < 2; pass++) {
         double *sq = pass == 0 ? ss : NULL;
         proj_w(L, L->Y, L->MY, L->nlock, W, nb, NULL, sq);
-        proj_w(L, L->Z, L->MZ, L->nz, W, nb, NULL, sq);
-        proj_w(L, L->V, L->MV, nv, W, nb, H, sq);
+        proj_w(L, locked(L), mlocked(L), L->nz, W, nb, NULL, sq);
+        proj_w(L, col(L, 0), mcol(L, 0), nv, W, nb, H, sq);
     }
     fem_csc_symm_w(L->M, W, MW, nb, L->mwork);
     for (int c = 0; c < nb; c++) {
@@ -259,8 +277,8 @@ static int orth_within(lz *L, int nv, int nb, const double *norm0, double *H)
             fem_csc_symv(L->M, w, z);
             before = mnorm(L, w, z);
             proj(L, L->Y, L->MY, L->nlock, w, z, 1, NULL);
-            proj(L, L->Z, L->MZ, L->nz, w, z, 1, NULL);
-            proj(L, L->V, L->MV, nv, w, z, 1, H ? H + (size_t)c * nv : NULL);
+            proj(L, locked(L), mlocked(L), L->nz, w, z, 1, NULL);
+            proj(L, col(L, 0), mcol(L, 0), nv, w, z, 1, H ? H + (size_t)c * nv : NULL);
             proj(L, col(L, nv), mcol(L, nv), a, w, z, 1, r);
             nr = mnorm(L, w, z);
         }
@@ -382,28 +400,24 @@ static void purify(lz *L, double *y, int ms, int bn, const double *g, double the
 }
 
 /* Thick restart keeping Ritz vectors 0..k-1, of which the first nl (converged) are locked
- * (purified, moved to Z); the rest stay in the basis with the next block after them.
- * Returns the new basis width via *ms_out and the last block's start via *s0_out. */
+ * (purified where they are, M times them made exact, and the basis' start moved past them);
+ * the rest stay in the basis with the next block after them. Returns the new basis width
+ * via *ms_out and the last block's start via *s0_out. */
 static int restart(lz *L, int s0, int ms, int bn, int k, int nl, int *s0_out, int *ms_out)
 {
     int n = L->n, m = L->m, ka = k - nl;
     double g[64];
-    if (rotate_basis(L, L->V, ms, k) || rotate_basis(L, L->MV, ms, k)) return -1;
+    if (rotate_basis(L, col(L, 0), ms, k) || rotate_basis(L, mcol(L, 0), ms, k)) return -1;
     for (int i = 0; i < nl; i++) {
-        double *zc = L->Z + (size_t)(L->nz + i) * n;
-        memcpy(zc, col(L, i), (size_t)n * sizeof *zc);
         coupling(L, s0, ms, bn, i, g);
-        purify(L, zc, ms, bn, g, L->theta[i]);
+        purify(L, col(L, i), ms, bn, g, L->theta[i]);
     }
-    if (nl > 0)                          /* M Z of the newly locked, eight at a time */
-        fem_csc_symm_w(L->M, L->Z + (size_t)L->nz * n, L->MZ + (size_t)L->nz * n, nl, L->mwork);
-    L->nz += nl;
-    if (nl > 0 && ka > 0) {
-        memmove(col(L, 0), col(L, nl), (size_t)n * ka * sizeof(double));
-        memmove(mcol(L, 0), mcol(L, nl), (size_t)n * ka * sizeof(double));
-    }
-    memmove(col(L, ka), col(L, ms), (size_t)n * bn * sizeof(double));
-    memmove(mcol(L, ka), mcol(L, ms), (size_t)n * bn * sizeof(double));
+    if (nl > 0)                          /* M times the newly locked, exact */
+        fem_csc_symm_w(L->M, col(L, 0), mcol(L, 0), nl, L->mwork);
+    double *next = col(L, ms), *mnext = mcol(L, ms);
+    L->nz += nl;                         /* the kept Ritz vectors are now the basis' first ka */
+    memmove(col(L, ka), next, (size_t)n * bn * sizeof(double));
+    memmove(mcol(L, ka), mnext, (size_t)n * bn * sizeof(double));
     memset(L->T, 0, (size_t)m * m * sizeof *L->T);
     for (int i = 0; i < ka; i++) {
         coupling(L, s0, ms, bn, nl + i, g);
@@ -415,25 +429,23 @@ static int restart(lz *L, int s0, int ms, int bn, int k, int nl, int *s0_out, in
     return 0;
 }
 
-/* The answer: the locked vectors, then the purified Ritz vectors of the first nf active
- * pairs, into out (n x (nz + nf)). */
-static void extract(lz *L, int s0, int ms, int bn, int nf, double *out)
+/* The answer in place: the basis rotated to its first nf Ritz vectors and these purified,
+ * so that V's first nz + nf columns are the locked vectors and then those. */
+static int extract(lz *L, int s0, int ms, int bn, int nf)
 {
-    int n = L->n;
     double g[64];
-    if (L->nz && out != L->Z) memcpy(out, L->Z, (size_t)n * L->nz * sizeof *out);
-    double *o = out + (size_t)n * L->nz;
-    if (nf <= 0) return;
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nf, ms, 1.0, L->V, n, L->S, ms, 0.0, o, n);
+    if (nf <= 0) return 0;
+    if (rotate_basis(L, col(L, 0), ms, nf)) return -1;
     for (int i = 0; i < nf; i++) {
         coupling(L, s0, ms, bn, i, g);
-        purify(L, o + (size_t)i * n, ms, bn, g, L->theta[i]);
+        purify(L, col(L, i), ms, bn, g, L->theta[i]);
     }
+    return 0;
 }
 
 static void lz_free(lz *L)
 {
-    free(L->V); free(L->MV); free(L->MY); free(L->Z); free(L->MZ); free(L->T); free(L->theta);
+    free(L->V); free(L->MV); free(L->MY); free(L->T); free(L->theta);
     free(L->S); free(L->R); free(L->C); free(L->H); free(L->w); free(L->z);
     fem_csc_work_free(L->mwork);
 }
@@ -442,7 +454,11 @@ static void lz_free(lz *L)
  * (20 modes, blocks of 4): 43 vectors took 176 solves in 9 restarts, the earlier
  * 2 nwant + 20 + 2b = 74 took the same 176 in 3, so the extra memory (n doubles a vector,
  * twice with M V: 0.4 GB on the 841k girder) bought nothing; for 50 modes 87 vectors took
- * 224 solves against 208 for 134. */
+ * 224 solves against 208 for 134. The locked vectors take their room from it (room()), so
+ * the room beyond the modes still wanted stays max(12, nwant/2) + 2b as they lock. On 22
+ * December, against a basis of that width beside a locked set of its own (20 modes, blocks
+ * of 4): 184 solves against 164 on the 224k girder, 168 against 160 on the 841k one (its
+ * Lanczos 11.6-12.9 s against 12.9 s), for 310 MB less there. */
 static int basis_width(int nwant, int b)
 {
     int extra = nwant / 2 > 12 ? nwant / 2 : 12;
@@ -456,10 +472,10 @@ double fem_lz_memory_vectors(int nev, int block)
     if (block < 1) block = fem_lz_default_block(nwant);
     if (block > 64) block = 64;
     int m = basis_width(nwant, block);
-    /* V and M V (m + b each), Z and M Z (nwant each, the answer written into Z), the modes
+    /* V and M V (locked, basis and next block: m + b each; the answer left in V), the modes
      * kept by fem_lanczos_solve.c (nev, twice while a run's are appended), the checks'
-     * blocks of 8 (two), w, z and the M products' buffers (3 x 8) */
-    return 2.0 * (m + block) + 2.0 * nwant + 2.0 * nev + 2 * 8 + 2 + 3 * 8;
+     * blocks of 8 (two), w, z and the M products' buffers (3 x 8 at most) */
+    return 2.0 * (m + block) + 2.0 * nev + 2 * 8 + 2 + 3 * 8;
 }
 
 /* The block size: in->block (fem_lz_default_block when 0), at most 64, and no more than the room. */
@@ -483,13 +499,11 @@ static int lz_alloc(lz *L, const fem_lz_in *in, fh_error *err)
     int m = basis_width(in->nwant, L->b);
     if (m > room) m = room;
     L->m = m;
-    L->zmax = in->nwant;
-    size_t n = (size_t)L->n, b = (size_t)L->b, q = (size_t)m + b + (size_t)in->nlock + (size_t)L->zmax;
-    L->V = malloc(n * (m + b) * sizeof(double));
-    L->MV = malloc(n * (m + b) * sizeof(double));
+    L->cols = m + L->b;
+    size_t n = (size_t)L->n, b = (size_t)L->b, q = (size_t)L->cols + (size_t)in->nlock;
+    L->V = malloc(n * (size_t)L->cols * sizeof(double));
+    L->MV = malloc(n * (size_t)L->cols * sizeof(double));
     L->MY = malloc(n * (size_t)(in->nlock ? in->nlock : 1) * sizeof(double));
-    L->Z = malloc(n * (size_t)L->zmax * sizeof(double));
-    L->MZ = malloc(n * (size_t)L->zmax * sizeof(double));
     L->T = calloc((size_t)m * m, sizeof(double));
     L->theta = calloc((size_t)m, sizeof(double));
     L->S = calloc((size_t)m * m, sizeof(double));
@@ -499,11 +513,11 @@ static int lz_alloc(lz *L, const fem_lz_in *in, fh_error *err)
     L->w = malloc(n * sizeof(double));
     L->z = malloc(n * sizeof(double));
     L->mwork = fem_csc_work_new(L->n, L->b);
-    if (!L->mwork || !L->V || !L->MV || !L->MY || !L->Z || !L->MZ || !L->T || !L->theta || !L->S || !L->R || !L->C ||
+    if (!L->mwork || !L->V || !L->MV || !L->MY || !L->T || !L->theta || !L->S || !L->R || !L->C ||
         !L->H || !L->w || !L->z) {
         lz_free(L);
         return fh_fail(err, FH_EXIT_FAILED, "out of memory for a Lanczos basis of %d vectors of %d "
-                       "(%.0f MB, twice: with M V)", m + L->b, L->n, (double)n * (m + b) * 8 / 1e6);
+                       "(%.0f MB, twice: with M V)", L->cols, L->n, (double)n * (double)L->cols * 8 / 1e6);
     }
     for (int i = 0; i < in->nlock; i++) fem_csc_symv(L->M, in->Y + (size_t)i * n, L->MY + (size_t)i * n);
     return 0;
@@ -568,7 +582,7 @@ static int lz_loop(lz *L, const fem_lz_in *in, fem_lz_out *out, fh_error *err)
             steps++;
             if (bn < 0) { rc = FH_EXIT_FAILED; break; }
             if (bn == 0) { out->exhausted = 1; break; }
-            if (ms + bn > L->m) break;
+            if (ms + bn > room(L)) break;
             accept_block(L, s0, ms, bn);
             s0 = ms;
             ms += bn;
@@ -583,7 +597,7 @@ static int lz_loop(lz *L, const fem_lz_in *in, fem_lz_out *out, fh_error *err)
                          "(%d solves)", L->nz + nconv, in->nwant, restarts, L->nsolves);
             break;
         }
-        int k = restart_size(ms, nwa, nconv, L->m, L->b);
+        int k = restart_size(ms, nwa, nconv, room(L), L->b);
         int nl = lockable(L, s0, ms, bn, nwa, in->tol, k);
         if (restart(L, s0, ms, bn, k, nl, &s0, &ms)) { rc = FH_EXIT_FAILED; break; }
         nw -= nl;
@@ -600,17 +614,12 @@ static int lz_loop(lz *L, const fem_lz_in *in, fem_lz_out *out, fh_error *err)
     int nf = nw < ms ? nw : ms;
     while (nf > 0 && !(L->theta[nf - 1] > 0)) nf--;  /* only eigenvalues above sigma */
     int tot = L->nz + nf;
-    /* The answer goes into Z itself (it has room for every wanted vector) rather than into
-     * a new n x tot block beside the whole basis: the run's peak memory is here. */
-    double *dst = tot <= L->zmax ? L->Z : malloc((size_t)L->n * (tot ? tot : 1) * sizeof(double));
-    if (!dst) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
-    extract(L, s0, ms, out->exhausted ? 0 : bn, nf, dst);
-    if (dst == L->Z) {
-        L->Z = NULL;
-        double *shrunk = tot > 0 && tot < L->zmax ? realloc(dst, (size_t)L->n * tot * sizeof(double)) : NULL;
-        if (shrunk) dst = shrunk;
-    }
-    out->phi = dst;
+    /* The answer is V's first tot columns (extract): V itself, shrunk to them, rather than a
+     * new n x tot block beside the whole basis (the run's peak memory is here). */
+    if (extract(L, s0, ms, out->exhausted ? 0 : bn, nf)) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    double *shrunk = realloc(L->V, (size_t)L->n * (tot ? tot : 1) * sizeof(double));
+    out->phi = shrunk ? shrunk : L->V;
+    L->V = NULL;
     out->nfound = tot;
     return 0;
 }

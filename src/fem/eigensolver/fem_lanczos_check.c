@@ -107,7 +107,7 @@ int fem_lz_rayleigh_ritz(const fem_csc *K, const fem_csc *M, double *phi, int k,
     double *Z = malloc((size_t)n * NB * sizeof *Z);
     long double *acc = malloc((size_t)n * sizeof *acc);
     long double *acc2 = precise ? malloc((size_t)n * sizeof *acc2) : NULL;   /* NULL: one thread */
-    fem_csc_work *w = fem_csc_work_new(0, 0);
+    fem_csc_work *w = fem_csc_work_new(0, 4);   /* groups of four: 81 MB less on the 841k girder than eight, at the peak */
     if (!G || !H || !Z || !acc || !w) {
         free(G); free(H); free(Z); free(acc); free(acc2); fem_csc_work_free(w);
         return fh_fail(err, FH_EXIT_FAILED, "out of memory");
@@ -157,7 +157,7 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
     double *g = malloc((size_t)(k ? k : 1) * NB * sizeof *g);
     long double *acc = malloc((size_t)n * sizeof *acc);
     long double *acc2 = precise ? malloc((size_t)n * sizeof *acc2) : NULL;   /* NULL: one thread */
-    fem_csc_work *w = fem_csc_work_new(0, 0);
+    fem_csc_work *w = fem_csc_work_new(0, 4);   /* groups of four: 81 MB less on the 841k girder than eight, at the peak */
     if (!R || !Z || !g || !acc || !w) {
         free(R); free(Z); free(g); free(acc); free(acc2); fem_csc_work_free(w);
         return fh_fail(err, FH_EXIT_FAILED, "out of memory");

@@ -173,13 +173,19 @@ static int one_run(const fem_csc *K, const fem_csc *M, run_state *st, int nwant,
     md->nblocks += o.nblocks; md->block = o.block; md->solve_s += o.solve_s;
     st->exhausted |= o.exhausted;
     int tot = st->nhave + o.nfound;
-    double *p = realloc(st->phi, (size_t)n * (tot ? tot : 1) * sizeof *p);
     double *l = realloc(st->lam, (size_t)(tot ? tot : 1) * sizeof *l);
-    if (p) st->phi = p;
     if (l) st->lam = l;
-    if (!p || !l) { free(o.phi); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
-    memcpy(st->phi + (size_t)n * st->nhave, o.phi, (size_t)n * o.nfound * sizeof *p);
-    free(o.phi);
+    if (!l) { free(o.phi); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+    if (st->nhave == 0 && o.phi) {      /* the first run's vectors are the modes: no copy beside them */
+        free(st->phi);
+        st->phi = o.phi;
+    } else {
+        double *p = realloc(st->phi, (size_t)n * (tot ? tot : 1) * sizeof *p);
+        if (!p) { free(o.phi); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+        st->phi = p;
+        memcpy(st->phi + (size_t)n * st->nhave, o.phi, (size_t)n * o.nfound * sizeof *p);
+        free(o.phi);
+    }
     st->nhave = tot;
     if (fem_lz_rayleigh_ritz(K, M, st->phi, tot, st->lam, 0, err)) return FH_EXIT_FAILED;
     st->rigid = tot > 0 && st->lam[0] <= st->c;

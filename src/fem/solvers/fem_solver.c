@@ -52,6 +52,9 @@ struct fem_factor {
     int *last, nlast;        /* equations the LL^T orders last (fem_factor_new_last), else 0 */
     double ooc_cap;          /* its working-memory cap, bytes (ICNTL(23)) */
     double held, later;      /* bytes of K, M, K - sigma M; of the Lanczos basis (fit check) */
+    const fem_csc *pend_K, *pend_M;/* owned's values still to be made, K - pend_sigma M (only
+                                during the call that formed it: fill_values) */
+    double pend_sigma;
     fem_factor_stats st;
     int n;                   /* equations, fixed for the factor's life */
     int use_mumps;           /* LDLT, or any kind across several MPI ranks */
@@ -130,7 +133,7 @@ static int set_view(fem_factor *F, int same, fh_error *err)
     v->x = A->val;
     v->stype = 1;
     v->itype = F->wide ? CHOLMOD_LONG : CHOLMOD_INT;
-    v->xtype = CHOLMOD_REAL;
+    v->xtype = A->val ? CHOLMOD_REAL : CHOLMOD_PATTERN;   /* values still to come: the analysis needs none */
     v->dtype = CHOLMOD_DOUBLE;
     v->sorted = 1;
     v->packed = 1;
@@ -138,7 +141,13 @@ static int set_view(fem_factor *F, int same, fh_error *err)
 }
 
 /* The matrix to factorise: K itself when there is no shift, else a new K - sigma*M in
- * *owned. Touches nothing of the factor, so a failure leaves it as it was. */
+ * *owned. Touches nothing of the factor, so a failure leaves it as it was. Where K and M hold
+ * one pattern, owned holds it too and its values wait (fill_values): made only once the
+ * factor's values are allocated, they and CHOLMOD's permuted copy of them lie above the
+ * factor at the top of the heap, and when they are freed after the factorisation that
+ * memory is one block again, where the Lanczos basis fits (measured on the 841k girder:
+ * made first, they left holes of 190-210 MB below the factor, each too small for a basis
+ * array of 316 MB, and the basis took 0.4 GB of fresh memory beside them). */
 static int form_matrix(const fem_csc *K, const fem_csc *M, double sigma, fem_csc **owned,
                        const fem_csc **A, fh_error *err)
 {
@@ -146,9 +155,20 @@ static int form_matrix(const fem_csc *K, const fem_csc *M, double sigma, fem_csc
     *A = K;
     if (!M || sigma == 0.0) return 0;
     if (M->n != K->n) return fh_fail(err, FH_EXIT_FAILED, "K and M differ in size (%d, %d)", K->n, M->n);
-    *owned = fem_csc_add(K, -sigma, M);
+    *owned = fem_csc_same_arrays(K, M) ? fem_csc_new_pattern_only(K) : fem_csc_add(K, -sigma, M);
     if (!*owned) return fh_fail(err, FH_EXIT_FAILED, "out of memory forming K - sigma*M");
     *A = *owned;
+    return 0;
+}
+
+/* The values of K - sigma M that form_matrix left to be made, now. */
+static int fill_values(fem_factor *F, fh_error *err)
+{
+    if (!F->owned || F->owned->val || !F->pend_K) return 0;
+    if (fem_csc_fill_add(F->owned, F->pend_K, -F->pend_sigma, F->pend_M))
+        return fh_fail(err, FH_EXIT_FAILED, "out of memory forming K - sigma*M (%zu entries)", fem_csc_nnz(F->owned));
+    F->view.x = F->owned->val;
+    F->view.xtype = CHOLMOD_REAL;
     return 0;
 }
 
@@ -298,11 +318,20 @@ static int unpack_values(fem_factor *F, int keep, fh_error *err)
 
 static int numeric_ooc(fem_factor *F, fh_error *err);
 static void pack_for_own_solve(fem_factor *F);
+static void plan_for_own_solve(fem_factor *F);
 
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
-    if (F->ooc) return numeric_ooc(F, err);
+    if (F->ooc) return fill_values(F, err) ? FH_EXIT_FAILED : numeric_ooc(F, err);
     if (unpack_values(F, 0, err)) return FH_EXIT_FAILED;
+    plan_for_own_solve(F);
+    if (F->L->is_super && F->L->xtype == CHOLMOD_PATTERN) {     /* the factor's values first: form_matrix */
+        int ok = F->wide ? cholmod_l_change_factor(CHOLMOD_REAL, 1, 1, 1, 1, F->L, &F->c)
+                         : cholmod_change_factor(CHOLMOD_REAL, 1, 1, 1, 1, F->L, &F->c);
+        if (!ok) return fh_fail(err, FH_EXIT_FAILED, "out of memory for the factor's values (%.0f MB)",
+                                8.0 * (double)F->L->xsize / 1e6);
+    }
+    if (fill_values(F, err)) return FH_EXIT_FAILED;
     double t0 = fh_now();
     int prev = fem_blas_threads(0);
     if (F->wide) cholmod_l_factorize(&F->view, F->L, &F->c);
@@ -469,6 +498,7 @@ static int ooc_analyse(fem_factor *F, const fem_fit_sizes *incore, const char *w
 {
     char reason[2048];
     snprintf(reason, sizeof reason, "%s", why);
+    if (fill_values(F, err)) return FH_EXIT_FAILED;
     fem_ooc_estimate e;
     int rc = fem_ooc_analyse(F->A, 1, 1, 0, ooc_ordering(F, incore != NULL), &F->ooc, &e, err);
     if (rc) { fh_error_prefix(err, "%s; out of core: ", reason); return rc; }
@@ -580,9 +610,12 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
     else fem_csc_free(owned);
     if (rc) { fem_factor_free(F); return rc; }
     set_reserve(F, K, M && sigma != 0.0 ? M : NULL);
+    F->pend_K = K; F->pend_M = M; F->pend_sigma = sigma;
     if (F->use_mumps) {
-        rc = mumps_check_llt(F, fem_mumps_new(F->A, &F->mu, &F->st, err), err);
+        rc = fill_values(F, err);
+        if (!rc) rc = mumps_check_llt(F, fem_mumps_new(F->A, &F->mu, &F->st, err), err);
         if (rc) { fem_factor_free(F); return rc; }
+        F->pend_K = F->pend_M = NULL;
         F->analysed = F->ok = 1;
         last_method.method = "mumps_in_core";
         last_method.scratch_bytes = 0;
@@ -590,6 +623,7 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
         return 0;
     }
     if ((rc = analyse(F, err)) || (rc = numeric(F, bad_col, err))) { fem_factor_free(F); return rc; }
+    F->pend_K = F->pend_M = NULL;     /* K and M are the caller's: not held past this call */
     *out = F;
     return 0;
 }
@@ -630,14 +664,18 @@ int fem_factor_refactor(fem_factor *F, const fem_csc *K, const fem_csc *M, doubl
     if (rc) return rc;
     int keep = F->analysed && same_pattern(F->A, A);
     if ((rc = adopt_matrix(F, owned, A, keep, err))) { F->analysed = 0; return rc; }
+    F->pend_K = K; F->pend_M = M; F->pend_sigma = sigma;
     if (F->mu) {
         F->analysed = 0;              /* MUMPS re-analyses when the pattern changed */
-        rc = mumps_check_llt(F, fem_mumps_refactor(F->mu, F->A, keep, &F->st, err), err);
+        rc = fill_values(F, err);
+        if (!rc) rc = mumps_check_llt(F, fem_mumps_refactor(F->mu, F->A, keep, &F->st, err), err);
         F->analysed = F->ok = rc == 0;
-        return rc;
+    } else {
+        rc = !keep ? analyse(F, err) : 0;
+        if (!rc) rc = numeric(F, bad_col, err);
     }
-    if (!keep && (rc = analyse(F, err))) return rc;
-    return numeric(F, bad_col, err);
+    F->pend_K = F->pend_M = NULL;     /* K and M are the caller's: not held past this call */
+    return rc;
 }
 
 /* BLAS threads per operation (issue 10; see fem_solver.h). A supernodal solve is bound by
@@ -699,6 +737,14 @@ static int own_plan(fem_factor *F)
 
 /* Packed now, not at the first solve, where the own solve will serve: what the packing
  * gives back then lies at the top of the heap before the Lanczos basis is allocated. */
+/* The own solve's plan is made from L's pattern alone, before the numeric factorisation:
+ * its arrays then lie beside the symbolic factor's, not inside the holes that CHOLMOD's
+ * temporary copies leave when they are freed, which stay whole for the Lanczos basis. */
+static void plan_for_own_solve(fem_factor *F)
+{
+    if (solve_code == FEM_SOLVE_OWN) own_plan(F);
+}
+
 static void pack_for_own_solve(fem_factor *F)
 {
     if (solve_code == FEM_SOLVE_OWN && own_plan(F)) pack_values(F);

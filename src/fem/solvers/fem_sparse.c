@@ -57,6 +57,30 @@ int fem_csc_same_arrays(const fem_csc *A, const fem_csc *B)
     return A->n == B->n && A->colptr == B->colptr && A->rowind == B->rowind;
 }
 
+fem_csc *fem_csc_new_pattern_only(const fem_csc *A)
+{
+    if (!A->pattern_refs) return NULL;
+    fem_csc *B = calloc(1, sizeof *B);
+    if (!B) return NULL;
+    B->n = A->n;
+    B->colptr = A->colptr;
+    B->rowind = A->rowind;
+    B->pattern_refs = A->pattern_refs;
+    ++*A->pattern_refs;
+    return B;
+}
+
+int fem_csc_fill_add(fem_csc *C, const fem_csc *A, double alpha, const fem_csc *B)
+{
+    size_t nnz = fem_csc_nnz(C);
+    double *v = malloc((nnz ? nnz : 1) * sizeof *v);
+    if (!v) return -1;
+    for (size_t p = 0; p < nnz; p++) v[p] = A->val[p] + alpha * B->val[p];
+    free(C->val);
+    C->val = v;
+    return 0;
+}
+
 /* A + alpha B when both hold one pattern: entry by entry, the pattern shared once more. */
 static fem_csc *add_shared(const fem_csc *A, double alpha, const fem_csc *B)
 {

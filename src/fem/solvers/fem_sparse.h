@@ -29,6 +29,12 @@ fem_csc *fem_csc_copy(const fem_csc *A);
  * 841k-equation girder). The pattern is freed with the last matrix that holds it, and
  * must not change while it is shared. NULL when out of memory. */
 fem_csc *fem_csc_new_sharing(fem_csc *A);
+/* A matrix on A's shared pattern (A->pattern_refs set: A shares it already) with no values
+ * yet (val NULL), and its values made later, C = A + alpha B for A and B on C's pattern:
+ * K - sigma M whose values are allocated only when the factorisation needs them (fem_solver.c
+ * says why). NULL, or -1, when out of memory. */
+fem_csc *fem_csc_new_pattern_only(const fem_csc *A);
+int fem_csc_fill_add(fem_csc *C, const fem_csc *A, double alpha, const fem_csc *B);
 /* Whether A and B hold one pattern (the same arrays, not merely equal ones). */
 int fem_csc_same_arrays(const fem_csc *A, const fem_csc *B);
 void fem_csc_free(fem_csc *A);
