@@ -155,7 +155,7 @@ static int form_matrix(const fem_csc *K, const fem_csc *M, double sigma, fem_csc
     *A = K;
     if (!M || sigma == 0.0) return 0;
     if (M->n != K->n) return fh_fail(err, FH_EXIT_FAILED, "K and M differ in size (%d, %d)", K->n, M->n);
-    *owned = fem_csc_same_arrays(K, M) ? fem_csc_new_pattern_only(K) : fem_csc_add(K, -sigma, M);
+    *owned = fem_csc_same_arrays(K, M) && K->pattern_refs ? fem_csc_new_pattern_only(K) : fem_csc_add(K, -sigma, M);
     if (!*owned) return fh_fail(err, FH_EXIT_FAILED, "out of memory forming K - sigma*M");
     *A = *owned;
     return 0;
