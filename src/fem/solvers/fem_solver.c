@@ -22,6 +22,7 @@
 #include "fem/solvers/fem_solver_ooc.h"
 #include "fem/solvers/fem_mpi.h"
 #include "fem/solvers/fem_supersolve.h"
+#include "fem/solvers/fem_order_blocks.h"
 #include <cholmod.h>
 #include <limits.h>
 #include <math.h>
@@ -45,6 +46,7 @@ struct fem_factor {
                                 shrunk to it; xsize_full is CHOLMOD's */
     size_t xsize_full;
     int layout_fixed;        /* pointers into L's values are out (fem_factor_tail): never moved again */
+    int metis_given;         /* L's order is METIS' on the equations' blocks (analyze_best_blocks) */
     fem_mumps *mu;           /* LDLT: the indefinite factorisation */
     fem_ooc *ooc;            /* LLT out of core (MUMPS; fem_solver_ooc.h), else NULL */
     const fem_factor_ops *ops;/* solves made by another module (fem_factor_from_ops), else NULL */
@@ -445,6 +447,40 @@ static cholmod_factor *analyze_last(fem_factor *F)
     return L;
 }
 
+/* CHOLMOD's own strategy for "best" (AMD; METIS too where AMD's order is poor: fl >= 500
+ * nnz(L) and nnz(L) >= 5 nnz(A); the one of least nnz(L) kept, AMD on a tie), with METIS
+ * ordering the graph of the equations' blocks (fem_order_blocks.c) instead of the graph of
+ * the equations: on the 841k girder that try took 1.7 s where AMD's whole analysis took
+ * 0.6 s. The int interface; NULL with c.status as cholmod_analyze. */
+static cholmod_factor *analyze_best_blocks(fem_factor *F)
+{
+    cholmod_common *c = &F->c;
+    c->nmethods = 1;
+    c->method[0].ordering = CHOLMOD_AMD;
+    cholmod_factor *L = cholmod_analyze(&F->view, c);
+    double lnz = c->lnz, fl = c->fl;
+    if (!L || fl < 500 * lnz || lnz < 5 * (double)fem_csc_nnz(F->A)) return L;
+    int *perm = malloc(sizeof(int) * (size_t)F->n);
+    cholmod_factor *Lm = NULL;
+    if (perm && fem_order_metis_blocks(F->A, c, perm) == 0) {
+        c->method[0].ordering = CHOLMOD_GIVEN;
+        Lm = cholmod_analyze_p(&F->view, perm, NULL, 0, c);
+    }
+    free(perm);
+    c->status = CHOLMOD_OK;                     /* a failed second try leaves AMD's */
+    if (Lm && c->lnz < lnz) {
+        cholmod_free_factor(&L, c);
+        F->metis_given = 1;
+        return Lm;
+    }
+    if (Lm) cholmod_free_factor(&Lm, c);
+    c->method[0].ordering = CHOLMOD_AMD;        /* what symbolic() reports: AMD's */
+    c->selected = 0;
+    c->lnz = lnz;
+    c->fl = fl;
+    return L;
+}
+
 /* Ordering and symbolic factorisation of A's pattern under o (or CAMD with F->last last):
  * with the int interface, and again with the long one when needs_wide (or when index64
  * forces it). */
@@ -458,7 +494,9 @@ static int symbolic(fem_factor *F, fem_ordering o, fh_error *err)
         int rc = set_view(F, 0, err);
         if (rc) return rc;
         set_ordering(&F->c, o);
+        F->metis_given = 0;
         if (F->nlast > 0) F->L = analyze_last(F);
+        else if (o == FEM_ORDER_BEST && !wide) F->L = analyze_best_blocks(F);
         else F->L = wide ? cholmod_l_analyze(&F->view, &F->c) : cholmod_analyze(&F->view, &F->c);
         if (wide || !needs_wide(F)) break;
         ch_free_factor(F);
@@ -466,7 +504,7 @@ static int symbolic(fem_factor *F, fem_ordering o, fh_error *err)
     }
     F->st.analyse_s = fh_now() - t0;
     if (F->L) {
-        F->st.ordering = F->c.method[F->c.selected].ordering;
+        F->st.ordering = F->metis_given ? CHOLMOD_METIS : F->c.method[F->c.selected].ordering;
         F->st.flops = F->c.fl;
         F->st.nnz_factor = F->c.lnz;
         F->st.mem_needed = predicted_bytes(F);
