@@ -454,11 +454,12 @@ static void lz_free(lz *L)
  * (20 modes, blocks of 4): 43 vectors took 176 solves in 9 restarts, the earlier
  * 2 nwant + 20 + 2b = 74 took the same 176 in 3, so the extra memory (n doubles a vector,
  * twice with M V: 0.4 GB on the 841k girder) bought nothing; for 50 modes 87 vectors took
- * 224 solves against 208 for 134. The locked vectors take their room from it (room()), so
- * the room beyond the modes still wanted stays max(12, nwant/2) + 2b as they lock. On 22
- * December, against a basis of that width beside a locked set of its own (20 modes, blocks
- * of 4): 184 solves against 164 on the 224k girder, 168 against 160 on the 841k one (its
- * Lanczos 11.6-12.9 s against 12.9 s), for 310 MB less there. */
+ * 224 solves against 208 for 134. The locked vectors sit in V before the basis, which has
+ * two blocks of room for them beyond the next block; past those they take their room from
+ * the basis (room()). Measured on 22 December against a basis of that width beside a locked
+ * set of its own (blocks of 4): 841k girder, 20 modes, 160 solves either way, 168 with no
+ * room for locked vectors, for 200 MB less (310 MB with none); the full bridge's study, the
+ * transient's 30 modes, 288 solves either way, 424 with none. */
 static int basis_width(int nwant, int b)
 {
     int extra = nwant / 2 > 12 ? nwant / 2 : 12;
@@ -472,10 +473,10 @@ double fem_lz_memory_vectors(int nev, int block)
     if (block < 1) block = fem_lz_default_block(nwant);
     if (block > 64) block = 64;
     int m = basis_width(nwant, block);
-    /* V and M V (locked, basis and next block: m + b each; the answer left in V), the modes
+    /* V and M V (locked, basis and next block: m + 3b each; the answer left in V), the modes
      * kept by fem_lanczos_solve.c (nev, twice while a run's are appended), the checks'
      * blocks of 8 (two), w, z and the M products' buffers (3 x 8 at most) */
-    return 2.0 * (m + block) + 2.0 * nev + 2 * 8 + 2 + 3 * 8;
+    return 2.0 * (m + 3 * block) + 2.0 * nev + 2 * 8 + 2 + 3 * 8;
 }
 
 /* The block size: in->block (fem_lz_default_block when 0), at most 64, and no more than the room. */
@@ -499,7 +500,7 @@ static int lz_alloc(lz *L, const fem_lz_in *in, fh_error *err)
     int m = basis_width(in->nwant, L->b);
     if (m > room) m = room;
     L->m = m;
-    L->cols = m + L->b;
+    L->cols = m + 3 * L->b;             /* the basis, the next block, and two blocks for locked vectors */
     size_t n = (size_t)L->n, b = (size_t)L->b, q = (size_t)L->cols + (size_t)in->nlock;
     L->V = malloc(n * (size_t)L->cols * sizeof(double));
     L->MV = malloc(n * (size_t)L->cols * sizeof(double));
