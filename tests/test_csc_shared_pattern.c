@@ -66,7 +66,7 @@ static void shared_matrices(void)
     fem_system *s = assemble(text, &m);
     free(text);
     test_check(s && s->M, "plate of S4: assembled with M", "");
-    if (!s || !s->M) { for (int k = 0; k < 7; k++) test_skip("shared pattern", "no system"); fem_model_free(m); return; }
+    if (!s || !s->M) { for (int k = 0; k < 6; k++) test_skip("shared pattern", "no system"); fem_model_free(m); return; }
     fem_csc *K = s->K, *M = s->M;
     int n = K->n;
     size_t nnz = fem_csc_nnz(K);

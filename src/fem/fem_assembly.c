@@ -356,11 +356,12 @@ static void scatter(fem_system *s, const fem_elmat *em, int want_M)
 }
 
 /* The bytes a factorisation of K (nnz entries in its upper triangle) is expected to take
- * fresh, for fem_assembly_opts.prefault_factor: the factor, about 8.7 entries an entry of K on
- * the shell meshes of this project with the orders the solvers use (full bridge 1.99e8 for
- * 2.3e7, girder n = 46 2.18e8 for 2.5e7), and the matrices made on the way (K - sigma M and
- * CHOLMOD's permuted copy of it, 12 bytes an entry each): 8.7 * 8 + 24, about 96 bytes an
- * entry of K. fh_prefault_start leaves out blocks too small to pay or too large to hold. */
+ * fresh, for fem_assembly_opts.prefault_factor: the factor's values (full bridge nnz(L)
+ * 1.99e8 for 2.3e7 entries of K; CHOLMOD allocates the diagonal blocks whole, 2.45e8 values
+ * on the girder n = 46 for 2.3e7: 8.7 to 10.5 an entry of K), and the matrices made on the way
+ * (K - sigma M's values, 8 bytes an entry, and CHOLMOD's permuted copy, 12): about 96 bytes
+ * an entry of K, the girder's 104 undercounted a little. fh_prefault_start leaves out blocks too small to
+ * pay or too large to hold. */
 static size_t factor_bytes_expected(size_t nnz) { return nnz * 96; }
 
 int fem_system_new(const fem_model *m, const fem_step *step, const fem_assembly_opts *opts,

@@ -291,9 +291,9 @@ static int new_neighbours(const fem_model *m, const fem_system *s, int nelem0, i
 
 /* An n x n matrix for nnz entries with its first nnz0 columns' worth (colptr up to n0, rowind
  * and val up to nnz0) from A: A's own arrays grown in place when take (A is emptied), else
- * copies (always for a pattern A shares with another matrix); the values past nnz0 zeroed.
- * rowind is A's pattern unless rowind_from is given. */
-static fem_csc *csc_grow(fem_csc *A, int take, int n, int n0, size_t nnz, const fem_csc *rowind_from)
+ * copies (always for a pattern A shares with another matrix); the values past nnz0 zeroed
+ * (the caller writes the pattern past n0). */
+static fem_csc *csc_grow(fem_csc *A, int take, int n, int n0, size_t nnz)
 {
     size_t nnz0 = fem_csc_nnz(A);
     fem_csc *B = calloc(1, sizeof *B);
@@ -316,10 +316,6 @@ static fem_csc *csc_grow(fem_csc *A, int take, int n, int n0, size_t nnz, const 
     }
     if (!B->colptr || !B->rowind || !B->val) { fem_csc_free(B); return NULL; }
     memset(B->val + nnz0, 0, sizeof(double) * (nnz - nnz0));
-    if (rowind_from) {
-        memcpy(B->colptr + n0, rowind_from->colptr + n0, sizeof(int) * ((size_t)(n - n0) + 1));
-        memcpy(B->rowind + nnz0, rowind_from->rowind + nnz0, sizeof(int) * (nnz - nnz0));
-    }
     return B;
 }
 
@@ -358,7 +354,7 @@ static int extend_pattern(fem_system *b, int take, int nelem0, const fem_model *
         if (pass) break;
         nnz = pos;
         if (nnz > (size_t)INT_MAX) { free(mark); free(lst); return fh_fail(err, FH_EXIT_FAILED, "the model is too large"); }
-        s->K = csc_grow(b->K, take, s->neq, b->neq, nnz, NULL);
+        s->K = csc_grow(b->K, take, s->neq, b->neq, nnz);
         if (!s->K) { free(mark); free(lst); return fh_fail(err, FH_EXIT_FAILED, "out of memory for %zu entries", nnz); }
         for (int i = 0; i < nn; i++) mark[i] = -1;
     }

@@ -27,6 +27,21 @@ static int continues_block(const fem_csc *A, int c)
     return !memcmp(A->rowind + p0, A->rowind + p1, sizeof(int) * (size_t)n0);
 }
 
+/* Block g's column of the blocks' graph (upper triangle): the blocks of its last column's
+ * rows (the block's columns nest, and rows come sorted, so blocks do too), written to out
+ * when it is not NULL; returns their count. */
+static int block_column(const fem_csc *A, const int *group, int last, int *out)
+{
+    int k = 0, prev = -1;
+    for (int p = A->colptr[last]; p < A->colptr[last + 1]; p++)
+        if (group[A->rowind[p]] != prev) {
+            prev = group[A->rowind[p]];
+            if (out) out[k] = prev;
+            k++;
+        }
+    return k;
+}
+
 int fem_order_metis_blocks(const fem_csc *A, cholmod_common *c, int *perm)
 {
     int n = A->n, ng = 0, rc = -1;
@@ -39,27 +54,15 @@ int fem_order_metis_blocks(const fem_csc *A, cholmod_common *c, int *perm)
         group[j] = ng - 1;
     }
     start[ng] = n;
-    /* the blocks' graph, upper triangle: block g's column holds the blocks of its last
-     * column's rows (the block's columns nest, and rows come sorted, so blocks do too) */
     gp = malloc(sizeof(int) * ((size_t)ng + 1));
     if (!gp) goto done;
-    size_t nnz = 0;
-    for (int g = 0; g < ng; g++) {
-        int last = start[g + 1] - 1, prev = -1;
-        for (int p = A->colptr[last]; p < A->colptr[last + 1]; p++)
-            if (group[A->rowind[p]] != prev) { prev = group[A->rowind[p]]; nnz++; }
-    }
+    gp[0] = 0;                                   /* counted first, then written */
+    for (int g = 0; g < ng; g++) gp[g + 1] = gp[g] + block_column(A, group, start[g + 1] - 1, NULL);
+    size_t nnz = (size_t)gp[ng];
     gi = malloc(sizeof(int) * (nnz ? nnz : 1));
     gperm = malloc(sizeof(int) * (size_t)ng);
     if (!gi || !gperm) goto done;
-    nnz = 0;
-    gp[0] = 0;
-    for (int g = 0; g < ng; g++) {
-        int last = start[g + 1] - 1, prev = -1;
-        for (int p = A->colptr[last]; p < A->colptr[last + 1]; p++)
-            if (group[A->rowind[p]] != prev) { prev = group[A->rowind[p]]; gi[nnz++] = prev; }
-        gp[g + 1] = (int)nnz;
-    }
+    for (int g = 0; g < ng; g++) block_column(A, group, start[g + 1] - 1, gi + gp[g]);
     cholmod_sparse G;
     memset(&G, 0, sizeof G);
     G.nrow = G.ncol = (size_t)ng;

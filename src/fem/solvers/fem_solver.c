@@ -320,13 +320,11 @@ static int unpack_values(fem_factor *F, int keep, fh_error *err)
 
 static int numeric_ooc(fem_factor *F, fh_error *err);
 static void pack_for_own_solve(fem_factor *F);
-static void plan_for_own_solve(fem_factor *F);
 
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
     if (F->ooc) return fill_values(F, err) ? FH_EXIT_FAILED : numeric_ooc(F, err);
     if (unpack_values(F, 0, err)) return FH_EXIT_FAILED;
-    plan_for_own_solve(F);
     if (F->L->is_super && F->L->xtype == CHOLMOD_PATTERN) {     /* the factor's values first: form_matrix */
         int ok = F->wide ? cholmod_l_change_factor(CHOLMOD_REAL, 1, 1, 1, 1, F->L, &F->c)
                          : cholmod_change_factor(CHOLMOD_REAL, 1, 1, 1, 1, F->L, &F->c);
@@ -775,14 +773,6 @@ static int own_plan(fem_factor *F)
 
 /* Packed now, not at the first solve, where the own solve will serve: what the packing
  * gives back then lies at the top of the heap before the Lanczos basis is allocated. */
-/* The own solve's plan is made from L's pattern alone, before the numeric factorisation:
- * its arrays then lie beside the symbolic factor's, not inside the holes that CHOLMOD's
- * temporary copies leave when they are freed, which stay whole for the Lanczos basis. */
-static void plan_for_own_solve(fem_factor *F)
-{
-    if (solve_code == FEM_SOLVE_OWN) own_plan(F);
-}
-
 static void pack_for_own_solve(fem_factor *F)
 {
     if (solve_code == FEM_SOLVE_OWN && own_plan(F)) pack_values(F);
@@ -810,11 +800,10 @@ int fem_factor_tail(fem_factor *F, int r, double **cols, int *tail_eq)
     if (nrows != ncols || ncols < r) return -1;     /* the last r columns are not one dense block */
     if (solve_code == FEM_SOLVE_OWN && own_plan(F)) pack_values(F);   /* the layout the solves will read */
     F->layout_fixed = 1;
-    double *v = (double *)L->x + (F->packed ? (size_t)(fem_ss_packed_entries(F->ss) - nrows * (nrows + 1) / 2)
-                                            : (size_t)ix(L->px, ns - 1, F->wide));
+    double *x = L->x, *v = x + ix(L->px, ns - 1, F->wide);
     for (int j = 0; j < r; j++) {                   /* column c of the last supernode, from its diagonal */
         long long c = ncols - r + j;
-        cols[j] = v + (F->packed ? c * nrows - c * (c - 1) / 2 : c * nrows + c);
+        cols[j] = F->packed ? fem_ss_packed_column(F->ss, x, (int)ns - 1, c) : v + c * nrows + c;
     }
     for (int k = 0; k < r; k++) tail_eq[k] = (int)ix(L->Perm, (size_t)(F->n - r + k), F->wide);
     return 0;

@@ -26,19 +26,27 @@ void fem_csc_free(fem_csc *A)
     free(A->val); free(A);
 }
 
-/* A matrix of values zero on A's pattern, whose count pattern_refs already exists. */
-static fem_csc *share_counted(const fem_csc *A)
+/* A matrix without values on A's pattern, whose count pattern_refs already exists. */
+static fem_csc *share_pattern(const fem_csc *A)
 {
-    size_t nnz = fem_csc_nnz(A);
     fem_csc *B = calloc(1, sizeof *B);
-    double *val = calloc(nnz ? nnz : 1, sizeof *val);
-    if (!B || !val) { free(B); free(val); return NULL; }
+    if (!B) return NULL;
     B->n = A->n;
     B->colptr = A->colptr;
     B->rowind = A->rowind;
-    B->val = val;
     B->pattern_refs = A->pattern_refs;
     ++*A->pattern_refs;
+    return B;
+}
+
+/* The same with its values zero. */
+static fem_csc *share_counted(const fem_csc *A)
+{
+    size_t nnz = fem_csc_nnz(A);
+    double *val = calloc(nnz ? nnz : 1, sizeof *val);
+    fem_csc *B = val ? share_pattern(A) : NULL;
+    if (!B) { free(val); return NULL; }
+    B->val = val;
     return B;
 }
 
@@ -59,15 +67,7 @@ int fem_csc_same_arrays(const fem_csc *A, const fem_csc *B)
 
 fem_csc *fem_csc_new_pattern_only(const fem_csc *A)
 {
-    if (!A->pattern_refs) return NULL;
-    fem_csc *B = calloc(1, sizeof *B);
-    if (!B) return NULL;
-    B->n = A->n;
-    B->colptr = A->colptr;
-    B->rowind = A->rowind;
-    B->pattern_refs = A->pattern_refs;
-    ++*A->pattern_refs;
-    return B;
+    return A->pattern_refs ? share_pattern(A) : NULL;
 }
 
 int fem_csc_fill_add(fem_csc *C, const fem_csc *A, double alpha, const fem_csc *B)
@@ -84,10 +84,8 @@ int fem_csc_fill_add(fem_csc *C, const fem_csc *A, double alpha, const fem_csc *
 /* A + alpha B when both hold one pattern: entry by entry, the pattern shared once more. */
 static fem_csc *add_shared(const fem_csc *A, double alpha, const fem_csc *B)
 {
-    fem_csc *C = share_counted(A);
-    if (!C) return NULL;
-    size_t nnz = fem_csc_nnz(A);
-    for (size_t p = 0; p < nnz; p++) C->val[p] = A->val[p] + alpha * B->val[p];
+    fem_csc *C = share_pattern(A);
+    if (C && fem_csc_fill_add(C, A, alpha, B)) { fem_csc_free(C); return NULL; }
     return C;
 }
 

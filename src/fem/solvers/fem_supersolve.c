@@ -188,6 +188,9 @@ static void solve_chunk(fem_ss *p, const double *Lx, int nr)
     }
 }
 
+/* The right-hand sides taken together from nrhs left: 8, 4, 2 or 1. */
+static int chunk_of(int left) { return left >= 8 ? 8 : left >= 4 ? 4 : left >= 2 ? 2 : 1; }
+
 /* Y for nr interleaved right-hand sides: made, or widened, here. */
 static int reserve_y(fem_ss *p, int nr)
 {
@@ -202,10 +205,9 @@ int fem_ss_solve(fem_ss *p, const cholmod_factor *L, const double *B, double *X,
 {
     const double *Lx = L->x;
     size_t n = (size_t)p->n;
-    int widest = nrhs >= 8 ? 8 : nrhs >= 4 ? 4 : nrhs >= 2 ? 2 : 1;
-    if (nrhs > 0 && reserve_y(p, widest)) return -1;
+    if (nrhs > 0 && reserve_y(p, chunk_of(nrhs))) return -1;
     for (int r0 = 0; r0 < nrhs;) {
-        int left = nrhs - r0, nr = left >= 8 ? 8 : left >= 4 ? 4 : left >= 2 ? 2 : 1;
+        int nr = chunk_of(nrhs - r0);
         for (size_t k = 0; k < n; k++) {             /* y = P b, interleaved */
             size_t row = p->perm_i ? (size_t)p->perm_i[k] : p->perm_l ? (size_t)p->perm_l[k] : k;
             for (int r = 0; r < nr; r++) p->Y[k * nr + r] = B[(size_t)(r0 + r) * n + row];
@@ -319,11 +321,9 @@ fem_ss *fem_ss_new(const cholmod_factor *L, int wide, int nthreads)
         p->pi[s] = at(L->pi, (size_t)s, wide);
         p->px[s] = at(L->px, (size_t)s, wide);
     }
-    for (int s = 0; ok && s <= ns; s++) {
-        int64_t nscol = s < ns ? p->super[s + 1] - p->super[s] : 0, nsrow = s < ns ? p->pi[s + 1] - p->pi[s] : 0;
-        if (s == 0) p->pxp[0] = 0;
-        if (s < ns) p->pxp[s + 1] = p->pxp[s] + nscol * nsrow - nscol * (nscol - 1) / 2;
-    }
+    if (ok) p->pxp[0] = 0;
+    for (int s = 0; ok && s < ns; s++)      /* a block's packed size: where its column nscol would start */
+        p->pxp[s + 1] = p->pxp[s] + fem_ssk_packed_offset(p->pi[s + 1] - p->pi[s], p->super[s + 1] - p->super[s]);
     if (ok && wide) {
         size_t m = (size_t)p->pi[ns];
         p->s_own = malloc(sizeof(int) * (m ? m : 1));
@@ -374,10 +374,9 @@ static double *dense_col(const fem_ss *p, double *x, int s, int64_t j)
     return x + p->px[s] + j * (p->pi[s + 1] - p->pi[s]) + j;
 }
 
-static double *packed_col(const fem_ss *p, double *x, int s, int64_t j)
+double *fem_ss_packed_column(const fem_ss *p, double *x, int s, int64_t j)
 {
-    int64_t nsrow = p->pi[s + 1] - p->pi[s];
-    return x + p->pxp[s] + j * nsrow - j * (j - 1) / 2;
+    return x + p->pxp[s] + fem_ssk_packed_offset(p->pi[s + 1] - p->pi[s], j);
 }
 
 /* Packed positions never lie after CHOLMOD's (pxp[s] <= px[s], and within a supernode column
@@ -388,7 +387,7 @@ void fem_ss_pack(const fem_ss *p, double *x)
     for (int s = 0; s < p->nsuper; s++) {
         int64_t nscol = p->super[s + 1] - p->super[s], nsrow = p->pi[s + 1] - p->pi[s];
         for (int64_t j = 0; j < nscol; j++)
-            memmove(packed_col(p, x, s, j), dense_col(p, x, s, j), sizeof(double) * (size_t)(nsrow - j));
+            memmove(fem_ss_packed_column(p, x, s, j), dense_col(p, x, s, j), sizeof(double) * (size_t)(nsrow - j));
     }
 }
 
@@ -398,7 +397,7 @@ void fem_ss_unpack(const fem_ss *p, double *x)
         int64_t nscol = p->super[s + 1] - p->super[s], nsrow = p->pi[s + 1] - p->pi[s];
         for (int64_t j = nscol - 1; j >= 0; j--) {
             double *d = dense_col(p, x, s, j);
-            memmove(d, packed_col(p, x, s, j), sizeof(double) * (size_t)(nsrow - j));
+            memmove(d, fem_ss_packed_column(p, x, s, j), sizeof(double) * (size_t)(nsrow - j));
             memset(d - j, 0, sizeof(double) * (size_t)j);   /* the zeros above the diagonal */
         }
     }

@@ -30,6 +30,8 @@ int fem_ss_solve(fem_ss *p, const cholmod_factor *L, const double *B, double *X,
 void fem_ss_pack(const fem_ss *p, double *x);
 void fem_ss_unpack(const fem_ss *p, double *x);
 int64_t fem_ss_packed_entries(const fem_ss *p);
+/* Supernode s's column j in the packed values x: its diagonal entry, the rows below after it. */
+double *fem_ss_packed_column(const fem_ss *p, double *x, int s, int64_t j);
 /* The threads the plan was made for, and those it uses (1 where the tree does not split). */
 int fem_ss_threads(const fem_ss *p);
 int fem_ss_threads_used(const fem_ss *p);

@@ -15,11 +15,11 @@
 
 /* ---- plain C, NR a constant in every instance ---- */
 
-/* Column j of the packed block (fem_supersolve_kern.h) as a pointer that row i indexes: its
- * first entry, row j, lies j nsrow - j (j - 1) / 2 entries in. Only rows i >= j are read. */
+/* Column j of the packed block (fem_ssk_packed_offset) as a pointer that row i indexes: its
+ * first entry is row j's. Only rows i >= j are read. */
 static inline __attribute__((always_inline)) const double *packed_col(const double *L, int64_t nsrow, int64_t j)
 {
-    return L + j * nsrow - j * (j + 1) / 2;
+    return L + fem_ssk_packed_offset(nsrow, j) - j;
 }
 
 static inline __attribute__((always_inline)) void block_cols(const double *L, int64_t ld, int64_t nscol, int64_t jb,

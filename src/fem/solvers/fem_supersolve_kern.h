@@ -18,6 +18,11 @@
 #define FEM_SUPERSOLVE_KERN_H
 #include <stdint.h>
 
+/* Where column j of a packed supernode block of nsrow rows starts (its diagonal entry):
+ * the columns before it hold nsrow, nsrow - 1, ... entries. The one statement of the layout,
+ * for the kernels and for packing. */
+static inline int64_t fem_ssk_packed_offset(int64_t nsrow, int64_t j) { return j * nsrow - j * (j - 1) / 2; }
+
 typedef void (*fem_ssk_fwd)(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, double *E);
 typedef void (*fem_ssk_back)(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E);
 
