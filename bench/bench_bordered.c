@@ -61,7 +61,7 @@ int main(void)
     int di;
     pipeline_shared_system sh;
     memset(&sh, 0, sizeof sh);
-    fem_assembly_opts ao = { 0, 1, 1 };
+    fem_assembly_opts ao = { 0, 1, 1, 0 };
     fem_system *sd = NULL, *sdh = NULL;
     int rc = pipeline_shared_assemble(&sh, bare, &err);
     if (!rc) rc = pipeline_hang_drum(drum, &c, &di, &err);

@@ -71,7 +71,7 @@ static inline void cyl_fix_dofs(fem_model *m, const cyl_mesh *c, int i, int j, c
 /* Solves the model's first step; u_full (6 nnode) receives the displacements. */
 static inline int cyl_solve(const fem_model *m, double *u_full, fh_error *err)
 {
-    fem_assembly_opts o = {0, 0, 0};
+    fem_assembly_opts o = {0, 0, 0, 0};
     fem_system *s = NULL;
     fem_factor *F = NULL;
     const fem_step *st = &m->step[0];

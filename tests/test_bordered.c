@@ -197,7 +197,7 @@ static void bridge(void)
         if (!rc) rc = pipeline_hang_drum(drum, &c, &di, &err);
         if (!rc) rc = pipeline_hang_hoist(hung, &c, &err);
     } else rc = 1;
-    fem_assembly_opts ao = { 0, 1, 0 };
+    fem_assembly_opts ao = { 0, 1, 0, 0 };
     fem_system *sd = NULL, *sdh = NULL;
     if (!rc) rc = fem_system_extend(sh.bare, 0, sh.nelem, sh.nbc, drum, NULL, &ao, &sd, &err);
     if (!rc) rc = fem_system_extend(sh.bare, 0, sh.nelem, sh.nbc, hung, NULL, &ao, &sdh, &err);

@@ -30,7 +30,7 @@ static int load_step(int k, fh_error *err)
     int rc = fem_inp_read(path, NULL, &m, err);
     if (rc) return -100 - rc;
     fem_system *s = NULL;
-    fem_assembly_opts ao = { 0, 0, 0 };
+    fem_assembly_opts ao = { 0, 0, 0, 0 };
     rc = fem_system_new(m, &m->step[k], &ao, &s, err);
     double *f = rc ? NULL : calloc((size_t)s->neq + 1, sizeof *f);
     if (!rc) rc = fem_system_load(m, s, &m->step[k], f, err);

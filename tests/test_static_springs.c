@@ -258,7 +258,7 @@ static void test_mass_assembly(void)
         memset(&s, 0, sizeof s);
         s.kind = FEM_SEC_MASS; s.elset = ms; s.material = -1; s.mass = pm;
         fem_model_add_section(m, &s, &err);
-        fem_assembly_opts o = { lumped, 1, 0 };
+        fem_assembly_opts o = { lumped, 1, 0, 0 };
         fem_system *sys = NULL;
         int rc = fem_system_new(m, NULL, &o, &sys, &err);
         test_check(rc == 0 && sys->M && sys->neq == 72, lumped ? "mass_assembly_lumped_builds" : "mass_assembly_builds",

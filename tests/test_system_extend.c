@@ -62,7 +62,7 @@ int main(void)
     if (m) rc = pipeline_shared_assemble(&sh, m, &err);
     test_check(m && !rc && sh.bare, "the bare coarse bridge assembles", "%s", err.msg);
     if (!m || rc) return test_summary();
-    fem_assembly_opts ao = { 0, 1, 0 };
+    fem_assembly_opts ao = { 0, 1, 0, 0 };
 
     /* the hoist hung: drum, load, springs (the study's structure modes) */
     fem_model *hung = read_mesh();
@@ -138,7 +138,7 @@ int main(void)
     ext = NULL;
 
     /* a lumped mass: the bare (consistent) M does not serve, assembled in full */
-    fem_assembly_opts lumped = { 1, 1, 0 };
+    fem_assembly_opts lumped = { 1, 1, 0, 0 };
     rc = pipeline_shared_system_for(&sh, hung, NULL, &lumped, 1, &ext, &extended, &err);
     test_check(!rc && ext && extended == 0 && sh.extensions == 0,
                "a lumped mass is assembled in full, not extended from the consistent one", "rc %d extended %d", rc,

@@ -318,43 +318,6 @@ done:
     return A;
 }
 
-/* Position of (row, col), row <= col, in the pattern: binary search in the column. */
-static long find_pos(const fem_csc *A, int row, int col)
-{
-    int lo = A->colptr[col], hi = A->colptr[col + 1] - 1;
-    while (lo <= hi) {
-        int mid = lo + (hi - lo) / 2;
-        if (A->rowind[mid] == row) return mid;
-        if (A->rowind[mid] < row) lo = mid + 1; else hi = mid - 1;
-    }
-    return -1;
-}
-
-static void scatter(fem_system *s, const fem_elmat *em, int want_M)
-{
-    int nd = em->nd, eq[FEM_ELMAT_MAX];
-    for (int a = 0; a < nd; a++) eq[a] = s->eq_of_dof[6 * em->node[a] + em->dof[a]];
-    for (int b = 0; b < nd; b++) {
-        int c = eq[b];
-        if (c < 0) continue;
-        /* Rows of one node are consecutive in a column: search once per node block. */
-        long base = -1; int base_row = -1, base_node = -1;
-        for (int a = 0; a < nd; a++) {
-            int r = eq[a];
-            if (r < 0 || r > c) continue;
-            long p;
-            if (em->node[a] == base_node && base >= 0) p = base + (r - base_row);
-            else {
-                p = find_pos(s->K, r, c);
-                base = p; base_row = r; base_node = em->node[a];
-            }
-            if (p < 0) continue;   /* cannot happen: the pattern covers every element block */
-            s->K->val[p] += em->K[a * nd + b];
-            if (want_M) s->M->val[p] += em->M[a * nd + b];
-        }
-    }
-}
-
 /* The bytes a factorisation of K (nnz entries in its upper triangle) is expected to take
  * fresh, for fem_assembly_opts.prefault_factor: the factor's values (full bridge nnz(L)
  * 1.99e8 for 2.3e7 entries of K; CHOLMOD allocates the diagonal blocks whole, 2.45e8 values
@@ -368,7 +331,7 @@ int fem_system_new(const fem_model *m, const fem_step *step, const fem_assembly_
                    fem_system **out, fh_error *err)
 {
     double t0 = fh_now();
-    fem_assembly_opts defo = { 0, 0, 0 };
+    fem_assembly_opts defo = { 0, 0, 0, 0 };
     if (!opts) opts = &defo;
     *out = NULL;
     fem_system *s = calloc(1, sizeof *s);
@@ -382,15 +345,10 @@ int fem_system_new(const fem_model *m, const fem_step *step, const fem_assembly_
         s->M = fem_csc_new_sharing(s->K);   /* M on K's pattern, the pattern held once */
         if (!s->M) { fem_system_free(s); return fh_fail(err, FH_EXIT_FAILED, "out of memory for M"); }
     }
-    fem_elmat *em = malloc(sizeof *em);
-    if (!em) { fem_system_free(s); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
     fh_prefault *pf = opts->prefault_factor ? fh_prefault_start(factor_bytes_expected(fem_csc_nnz(s->K))) : NULL;
-    for (int e = 0; e < m->nelem && rc == 0; e++) {
-        rc = fem_elmat_compute(m, e, opts->lumped_mass, 1, opts->want_mass, em, err);
-        if (!rc) scatter(s, em, opts->want_mass);
-    }
+    fem_assembly_target t = { s->eq_of_dof, s->K, opts->want_mass ? s->M : NULL, opts->lumped_mass };
+    rc = fem_assembly_elements(m, &t, opts->threads, err);
     fh_prefault_finish(pf);
-    free(em);
     if (rc) { fem_system_free(s); return rc; }
     s->assemble_s = fh_now() - t0;
     *out = s;

@@ -15,6 +15,7 @@ typedef struct fem_assembly_opts {
     int want_mass;          /* assemble M too */
     int prefault_factor;    /* 1: a factorisation of K follows; touch the memory its factor will
                              * take on another core meanwhile (fem_assembly.c, util/prefault.h) */
+    int threads;            /* the element loop's threads: 0 one a core (fem_assembly_elements.c) */
 } fem_assembly_opts;
 
 typedef struct fem_system {

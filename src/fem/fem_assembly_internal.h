@@ -5,6 +5,7 @@
 #ifndef FEM_ASSEMBLY_INTERNAL_H
 #define FEM_ASSEMBLY_INTERNAL_H
 #include "fem/fem_model.h"
+#include "fem/solvers/fem_sparse.h"
 
 #define FEM_ELMAT_MAX 24
 
@@ -24,6 +25,18 @@ int fem_elmat_compute(const fem_model *m, int e, int lumped, int want_K, int wan
                       fem_elmat *em, fh_error *err);
 /* "line N: element ID" (or "element ID" when the line is unknown), to start a message. */
 const char *fem_elmat_where(const fem_model *m, int e, char *buf, int n);
+
+/* Where the element loop adds: K (and M unless NULL) on one pattern, upper triangle. */
+typedef struct fem_assembly_target {
+    const int *eq_of_dof;   /* 6*nnode: equation of each DOF, -1 if none */
+    fem_csc *K, *M;
+    int lumped;             /* lumped mass */
+} fem_assembly_target;
+
+/* Every element's K (and M) added into t (fem_assembly_elements.c): nthreads threads, 0 for
+ * one a core (and one only for a small model). The sums are the serial loop's bit for bit;
+ * an error names the first failing element in the model's order. */
+int fem_assembly_elements(const fem_model *m, const fem_assembly_target *t, int nthreads, fh_error *err);
 
 /* Applied nodal loads of a step on all 6*nnode DOFs (*CLOAD, GRAV, P), no prescribed
  * displacement effect. f_full is zeroed first. */

@@ -129,7 +129,7 @@ int fem_reduce(const fem_model *m, const fem_reduce_opts *o, fem_reduce_result *
     int si = fem_model_find_set(m, o->nset, 0);
     if (si < 0) return fh_fail(err, FH_EXIT_BADINPUT, "--at %s: no node set of that name in the model", o->nset);
     if (m->set[si].n == 0) return fh_fail(err, FH_EXIT_BADINPUT, "--at %s: the node set is empty", o->nset);
-    fem_assembly_opts ao = { 0, 1, 1 };   /* factorised next */
+    fem_assembly_opts ao = { 0, 1, 1, 0 };   /* factorised next */
     fem_system *s = NULL;
     int rc = fem_system_new(m, NULL, &ao, &s, err);
     if (rc) return rc;

@@ -179,7 +179,7 @@ int fem_static_solve(const fem_model *m, fem_static_run **out, fh_error *err)
     }
     fem_system *s = NULL;
     fem_factor *F = NULL;
-    fem_assembly_opts opts = { 0, 0, 1 };   /* each system is factorised next */
+    fem_assembly_opts opts = { 0, 0, 1, 0 };   /* each system is factorised next */
     for (int i = 0; i < m->nstep && !rc; i++) {
         const fem_step *st = &m->step[i];
         if (st->type != FEM_STEP_STATIC) continue;

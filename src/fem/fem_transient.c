@@ -643,7 +643,7 @@ static void run_free(run *r)
 
 static int setup(run *r, fh_error *err)
 {
-    fem_assembly_opts ao = { r->o.lumped_mass, 1, 1 };   /* factorised next when no factor is given */
+    fem_assembly_opts ao = { r->o.lumped_mass, 1, 1, 0 };   /* factorised next when no factor is given */
     fem_transient_reuse *ru = r->o.reuse;
     int rc = split_step(r, err);
     if (rc) return rc;

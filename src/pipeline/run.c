@@ -64,7 +64,7 @@ static int structure_stage(fh_case *c, int quiet, const fh_warn_sink *warn, stru
     pipeline_modes_request req = { .quiet = quiet };
     t1 = fh_now();
     if (s->shared.bare) {   /* the hung model's system: the bare one extended by the hoist */
-        fem_assembly_opts ao = { 0, 1, 0 };   /* extended, solved with the shared factor */
+        fem_assembly_opts ao = { 0, 1, 0, 0 };   /* extended, solved with the shared factor */
         rc = pipeline_shared_system_for(&s->shared, s->model, NULL, &ao, 0, &s->an.sys, &s->modes_system_extended, err);
         if (rc) return rc;
         req.factor = pipeline_shared_factor_for(&s->shared, s->an.sys);   /* no LL^T of its own */

@@ -17,7 +17,7 @@ int pipeline_share_enabled(void)
 int pipeline_shared_assemble(pipeline_shared_system *sh, const fem_model *m, fh_error *err)
 {
     pipeline_shared_release(sh);
-    fem_assembly_opts ao = { 0, 1, 1 };     /* the reduce factorises this K next */
+    fem_assembly_opts ao = { 0, 1, 1, 0 };     /* the reduce factorises this K next */
     int rc = fem_system_new(m, NULL, &ao, &sh->bare, err);
     if (rc) return rc;
     sh->assemblies++;

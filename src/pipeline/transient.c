@@ -106,7 +106,7 @@ static int free_static_vectors(void *vjob, double *u_grav, double *unit, fh_erro
     const free_static_job *job = vjob;
     const fem_model *m = job->m;
     const fh_case *c = job->c;
-    fem_assembly_opts ao = { c->transient.lumped_mass, 0, 1 };   /* factorised next */
+    fem_assembly_opts ao = { c->transient.lumped_mass, 0, 1, 0 };   /* factorised next */
     fem_system *s = NULL;
     fem_factor *F = NULL;
     int rc = fem_system_new(m, NULL, &ao, &s, err);
@@ -509,7 +509,7 @@ static int shared_structure(const fh_case *c, const pipeline_transient_opts *o, 
     r->free_static_solved = b->fs.solved;
     if (!sh) return 0;
     if (!sh->bare || o->cache || r->drive == FH_TR_DRIVE_DISPLACEMENT) { pipeline_shared_release(sh); return 0; }
-    fem_assembly_opts ao = { c->transient.lumped_mass, 1, 0 };   /* extended: no factor of its own */
+    fem_assembly_opts ao = { c->transient.lumped_mass, 1, 0, 0 };   /* extended: no factor of its own */
     int rc = pipeline_shared_system_for(sh, b->m, &b->m->step[b->step], &ao, 1, sys, &r->system_extended, err);
     if (!rc) *F = pipeline_shared_factor_for(sh, *sys);
     r->factor_shared = *F != NULL;
