@@ -69,8 +69,11 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
  * used is returned in *s_used; st (may be NULL) gets the factorisation's statistics. The
  * factors are not kept (fem_inertia.h), so the count's memory is the active fronts only.
  * order: a fill-reducing order of the pattern (the LL^T's, fem_factor_order), or NULL for
- * the count's own. */
-int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, const int *order, int *count, double *s_used,
+ * the count's own; tree: the LL^T's supernodes (fem_factor_tree), which count first
+ * (fem_inertia_tree), or NULL. */
+struct fem_ldlt_tree;
+int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, const int *order, const struct fem_ldlt_tree *tree,
+                 int *count, double *s_used,
                  fem_factor_stats *st, fh_error *err);
 
 /* fem_modes_solve() that also returns the equation where K - sigma M broke down (-1 if

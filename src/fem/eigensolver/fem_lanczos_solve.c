@@ -22,6 +22,7 @@
  * and the Sturm count's LDL^T, which keeps no factors (fem_inertia.h), runs alone. Only a
  * count that finds a mode missing makes the factor again for another Lanczos run. */
 #include "fem/eigensolver/fem_lanczos.h"
+#include "fem/solvers/fem_ldlt.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -146,6 +147,7 @@ typedef struct run_state {
     int own;          /* F is this solve's to free (made here, or handed over with take_factor) */
     int drop;         /* fem_modes_opts.test_drop_mode */
     int *order;       /* the LL^T's fill-reducing order, kept for the Sturm counts (NULL: none) */
+    fem_ldlt_tree *tree;  /* the LL^T's supernodes, kept for the Sturm counts (NULL: none) */
     int no_sturm;     /* fem_modes_opts.no_sturm */
 } run_state;
 
@@ -247,15 +249,19 @@ static int sturm(const fem_csc *K, const fem_csc *M, run_state *st, double s, in
     /* The LL^T's ordering serves the count's LDL^T too (the same pattern): no second
      * analysis, and less fill than MUMPS' own choice (163 against 239 GFLOP on the 841k
      * girder, docs/solve_bandwidth.md). Read before the factor is let go. */
-    if (!st->order && st->F) {
-        st->order = malloc((size_t)K->n * sizeof *st->order);
-        if (st->order && fem_factor_order(st->F, st->order) != 0) { free(st->order); st->order = NULL; }
+    if (!st->order && !st->tree && st->F) {
+        st->tree = fem_factor_tree(st->F);   /* its perm is the order */
+        if (!st->tree) {
+            st->order = malloc((size_t)K->n * sizeof *st->order);
+            if (st->order && fem_factor_order(st->F, st->order) != 0) { free(st->order); st->order = NULL; }
+        }
     }
     if (st->own && st->F) { fem_factor_free(st->F); st->F = NULL; }
     double t0 = fh_now();
     fem_factor_stats fs;
     memset(&fs, 0, sizeof fs);
-    int rc = fem_lz_sturm(K, M, s, st->order, cnt, s_used, &fs, err);
+    int rc = fem_lz_sturm(K, M, s, st->order, st->tree, cnt, s_used, &fs, err);
+    if (!rc) md->sturm_own_ldlt = fs.own_ldlt;
     double dt = fh_now() - t0;
     md->check_s += dt;
     md->sturm_s += dt;
@@ -373,7 +379,7 @@ int fem_modes_solve_eq(const fem_csc *K, const fem_csc *M, const fem_modes_opts 
     fem_modes *md = calloc(1, sizeof *md);
     if (!md) { if (opts->take_factor) fem_factor_free(given); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
     run_state st = { NULL, NULL, NULL, 0, 0, 0, c, 0, opts->block, sigma, given, opts->take_factor,
-                     opts->test_drop_mode, NULL, opts->no_sturm };
+                     opts->test_drop_mode, NULL, NULL, opts->no_sturm };
     if (given && (!opts->has_sigma || fem_factor_n(given) != K->n))
         rc = fh_fail(err, FH_EXIT_FAILED, "modes: a factorisation given without its shift, or of another size");
     else if (!given) {
@@ -394,6 +400,7 @@ int fem_modes_solve_eq(const fem_csc *K, const fem_csc *M, const fem_modes_opts 
     free(st.lam);
     free(st.res);
     free(st.order);
+    fem_ldlt_tree_free(st.tree);
     if (rc) { fem_modes_free(md); return rc; }
     *out = md;
     return 0;

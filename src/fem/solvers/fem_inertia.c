@@ -9,8 +9,11 @@
  * full bridge): see defaults() below. */
 #include "fem/solvers/fem_inertia.h"
 #include "fem/solvers/fem_solver_mumps.h"
+#include "fem/solvers/fem_ldlt.h"
 #include <cholmod.h>
+#include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include "util/progress.h"
 
 /* The count's settings: scaling (ICNTL(8) automatic) and the 60 % margin as every MUMPS
@@ -93,6 +96,33 @@ int fem_inertia_ordered(const fem_csc *K, const fem_csc *M, double sigma, const 
     fem_mumps_inertia_opts o = defaults(order);
     rc = fem_mumps_inertia_with(A ? A : K, &o, negative, st, err);
     fem_csc_free(A);
+    return rc;
+}
+
+int fem_inertia_tree(const fem_csc *K, const fem_csc *M, double sigma, const fem_ldlt_tree *tree,
+                     const int *order, int *negative, fem_factor_stats *st, fh_error *err)
+{
+    fem_factor_stats tmp;
+    if (!st) st = &tmp;
+    if (!tree) return fem_inertia_ordered(K, M, sigma, order, negative, st, err);
+    fem_ldlt_result r;
+    int rc = fem_ldlt_inertia(tree, K, M, sigma, 2, &r, err);
+    if (rc) return rc;
+    if (!r.refused) {
+        memset(st, 0, sizeof *st);
+        st->factor_s = r.seconds;
+        st->flops = r.flops;
+        st->mem_needed = (double)r.stack_bytes;
+        st->negative_pivots = *negative = r.negative;
+        st->zero_pivot_col = st->min_pivot_col = st->ldlt_refused_col = -1;
+        st->min_pivot_ratio = INFINITY;
+        st->own_ldlt = 1;
+        return 0;
+    }
+    rc = fem_inertia_ordered(K, M, sigma, tree->perm, negative, st, err);
+    st->factor_s += r.seconds;   /* the refused attempt's time counts too */
+    st->own_ldlt = 0;
+    st->ldlt_refused_col = r.refused_col;
     return rc;
 }
 

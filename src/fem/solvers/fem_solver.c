@@ -23,6 +23,7 @@
 #include "fem/solvers/fem_mpi.h"
 #include "fem/solvers/fem_supersolve.h"
 #include "fem/solvers/fem_order_blocks.h"
+#include "fem/solvers/fem_ldlt.h"
 #include <cholmod.h>
 #include <limits.h>
 #include <math.h>
@@ -894,6 +895,22 @@ int fem_factor_order(const fem_factor *F, int *order)
     if (!F->L || F->mu || !F->L->Perm) return -1;
     for (size_t k = 0; k < F->L->n; k++) order[k] = (int)ix(F->L->Perm, k, F->wide);
     return 0;
+}
+
+fem_ldlt_tree *fem_factor_tree(const fem_factor *F)
+{
+    const cholmod_factor *L = F->L;
+    if (F->ops || F->mu || !L || !L->is_super || !L->Perm) return NULL;
+    int w = F->wide, ns = (int)L->nsuper;
+    fem_ldlt_tree *t = fem_ldlt_tree_new((int)L->n, ns, ix(L->pi, (size_t)ns, w));
+    if (!t) return NULL;
+    for (size_t k = 0; k < L->n; k++) t->perm[k] = (int)ix(L->Perm, k, w);
+    for (int s = 0; s <= ns; s++) {
+        t->super[s] = (int)ix(L->super, (size_t)s, w);
+        t->pi[s] = ix(L->pi, (size_t)s, w);
+    }
+    for (int64_t q = 0; q < t->pi[ns]; q++) t->rows[q] = (int)ix(L->s, (size_t)q, w);
+    return t;
 }
 
 fem_factor *fem_factor_from_ops(int n, const fem_factor_ops *ops, void *ctx, const fem_factor_stats *st)

@@ -1,0 +1,56 @@
+/* The Sturm count by our own multifrontal LDL^T on the supernodes of the modes' LL^T
+ * (fem_ldlt.c).
+ *
+ * Why: the count factorises K - sigma*M, which has the pattern of K + c*M that the modes'
+ * LL^T already analysed. MUMPS did that count by analysing the matrix again and factorising
+ * it with threshold pivoting (girder n = 46: 7.2 s of a 30 s run, 22 December). Here the
+ * LL^T's supernodes are the fronts, so there is no analysis; no factor is kept, only the
+ * fronts' contribution blocks on a stack; and the two halves of the tree run on two threads.
+ *
+ * Pivots are taken in the LL^T's order, without interchanges. That is safe only while each
+ * pivot passes the threshold test MUMPS applies to the pivots it accepts (|d_j| >= u times
+ * the largest entry below it, u = 0.01: every |L_ij| <= 100). When one fails, the count is
+ * refused (fem_ldlt_result.refused) and the caller counts with MUMPS, which can delay the
+ * pivot; so this path never gives a count the pivoted factorisation would not. */
+#ifndef FEM_LDLT_H
+#define FEM_LDLT_H
+#include <stddef.h>
+#include <stdint.h>
+#include "fem/solvers/fem_sparse.h"
+#include "util/fh_error.h"
+
+/* The supernodal structure of an LL^T, new numbering (column k is equation perm[k]). */
+typedef struct fem_ldlt_tree {
+    int n, nsuper;
+    int *perm;         /* n: the original equation eliminated k-th */
+    int *super;        /* nsuper + 1: the first column of each supernode */
+    int64_t *pi;       /* nsuper + 1: where each supernode's rows start in rows[] */
+    int *rows;         /* row indices, each supernode's own columns first, increasing */
+} fem_ldlt_tree;
+
+fem_ldlt_tree *fem_ldlt_tree_new(int n, int nsuper, int64_t nrows);   /* arrays allocated, not filled */
+void fem_ldlt_tree_free(fem_ldlt_tree *t);
+
+typedef struct fem_ldlt_result {
+    int negative;       /* negative pivots: eigenvalues of K phi = lambda M phi below sigma */
+    int refused;        /* 1: a pivot failed the threshold test (or the pattern is not the
+                         * tree's); negative is then meaningless: count another way */
+    int refused_col;    /* the column (new numbering) of the first pivot refused, -1 if none */
+    double flops;       /* of the factorisation */
+    double seconds;
+    size_t stack_bytes; /* the contribution blocks' stack at its largest, and the fronts */
+    int threads;        /* threads that factorised */
+    int pivoted_fronts; /* fronts factorised again with interchanges among their own columns */
+    int delayed_fronts; /* fronts passed whole to their parent, no pivot of theirs acceptable */
+    double tasks_s;     /* the two workers' subtrees (one BLAS thread each) */
+    double top_s;       /* the fronts above them (top_fronts of them, every BLAS thread) */
+    int top_fronts;
+    double tasks_flops[2]; /* each worker's flops, the top's in worker 0's */
+} fem_ldlt_result;
+
+/* The inertia of K - sigma*M (M may be NULL: K's) on the tree's supernodes. K and M are
+ * upper triangles; M on K's pattern or its own. threads: 1, or 2 for the tree's two halves
+ * at once. Returns 0 (look at r->refused) or FH_EXIT_FAILED when out of memory. */
+int fem_ldlt_inertia(const fem_ldlt_tree *t, const fem_csc *K, const fem_csc *M, double sigma, int threads,
+                     fem_ldlt_result *r, fh_error *err);
+#endif
