@@ -1,5 +1,5 @@
 /* The Sturm count by our own multifrontal LDL^T on the LL^T's supernodes (src/fem/solvers/
- * fem_ldlt.c) against dense LAPACK (dsygvd) as the oracle:
+ * fem_multifrontal.c) against dense LAPACK (dsygvd) as the oracle:
  *  - an S4 plate (a real CHOLMOD tree): at shifts halfway between eigenvalues k and k+1 the
  *    count is k+1, on one thread and on two, with the same flops; at shifts 1e-7 below and
  *    above an eigenvalue (where pivots come small) every count that is not refused is
@@ -16,7 +16,7 @@
 #include "fem/reader/fem_inp.h"
 #include "fem/eigensolver/fem_modal.h"
 #include "fem/solvers/fem_inertia.h"
-#include "fem/solvers/fem_ldlt.h"
+#include "fem/solvers/fem_multifrontal.h"
 #include "fem/solvers/fem_solver.h"
 #include "lanczos_testmodels.h"
 #include "modes_testinp.h"
@@ -64,7 +64,7 @@ static void plate_counts(void)
     fem_model *m = NULL;
     fem_system *s = NULL;
     fem_factor *F = NULL;
-    fem_ldlt_tree *t = NULL;
+    fem_mf_tree *t = NULL;
     fh_error err = { 0 };
     int rc = fem_inp_read_string(text, "plate.inp", NULL, &m, &err);
     fem_assembly_opts ao = { .want_mass = 1 };
@@ -90,9 +90,9 @@ static void plate_counts(void)
             if (k < 0) continue;
             double sigma = 0.5 * (w[k] + w[k + 1]);
             for (int th = 1; th <= 2; th++) {
-                fem_ldlt_result r;
+                fem_mf_result r;
                 tried++;
-                if (fem_ldlt_inertia(t, s->K, s->M, sigma, th, &r, &err)) { bad++; continue; }
+                if (fem_mf_inertia(t, s->K, s->M, sigma, th, &r, &err)) { bad++; continue; }
                 if (r.refused) { refused++; printf("  k %d threads %d: refused at column %d\n", k, th, r.refused_col); continue; }
                 if (r.negative != k + 1) { bad++; printf("  k %d threads %d: counted %d\n", k, th, r.negative); }
                 if (th == 1) fl1 += r.flops; else { fl2 += r.flops; two += r.threads == 2; }
@@ -108,9 +108,9 @@ static void plate_counts(void)
             for (int side = -1; side <= 1; side += 2) {
                 double sigma = w[k] * (1 + side * 1e-7);
                 int want = below(w, n, sigma);
-                fem_ldlt_result r;
+                fem_mf_result r;
                 near++;
-                if (fem_ldlt_inertia(t, s->K, s->M, sigma, 2, &r, &err)) { wrong++; continue; }
+                if (fem_mf_inertia(t, s->K, s->M, sigma, 2, &r, &err)) { wrong++; continue; }
                 if (r.refused) { refused_near++; printf("  near %d (%+d): refused at column %d\n", k, side, r.refused_col); }
                 else if (r.negative != want) { wrong++; printf("  near %d (%+d): counted %d, want %d\n", k, side, r.negative, want); }
                 int got = -1;
@@ -122,7 +122,7 @@ static void plate_counts(void)
                    "%d shifts, %d wrong, %d refused", near, wrong, refused_near);
         test_check(!wrong_tree, "plate: fem_inertia_tree's counts are all exact", "%d shifts, %d wrong", near, wrong_tree);
     }
-    fem_ldlt_tree_free(t);
+    fem_mf_tree_free(t);
     fem_factor_free(F);
     fem_modes *md = NULL;
     fem_modes_opts o = { .nev = 12, .quiet = 1 };
@@ -143,7 +143,7 @@ static void plate_counts(void)
  * 2 cos(k pi / (2 nchain + 2)), one of them 0; the tree: one-column supernodes, each the parent of
  * the one before, both chains' ends children of the root. extra: one entry outside the
  * tree's pattern (columns 0 and the root). */
-static void chains(int nchain, int extra, fem_csc **Aout, fem_ldlt_tree **tout)
+static void chains(int nchain, int extra, fem_csc **Aout, fem_mf_tree **tout)
 {
     int n = 2 * nchain + 1, root = n - 1;
     double *D = calloc((size_t)n * n, sizeof *D);
@@ -153,7 +153,7 @@ static void chains(int nchain, int extra, fem_csc **Aout, fem_ldlt_tree **tout)
             D[(size_t)i * n + up] = D[(size_t)up * n + i] = 1.0;
         }
     if (extra) D[(size_t)root * n] = D[root] = 0.5;
-    fem_ldlt_tree *t = fem_ldlt_tree_new(n, n, 2 * (int64_t)n - 1);
+    fem_mf_tree *t = fem_mf_tree_new(n, n, 2 * (int64_t)n - 1);
     int64_t q = 0;
     for (int i = 0; i < n; i++) {
         t->perm[i] = i;
@@ -173,7 +173,7 @@ static void chains(int nchain, int extra, fem_csc **Aout, fem_ldlt_tree **tout)
 static void chain_counts(void)
 {
     fem_csc *A = NULL;
-    fem_ldlt_tree *t = NULL;
+    fem_mf_tree *t = NULL;
     chains(40, 0, &A, &t);
     int n = A->n;
     double *D = dense_of(A), *w = malloc(sizeof(double) * (size_t)n), *one = malloc(sizeof(double) * (size_t)n * n);
@@ -184,8 +184,8 @@ static void chain_counts(void)
     int want = below(w, n, sigma);
     fh_error err = { 0 };
     for (int th = 1; th <= 2; th++) {
-        fem_ldlt_result r;
-        int rc = fem_ldlt_inertia(t, A, eye, sigma, th, &r, &err);
+        fem_mf_result r;
+        int rc = fem_mf_inertia(t, A, eye, sigma, th, &r, &err);
         char name[120];
         snprintf(name, sizeof name, "tiny pivots, %d thread%s: fronts delayed, 2x2 pivots, the dense count", th,
                  th > 1 ? "s" : "");
@@ -194,13 +194,13 @@ static void chain_counts(void)
                    r.delayed_fronts, r.pivoted_fronts, r.refused, r.threads);
     }
     fem_csc_free(A);
-    fem_ldlt_tree_free(t);
+    fem_mf_tree_free(t);
     chains(40, 1, &A, &t);
-    fem_ldlt_result r;
-    int rc = fem_ldlt_inertia(t, A, NULL, 0.0, 2, &r, &err);
+    fem_mf_result r;
+    int rc = fem_mf_inertia(t, A, NULL, 0.0, 2, &r, &err);
     test_check(!rc && r.refused, "an entry outside the tree's pattern: refused", "rc %d, refused %d", rc, r.refused);
     fem_csc_free(A);
-    fem_ldlt_tree_free(t);
+    fem_mf_tree_free(t);
     fem_csc_free(eye);
     free(one);
     free(D);

@@ -71,8 +71,8 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
  * order: a fill-reducing order of the pattern (the LL^T's, fem_factor_order), or NULL for
  * the count's own; tree: the LL^T's supernodes (fem_factor_tree), which count first
  * (fem_inertia_tree), or NULL. */
-struct fem_ldlt_tree;
-int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, const int *order, const struct fem_ldlt_tree *tree,
+struct fem_mf_tree;
+int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, const int *order, const struct fem_mf_tree *tree,
                  int *count, double *s_used,
                  fem_factor_stats *st, fh_error *err);
 

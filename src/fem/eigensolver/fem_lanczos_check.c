@@ -194,7 +194,7 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
     return rc ? FH_EXIT_FAILED : 0;
 }
 
-int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, const int *order, const struct fem_ldlt_tree *tree,
+int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, const int *order, const struct fem_mf_tree *tree,
                  int *count, double *s_used, fem_factor_stats *st, fh_error *err)
 {
     double step = 1e-9 * (fabs(s) > 0 ? fabs(s) : 1.0);

@@ -22,7 +22,7 @@
  * and the Sturm count's LDL^T, which keeps no factors (fem_inertia.h), runs alone. Only a
  * count that finds a mode missing makes the factor again for another Lanczos run. */
 #include "fem/eigensolver/fem_lanczos.h"
-#include "fem/solvers/fem_ldlt.h"
+#include "fem/solvers/fem_multifrontal.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -147,7 +147,7 @@ typedef struct run_state {
     int own;          /* F is this solve's to free (made here, or handed over with take_factor) */
     int drop;         /* fem_modes_opts.test_drop_mode */
     int *order;       /* the LL^T's fill-reducing order, kept for the Sturm counts (NULL: none) */
-    fem_ldlt_tree *tree;  /* the LL^T's supernodes, kept for the Sturm counts (NULL: none) */
+    fem_mf_tree *tree;  /* the LL^T's supernodes, kept for the Sturm counts (NULL: none) */
     int no_sturm;     /* fem_modes_opts.no_sturm */
 } run_state;
 
@@ -400,7 +400,7 @@ int fem_modes_solve_eq(const fem_csc *K, const fem_csc *M, const fem_modes_opts 
     free(st.lam);
     free(st.res);
     free(st.order);
-    fem_ldlt_tree_free(st.tree);
+    fem_mf_tree_free(st.tree);
     if (rc) { fem_modes_free(md); return rc; }
     *out = md;
     return 0;

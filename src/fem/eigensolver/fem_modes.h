@@ -43,7 +43,7 @@ typedef struct fem_modes {
     double max_orth_err;    /* max |phi_i^T M phi_j - delta_ij| */
     int sturm_count;        /* eigenvalues below the Sturm shift, from LDL^T inertia */
     double sturm_shift;     /* where that count was taken */
-    int sturm_own_ldlt;     /* 1: the last count was fem_ldlt's (the LL^T's supernodes), 0: MUMPS' */
+    int sturm_own_ldlt;     /* 1: the last count was fem_multifrontal's (the LL^T's supernodes), 0: MUMPS' */
     /* statistics for `make bench` */
     int nsolves, iterations, restarts;
     int nblocks, block;     /* solve calls (block solves), right-hand sides per block */

@@ -9,7 +9,7 @@
  * full bridge): see defaults() below. */
 #include "fem/solvers/fem_inertia.h"
 #include "fem/solvers/fem_solver_mumps.h"
-#include "fem/solvers/fem_ldlt.h"
+#include "fem/solvers/fem_multifrontal.h"
 #include <cholmod.h>
 #include <math.h>
 #include <stdlib.h>
@@ -99,14 +99,14 @@ int fem_inertia_ordered(const fem_csc *K, const fem_csc *M, double sigma, const 
     return rc;
 }
 
-int fem_inertia_tree(const fem_csc *K, const fem_csc *M, double sigma, const fem_ldlt_tree *tree,
+int fem_inertia_tree(const fem_csc *K, const fem_csc *M, double sigma, const fem_mf_tree *tree,
                      const int *order, int *negative, fem_factor_stats *st, fh_error *err)
 {
     fem_factor_stats tmp;
     if (!st) st = &tmp;
     if (!tree) return fem_inertia_ordered(K, M, sigma, order, negative, st, err);
-    fem_ldlt_result r;
-    int rc = fem_ldlt_inertia(tree, K, M, sigma, 2, &r, err);
+    fem_mf_result r;
+    int rc = fem_mf_inertia(tree, K, M, sigma, 2, &r, err);
     if (rc) return rc;
     if (!r.refused) {
         memset(st, 0, sizeof *st);

@@ -19,12 +19,12 @@ int fem_inertia(const fem_csc *K, const fem_csc *M, double sigma, int *negative,
  * equations is refused (FH_EXIT_FAILED). The count does not depend on the order. */
 int fem_inertia_ordered(const fem_csc *K, const fem_csc *M, double sigma, const int *order, int *negative,
                         fem_factor_stats *st, fh_error *err);
-/* The same count on the supernodes of the modes' LL^T (fem_factor_tree, fem_ldlt.h): no
+/* The same count on the supernodes of the modes' LL^T (fem_factor_tree, fem_multifrontal.h): no
  * analysis, two threads; when that factorisation refuses a pivot (it does not interchange
  * any), MUMPS counts, with tree->perm as its order. tree NULL: fem_inertia_ordered with
  * order. st->own_ldlt says which counted. */
-struct fem_ldlt_tree;
-int fem_inertia_tree(const fem_csc *K, const fem_csc *M, double sigma, const struct fem_ldlt_tree *tree,
+struct fem_mf_tree;
+int fem_inertia_tree(const fem_csc *K, const fem_csc *M, double sigma, const struct fem_mf_tree *tree,
                      const int *order, int *negative, fem_factor_stats *st, fh_error *err);
 /* A fill-reducing order of A's pattern (upper triangle) by CHOLMOD's AMD, or METIS when o is
  * FEM_ORDER_METIS; order[k] = the equation eliminated k-th (n entries). */

@@ -23,7 +23,7 @@
 #include "fem/solvers/fem_mpi.h"
 #include "fem/solvers/fem_supersolve.h"
 #include "fem/solvers/fem_order_blocks.h"
-#include "fem/solvers/fem_ldlt.h"
+#include "fem/solvers/fem_multifrontal.h"
 #include <cholmod.h>
 #include <limits.h>
 #include <math.h>
@@ -63,6 +63,7 @@ struct fem_factor {
     int use_mumps;           /* LDLT, or any kind across several MPI ranks */
     int analysed;            /* the analysis (L's symbolic part, or MUMPS') is that of A's pattern */
     int ok;                  /* the last (re)factorisation succeeded: solves are allowed */
+    int own_numeric;         /* the last LL^T's values are our multifrontal one's (own_numeric) */
 };
 
 /* CHOLMOD's int or long interface (F->wide), the same calls either way. */
@@ -224,6 +225,14 @@ static void set_reserve(fem_factor *F, const fem_csc *K, const fem_csc *M)
     F->later = M ? 8.0 * vec * (double)K->n : 0.0;
 }
 
+/* The factorised matrix's diagonal entry j, from K and M when its values were not formed
+ * (own_numeric reads them there). */
+static double matrix_diag(const fem_factor *F, int j)
+{
+    if (F->A->val || !F->pend_K) return diag_of(F->A, j);
+    return diag_of(F->pend_K, j) - (F->pend_M ? F->pend_sigma * diag_of(F->pend_M, j) : 0.0);
+}
+
 /* Walks the diagonal of the supernodal LL^T for the smallest pivot L_kk^2 relative to the
  * matrix's own diagonal entry: a value near machine precision is the tell-tale of a
  * mechanism that rounding kept from breaking the factorisation down. */
@@ -240,7 +249,7 @@ static void pivot_survey(fem_factor *F)
         for (long long k = k0; k < ix(L->super, s + 1, w) && k < ncol; k++) {
             long long off = k - k0;
             int col = (int)(L->Perm ? ix(L->Perm, (size_t)k, w) : k);
-            double l = x[px + off * nrow + off], a = fabs(diag_of(F->A, col));
+            double l = x[px + off * nrow + off], a = fabs(matrix_diag(F, col));
             double r = a > 0 ? l * l / a : l * l;
             if (r < F->st.min_pivot_ratio) { F->st.min_pivot_ratio = r; F->st.min_pivot_col = col; }
         }
@@ -322,6 +331,41 @@ static int unpack_values(fem_factor *F, int keep, fh_error *err)
 static int numeric_ooc(fem_factor *F, fh_error *err);
 static void pack_for_own_solve(fem_factor *F);
 
+/* Whether the LL^T's numeric factorisation is our own multifrontal one (fem_multifrontal.h)
+ * or CHOLMOD's; FEHYBRID_NUMERIC=cholmod asks CHOLMOD's (the bench compares them). */
+static int own_numeric_wanted(void)
+{
+    const char *e = getenv("FEHYBRID_NUMERIC");
+    return !(e && !strcmp(e, "cholmod"));
+}
+
+/* The LL^T's values by our multifrontal factorisation on CHOLMOD's analysis, straight from K
+ * and M (their values are not formed into K - sigma M): 1 when done; 0 when it does not
+ * apply or refused a pivot (CHOLMOD then factorises, and reports the breakdown as it
+ * always has); -1 on an error (out of memory). Why: CHOLMOD's supernodal factorisation
+ * keeps the second core in OpenBLAS' spin-waits over small supernodes; ours gives the
+ * tree's two halves a core each (girder n = 46: 4.6 s -> ... s, fem_multifrontal.c). */
+static int own_numeric(fem_factor *F, fh_error *err)
+{
+    cholmod_factor *L = F->L;
+    if (!own_numeric_wanted() || !L->is_super || L->xtype != CHOLMOD_REAL || !L->x) return 0;
+    const fem_csc *K = F->A, *M = NULL;
+    double sigma = 0;
+    if (F->owned && !F->owned->val && F->pend_K) { K = F->pend_K; M = F->pend_M; sigma = F->pend_sigma; }
+    if (!K->val) return 0;
+    fem_mf_tree *t = fem_factor_tree(F);
+    if (!t) return 0;
+    fem_mf_result r;
+    int rc = fem_mf_cholesky(t, K, M, sigma, 2, L->x, &r, err);
+    fem_mf_tree_free(t);
+    if (rc) return -1;
+    if (r.refused) return 0;
+    L->minor = L->n;
+    F->c.status = CHOLMOD_OK;
+    F->own_numeric = 1;
+    return 1;
+}
+
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
     if (F->ooc) return fill_values(F, err) ? FH_EXIT_FAILED : numeric_ooc(F, err);
@@ -332,12 +376,17 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
         if (!ok) return fh_fail(err, FH_EXIT_FAILED, "out of memory for the factor's values (%.0f MB)",
                                 8.0 * (double)F->L->xsize / 1e6);
     }
-    if (fill_values(F, err)) return FH_EXIT_FAILED;
     double t0 = fh_now();
-    int prev = fem_blas_threads(0);
-    if (F->wide) cholmod_l_factorize(&F->view, F->L, &F->c);
-    else cholmod_factorize(&F->view, F->L, &F->c);
-    fem_blas_threads(prev);
+    F->own_numeric = 0;
+    int own = own_numeric(F, err);
+    if (own < 0) return FH_EXIT_FAILED;
+    if (!own) {
+        if (fill_values(F, err)) return FH_EXIT_FAILED;
+        int prev = fem_blas_threads(0);
+        if (F->wide) cholmod_l_factorize(&F->view, F->L, &F->c);
+        else cholmod_factorize(&F->view, F->L, &F->c);
+        fem_blas_threads(prev);
+    }
     F->st.factor_s = fh_now() - t0;
     F->st.zero_pivot_col = -1;
     F->ok = 0;
@@ -364,7 +413,7 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     if (F->wide) cholmod_l_free_work(&F->c);
     else cholmod_free_work(&F->c);
     pack_for_own_solve(F);
-    last_method.method = "cholmod_in_core";
+    last_method.method = F->own_numeric ? "multifrontal_in_core" : "cholmod_in_core";
     last_method.scratch_bytes = 0;
     return 0;
 }
@@ -897,17 +946,18 @@ int fem_factor_order(const fem_factor *F, int *order)
     return 0;
 }
 
-fem_ldlt_tree *fem_factor_tree(const fem_factor *F)
+fem_mf_tree *fem_factor_tree(const fem_factor *F)
 {
     const cholmod_factor *L = F->L;
     if (F->ops || F->mu || !L || !L->is_super || !L->Perm) return NULL;
     int w = F->wide, ns = (int)L->nsuper;
-    fem_ldlt_tree *t = fem_ldlt_tree_new((int)L->n, ns, ix(L->pi, (size_t)ns, w));
+    fem_mf_tree *t = fem_mf_tree_new((int)L->n, ns, ix(L->pi, (size_t)ns, w));
     if (!t) return NULL;
     for (size_t k = 0; k < L->n; k++) t->perm[k] = (int)ix(L->Perm, k, w);
     for (int s = 0; s <= ns; s++) {
         t->super[s] = (int)ix(L->super, (size_t)s, w);
         t->pi[s] = ix(L->pi, (size_t)s, w);
+        t->px[s] = ix(L->px, (size_t)s, w);
     }
     for (int64_t q = 0; q < t->pi[ns]; q++) t->rows[q] = (int)ix(L->s, (size_t)q, w);
     return t;

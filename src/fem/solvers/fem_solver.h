@@ -105,9 +105,9 @@ typedef struct fem_factor_stats {
        supernode, row-pointer and value-pointer arrays), the number of supernodes */
     double solve_entries, solve_index_bytes;
     int nsuper;
-    int own_ldlt;                 /* Sturm count: 1 when counted by fem_ldlt (the LL^T's supernodes),
+    int own_ldlt;                 /* Sturm count: 1 when counted by fem_multifrontal (the LL^T's supernodes),
                                      0 by MUMPS */
-    int ldlt_refused_col;         /* the pivot fem_ldlt refused before MUMPS counted (new numbering),
+    int ldlt_refused_col;         /* the pivot fem_multifrontal refused before MUMPS counted (new numbering),
                                      -1 if none */
 } fem_factor_stats;
 
@@ -206,9 +206,9 @@ int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, f
  * 0; -1 for a factor that has none (an LDLT, MUMPS). It orders every matrix of K - sigma*M's
  * pattern, e.g. the Sturm count's (fem_inertia_ordered). */
 int fem_factor_order(const fem_factor *F, int *order);
-/* The LL^T's supernodes and order, copied (fem_ldlt.h: the Sturm count's fronts); NULL for
+/* The LL^T's supernodes and order, copied (fem_multifrontal.h: the Sturm count's fronts); NULL for
  * a factor that is not CHOLMOD's supernodal LL^T, or when out of memory. */
-struct fem_ldlt_tree *fem_factor_tree(const fem_factor *F);
+struct fem_mf_tree *fem_factor_tree(const fem_factor *F);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
 int fem_factor_n(const fem_factor *F);
 /* A factor whose solves another module makes (fem_bordered.h: a matrix that differs from a

@@ -1,36 +1,36 @@
-/* See fem_ldlt.h: the Sturm count by a multifrontal LDL^T on the LL^T's supernodes.
+/* See fem_multifrontal.h: multifrontal LDL^T (the Sturm count) and LL^T on the supernodes
+ * of a CHOLMOD analysis.
  *
  * A supernode s of the tree has nc columns and nr rows (its own columns first); its front
  * is an nr x nr dense matrix (lower triangle, column-major) holding A's entries of those nc
  * columns and the contribution blocks of s's children, added at the rows they share
- * (extend-add). The nc columns are eliminated (LDL^T without interchanges, in panels of
- * PANEL columns, level-3 updates by dgemm) and what is left, the Schur complement on the
- * nr - nc rows below, is s's own contribution block, packed (lower triangle by columns)
- * onto a stack. Supernodes are numbered in postorder (children first, every subtree a
- * contiguous range; checked, else refused), so the blocks a front needs are on top of the
- * stack and are popped by it.
+ * (extend-add). The nc columns are eliminated (fem_front.h) and what is left, the Schur
+ * complement on the nr - nc rows below, is s's own contribution block, packed (lower
+ * triangle by columns) onto a stack. Supernodes are numbered in postorder (children first,
+ * every subtree a contiguous range; checked, else refused), so the blocks a front needs are
+ * on top of the stack and are popped by it. The LL^T copies each front's nc columns into
+ * CHOLMOD's factor; the LDL^T keeps nothing but the count.
  *
  * Two threads: the tree's heaviest subtrees are dealt to two workers (each with its own
  * front, stack and one BLAS thread); the supernodes above them are then done by one worker
  * with every BLAS thread. The task roots' blocks stay at the bottom of their workers'
  * stacks until the end. */
-#include "fem/solvers/fem_ldlt.h"
+#include "fem/solvers/fem_multifrontal.h"
+#include "fem/solvers/fem_front.h"
 #include "fem/solvers/fem_solver.h"
-#include <cblas.h>
-#include <lapacke.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include "util/progress.h"
 
-enum { PANEL = 32, DGEMM_STRIP = 256, MAXCAND = 512, MAXSTEPS = 20000 };
+enum { MAXCAND = 512, MAXSTEPS = 20000 };
 static const double TOP_SPEEDUP = 1.6;  /* the top's fronts on two BLAS threads against one */
 static const double THRESHOLD = 0.01;   /* MUMPS' CNTL(1) for symmetric indefinite matrices */
 
-fem_ldlt_tree *fem_ldlt_tree_new(int n, int nsuper, int64_t nrows)
+fem_mf_tree *fem_mf_tree_new(int n, int nsuper, int64_t nrows)
 {
-    fem_ldlt_tree *t = calloc(1, sizeof *t);
+    fem_mf_tree *t = calloc(1, sizeof *t);
     if (!t) return NULL;
     t->n = n;
     t->nsuper = nsuper;
@@ -38,29 +38,38 @@ fem_ldlt_tree *fem_ldlt_tree_new(int n, int nsuper, int64_t nrows)
     t->super = malloc(sizeof(int) * ((size_t)nsuper + 1));
     t->pi = malloc(sizeof(int64_t) * ((size_t)nsuper + 1));
     t->rows = malloc(sizeof(int) * (size_t)(nrows ? nrows : 1));
-    if (!t->perm || !t->super || !t->pi || !t->rows) { fem_ldlt_tree_free(t); return NULL; }
+    t->px = malloc(sizeof(int64_t) * ((size_t)nsuper + 1));
+    if (!t->perm || !t->super || !t->pi || !t->rows || !t->px) { fem_mf_tree_free(t); return NULL; }
     return t;
 }
 
-void fem_ldlt_tree_free(fem_ldlt_tree *t)
+void fem_mf_tree_free(fem_mf_tree *t)
 {
     if (!t) return;
-    free(t->perm); free(t->super); free(t->pi); free(t->rows);
+    free(t->perm); free(t->super); free(t->pi); free(t->rows); free(t->px);
     free(t);
 }
 
-/* A's entries by the new column that holds them (row >= column): where each value is. */
+/* A's entries by the new column that holds them (row >= column): where each value is. The
+ * positions take 4 bytes while K has under 2^32 entries (92 MB less on the 841k girder). */
 typedef struct permuted {
     int64_t *ptr;      /* n + 1 */
     int *row;          /* new row */
-    int64_t *pos;      /* the entry's position in K's (and M's) value array */
+    uint32_t *pos32;   /* the entry's position in K's (and M's) value array, or */
+    int64_t *pos64;
 } permuted;
+
+static int64_t pos_of(const permuted *B, int64_t q) { return B->pos32 ? (int64_t)B->pos32[q] : B->pos64[q]; }
 
 enum { NWORK = 2 };
 
 /* Everything the workers share. */
+typedef enum { MF_INERTIA, MF_CHOLESKY } mf_mode;
+
 typedef struct job {
-    const fem_ldlt_tree *t;
+    const fem_mf_tree *t;
+    mf_mode mode;
+    double *Lx;                  /* MF_CHOLESKY: CHOLMOD's values, supernode s at Lx + t->px[s] */
     const double *kv, *mv;       /* values of K and of M on K's pattern (mv NULL: none) */
     double sigma;
     permuted B;
@@ -95,8 +104,8 @@ typedef struct worker {
     int task[MAXCAND][2];        /* [first, last] supernodes of each subtree it factorises */
 } worker;
 
-static int nc_of(const fem_ldlt_tree *t, int s) { return t->super[s + 1] - t->super[s]; }
-static int nr_of(const fem_ldlt_tree *t, int s) { return (int)(t->pi[s + 1] - t->pi[s]); }
+static int nc_of(const fem_mf_tree *t, int s) { return t->super[s + 1] - t->super[s]; }
+static int nr_of(const fem_mf_tree *t, int s) { return (int)(t->pi[s + 1] - t->pi[s]); }
 static size_t packed(int m) { return (size_t)m * ((size_t)m + 1) / 2; }
 
 /* Where s's block goes: on the lowest of its children's blocks in this stack above the
@@ -167,7 +176,7 @@ static int stack_room(job *j, int k, size_t n)
     return 0;
 }
 
-static int build_permuted(const fem_ldlt_tree *t, const fem_csc *K, permuted *B)
+static int build_permuted(const fem_mf_tree *t, const fem_csc *K, permuted *B)
 {
     int n = t->n;
     size_t nnz = fem_csc_nnz(K);
@@ -175,8 +184,9 @@ static int build_permuted(const fem_ldlt_tree *t, const fem_csc *K, permuted *B)
     int64_t *fill = malloc(sizeof(int64_t) * ((size_t)n + 1));
     B->ptr = calloc((size_t)n + 1, sizeof *B->ptr);
     B->row = malloc(sizeof(int) * (nnz ? nnz : 1));
-    B->pos = malloc(sizeof(int64_t) * (nnz ? nnz : 1));
-    if (!inv || !fill || !B->ptr || !B->row || !B->pos) { free(inv); free(fill); return -1; }
+    if (nnz <= UINT32_MAX) B->pos32 = malloc(sizeof(uint32_t) * (nnz ? nnz : 1));
+    else B->pos64 = malloc(sizeof(int64_t) * nnz);
+    if (!inv || !fill || !B->ptr || !B->row || (!B->pos32 && !B->pos64)) { free(inv); free(fill); return -1; }
     for (int k = 0; k < n; k++) inv[t->perm[k]] = k;
     for (int c = 0; c < n; c++)
         for (int64_t p = K->colptr[c]; p < K->colptr[c + 1]; p++) {
@@ -190,7 +200,8 @@ static int build_permuted(const fem_ldlt_tree *t, const fem_csc *K, permuted *B)
             int a = inv[K->rowind[p]], b = inv[c];
             int64_t q = fill[a < b ? a : b]++;
             B->row[q] = a < b ? b : a;
-            B->pos[q] = p;
+            if (B->pos32) B->pos32[q] = (uint32_t)p;
+            else B->pos64[q] = p;
         }
     free(fill);
     free(inv);
@@ -201,7 +212,7 @@ static int build_permuted(const fem_ldlt_tree *t, const fem_csc *K, permuted *B)
  * below its columns. */
 static int block_row(const job *j, int ch, int k)
 {
-    const fem_ldlt_tree *t = j->t;
+    const fem_mf_tree *t = j->t;
     int nfull = j->cb_nfull[ch];
     return k < nfull ? j->cb_full[ch][k] : t->rows[t->pi[ch] + nc_of(t, ch) + (k - nfull)];
 }
@@ -214,7 +225,7 @@ static int block_dim(const job *j, int ch) { return j->cb_nfull[ch] + nr_of(j->t
 static int assemble(worker *w, int s, int nd, int nr)
 {
     const job *j = w->j;
-    const fem_ldlt_tree *t = j->t;
+    const fem_mf_tree *t = j->t;
     const int *rows = w->frows;
     int f = t->super[s], nc = nc_of(t, s);
     double *F = w->F;
@@ -226,7 +237,7 @@ static int assemble(worker *w, int s, int nd, int nr)
         for (int64_t q = j->B.ptr[f + c]; q < j->B.ptr[f + c + 1]; q++) {
             int r = j->B.row[q], lr = w->map[r];
             if (lr < nd + c || lr >= nr || rows[lr] != r) return -1;
-            int64_t p = j->B.pos[q];
+            int64_t p = pos_of(&j->B, q);
             F[(size_t)(nd + c) * nr + lr] += j->mv ? j->kv[p] - j->sigma * j->mv[p] : j->kv[p];
         }
     for (int ch = j->head[s]; ch >= 0; ch = j->next[ch]) {
@@ -245,136 +256,12 @@ static int assemble(worker *w, int s, int nd, int nr)
     return 0;
 }
 
-/* Eliminates pivot columns k0 .. k0+kb-1 of the front (rows to nr), the earlier panels'
- * updates applied: L in place, L*D into W. The first pivot that fails the threshold test
- * stops it: returns its column, else -1. */
-static int panel(worker *w, int nr, int k0, int kb)
-{
-    double *F = w->F, *W = w->W;
-    for (int c = k0; c < k0 + kb; c++) {
-        double *l = F + (size_t)c * nr, *wc = W + (size_t)c * nr, d = l[c], big = 0;
-        for (int i = c + 1; i < nr; i++) if (fabs(l[i]) > big) big = fabs(l[i]);
-        if (!(fabs(d) > 0) || !isfinite(d) || fabs(d) < THRESHOLD * big) return c;
-        if (d < 0) w->negative++;
-        for (int i = c + 1; i < nr; i++) { wc[i] = l[i]; l[i] /= d; }
-        for (int c2 = c + 1; c2 < k0 + kb; c2++) {
-            double x = wc[c2], *l2 = F + (size_t)c2 * nr;
-            if (x != 0) for (int i = c2; i < nr; i++) l2[i] -= l[i] * x;
-        }
-    }
-    return -1;
-}
-
-/* The Schur complement F22 - L21 (L21 D)^T, strip by strip (the lower triangle and a little
- * more), L21 in the front's pivot columns and L21 D in W's. */
-static void schur(worker *w, int nr, int nc)
-{
-    double *F = w->F, *W = w->W;
-    int m = nr - nc;
-    for (int j0 = 0; j0 < m; j0 += DGEMM_STRIP) {
-        int jb = m - j0 < DGEMM_STRIP ? m - j0 : DGEMM_STRIP;
-        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, m - j0, jb, nc, -1.0, F + nc + j0, nr,
-                    W + nc + j0, nr, 1.0, F + (size_t)(nc + j0) * nr + nc + j0, nr);
-    }
-    for (int c = 0; c < nc; c++) w->flops += (double)(nr - c - 1) * (nr - c);
-}
-
-/* LDL^T of s's nc pivot columns; the Schur complement left in the front's lower right.
- * Returns the column refused (front numbering) or -1. */
-static int eliminate(worker *w, int nr, int nc)
-{
-    double *F = w->F, *W = w->W;
-    for (int k0 = 0; k0 < nc; k0 += PANEL) {
-        int kb = nc - k0 < PANEL ? nc - k0 : PANEL, rest = k0 + kb;
-        int bad = panel(w, nr, k0, kb);
-        if (bad >= 0) return bad;
-        if (rest < nc)      /* the pivot columns after this panel, every row below */
-            cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, nr - rest, nc - rest, kb, -1.0,
-                        F + (size_t)k0 * nr + rest, nr, W + (size_t)k0 * nr + rest, nr, 1.0,
-                        F + (size_t)rest * nr + rest, nr);
-    }
-    schur(w, nr, nc);
-    return -1;
-}
-
-/* The inertia of the D of LAPACK's rook LDL^T (dsytrf_rk: the diagonal, 2x2 blocks' other
- * entries in e); -1 when D is singular. */
-static int negatives_of_d(const double *F, int nr, int nc, const double *e)
-{
-    int neg = 0;
-    for (int k = 0; k < nc; k++) {
-        double a = F[(size_t)k * nr + k];
-        if (k + 1 < nc && e[k] != 0) {
-            double c = F[(size_t)(k + 1) * nr + k + 1], det = a * c - e[k] * e[k];
-            if (!(det != 0) || !isfinite(det)) return -1;
-            neg += det < 0 ? 1 : a < 0 ? 2 : 0;    /* det > 0: both of the sign of a */
-            k++;
-        } else {
-            if (!(a != 0) || !isfinite(a)) return -1;
-            neg += a < 0;
-        }
-    }
-    return neg;
-}
-
-/* A front whose pivots in order failed the threshold test, again with interchanges among its
- * pivot columns (rook pivoting, LAPACK's dsytrf_rk: A11 = P L D L^T P^T). Interchanges that
- * stay inside the supernode change nothing outside it: its block is the same Schur
- * complement. L21 = A21 P L^-T D^-1 is then held to the bound the threshold test gives
- * (|L21| <= 1/u), else the front is refused: it needs a pivot from outside (MUMPS delays
- * one to the parent). Returns the negative pivots, or -1. */
-static int eliminate_pivoted(worker *w, int nr, int nc)
-{
-    double *F = w->F, *W = w->W;
-    int m = nr - nc;
-    if (LAPACKE_dsytrf_rk(LAPACK_COL_MAJOR, 'L', nc, F, nr, w->e, w->ipiv) != 0) return -1;
-    int neg = negatives_of_d(F, nr, nc, w->e);
-    if (neg < 0) return -1;
-    for (int k = 0; k < nc; k++) w->q[k] = k;
-    for (int k = 0; k < nc; k++) {           /* P^T, the interchanges in the order made */
-        int kp = abs(w->ipiv[k]) - 1, x = w->q[k];
-        w->q[k] = w->q[kp];
-        w->q[kp] = x;
-    }
-    for (int k = 0; k < nc; k++)
-        memcpy(W + (size_t)k * nr + nc, F + (size_t)w->q[k] * nr + nc, sizeof(double) * (size_t)m);
-    if (m > 0)
-        cblas_dtrsm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, m, nc, 1.0, F, nr, W + nc, nr);
-    double big = 0, bound = 1.0 / THRESHOLD;
-    for (int k = 0; k < nc; k++) {            /* L21 = (L21 D) D^-1 */
-        double a = F[(size_t)k * nr + k];
-        const double *wk = W + (size_t)k * nr + nc;
-        double *lk = F + (size_t)k * nr + nc;
-        if (k + 1 < nc && w->e[k] != 0) {
-            double b = w->e[k], c = F[(size_t)(k + 1) * nr + k + 1], det = a * c - b * b;
-            const double *wk1 = wk + nr;
-            double *lk1 = lk + nr;
-            for (int i = 0; i < m; i++) {
-                double x = (wk[i] * c - wk1[i] * b) / det, y = (wk1[i] * a - wk[i] * b) / det;
-                lk[i] = x;
-                lk1[i] = y;
-                if (fabs(x) > big) big = fabs(x);
-                if (fabs(y) > big) big = fabs(y);
-            }
-            k++;
-        } else {
-            for (int i = 0; i < m; i++) {
-                lk[i] = wk[i] / a;
-                if (fabs(lk[i]) > big) big = fabs(lk[i]);
-            }
-        }
-    }
-    if (!(big <= bound)) return -1;
-    schur(w, nr, nc);
-    return neg;
-}
-
 /* The front's rows: the columns its children passed up whole, then its own static rows.
  * Returns how many were passed up (nd). */
 static int front_rows(worker *w, int s)
 {
     const job *j = w->j;
-    const fem_ldlt_tree *t = j->t;
+    const fem_mf_tree *t = j->t;
     int nd = 0;
     for (int ch = j->head[s]; ch >= 0; ch = j->next[ch])
         for (int k = 0; k < j->cb_nfull[ch]; k++) w->frows[nd++] = j->cb_full[ch][k];
@@ -407,27 +294,51 @@ static void forget_children(job *j, int s)
     }
 }
 
-/* One supernode: its front; its pivots in order, else with interchanges among its fully
- * summed columns, else (not a root) the front passed whole to the parent, as MUMPS delays
- * pivots; its block pushed. 0, or -1 when refused (the column in w->refused_col). */
+/* The LL^T's columns of s into CHOLMOD's layout: nr x nc column-major at Lx + px[s], zeros
+ * above the diagonal. */
+static void store_columns(const worker *w, int s, int nr, int nc)
+{
+    double *x = w->j->Lx + w->j->t->px[s];
+    for (int c = 0; c < nc; c++) {
+        memset(x + (size_t)c * nr, 0, sizeof(double) * (size_t)c);
+        memcpy(x + (size_t)c * nr + c, w->F + (size_t)c * nr + c, sizeof(double) * (size_t)(nr - c));
+    }
+}
+
+/* LL^T of one supernode: no pivot may fail (then the column is refused). */
+static int cholesky_one(worker *w, int s)
+{
+    const fem_mf_tree *t = w->j->t;
+    int nr = nr_of(t, s), nc = nc_of(t, s);
+    memcpy(w->frows, t->rows + t->pi[s], sizeof(int) * (size_t)nr);
+    if (assemble(w, s, 0, nr)) { w->refused_col = t->super[s]; return -1; }
+    int bad = fem_front_llt(w->F, nr, nc, &w->flops);
+    if (bad >= 0) { w->refused_col = t->super[s] + bad; return -1; }
+    store_columns(w, s, nr, nc);
+    if (push_block(w, s, nr, nc)) { w->refused_col = t->super[s]; w->oom = 1; return -1; }
+    return 0;
+}
+
+/* LDL^T of one supernode: its front; its pivots in order, else with interchanges among its
+ * fully summed columns, else (not a root) the front passed whole to the parent, as MUMPS
+ * delays pivots; its block pushed. 0, or -1 when refused (the column in w->refused_col). */
 static int factor_one(worker *w, int s)
 {
     job *j = w->j;
-    const fem_ldlt_tree *t = j->t;
+    if (j->mode == MF_CHOLESKY) return cholesky_one(w, s);
+    const fem_mf_tree *t = j->t;
     int nd_max = 0;
     for (int ch = j->head[s]; ch >= 0; ch = j->next[ch]) nd_max += j->cb_nfull[ch];
-    int nr = nd_max + nr_of(t, s), nc = nc_of(t, s), nf = nd_max + nc, neg0 = w->negative;
+    int nr = nd_max + nr_of(t, s), nc = nc_of(t, s), nf = nd_max + nc;
     if (room(w, nr, nf)) { w->refused_col = t->super[s]; w->oom = 1; return -1; }
-    int nd = front_rows(w, s);
+    int nd = front_rows(w, s), neg = 0, delay = 0;
     if (assemble(w, s, nd, nr)) { w->refused_col = t->super[s]; return -1; }
-    int bad = eliminate(w, nr, nf), delay = 0;
-    if (bad >= 0) {                  /* again from the start, with interchanges */
-        w->negative = neg0;
+    if (fem_front_ldlt(w->F, nr, nf, w->W, THRESHOLD, &neg, &w->flops) >= 0) {   /* again, with interchanges */
         w->pivoted++;
-        int neg = assemble(w, s, nd, nr) ? -2 : eliminate_pivoted(w, nr, nf);
-        if (neg == -2 || (neg < 0 && j->sparent[s] < 0)) { w->refused_col = t->super[s]; return -1; }
-        if (neg < 0) delay = 1;
-        else w->negative += neg;
+        if (assemble(w, s, nd, nr)) { w->refused_col = t->super[s]; return -1; }
+        neg = fem_front_ldlt_rook(w->F, nr, nf, w->W, w->ipiv, w->e, w->q, 1.0 / THRESHOLD, &w->flops);
+        if (neg < 0 && j->sparent[s] < 0) { w->refused_col = t->super[s]; return -1; }
+        delay = neg < 0;
     }
     if (delay) {                     /* the whole front, not eliminated, to the parent */
         w->delayed++;
@@ -440,6 +351,7 @@ static int factor_one(worker *w, int s)
         if (push_block(w, s, nr, 0)) { w->refused_col = t->super[s]; w->oom = 1; return -1; }
         return 0;
     }
+    w->negative += neg;
     forget_children(j, s);
     if (push_block(w, s, nr, nf)) { w->refused_col = t->super[s]; w->oom = 1; return -1; }
     return 0;
@@ -464,7 +376,7 @@ static void *task_thread(void *arg)
  * supernode of s's subtree, which is [first[s], s]. */
 static int build_tree(job *j, int *first)
 {
-    const fem_ldlt_tree *t = j->t;
+    const fem_mf_tree *t = j->t;
     int ns = t->nsuper;
     int *col_super = malloc(sizeof(int) * (size_t)(t->n ? t->n : 1));
     if (!col_super) return -2;
@@ -501,25 +413,25 @@ static int build_tree(job *j, int *first)
  * girder is a chain of large fronts with small subtrees beside it, so balance comes late,
  * and the chain is better left to both BLAS threads. Marks in_task[s] for every supernode
  * in a task. */
-typedef struct cand_set { int n; int s[MAXCAND]; } cand_set;
+typedef struct cand { double w; int s; } cand;            /* a subtree: its weight, its root */
+typedef struct cand_set { int n; cand c[MAXCAND]; } cand_set;
 
-static const double *sort_weight;
 static int heavier_first(const void *a, const void *b)
 {
-    double x = sort_weight[*(const int *)a], y = sort_weight[*(const int *)b];
+    double x = ((const cand *)a)->w, y = ((const cand *)b)->w;
     return x < y ? 1 : x > y ? -1 : 0;
 }
 
 /* Deals c (sorted heaviest first) to the workers; returns the heavier worker's load. */
-static double deal(const cand_set *c, const double *W, const int *first, worker *wk)
+static double deal(const cand_set *c, const int *first, worker *wk)
 {
     double bin[2] = { 0, 0 };
     wk[0].ntask = wk[1].ntask = 0;
     for (int a = 0; a < c->n; a++) {
         int k = bin[1] < bin[0];
-        wk[k].task[wk[k].ntask][0] = first[c->s[a]];
-        wk[k].task[wk[k].ntask++][1] = c->s[a];
-        bin[k] += W[c->s[a]];
+        wk[k].task[wk[k].ntask][0] = first[c->c[a].s];
+        wk[k].task[wk[k].ntask++][1] = c->c[a].s;
+        bin[k] += c->c[a].w;
     }
     return bin[0] > bin[1] ? bin[0] : bin[1];
 }
@@ -538,39 +450,30 @@ static void split(const job *j, const int *first, const double *w, worker *wk, u
     for (int s = 0; s < ns; s++) {
         total += w[s];
         if (j->sparent[s] >= 0) W[j->sparent[s]] += W[s];
-        else if (c->n < MAXCAND) c->s[c->n++] = s;
+        else if (c->n < MAXCAND) c->c[c->n++].s = s;
         else ok = 0;                               /* a forest too wide to deal: one worker */
     }
+    for (int a = 0; a < c->n; a++) c->c[a].w = W[c->c[a].s];
     double best_time = total / TOP_SPEEDUP;        /* no tasks: everything on both BLAS threads */
-    sort_weight = W;
     for (int step = 0; ok && step < MAXSTEPS; step++) {
-        qsort(c->s, (size_t)c->n, sizeof(int), heavier_first);
-        double time = deal(c, W, first, wk) + serial / TOP_SPEEDUP;
+        qsort(c->c, (size_t)c->n, sizeof(cand), heavier_first);
+        double time = deal(c, first, wk) + serial / TOP_SPEEDUP;
         if (time < best_time) { best_time = time; *best = *c; }
-        int top = c->s[0], nch = 0;
+        int top = c->c[0].s, nch = 0;
         for (int k = j->head[top]; k >= 0; k = j->next[k]) nch++;
         if (nch == 0 || c->n - 1 + nch > MAXCAND) break;
         serial += w[top];
-        c->s[0] = c->s[--c->n];
-        for (int k = j->head[top]; k >= 0; k = j->next[k]) c->s[c->n++] = k;
+        c->c[0] = c->c[--c->n];
+        for (int k = j->head[top]; k >= 0; k = j->next[k]) c->c[c->n++] = (cand){ W[k], k };
     }
     wk[0].ntask = wk[1].ntask = 0;
-    if (best->n > 0) {
-        qsort(best->s, (size_t)best->n, sizeof(int), heavier_first);
-        deal(best, W, first, wk);
-    }
+    if (best->n > 0) deal(best, first, wk);          /* sorted when it was kept */
     free(W); free(c); free(best);
     for (int k = 0; k < 2; k++)
         for (int a = 0; a < wk[k].ntask; a++)
             memset(in_task + wk[k].task[a][0], 1, (size_t)(wk[k].task[a][1] - wk[k].task[a][0] + 1));
 }
 
-static double front_flops(int nr, int nc)
-{
-    double f = 0;
-    for (int c = 0; c < nc; c++) f += (double)(nr - c - 1) * (nr - c);
-    return f;
-}
 
 typedef struct work_set {
     job j;
@@ -584,7 +487,7 @@ typedef struct work_set {
 
 static void work_set_free(work_set *ws)
 {
-    free(ws->j.B.ptr); free(ws->j.B.row); free(ws->j.B.pos);
+    free(ws->j.B.ptr); free(ws->j.B.row); free(ws->j.B.pos32); free(ws->j.B.pos64);
     free(ws->j.sparent); free(ws->j.head); free(ws->j.next);
     free(ws->j.cb_off); free(ws->j.cb_owner); free(ws->j.cb_nfull);
     for (int s = 0; ws->j.cb_full && s < ws->j.t->nsuper; s++) free(ws->j.cb_full[s]);
@@ -602,7 +505,7 @@ static void work_set_free(work_set *ws)
  * will. nwork workers: worker 1 only has tasks; worker 0 its tasks, then the rest. */
 static int size_workers(work_set *ws, int nwork)
 {
-    const fem_ldlt_tree *t = ws->j.t;
+    const fem_mf_tree *t = ws->j.t;
     int nrmax = 1, ncmax = 1;
     for (int s = 0; s < t->nsuper; s++) {
         if (nr_of(t, s) > nrmax) nrmax = nr_of(t, s);
@@ -645,7 +548,7 @@ static int choose_values(work_set *ws, const fem_csc *K, const fem_csc *M, doubl
     return 0;
 }
 
-static int prepare(work_set *ws, const fem_ldlt_tree *t, const fem_csc *K, const fem_csc *M, double sigma,
+static int prepare(work_set *ws, const fem_mf_tree *t, const fem_csc *K, const fem_csc *M, double sigma,
                    int threads, int *postordered)
 {
     int ns = t->nsuper;
@@ -671,7 +574,7 @@ static int prepare(work_set *ws, const fem_ldlt_tree *t, const fem_csc *K, const
     if (rc == -2) return -1;
     *postordered = rc == 0;
     if (!*postordered) return 0;
-    for (int s = 0; s < ns; s++) ws->weight[s] = front_flops(nr_of(t, s), nc_of(t, s));
+    for (int s = 0; s < ns; s++) ws->weight[s] = fem_front_flops(nr_of(t, s), nc_of(t, s));
     if (threads > 1) split(&ws->j, ws->first, ws->weight, ws->w, ws->in_task);
     int nwork = ws->w[0].ntask > 0 && ws->w[1].ntask > 0 ? 2 : 1;
     if (nwork == 1) { ws->w[0].ntask = ws->w[1].ntask = 0; memset(ws->in_task, 0, nsz); }
@@ -699,22 +602,28 @@ static void run(work_set *ws)
     ws->tasks_s = t1 - t0;
 }
 
-int fem_ldlt_inertia(const fem_ldlt_tree *t, const fem_csc *K, const fem_csc *M, double sigma, int threads,
-                     fem_ldlt_result *r, fh_error *err)
+/* Either factorisation: prepares, runs and gathers the workers' results into r. */
+static int factorise(const fem_mf_tree *t, const fem_csc *K, const fem_csc *M, double sigma, int threads,
+                     mf_mode mode, double *Lx, fem_mf_result *r, fh_error *err)
 {
     double t0 = fh_now();
     memset(r, 0, sizeof *r);
     r->refused_col = -1;
+    const char *what = mode == MF_CHOLESKY ? "factorisation" : "Sturm count";
     if (K->n != t->n || (M && M->n != K->n))
-        return fh_fail(err, FH_EXIT_FAILED, "Sturm count: the matrices (%d, %d) are not the tree's size (%d)", K->n,
-                       M ? M->n : K->n, t->n);
+        return fh_fail(err, FH_EXIT_FAILED, "multifrontal %s: the matrices (%d, %d) are not the tree's size (%d)", what,
+                       K->n, M ? M->n : K->n, t->n);
+    if (mode == MF_CHOLESKY && !t->px)
+        return fh_fail(err, FH_EXIT_FAILED, "multifrontal factorisation: the tree has no value offsets");
     work_set ws;
     memset(&ws, 0, sizeof ws);
+    ws.j.mode = mode;
+    ws.j.Lx = Lx;
     ws.w[0].refused_col = ws.w[1].refused_col = -1;
     int postordered = 0, oom = 0;
     if (prepare(&ws, t, K, M, sigma, threads, &postordered)) {
         work_set_free(&ws);
-        return fh_fail(err, FH_EXIT_FAILED, "out of memory for the Sturm count's fronts (n = %d)", t->n);
+        return fh_fail(err, FH_EXIT_FAILED, "out of memory for the multifrontal %s's fronts (n = %d)", what, t->n);
     }
     if (!postordered) {
         r->refused = 1;
@@ -739,6 +648,18 @@ int fem_ldlt_inertia(const fem_ldlt_tree *t, const fem_csc *K, const fem_csc *M,
     }
     work_set_free(&ws);
     r->seconds = fh_now() - t0;
-    if (oom) return fh_fail(err, FH_EXIT_FAILED, "out of memory for the Sturm count's fronts (n = %d)", t->n);
+    if (oom) return fh_fail(err, FH_EXIT_FAILED, "out of memory for the multifrontal %s's fronts (n = %d)", what, t->n);
     return 0;
+}
+
+int fem_mf_inertia(const fem_mf_tree *t, const fem_csc *K, const fem_csc *M, double sigma, int threads,
+                   fem_mf_result *r, fh_error *err)
+{
+    return factorise(t, K, M, sigma, threads, MF_INERTIA, NULL, r, err);
+}
+
+int fem_mf_cholesky(const fem_mf_tree *t, const fem_csc *K, const fem_csc *M, double sigma, int threads,
+                    double *Lx, fem_mf_result *r, fh_error *err)
+{
+    return factorise(t, K, M, sigma, threads, MF_CHOLESKY, Lx, r, err);
 }
