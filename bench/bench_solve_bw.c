@@ -18,11 +18,14 @@
  *    modes), then one solve of 1, 4 and 8 right-hand sides (best of BENCH_SOLVE_BW_REPS = 5
  *    after one warm-up) by CHOLMOD on 1 and 2 BLAS threads (fem_blas_solve_threads) and by
  *    fehybrid's own solve (the default, fem_supersolve.h) on 1 and 2 threads, against the bound
- *    at the triad bandwidth of 1 thread and of 2 (and at the read bandwidth).
+ *    at the triad bandwidth of 1 thread and of 2 (and at the read bandwidth). Then the
+ *    LL^T's numeric factorisation once more by ours (fem_multifrontal.h) and once by
+ *    CHOLMOD's, on the same analysis.
  * 3. The Sturm count at s (BENCH_SOLVE_BW_SHIFT_HZ, else 34.065 Hz on the girder (the modes' own shift for 20 modes) and 41.2 Hz on
  *    the bridge; (2 pi f)^2) with MUMPS' LDL^T, factors discarded, under each setting of
- *    BENCH_SOLVE_BW_STURM (default "old amd metis llt camd camd-noscale camd-ws20"; none: no
- *    counts): old =
+ *    BENCH_SOLVE_BW_STURM (default "tree llt"; none: no counts): tree = fehybrid's count now,
+ *    our multifrontal LDL^T on the LL^T's supernodes (fem_multifrontal.h); the others MUMPS':
+ *    old =
  *    fehybrid before issue 10 (ICNTL(7) = 7, MUMPS chooses); amd, metis, amf, qamd, pord,
  *    scotch = that ordering of MUMPS'; llt = PERM_IN from the LL^T's own ordering
  *    (fem_factor_order); camd = PERM_IN from CHOLMOD's AMD of K - s M (its time counted);
@@ -46,6 +49,7 @@
 #include "fem/fem_assembly.h"
 #include "fem/reader/fem_inp.h"
 #include "fem/solvers/fem_inertia.h"
+#include "fem/solvers/fem_multifrontal.h"
 #include "fem/solvers/fem_solver.h"
 #include "fem/solvers/fem_solver_mumps.h"
 #include "mesh/mesh_girder.h"
@@ -223,10 +227,11 @@ static void peak_reset(void)
 static const char *const icntl7_names[] = { "amd", NULL, "amf", "scotch", "pord", "metis", "qamd", "auto" };
 
 /* One count under the setting named w (see the top of the file); llt: the LL^T's order. */
-static int sturm_one(const fem_system *sy, double s, const char *w, const int *llt, int *neg, fh_error *err)
+static int sturm_one(const fem_system *sy, double s, const char *w, const int *llt, const fem_mf_tree *tree, int *neg,
+                     fh_error *err)
 {
     fem_mumps_inertia_opts o = { NULL, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP };
-    int camd = 0, used = !strcmp(w, "used"), old = !strcmp(w, "old");
+    int camd = 0, used = !strcmp(w, "used"), old = !strcmp(w, "old"), own = !strcmp(w, "tree");
     char base[32];
     snprintf(base, sizeof base, "%s", w);
     char *dash = strchr(base, '-');
@@ -236,7 +241,7 @@ static int sturm_one(const fem_system *sy, double s, const char *w, const int *l
     if (strstr(w, "-nocomp")) o.icntl12 = 1;
     if (!strcmp(base, "llt")) { if (!llt) return fh_fail(err, FH_EXIT_FAILED, "no LL^T order"); o.order = llt; }
     else if (!strcmp(base, "camd")) camd = 1;
-    else if (!used && !old) {
+    else if (!used && !old && !own) {
         int k = 0;
         while (k < 8 && !(icntl7_names[k] && !strcmp(icntl7_names[k], base))) k++;
         if (k == 8) return fh_fail(err, FH_EXIT_FAILED, "unknown Sturm setting %s", w);
@@ -247,7 +252,8 @@ static int sturm_one(const fem_system *sy, double s, const char *w, const int *l
     fem_factor_stats st;
     memset(&st, 0, sizeof st);
     int rc;
-    if (used) rc = fem_inertia(sy->K, sy->M, s, neg, &st, err);
+    if (own) rc = tree ? fem_inertia_tree(sy->K, sy->M, s, tree, NULL, neg, &st, err) : fh_fail(err, FH_EXIT_FAILED, "no tree");
+    else if (used) rc = fem_inertia(sy->K, sy->M, s, neg, &st, err);
     else if (old) {
         fem_csc *A = fem_csc_add(sy->K, -s, sy->M);
         rc = A ? fem_mumps_inertia(A, neg, &st, err) : fh_fail(err, FH_EXIT_FAILED, "out of memory");
@@ -269,12 +275,13 @@ static int sturm_one(const fem_system *sy, double s, const char *w, const int *l
     return 0;
 }
 
-static int bench_sturm(const fem_system *sy, double s, const int *llt, fh_error *err)
+static int bench_sturm(const fem_system *sy, double s, const int *llt, const fem_mf_tree *tree, fh_error *err)
 {
     const char *list = getenv("BENCH_SOLVE_BW_STURM");
-    if (!list || !*list) list = "old amd metis llt camd camd-noscale camd-ws20";
+    if (!list || !*list) list = "tree llt";
     if (!strcmp(list, "none")) return 0;
-    printf("  Sturm count at s = %.6g (MUMPS LDL^T, factors discarded)\n", s);
+    printf("  Sturm count at s = %.6g (tree: our multifrontal LDL^T on the LL^T's supernodes; else MUMPS' LDL^T;\n"
+           "  factors discarded)\n", s);
     printf("  %-20s %8s %11s %11s %11s %11s %12s %9s %8s\n", "setting", "count", "order", "analysis", "factor",
            "whole", "nnz(factor)", "GFLOP", "+RSS MB");
     char buf[512];
@@ -282,11 +289,30 @@ static int bench_sturm(const fem_system *sy, double s, const int *llt, fh_error 
     int first = -1, rc = 0;
     for (char *w = strtok(buf, " "); w && !rc; w = strtok(NULL, " ")) {
         int neg = -1;
-        rc = sturm_one(sy, s, w, llt, &neg, err);
+        rc = sturm_one(sy, s, w, llt, tree, &neg, err);
         if (!rc && first < 0) first = neg;
         else if (!rc && neg != first) rc = fh_fail(err, FH_EXIT_FAILED, "setting %s counts %d, the first %d", w, neg, first);
     }
     return rc;
+}
+
+/* The LL^T's numeric factorisation again, ours against CHOLMOD's on the same analysis
+ * (a refactorisation at the same shift, FEHYBRID_NUMERIC=cholmod for CHOLMOD's). */
+static int bench_numeric(fem_factor *F, const fem_system *sy, double c, fh_error *err)
+{
+    double t[2];
+    const char *method[2];
+    for (int k = 0; k < 2; k++) {
+        if (k == 1) setenv("FEHYBRID_NUMERIC", "cholmod", 1);
+        int rc = fem_factor_refactor(F, sy->K, sy->M, -c, NULL, err);
+        if (k == 1) unsetenv("FEHYBRID_NUMERIC");
+        if (rc) return rc;
+        t[k] = fem_factor_get_stats(F)->factor_s;
+        method[k] = fem_factor_last_method()->method;
+    }
+    printf("  LL^T numeric factorisation, the same analysis: %s %.2f s, %s %.2f s (%.2fx)\n", method[0], t[0],
+           method[1], t[1], t[1] / t[0]);
+    return fem_factor_refactor(F, sy->K, sy->M, -c, NULL, err);   /* ours again, for what follows */
 }
 
 /* ---- per mesh ---- */
@@ -312,6 +338,7 @@ static int one_mesh(const char *token, const bandwidth *bw)
     fem_system *sy = NULL;
     fem_factor *F = NULL;
     int *llt = NULL;
+    fem_mf_tree *tree = NULL;
     fem_assembly_opts ao = { .want_mass = 1 };
     int rc = mesh_path(token, path, sizeof path, &err);
     if (!rc) rc = fem_inp_read(path, NULL, &m, &err);
@@ -326,16 +353,19 @@ static int one_mesh(const char *token, const bandwidth *bw)
         rc = bench_solves(F, sy->neq, bw, &err);
         if (rc < 0) { fem_factor_free(F); fem_system_free(sy); fem_model_free(m); return 0; }   /* profiled */
     }
+    if (!rc) rc = bench_numeric(F, sy, c, &err);
     if (!rc) {
         llt = malloc(sizeof(int) * (size_t)sy->neq);
         if (llt && fem_factor_order(F, llt)) { free(llt); llt = NULL; }
+        tree = fem_factor_tree(F);
     }
     fem_factor_free(F);
     double fhz = getenv("BENCH_SOLVE_BW_SHIFT_HZ") ? atof(getenv("BENCH_SOLVE_BW_SHIFT_HZ"))
                                                   : strstr(token, "girder") ? 34.065 : 41.2;
-    if (!rc) rc = bench_sturm(sy, pow(2 * FH_PI * fhz, 2), llt, &err);
+    if (!rc) rc = bench_sturm(sy, pow(2 * FH_PI * fhz, 2), llt, tree, &err);
     if (rc) fprintf(stderr, "bench_solve_bw: %s: %s\n", token, err.msg);
     free(llt);
+    fem_mf_tree_free(tree);
     fem_system_free(sy);
     fem_model_free(m);
     return rc;

@@ -18,7 +18,7 @@ check "in_core_runs (exit $rc)" [ "$rc" -eq 0 ]
 FEHYBRID_OOC=1 "$FEHYBRID" modes "$T/g8.inp" --nev 10 --json --scratch "$T/scr" > "$T/oc.json" 2> "$T/oc.err"; rc=$?
 check "forced_ooc_runs (exit $rc)" [ "$rc" -eq 0 ]
 field() { python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["timing"][sys.argv[2]])' "$1" "$2" 2>/dev/null; }
-check "json_timing_says_in_core" [ "$(field "$T/ic.json" factor_method)" = cholmod_in_core ]
+check "json_timing_says_in_core" [ "$(field "$T/ic.json" factor_method)" = multifrontal_in_core ]
 check "json_timing_says_out_of_core_with_scratch_bytes" \
   python3 -c 'import json,sys; t=json.load(open(sys.argv[1]))["timing"]; sys.exit(0 if t["factor_method"] == "mumps_out_of_core" and t["ooc_scratch_bytes"] > 1e6 else 1)' "$T/oc.json"
 same_freq() {

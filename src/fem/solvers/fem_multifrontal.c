@@ -455,7 +455,7 @@ static void split(const job *j, const int *first, const double *w, worker *wk, u
     }
     for (int a = 0; a < c->n; a++) c->c[a].w = W[c->c[a].s];
     double best_time = total / TOP_SPEEDUP;        /* no tasks: everything on both BLAS threads */
-    for (int step = 0; ok && step < MAXSTEPS; step++) {
+    for (int step = 0; ok && c->n > 0 && step < MAXSTEPS; step++) {
         qsort(c->c, (size_t)c->n, sizeof(cand), heavier_first);
         double time = deal(c, first, wk) + serial / TOP_SPEEDUP;
         if (time < best_time) { best_time = time; *best = *c; }
