@@ -63,9 +63,9 @@ static int64_t pos_of(const permuted *B, int64_t q) { return B->pos32 ? (int64_t
 
 enum { NWORK = 2 };
 
-/* Everything the workers share. */
 typedef enum { MF_INERTIA, MF_CHOLESKY } mf_mode;
 
+/* Everything the workers share. */
 typedef struct job {
     const fem_mf_tree *t;
     mf_mode mode;
