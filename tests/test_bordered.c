@@ -13,7 +13,9 @@
  *  - The tail way: with the changed rows ordered last in the base factor
  *    (fem_factor_new_last), the same solves come from the base factor with its last block
  *    refactorised (no A0^-1 E), against dense LAPACK and the models' own LL^T, and the base
- *    factor's own solves are bit for bit what they were. */
+ *    factor's own solves are bit for bit what they were; and that factor's tree (the base's,
+ *    its tail and the appended equations one root) gives the extended matrix's Sturm count
+ *    as dense LAPACK does. */
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,6 +24,7 @@
 #include "fem/eigensolver/fem_modes.h"
 #include "fem/reader/fem_inp.h"
 #include "fem/solvers/fem_bordered.h"
+#include "fem/solvers/fem_multifrontal.h"
 #include "util/progress.h"
 #include "pipeline/case_model.h"
 #include "pipeline/shared_system.h"
@@ -45,6 +48,38 @@ static fem_csc *csc_of_dense(const double *a, int n)
     }
     return A;
 }
+
+/* The tail way's tree (fem_factor_tree of the bordered factor: the base's, its tail and the
+ * appended equations one root) counts the extended matrix's eigenvalues below sigma as
+ * dense LAPACK does, halfway between two of them apart. 1 check. */
+static void tail_sturm(const fem_factor *F, const fem_csc *A)
+{
+    int n = A->n;
+    double *D = calloc((size_t)n * n, sizeof *D), *w = malloc(sizeof(double) * (size_t)n);
+    double *ident = calloc((size_t)n * n, sizeof *ident);
+    for (int j = 0; j < n; j++) {
+        ident[(size_t)j * n + j] = 1.0;
+        for (int q = A->colptr[j]; q < A->colptr[j + 1]; q++)
+            D[(size_t)j * n + A->rowind[q]] = D[(size_t)A->rowind[q] * n + j] = A->val[q];
+    }
+    int info = LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'N', 'U', n, D, n, w);
+    int k = n / 2;                 /* a grid's Laplacian has double eigenvalues: a clear gap */
+    while (k + 1 < n && !(w[k] - w[k - 1] > 1e-6 * fabs(w[k]))) k++;
+    double sigma = 0.5 * (w[k - 1] + w[k]);
+    fem_csc *eye = csc_of_dense(ident, n);
+    fem_mf_tree *t = F ? fem_factor_tree(F) : NULL;
+    fem_mf_result r = { 0 };
+    fh_error err = { 0 };
+    int rc = t && !info ? fem_mf_inertia(t, A, eye, sigma, 2, &r, &err) : -1;
+    test_check(t && rc == 0 && !r.refused && r.negative == k,
+               "the tail way's tree: the Sturm count of the extended matrix is dense LAPACK's",
+               "tree %s, rc %d, refused %d, counted %d, dense %d %s", t ? "yes" : "no", rc, r.refused, r.negative, k,
+               err.msg);
+    fem_mf_tree_free(t);
+    fem_csc_free(eye);
+    free(D); free(w); free(ident);
+}
+
 
 static double rel_diff(const double *x, const double *y, size_t n)
 {
@@ -142,6 +177,7 @@ static void small_oracle(void)
     if (F0) rc = fem_factor_solve(F0, b, base_after, NRHS, &err);
     test_check(F0 && !rc && !memcmp(base_before, base_after, sizeof base_after),
                "and the base factor's own solves are bit for bit what they were", "rc %d", rc);
+    tail_sturm(F, A);
     fem_factor_free(F);
     fem_factor_free(F0);
     fem_csc_free(A0); fem_csc_free(A);
@@ -284,7 +320,7 @@ static void tiny(void)
 
 int main(void)
 {
-    test_plan(13);
+    test_plan(14);
     tiny();
     small_oracle();
     bridge();

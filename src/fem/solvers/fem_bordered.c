@@ -1,6 +1,7 @@
 /* See fem_bordered.h: solves with an extension of a factorised matrix by its factor and a
  * dense system of the changed rows and the appended equations. */
 #include "fem/solvers/fem_bordered.h"
+#include "fem/solvers/fem_multifrontal.h"
 #include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
@@ -362,7 +363,20 @@ static int bordered_order(const void *ctx, int *order)
     return 0;
 }
 
-static const fem_factor_ops bordered_ops = { bordered_solve, bordered_order, bordered_free };
+/* The tail way's tree for the Sturm count of the extended matrix: the base factor's, its
+ * tail (P, the last r columns) and the p appended equations one root supernode. Changes
+ * are confined to P and the appended rows, so every other front is the base's. */
+static fem_mf_tree *bordered_tree(const void *ctx)
+{
+    const bordered *b = ctx;
+    if (!b->tail) return NULL;
+    fem_mf_tree *base = fem_factor_tree(b->base);
+    fem_mf_tree *t = base ? fem_mf_tree_extend_root(base, b->r, b->p) : NULL;
+    fem_mf_tree_free(base);
+    return t;
+}
+
+static const fem_factor_ops bordered_ops = { bordered_solve, bordered_order, bordered_free, bordered_tree };
 
 /* P from the marks, pos[] its inverse; the blocks allocated. */
 static int collect(bordered *b, const char *mark, int count, int *pos, fh_error *err)

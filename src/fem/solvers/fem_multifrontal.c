@@ -50,6 +50,32 @@ void fem_mf_tree_free(fem_mf_tree *t)
     free(t);
 }
 
+fem_mf_tree *fem_mf_tree_extend_root(const fem_mf_tree *base, int r, int p)
+{
+    int n0 = base->n, ns = 0;
+    if (r < 0 || p < 0 || r > n0) return NULL;
+    while (ns < base->nsuper && base->super[ns + 1] <= n0 - r) ns++;   /* supernodes wholly before the tail */
+    int first = ns < base->nsuper ? base->super[ns] : n0;             /* the root starts with the tail's supernode */
+    int root = n0 + p > first, nroot = n0 + p - first;
+    int64_t nrows = base->pi[ns] + (int64_t)nroot;
+    fem_mf_tree *t = fem_mf_tree_new(n0 + p, ns + root, nrows);
+    if (!t) return NULL;
+    memcpy(t->perm, base->perm, sizeof(int) * (size_t)n0);
+    for (int i = 0; i < p; i++) t->perm[n0 + i] = n0 + i;
+    memcpy(t->super, base->super, sizeof(int) * (size_t)ns);
+    memcpy(t->pi, base->pi, sizeof(int64_t) * (size_t)ns);
+    memcpy(t->rows, base->rows, sizeof(int) * (size_t)base->pi[ns]);
+    t->super[ns + root] = n0 + p;
+    if (root) {
+        t->super[ns] = first;
+        t->pi[ns] = base->pi[ns];
+        for (int k = 0; k < nroot; k++) t->rows[base->pi[ns] + k] = first + k;
+    }
+    t->pi[ns + root] = nrows;
+    memset(t->px, 0, sizeof(int64_t) * ((size_t)t->nsuper + 1));
+    return t;
+}
+
 /* A's entries by the new column that holds them (row >= column): where each value is. The
  * positions take 4 bytes while K has under 2^32 entries (92 MB less on the 841k girder). */
 typedef struct permuted {
@@ -236,9 +262,13 @@ static int assemble(worker *w, int s, int nd, int nr)
     for (int c = 0; c < nc; c++)
         for (int64_t q = j->B.ptr[f + c]; q < j->B.ptr[f + c + 1]; q++) {
             int r = j->B.row[q], lr = w->map[r];
-            if (lr < nd + c || lr >= nr || rows[lr] != r) return -1;
             int64_t p = pos_of(&j->B, q);
-            F[(size_t)(nd + c) * nr + lr] += j->mv ? j->kv[p] - j->sigma * j->mv[p] : j->kv[p];
+            double a = j->mv ? j->kv[p] - j->sigma * j->mv[p] : j->kv[p];
+            if (lr < nd + c || lr >= nr || rows[lr] != r) {
+                if (a == 0.0) continue;   /* a zero the pattern holds (an extension's coupling) */
+                return -1;
+            }
+            F[(size_t)(nd + c) * nr + lr] += a;
         }
     for (int ch = j->head[s]; ch >= 0; ch = j->next[ch]) {
         int mc = block_dim(j, ch);

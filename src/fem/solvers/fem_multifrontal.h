@@ -34,6 +34,12 @@ typedef struct fem_mf_tree {
 
 fem_mf_tree *fem_mf_tree_new(int n, int nsuper, int64_t nrows);   /* arrays allocated, not filled */
 void fem_mf_tree_free(fem_mf_tree *t);
+/* The tree of a matrix that extends the base's by p equations appended after its n and
+ * changes confined to its last r columns (in the tree's numbering: P ordered last) and the
+ * appended rows: the supernode holding column n - r, every one after it and the p new
+ * columns become one dense root (the new equations keep their numbers). For the count only
+ * (no value offsets). NULL when out of memory. */
+fem_mf_tree *fem_mf_tree_extend_root(const fem_mf_tree *base, int r, int p);
 
 typedef struct fem_mf_result {
     int negative;       /* the count: negative pivots, eigenvalues of K phi = lambda M phi below sigma */

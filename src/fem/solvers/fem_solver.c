@@ -949,7 +949,8 @@ int fem_factor_order(const fem_factor *F, int *order)
 fem_mf_tree *fem_factor_tree(const fem_factor *F)
 {
     const cholmod_factor *L = F->L;
-    if (F->ops || F->mu || !L || !L->is_super || !L->Perm) return NULL;
+    if (F->ops) return F->ops->tree ? F->ops->tree(F->ops_ctx) : NULL;
+    if (F->mu || !L || !L->is_super || !L->Perm) return NULL;
     int w = F->wide, ns = (int)L->nsuper;
     fem_mf_tree *t = fem_mf_tree_new((int)L->n, ns, ix(L->pi, (size_t)ns, w));
     if (!t) return NULL;

@@ -207,7 +207,8 @@ int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, f
  * pattern, e.g. the Sturm count's (fem_inertia_ordered). */
 int fem_factor_order(const fem_factor *F, int *order);
 /* The LL^T's supernodes and order, copied (fem_multifrontal.h: the Sturm count's fronts); NULL for
- * a factor that is not CHOLMOD's supernodal LL^T, or when out of memory. */
+ * a factor that is not CHOLMOD's supernodal LL^T (a factor made by fem_factor_from_ops: its
+ * ops' tree, e.g. a bordered factor's, fem_bordered.h), or when out of memory. */
 struct fem_mf_tree *fem_factor_tree(const fem_factor *F);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
 int fem_factor_n(const fem_factor *F);
@@ -220,6 +221,7 @@ typedef struct fem_factor_ops {
     int (*solve)(void *ctx, const double *B, double *X, int nrhs, fh_error *err);
     int (*order)(const void *ctx, int *order);
     void (*free)(void *ctx);
+    struct fem_mf_tree *(*tree)(const void *ctx);   /* fem_factor_tree; NULL: none */
 } fem_factor_ops;
 fem_factor *fem_factor_from_ops(int n, const fem_factor_ops *ops, void *ctx, const fem_factor_stats *st);
 /* The ctx of a factor made by fem_factor_from_ops with these very ops, else NULL. */
