@@ -344,7 +344,8 @@ static int own_numeric_wanted(void)
  * apply or refused a pivot (CHOLMOD then factorises, and reports the breakdown as it
  * always has); -1 on an error (out of memory). Why: CHOLMOD's supernodal factorisation
  * keeps the second core in OpenBLAS' spin-waits over small supernodes; ours gives the
- * tree's two halves a core each (girder n = 46: 4.6 s -> ... s, fem_multifrontal.c). */
+ * tree's two halves a core each (girder n = 46, bench_solve_bw: 5.75 s against CHOLMOD's 9.75 s
+ * on one analysis; docs/multifrontal.md). */
 static int own_numeric(fem_factor *F, fh_error *err)
 {
     cholmod_factor *L = F->L;
