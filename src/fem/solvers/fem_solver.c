@@ -2,8 +2,9 @@
  * and plain arrays; CHOLMOD's common block, its printing and its failure codes stay here,
  * and a failure comes back as a column number the caller can turn into "node 17 DOF 2".
  *
- * LLT uses CHOLMOD's supernodal factorisation (BLAS-3, fastest) and needs a positive
- * definite matrix; LDLT, for an indefinite K - sigma*M and its inertia, goes to MUMPS'
+ * LLT uses CHOLMOD's supernodal analysis and factor (BLAS-3, fastest) and needs a positive
+ * definite matrix; its numeric factorisation is our multifrontal one on CHOLMOD's
+ * supernodes (own_numeric, fem_multifrontal.h), CHOLMOD's when ours refuses a pivot; LDLT, for an indefinite K - sigma*M and its inertia, goes to MUMPS'
  * multifrontal LDL^T with pivoting (fem_solver_mumps.c): CHOLMOD's own LDL^T is
  * simplicial (slow on shells) and does not pivot (unstable on indefinite matrices).
  *

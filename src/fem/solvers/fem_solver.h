@@ -1,6 +1,9 @@
 /* Sparse symmetric factorisation of A = K - sigma*M, one interface over two libraries:
- * LLT is CHOLMOD's supernodal Cholesky (A positive definite), LDLT is MUMPS' multifrontal
- * LDL^T with pivoting (A may be indefinite; it gives the inertia). One factorisation
+ * LLT is CHOLMOD's supernodal Cholesky (A positive definite): CHOLMOD's analysis and
+ * factor, the numeric factorisation our multifrontal one on its supernodes
+ * (fem_multifrontal.h) unless that refuses a pivot; LDLT is MUMPS' multifrontal
+ * LDL^T with pivoting (A may be indefinite; it gives the inertia; the Sturm counts go to
+ * fem_inertia_tree first, fem_inertia.h). One factorisation
  * serves many solves (a static step's load cases, every Lanczos iteration, a whole
  * constant-step transient). The ordering is analysed once per pattern (fem_factor_options
  * below; by default the better of AMD and METIS for the LLT, MUMPS' choice for the LDLT) and
