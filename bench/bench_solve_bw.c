@@ -73,12 +73,39 @@ typedef struct stream_job {
     double sum;
 } stream_job;
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+/* The read loop in AVX2 registers, four of them: the scalar loop (eight partial sums) was
+ * bound by its adds, at 18.8 GB/s a thread on the 22 December machine, where this one
+ * reads 43 GB/s; a bound from the slower loop made the solve look closer to it than it is. */
+__attribute__((target("avx2"))) static double read_avx2(const double *a, size_t lo, size_t hi)
+{
+    __m256d s0 = _mm256_setzero_pd(), s1 = s0, s2 = s0, s3 = s0;
+    size_t i = lo;
+    for (; i + 16 <= hi; i += 16) {
+        s0 = _mm256_add_pd(s0, _mm256_loadu_pd(a + i));
+        s1 = _mm256_add_pd(s1, _mm256_loadu_pd(a + i + 4));
+        s2 = _mm256_add_pd(s2, _mm256_loadu_pd(a + i + 8));
+        s3 = _mm256_add_pd(s3, _mm256_loadu_pd(a + i + 12));
+    }
+    double t[4], s = 0;
+    _mm256_storeu_pd(t, _mm256_add_pd(_mm256_add_pd(s0, s1), _mm256_add_pd(s2, s3)));
+    for (; i < hi; i++) s += a[i];
+    return s + t[0] + t[1] + t[2] + t[3];
+}
+static int have_avx2(void) { return __builtin_cpu_supports("avx2"); }
+#else
+static double read_avx2(const double *a, size_t lo, size_t hi) { (void)a; (void)lo; (void)hi; return 0; }
+static int have_avx2(void) { return 0; }
+#endif
+
 static void *stream_worker(void *arg)
 {
     stream_job *j = arg;
     double *a = j->a, *b = j->b, *c = j->c, s = 0;
     if (j->kind == 0) for (size_t i = j->lo; i < j->hi; i++) c[i] = a[i];
     else if (j->kind == 1) for (size_t i = j->lo; i < j->hi; i++) a[i] = b[i] + 3.0 * c[i];
+    else if (have_avx2()) s = read_avx2(a, j->lo, j->hi);
     else {   /* eight partial sums: one chain of dependent adds would be bound by their latency */
         double p[8] = { 0 };
         size_t i = j->lo;
