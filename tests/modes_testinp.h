@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include "util/fh_math.h"
+#include "fem/fem_assembly.h"
+#include "fem/reader/fem_inp.h"
 
 typedef struct mt_buf { char *s; size_t n, cap; } mt_buf;
 
@@ -75,5 +77,15 @@ __attribute__((unused)) static char *mt_plate(int n, double a, double t, double 
     }
     mt_printf(&b, "*STEP\n*FREQUENCY\n6\n*END STEP\n");
     return b.s;
+}
+/* The model of an .inp text and its first step's K and M (consistent mass); 0 or the error. */
+__attribute__((unused)) static int mt_system(const char *text, fem_model **m, fem_system **s, fh_error *err)
+{
+    *m = NULL;
+    *s = NULL;
+    int rc = fem_inp_read_string(text, "plate.inp", NULL, m, err);
+    fem_assembly_opts ao = { .want_mass = 1 };
+    if (!rc) rc = fem_system_new(*m, &(*m)->step[0], &ao, s, err);
+    return rc;
 }
 #endif

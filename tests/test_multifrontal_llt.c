@@ -49,9 +49,7 @@ int main(void)
     fem_model *m = NULL;
     fem_system *s = NULL;
     fh_error err = { 0 };
-    int rc = fem_inp_read_string(text, "plate.inp", NULL, &m, &err);
-    fem_assembly_opts ao = { .want_mass = 1 };
-    if (!rc) rc = fem_system_new(m, &m->step[0], &ao, &s, &err);
+    int rc = mt_system(text, &m, &s, &err);
     if (rc) printf("  %s\n", err.msg);
     const double shift = -1000.0;    /* K + 1000 M */
     double e[2] = { INFINITY, INFINITY };

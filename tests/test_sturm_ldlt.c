@@ -66,9 +66,7 @@ static void plate_counts(void)
     fem_factor *F = NULL;
     fem_mf_tree *t = NULL;
     fh_error err = { 0 };
-    int rc = fem_inp_read_string(text, "plate.inp", NULL, &m, &err);
-    fem_assembly_opts ao = { .want_mass = 1 };
-    if (!rc) rc = fem_system_new(m, &m->step[0], &ao, &s, &err);
+    int rc = mt_system(text, &m, &s, &err);
     int n = s ? s->neq : 0;
     double *w = malloc(sizeof(double) * (size_t)(n ? n : 1));
     if (!rc) rc = dense_eigs(s->K, s->M, w) ? FH_EXIT_FAILED : 0;
@@ -118,9 +116,9 @@ static void plate_counts(void)
                 if (fem_inertia_tree(s->K, s->M, sigma, t, NULL, &got, &st, &err) || got != want) wrong_tree++;
             }
         }
-        test_check(!wrong, "plate: counts 1e-7 beside eigenvalues: not refused means exact",
+        test_check(!wrong && near > 0, "plate: counts 1e-7 beside eigenvalues: not refused means exact",
                    "%d shifts, %d wrong, %d refused", near, wrong, refused_near);
-        test_check(!wrong_tree, "plate: fem_inertia_tree's counts are all exact", "%d shifts, %d wrong", near, wrong_tree);
+        test_check(!wrong_tree && near > 0, "plate: fem_inertia_tree's counts are all exact", "%d shifts, %d wrong", near, wrong_tree);
     }
     fem_mf_tree_free(t);
     fem_factor_free(F);

@@ -114,7 +114,7 @@ int fem_inertia_tree(const fem_csc *K, const fem_csc *M, double sigma, const fem
         st->flops = r.flops;
         st->mem_needed = (double)r.stack_bytes;
         st->negative_pivots = *negative = r.negative;
-        st->zero_pivot_col = st->min_pivot_col = st->ldlt_refused_col = -1;
+        st->zero_pivot_col = st->min_pivot_col = -1;
         st->min_pivot_ratio = INFINITY;
         st->own_ldlt = 1;
         return 0;
@@ -122,7 +122,6 @@ int fem_inertia_tree(const fem_csc *K, const fem_csc *M, double sigma, const fem
     rc = fem_inertia_ordered(K, M, sigma, tree->perm, negative, st, err);
     st->factor_s += r.seconds;   /* the refused attempt's time counts too */
     st->own_ldlt = 0;
-    st->ldlt_refused_col = r.refused_col;
     return rc;
 }
 

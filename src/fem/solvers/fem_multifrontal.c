@@ -512,7 +512,6 @@ typedef struct work_set {
     unsigned char *in_task;
     double *weight;
     fem_csc *A;                  /* K - sigma*M when M has a pattern of its own */
-    double tasks_s, top_s;       /* the two workers' subtrees, then the top */
 } work_set;
 
 static void work_set_free(work_set *ws)
@@ -615,7 +614,6 @@ static void run(work_set *ws)
 {
     worker *w = ws->w;
     int two = w[1].ntask > 0;
-    double t0 = fh_now();
     if (two) {
         int prev = fem_blas_threads(1);        /* each worker one BLAS thread, both cores busy */
         pthread_t th;
@@ -625,11 +623,8 @@ static void run(work_set *ws)
         else run_tasks(&w[1]);
         fem_blas_threads(prev);
     }
-    double t1 = fh_now();
     for (int s = 0; s < ws->j.t->nsuper && w[0].refused_col < 0 && w[1].refused_col < 0; s++)
         if (!ws->in_task[s]) factor_one(&w[0], s);
-    ws->top_s = fh_now() - t1;
-    ws->tasks_s = t1 - t0;
 }
 
 /* Either factorisation: prepares, runs and gathers the workers' results into r. */
@@ -665,16 +660,12 @@ static int factorise(const fem_mf_tree *t, const fem_csc *K, const fem_csc *M, d
             r->stack_bytes += ws.w[k].peak * sizeof(double);
             r->pivoted_fronts += ws.w[k].pivoted;
             r->delayed_fronts += ws.w[k].delayed;
-            r->tasks_flops[k] = ws.w[k].flops;
             oom |= ws.w[k].oom;
             if (ws.w[k].refused_col >= 0 && (r->refused_col < 0 || ws.w[k].refused_col < r->refused_col))
                 r->refused_col = ws.w[k].refused_col;
         }
         r->refused = r->refused_col >= 0;
         r->threads = ws.w[1].ntask > 0 ? 2 : 1;
-        r->tasks_s = ws.tasks_s;
-        r->top_s = ws.top_s;
-        for (int q = 0; q < t->nsuper; q++) r->top_fronts += !ws.in_task[q];
     }
     work_set_free(&ws);
     r->seconds = fh_now() - t0;

@@ -52,10 +52,6 @@ typedef struct fem_mf_result {
     int threads;        /* threads that factorised */
     int pivoted_fronts; /* fronts factorised again with interchanges among their own columns */
     int delayed_fronts; /* fronts passed whole to their parent, no pivot of theirs acceptable */
-    double tasks_s;     /* the two workers' subtrees (one BLAS thread each) */
-    double top_s;       /* the fronts above them (top_fronts of them, every BLAS thread) */
-    int top_fronts;
-    double tasks_flops[2]; /* each worker's flops, the top's in worker 0's */
 } fem_mf_result;
 
 /* The inertia of K - sigma*M (M may be NULL: K's) on the tree's supernodes. K and M are

@@ -110,8 +110,6 @@ typedef struct fem_factor_stats {
     int nsuper;
     int own_ldlt;                 /* Sturm count: 1 when counted by fem_multifrontal (the LL^T's supernodes),
                                      0 by MUMPS */
-    int ldlt_refused_col;         /* the pivot fem_multifrontal refused before MUMPS counted (new numbering),
-                                     -1 if none */
 } fem_factor_stats;
 
 /* The one rule for "the factorised matrix is (numerically) singular: a mechanism", used by
