@@ -18,7 +18,8 @@
  *    modes), then one solve of 1, 4 and 8 right-hand sides (best of BENCH_SOLVE_BW_REPS = 5
  *    after one warm-up) by CHOLMOD on 1 and 2 BLAS threads (fem_blas_solve_threads) and by
  *    fehybrid's own solve (the default, fem_supersolve.h) on 1 and 2 threads, against the bound
- *    at the triad bandwidth of 1 thread and of 2 (and at the read bandwidth). Then the
+ *    at the triad bandwidth of 1 thread and of 2, at the read bandwidth, and at the read
+ *    bandwidth over one array as large as one pass of the solve reads. Then the
  *    LL^T's numeric factorisation once more by ours (fem_multifrontal.h) and once by
  *    CHOLMOD's, on the same analysis.
  * 3. The Sturm count at s (BENCH_SOLVE_BW_SHIFT_HZ, else 34.065 Hz on the girder (the modes' own shift for 20 modes) and 41.2 Hz on
@@ -186,15 +187,36 @@ static double best_solve(fem_factor *F, const double *B, double *X, int nrhs, in
     return best;
 }
 
+/* The read loop's bandwidth on 1 and 2 threads over one array as large as what one pass of
+ * the solve reads (best of 5). Why beside the 256 MB arrays: on the virtual machines here
+ * the read speed depends on where the memory lies, and over 1.6 GB it was 36-38 GB/s a
+ * thread where 256 MB gave 43-48 (22-24 December), so the 256 MB figure is a bound the
+ * factor's own bytes could not reach. 0 where the array cannot be had. */
+static void read_bw_at_size(double bytes, double out[2])
+{
+    size_t n = (size_t)(bytes / 8.0);
+    double *a = malloc(sizeof(double) * (n ? n : 1));
+    out[0] = out[1] = 0;
+    if (!a) return;
+    for (size_t i = 0; i < n; i++) a[i] = 1.0;
+    for (int nt = 1; nt <= 2; nt++) out[nt - 1] = stream_bw(a, NULL, NULL, n, nt, 2, 5);
+    free(a);
+}
+
 static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err)
 {
     const fem_factor_stats *st = fem_factor_get_stats(F);
-    double bytes = 2.0 * (8.0 * st->solve_entries + st->solve_index_bytes);
+    double bytes = 2.0 * (8.0 * st->solve_entries + st->solve_index_bytes), big[2];
     printf("  LL^T: nnz(L) %.4g, %d supernodes, one pass reads %.4g entries + %.3g MB of indices;"
            " a solve reads %.3f GB\n", st->nnz_factor, st->nsuper, st->solve_entries, st->solve_index_bytes / 1e6,
            bytes / 1e9);
-    printf("  bound = bytes / bandwidth: triad 1 thread %.1f ms, triad 2 threads %.1f ms, read 2 threads %.1f ms\n",
-           1e3 * bytes / bw->triad[0], 1e3 * bytes / bw->triad[1], 1e3 * bytes / bw->read[1]);
+    read_bw_at_size(bytes / 2, big);
+    printf("  read loop over one array of %.2f GB (one pass's bytes): 1 thread %.2f GB/s, 2 threads %.2f GB/s\n",
+           bytes / 2e9, big[0] / 1e9, big[1] / 1e9);
+    if (big[1] <= 0) big[1] = bw->read[1];
+    printf("  bound = bytes / bandwidth: triad 1 thread %.1f ms, triad 2 threads %.1f ms, read 2 threads %.1f ms,"
+           " read 2 threads at the factor's size %.1f ms\n",
+           1e3 * bytes / bw->triad[0], 1e3 * bytes / bw->triad[1], 1e3 * bytes / bw->read[1], 1e3 * bytes / big[1]);
     double *B = malloc(sizeof(double) * (size_t)n * 8), *X = malloc(sizeof(double) * (size_t)n * 8);
     if (!B || !X) { free(B); free(X); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
     for (size_t i = 0; i < (size_t)n * 8; i++) B[i] = sin(0.37 * (double)i);
@@ -210,8 +232,8 @@ static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err
         free(B); free(X);
         return rc ? rc : -1;
     }
-    printf("  %-26s %4s %10s %10s %9s %18s %18s %14s\n", "solve (threads)", "nrhs", "time", "CPU", "GB/s", "/ bound triad 1t",
-           "/ bound triad 2t", "/ bound read 2t");
+    printf("  %-26s %4s %10s %10s %9s %18s %18s %16s %16s\n", "solve (threads)", "nrhs", "time", "CPU", "GB/s",
+           "/ bound triad 1t", "/ bound triad 2t", "/ bound read 2t", "/ read 2t, size");
     for (int way = 0; way < 4 && !rc; way++) {
         int th = 1 + way % 2;
         fem_solve_code prev_code = fem_solve_set(way < 2 ? FEM_SOLVE_CHOLMOD : FEM_SOLVE_OWN, th);
@@ -221,8 +243,9 @@ static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err
             if (t < 0) { rc = FH_EXIT_FAILED; break; }
             char what[64];
             snprintf(what, sizeof what, "%s (%d)", way < 2 ? "CHOLMOD, BLAS threads" : "fehybrid's, threads", th);
-            printf("  %-26s %4d %7.1f ms %7.1f ms %9.2f %17.2fx %17.2fx %13.2fx\n", what, nrhs, 1e3 * t, 1e3 * cpu,
-                   bytes / t / 1e9, t / (bytes / bw->triad[0]), t / (bytes / bw->triad[1]), t / (bytes / bw->read[1]));
+            printf("  %-26s %4d %7.1f ms %7.1f ms %9.2f %17.2fx %17.2fx %15.2fx %15.2fx\n", what, nrhs, 1e3 * t,
+                   1e3 * cpu, bytes / t / 1e9, t / (bytes / bw->triad[0]), t / (bytes / bw->triad[1]),
+                   t / (bytes / bw->read[1]), t / (bytes / big[1]));
         }
         fem_solve_set(prev_code, 0);
     }

@@ -10,10 +10,12 @@
  * for the Lanczos basis, and a solve reads the same entries as before. The right-hand sides are worked on in chunks of NR
  * (8, 4, 2 or 1) interleaved: Y[k NR + r] is row k of right-hand side r, permuted (y = P b).
  *
- * Forward (L z = y), supernode by supernode upwards: the diagonal block's triangle by
- * columns, then E = L2 z1 (the rows below, a small dense buffer) four columns at a time,
- * then E scattered into the rows it belongs to (all in ancestors). Back (L^T w = z), downwards:
- * the ancestors' rows gathered into E, z1 -= L2^T E, then the triangle backwards.
+ * Forward (L z = y), supernode by supernode upwards: the diagonal block's triangle and
+ * E = L2 z1 (the rows below, a small dense buffer) by the kernels (fem_supersolve_kern.c:
+ * one column at a time for one right-hand side, four for more), then E scattered into the
+ * rows it belongs to (all in ancestors). Back (L^T w = z), downwards: the ancestors' rows
+ * gathered into E, z1 -= L2^T E and the triangle backwards. The permutation (y = P b, x =
+ * P^T w) is done by each thread for its own subtrees' rows.
  *
  * Two threads: the tree is cut into disjoint subtrees ("tasks", contiguous ranges of
  * supernodes, CHOLMOD's postorder) dealt to the threads with near-equal entries, the
@@ -45,6 +47,8 @@ struct fem_ss {
     const int *perm_i;             /* L->Perm of the int interface, or NULL */
     int maxesize;
     int *serial_of;                /* n: position of a serial supernode's column in U, else -1 */
+    unsigned char *to_serial;      /* nsuper: 1 where a supernode's rows below its block reach a
+                                      serial column (its scatter must look each row up) */
     int nser_cols;
     int nser;                      /* serial supernodes, in increasing order: ser[] */
     int *ser;
@@ -81,9 +85,16 @@ static inline __attribute__((always_inline)) void fwd_super(const fem_ss *p, con
     int64_t nb = nsrow - nscol;
     p->kern->fwd[nr_slot(NR)](Lx + p->pxp[s], nsrow, nscol, nb, Y + k1 * NR, E);   /* E = -L21 z1 */
     const int *rows = p->s_idx + psi + nscol;
+    if (U && p->to_serial[s]) {
+        for (int64_t i = 0; i < nb; i++) {
+            int row = rows[i], u = p->serial_of[row];
+            double *t = u >= 0 ? U + (size_t)u * NR : Y + (size_t)row * NR;
+            for (int r = 0; r < NR; r++) t[r] += E[i * NR + r];
+        }
+        return;
+    }
     for (int64_t i = 0; i < nb; i++) {
-        int row = rows[i], u = U ? p->serial_of[row] : -1;
-        double *t = u >= 0 ? U + (size_t)u * NR : Y + (size_t)row * NR;
+        double *t = Y + (size_t)rows[i] * NR;
         for (int r = 0; r < NR; r++) t[r] += E[i * NR + r];
     }
 }
@@ -138,26 +149,66 @@ static void back_range(const fem_ss *p, const double *Lx, const int *list, int l
     }
 }
 
+/* ---- the permutation: y = P b before the forward pass, x = P^T w after the back one ---- */
+
+/* What one solve of nr interleaved right-hand sides reads and writes: B's and X's columns
+ * r0 .. r0 + nr - 1. */
+typedef struct rhs { const double *B; double *X; int r0, nr; } rhs;
+
+static size_t perm_row(const fem_ss *p, int64_t k)
+{
+    return p->perm_i ? (size_t)p->perm_i[k] : p->perm_l ? (size_t)p->perm_l[k] : (size_t)k;
+}
+
+/* Y's rows of the columns of supernodes lo .. hi from B, or X's rows from Y's. Each thread
+ * does those of its own subtrees: the reads of B and the writes of X are scattered over
+ * memory that the passes have pushed out of the caches (about 2 ms a solve of the full
+ * bridge on one thread, 2 % of it). */
+static void gather_rows(const fem_ss *p, const rhs *h, int lo, int hi)
+{
+    size_t n = (size_t)p->n;
+    for (int64_t k = p->super[lo]; k < p->super[hi + 1]; k++) {
+        size_t row = perm_row(p, k);
+        for (int r = 0; r < h->nr; r++) p->Y[k * h->nr + r] = h->B[(size_t)(h->r0 + r) * n + row];
+    }
+}
+
+static void scatter_rows(const fem_ss *p, const rhs *h, int lo, int hi)
+{
+    size_t n = (size_t)p->n;
+    for (int64_t k = p->super[lo]; k < p->super[hi + 1]; k++) {
+        size_t row = perm_row(p, k);
+        for (int r = 0; r < h->nr; r++) h->X[(size_t)(h->r0 + r) * n + row] = p->Y[k * h->nr + r];
+    }
+}
+
 /* ---- the two threads ---- */
 
-typedef struct worker { const fem_ss *p; const double *Lx; int t, nr, back; } worker;
+typedef struct worker { const fem_ss *p; const double *Lx; const rhs *h; int t, back; } worker;
 
+/* One thread's subtrees: forward, each gathered first; or back, each scattered after. */
 static void *run_tasks(void *arg)
 {
     const worker *w = arg;
     const fem_ss *p = w->p;
+    int nr = w->h->nr;
     for (int k = 0; k < p->ntask[w->t]; k++) {
         task tk = p->tasks[w->t][k];
-        if (w->back) back_range(p, w->Lx, NULL, tk.lo, tk.hi, p->Y, p->E[w->t], w->nr);
-        else fwd_range(p, w->Lx, NULL, tk.lo, tk.hi, p->Y, p->E[w->t], p->U[w->t], w->nr);
+        if (w->back) {
+            back_range(p, w->Lx, NULL, tk.lo, tk.hi, p->Y, p->E[w->t], nr);
+            scatter_rows(p, w->h, tk.lo, tk.hi);
+        } else {
+            gather_rows(p, w->h, tk.lo, tk.hi);
+            fwd_range(p, w->Lx, NULL, tk.lo, tk.hi, p->Y, p->E[w->t], p->U[w->t], nr);
+        }
     }
     return NULL;
 }
 
 /* Both threads' tasks (the second on a new thread); one thread if it cannot be started. */
-static void parallel_tasks(const fem_ss *p, const double *Lx, int nr, int back)
+static void parallel_tasks(const fem_ss *p, const double *Lx, const rhs *h, int back)
 {
-    worker w[2] = { { p, Lx, 0, nr, back }, { p, Lx, 1, nr, back } };
+    worker w[2] = { { p, Lx, h, 0, back }, { p, Lx, h, 1, back } };
     pthread_t th;
     int started = p->ntask[1] > 0 && pthread_create(&th, NULL, run_tasks, &w[1]) == 0;
     run_tasks(&w[0]);
@@ -165,14 +216,16 @@ static void parallel_tasks(const fem_ss *p, const double *Lx, int nr, int back)
     else if (p->ntask[1] > 0) run_tasks(&w[1]);
 }
 
-static void solve_chunk(fem_ss *p, const double *Lx, int nr)
+static void solve_chunk(fem_ss *p, const double *Lx, const rhs *h)
 {
+    int nr = h->nr;
     if (p->nthreads > 1) {
         memset(p->U[0], 0, sizeof(double) * (size_t)p->nser_cols * nr);
         memset(p->U[1], 0, sizeof(double) * (size_t)p->nser_cols * nr);
-        parallel_tasks(p, Lx, nr, 0);
-        for (int q = 0; q < p->nser; q++) {          /* fold the buffers (minus the updates) in */
+        parallel_tasks(p, Lx, h, 0);
+        for (int q = 0; q < p->nser; q++) {          /* the serial rows: b, minus the updates */
             int s = p->ser[q];
+            gather_rows(p, h, s, s);
             for (int64_t k = p->super[s]; k < p->super[s + 1]; k++) {
                 int u = p->serial_of[k];
                 for (int r = 0; r < nr; r++) p->Y[k * nr + r] += p->U[0][(size_t)u * nr + r] + p->U[1][(size_t)u * nr + r];
@@ -180,11 +233,13 @@ static void solve_chunk(fem_ss *p, const double *Lx, int nr)
         }
         fwd_range(p, Lx, p->ser, 0, p->nser - 1, p->Y, p->E[0], NULL, nr);
         back_range(p, Lx, p->ser, 0, p->nser - 1, p->Y, p->E[0], nr);
-        parallel_tasks(p, Lx, nr, 1);
-    } else {
+        for (int q = 0; q < p->nser; q++) scatter_rows(p, h, p->ser[q], p->ser[q]);
+        parallel_tasks(p, Lx, h, 1);
+    } else if (p->nsuper > 0) {
+        gather_rows(p, h, 0, p->nsuper - 1);
         fwd_range(p, Lx, NULL, 0, p->nsuper - 1, p->Y, p->E[0], NULL, nr);
-
         back_range(p, Lx, NULL, 0, p->nsuper - 1, p->Y, p->E[0], nr);
+        scatter_rows(p, h, 0, p->nsuper - 1);
     }
 }
 
@@ -203,21 +258,11 @@ static int reserve_y(fem_ss *p, int nr)
 
 int fem_ss_solve(fem_ss *p, const cholmod_factor *L, const double *B, double *X, int nrhs)
 {
-    const double *Lx = L->x;
-    size_t n = (size_t)p->n;
     if (nrhs > 0 && reserve_y(p, chunk_of(nrhs))) return -1;
     for (int r0 = 0; r0 < nrhs;) {
-        int nr = chunk_of(nrhs - r0);
-        for (size_t k = 0; k < n; k++) {             /* y = P b, interleaved */
-            size_t row = p->perm_i ? (size_t)p->perm_i[k] : p->perm_l ? (size_t)p->perm_l[k] : k;
-            for (int r = 0; r < nr; r++) p->Y[k * nr + r] = B[(size_t)(r0 + r) * n + row];
-        }
-        solve_chunk(p, Lx, nr);
-        for (size_t k = 0; k < n; k++) {             /* x = P^T w */
-            size_t row = p->perm_i ? (size_t)p->perm_i[k] : p->perm_l ? (size_t)p->perm_l[k] : k;
-            for (int r = 0; r < nr; r++) X[(size_t)(r0 + r) * n + row] = p->Y[k * nr + r];
-        }
-        r0 += nr;
+        rhs h = { B, X, r0, chunk_of(nrhs - r0) };
+        solve_chunk(p, L->x, &h);
+        r0 += h.nr;
     }
     return 0;
 }
@@ -298,6 +343,11 @@ static int split_tree(fem_ss *p, const int *parent, const double *w)
             }
         free(in_task);
     }
+    if (ok) p->to_serial = calloc((size_t)(ns ? ns : 1), 1);
+    ok = ok && p->to_serial;
+    for (int s = 0; ok && s < ns; s++)
+        for (int64_t i = p->pi[s] + (p->super[s + 1] - p->super[s]); i < p->pi[s + 1]; i++)
+            if (p->serial_of[p->s_idx[i]] >= 0) { p->to_serial[s] = 1; break; }
     free(W); free(first); free(head); free(next); free(cand);
     return ok ? 0 : -1;
 }
@@ -410,7 +460,7 @@ void fem_ss_free(fem_ss *p)
 {
     if (!p) return;
     free(p->super); free(p->pi); free(p->px); free(p->pxp); free(p->s_own);
-    free(p->serial_of); free(p->ser);
+    free(p->serial_of); free(p->to_serial); free(p->ser);
     free(p->Y); free(p->E[0]); free(p->E[1]); free(p->U[0]); free(p->U[1]);
     free(p);
 }

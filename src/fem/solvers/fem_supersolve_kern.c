@@ -2,14 +2,28 @@
  * fem_supersolve_kern.h for the contract). Both builds follow the same steps in the same
  * order, so they agree to rounding (tests/test_supersolve.c runs both against LAPACK).
  *
+ * What bounds them is how L is read, more than the arithmetic: on the 2-core machine
+ * (docs/solve_bandwidth.md), a pass that reads L as one stream runs near the memory's read
+ * speed, and one that starts a new stream every few kilobytes waits on the memory at each
+ * start. A supernode's packed columns lie one after the other, each about 2 KB on the full
+ * bridge, and the supernodes too, so:
+ *
+ * - With one right-hand side the kernels go column by column: the forward pass reads all of
+ *   L forwards as one stream, the back pass backwards (columns last to first, each from its
+ *   last entry up). Blocks of four columns read four streams at a time and took 1.8x as long.
+ * - With two, four and eight, a row of the right-hand sides is one or two registers and
+ *   columns go four at a time (so E and y are read once for four columns of L); the four
+ *   streams of each block are made one by prefetching, while a block is worked on, the
+ *   next block's values (forwards) or the one before (back), four entries a row: the block
+ *   that follows holds about as many entries as this one. Without it a block of four
+ *   right-hand sides took 1.8x as long.
+ *
  * Column blocks of four: q < cb are the block's columns; a block narrower than four (the
  * last of a supernode) points its missing columns at the first one and multiplies them by
  * zero, so the inner loops have no branches. Rows are updated as t_i -= sum_q L[i,q] z_q
  * (forward) or dotted as acc_q += sum_i L[i,q] s_i (back); with eight right-hand sides a row
  * is two 4-wide registers and the four columns' z (or acc) eight more, which fits the
- * sixteen AVX registers (with four and two, one register of 4 or 2); with one right-hand
- * side the loops run down the columns instead (four rows a register), so L is read in the
- * order it is stored either way. */
+ * sixteen AVX registers (with four and two, one register of 4 or 2). */
 #include "fem/solvers/fem_supersolve_kern.h"
 #include <string.h>
 
@@ -66,12 +80,12 @@ static inline __attribute__((always_inline)) void back_c(const double *L, int64_
         int cb;
         block_cols(L, ld, nscol, jb, c, &cb);
         double a[4][8] = { { 0 } };
-        for (int64_t i = jb + cb; i < nscol; i++)
-            for (int q = 0; q < 4; q++)
-                for (int r = 0; r < NR; r++) a[q][r] += c[q][i] * y[i * NR + r];
         for (int64_t i = 0; i < nb; i++)
             for (int q = 0; q < 4; q++)
                 for (int r = 0; r < NR; r++) a[q][r] += c[q][nscol + i] * E[i * NR + r];
+        for (int64_t i = jb + cb; i < nscol; i++)
+            for (int q = 0; q < 4; q++)
+                for (int r = 0; r < NR; r++) a[q][r] += c[q][i] * y[i * NR + r];
         for (int q = cb - 1; q >= 0; q--) {         /* the 4 x 4 triangle, backwards */
             double *yq = y + (jb + q) * NR;
             for (int r = 0; r < NR; r++) yq[r] -= a[q][r];
@@ -92,8 +106,30 @@ static inline __attribute__((always_inline)) void back_c(const double *L, int64_
     {                                                                                                    \
         back_c(L, ld, nscol, nb, y, E, NRV);                                                             \
     }
-C_KERNELS(1)
 C_KERNELS(2)
+
+/* One right-hand side, column by column (see the top of the file). */
+static void fwd_c_1(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, double *E)
+{
+    for (int64_t j = 0; j < nscol; j++) {
+        const double *c = packed_col(L, ld, j);
+        double z = y[j] / c[j];
+        y[j] = z;
+        for (int64_t i = j + 1; i < nscol; i++) y[i] -= c[i] * z;
+        for (int64_t i = 0; i < nb; i++) E[i] = (j ? E[i] : 0.0) - c[nscol + i] * z;
+    }
+}
+
+static void back_c_1(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
+{
+    for (int64_t j = nscol - 1; j >= 0; j--) {
+        const double *c = packed_col(L, ld, j);
+        double s = 0;
+        for (int64_t i = nb - 1; i >= 0; i--) s += c[nscol + i] * E[i];
+        for (int64_t i = nscol - 1; i > j; i--) s += c[i] * y[i];
+        y[j] = (y[j] - s) / c[j];
+    }
+}
 C_KERNELS(4)
 C_KERNELS(8)
 
@@ -106,6 +142,12 @@ static const fem_ssk kernels_c = { { fwd_c_1, fwd_c_2, fwd_c_4, fwd_c_8 },
 #include <immintrin.h>
 #define AVX __attribute__((target("avx2,fma")))
 #define AVX_INLINE static inline __attribute__((always_inline, target("avx2,fma")))
+
+/* Where block jb's values end (the next block's begin) and begin, in the packed layout. */
+AVX_INLINE const double *block_end(const double *L, int64_t ld, int64_t nscol, int64_t jb)
+{
+    return L + fem_ssk_packed_offset(ld, jb + 4 < nscol ? jb + 4 : nscol);
+}
 
 /* Eight right-hand sides: a row is two registers (lo, hi). */
 AVX_INLINE void tri8_fwd(const double *const c[4], int cb, int64_t jb, double *y)
@@ -127,10 +169,11 @@ AVX_INLINE void tri8_fwd(const double *const c[4], int cb, int64_t jb, double *y
 
 /* t_i -= sum_q c_q[i] z_q for i < count (t: count rows of 8); init: t starts at zero. */
 AVX_INLINE void upd8(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
-                     const __m256d *z, double *t, int init)
+                     const __m256d *z, double *t, int init, const double *pf)
 {
     __m256d z0 = z[0], z1 = z[1], z2 = z[2], z3 = z[3], z4 = z[4], z5 = z[5], z6 = z[6], z7 = z[7];
     for (int64_t i = 0; i < count; i++, t += 8) {
+        _mm_prefetch((const char *)(pf + 4 * i), _MM_HINT_T0);
         __m256d a = init ? _mm256_setzero_pd() : _mm256_loadu_pd(t);
         __m256d b = init ? _mm256_setzero_pd() : _mm256_loadu_pd(t + 4);
         __m256d l = _mm256_broadcast_sd(c0 + i);
@@ -148,10 +191,11 @@ AVX_INLINE void upd8(const double *c0, const double *c1, const double *c2, const
 
 /* acc_q += sum_i c_q[i] s_i for i < count (s: count rows of 8). */
 AVX_INLINE void dot8(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
-                     const double *s, __m256d *acc)
+                     const double *s, __m256d *acc, const double *pf)
 {
     __m256d a0 = acc[0], a1 = acc[1], a2 = acc[2], a3 = acc[3], a4 = acc[4], a5 = acc[5], a6 = acc[6], a7 = acc[7];
     for (int64_t i = 0; i < count; i++, s += 8) {
+        _mm_prefetch((const char *)(pf - 4 * i - 4), _MM_HINT_T0);
         __m256d lo = _mm256_loadu_pd(s), hi = _mm256_loadu_pd(s + 4);
         __m256d l = _mm256_broadcast_sd(c0 + i);
         a0 = _mm256_fmadd_pd(l, lo, a0); a1 = _mm256_fmadd_pd(l, hi, a1);
@@ -165,58 +209,42 @@ AVX_INLINE void dot8(const double *c0, const double *c1, const double *c2, const
     acc[0] = a0; acc[1] = a1; acc[2] = a2; acc[3] = a3; acc[4] = a4; acc[5] = a5; acc[6] = a6; acc[7] = a7;
 }
 
+AVX_INLINE void load_rows8(const double *y, int64_t jb, int cb, __m256d *z)
+{
+    for (int q = 0; q < 4; q++) {
+        z[2 * q] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 8) : _mm256_setzero_pd();
+        z[2 * q + 1] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 8 + 4) : _mm256_setzero_pd();
+    }
+}
+
 AVX static void fwd_avx_8(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, double *E)
 {
     for (int64_t jb = 0; jb < nscol; jb += 4) {
         const double *c[4];
         int cb;
         block_cols(L, ld, nscol, jb, c, &cb);
+        const double *pf = block_end(L, ld, nscol, jb);
         tri8_fwd(c, cb, jb, y);
         __m256d z[8];
-        for (int q = 0; q < 4; q++) {
-            z[2 * q] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 8) : _mm256_setzero_pd();
-            z[2 * q + 1] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 8 + 4) : _mm256_setzero_pd();
-        }
+        load_rows8(y, jb, cb, z);
         int64_t i0 = jb + cb;
-        upd8(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 8, 0);
-    }
-    for (int64_t jb = 0; jb < nscol; jb += 4) {     /* L21, once z is final: no chain through the triangles */
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        __m256d z[8];
-        for (int q = 0; q < 4; q++) {
-            z[2 * q] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 8) : _mm256_setzero_pd();
-            z[2 * q + 1] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 8 + 4) : _mm256_setzero_pd();
-        }
-        if (jb) upd8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 0);
-        else upd8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 1);
+        upd8(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 8, 0, pf);
+        upd8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, jb == 0, pf + 4 * (nscol - i0));
     }
 }
 
 AVX static void back_avx_8(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
 {
-    for (int64_t jb = 0; jb < nscol && nb > 0; jb += 4) {   /* y -= L21^T E first: E is final */
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        __m256d acc[8];
-        for (int k = 0; k < 8; k++) acc[k] = _mm256_setzero_pd();
-        dot8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
-        for (int q = 0; q < cb; q++) {
-            double *yq = y + (jb + q) * 8;
-            _mm256_storeu_pd(yq, _mm256_sub_pd(_mm256_loadu_pd(yq), acc[2 * q]));
-            _mm256_storeu_pd(yq + 4, _mm256_sub_pd(_mm256_loadu_pd(yq + 4), acc[2 * q + 1]));
-        }
-    }
     for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
         const double *c[4];
         int cb;
         block_cols(L, ld, nscol, jb, c, &cb);
+        const double *pf = c[0] + jb;
         __m256d acc[8];
         for (int k = 0; k < 8; k++) acc[k] = _mm256_setzero_pd();
         int64_t i0 = jb + cb;
-        dot8(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 8, acc);
+        dot8(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc, pf);
+        dot8(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 8, acc, pf - 4 * nb);
         for (int q = cb - 1; q >= 0; q--) {
             double *yq = y + (jb + q) * 8;
             __m256d lo = _mm256_sub_pd(_mm256_loadu_pd(yq), acc[2 * q]);
@@ -233,12 +261,14 @@ AVX static void back_avx_8(const double *L, int64_t ld, int64_t nscol, int64_t n
     }
 }
 
-/* Four right-hand sides: a row is one register. */
+/* Four right-hand sides: a row is one register. pf: where the next block's values lie,
+ * prefetched four entries a row (the block after this one holds about as many). */
 AVX_INLINE void upd4(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
-                     const __m256d *z, double *t, int init)
+                     const __m256d *z, double *t, int init, const double *pf)
 {
     __m256d z0 = z[0], z1 = z[1], z2 = z[2], z3 = z[3];
     for (int64_t i = 0; i < count; i++, t += 4) {
+        _mm_prefetch((const char *)(pf + 4 * i), _MM_HINT_T0);
         __m256d a = init ? _mm256_setzero_pd() : _mm256_loadu_pd(t);
         a = _mm256_fnmadd_pd(_mm256_broadcast_sd(c0 + i), z0, a);
         a = _mm256_fnmadd_pd(_mm256_broadcast_sd(c1 + i), z1, a);
@@ -248,11 +278,13 @@ AVX_INLINE void upd4(const double *c0, const double *c1, const double *c2, const
     }
 }
 
+/* pf: the block before this one, prefetched downwards four entries a row. */
 AVX_INLINE void dot4(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
-                     const double *s, __m256d *acc)
+                     const double *s, __m256d *acc, const double *pf)
 {
     __m256d a0 = acc[0], a1 = acc[1], a2 = acc[2], a3 = acc[3];
     for (int64_t i = 0; i < count; i++, s += 4) {
+        _mm_prefetch((const char *)(pf - 4 * i - 4), _MM_HINT_T0);
         __m256d v = _mm256_loadu_pd(s);
         a0 = _mm256_fmadd_pd(_mm256_broadcast_sd(c0 + i), v, a0);
         a1 = _mm256_fmadd_pd(_mm256_broadcast_sd(c1 + i), v, a1);
@@ -268,6 +300,7 @@ AVX static void fwd_avx_4(const double *L, int64_t ld, int64_t nscol, int64_t nb
         const double *c[4];
         int cb;
         block_cols(L, ld, nscol, jb, c, &cb);
+        const double *pf = block_end(L, ld, nscol, jb);
         for (int q = 0; q < cb; q++) {
             double *yq = y + (jb + q) * 4;
             __m256d v = _mm256_div_pd(_mm256_loadu_pd(yq), _mm256_set1_pd(c[q][jb + q]));
@@ -280,37 +313,22 @@ AVX static void fwd_avx_4(const double *L, int64_t ld, int64_t nscol, int64_t nb
         __m256d z[4];
         for (int q = 0; q < 4; q++) z[q] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 4) : _mm256_setzero_pd();
         int64_t i0 = jb + cb;
-        upd4(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 4, 0);
-    }
-    for (int64_t jb = 0; jb < nscol; jb += 4) {     /* L21, once z is final */
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        __m256d z[4];
-        for (int q = 0; q < 4; q++) z[q] = q < cb ? _mm256_loadu_pd(y + (jb + q) * 4) : _mm256_setzero_pd();
-        if (jb) upd4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 0);
-        else upd4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 1);
+        upd4(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 4, 0, pf);
+        upd4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, jb == 0, pf + 4 * (nscol - i0));
     }
 }
 
 AVX static void back_avx_4(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
 {
-    for (int64_t jb = 0; jb < nscol && nb > 0; jb += 4) {   /* y -= L21^T E first: E is final */
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        __m256d acc[4] = { _mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd() };
-        dot4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
-        for (int q = 0; q < cb; q++)
-            _mm256_storeu_pd(y + (jb + q) * 4, _mm256_sub_pd(_mm256_loadu_pd(y + (jb + q) * 4), acc[q]));
-    }
     for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
         const double *c[4];
         int cb;
         block_cols(L, ld, nscol, jb, c, &cb);
+        const double *pf = c[0] + jb;
         __m256d acc[4] = { _mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd() };
         int64_t i0 = jb + cb;
-        dot4(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 4, acc);
+        dot4(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc, pf);
+        dot4(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 4, acc, pf - 4 * nb);
         for (int q = cb - 1; q >= 0; q--) {
             double *yq = y + (jb + q) * 4;
             __m256d v = _mm256_sub_pd(_mm256_loadu_pd(yq), acc[q]);
@@ -323,10 +341,11 @@ AVX static void back_avx_4(const double *L, int64_t ld, int64_t nscol, int64_t n
 
 /* Two right-hand sides: a row is one 2-wide register. */
 AVX_INLINE void upd2(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
-                     const __m128d *z, double *t, int init)
+                     const __m128d *z, double *t, int init, const double *pf)
 {
     __m128d z0 = z[0], z1 = z[1], z2 = z[2], z3 = z[3];
     for (int64_t i = 0; i < count; i++, t += 2) {
+        _mm_prefetch((const char *)(pf + 4 * i), _MM_HINT_T0);
         __m128d a = init ? _mm_setzero_pd() : _mm_loadu_pd(t);
         a = _mm_fnmadd_pd(_mm_set1_pd(c0[i]), z0, a);
         a = _mm_fnmadd_pd(_mm_set1_pd(c1[i]), z1, a);
@@ -337,10 +356,11 @@ AVX_INLINE void upd2(const double *c0, const double *c1, const double *c2, const
 }
 
 AVX_INLINE void dot2(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
-                     const double *s, __m128d *acc)
+                     const double *s, __m128d *acc, const double *pf)
 {
     __m128d a0 = acc[0], a1 = acc[1], a2 = acc[2], a3 = acc[3];
     for (int64_t i = 0; i < count; i++, s += 2) {
+        _mm_prefetch((const char *)(pf - 4 * i - 4), _MM_HINT_T0);
         __m128d v = _mm_loadu_pd(s);
         a0 = _mm_fmadd_pd(_mm_set1_pd(c0[i]), v, a0);
         a1 = _mm_fmadd_pd(_mm_set1_pd(c1[i]), v, a1);
@@ -356,6 +376,7 @@ AVX static void fwd_avx_2(const double *L, int64_t ld, int64_t nscol, int64_t nb
         const double *c[4];
         int cb;
         block_cols(L, ld, nscol, jb, c, &cb);
+        const double *pf = block_end(L, ld, nscol, jb);
         for (int q = 0; q < cb; q++) {
             double *yq = y + (jb + q) * 2;
             __m128d v = _mm_div_pd(_mm_loadu_pd(yq), _mm_set1_pd(c[q][jb + q]));
@@ -368,37 +389,22 @@ AVX static void fwd_avx_2(const double *L, int64_t ld, int64_t nscol, int64_t nb
         __m128d z[4];
         for (int q = 0; q < 4; q++) z[q] = q < cb ? _mm_loadu_pd(y + (jb + q) * 2) : _mm_setzero_pd();
         int64_t i0 = jb + cb;
-        upd2(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 2, 0);
-    }
-    for (int64_t jb = 0; jb < nscol; jb += 4) {     /* L21, once z is final */
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        __m128d z[4];
-        for (int q = 0; q < 4; q++) z[q] = q < cb ? _mm_loadu_pd(y + (jb + q) * 2) : _mm_setzero_pd();
-        if (jb) upd2(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 0);
-        else upd2(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 1);
+        upd2(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 2, 0, pf);
+        upd2(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, jb == 0, pf + 4 * (nscol - i0));
     }
 }
 
 AVX static void back_avx_2(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
 {
-    for (int64_t jb = 0; jb < nscol && nb > 0; jb += 4) {   /* y -= L21^T E first: E is final */
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        __m128d acc[4] = { _mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd() };
-        dot2(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
-        for (int q = 0; q < cb; q++)
-            _mm_storeu_pd(y + (jb + q) * 2, _mm_sub_pd(_mm_loadu_pd(y + (jb + q) * 2), acc[q]));
-    }
     for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
         const double *c[4];
         int cb;
         block_cols(L, ld, nscol, jb, c, &cb);
+        const double *pf = c[0] + jb;
         __m128d acc[4] = { _mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd() };
         int64_t i0 = jb + cb;
-        dot2(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 2, acc);
+        dot2(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc, pf);
+        dot2(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 2, acc, pf - 4 * nb);
         for (int q = cb - 1; q >= 0; q--) {
             double *yq = y + (jb + q) * 2;
             __m128d v = _mm_sub_pd(_mm_loadu_pd(yq), acc[q]);
@@ -409,106 +415,71 @@ AVX static void back_avx_2(const double *L, int64_t ld, int64_t nscol, int64_t n
     }
 }
 
-/* One right-hand side: the loops run down the four columns, four rows a register. */
-AVX_INLINE void upd1(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
-                     const double *z, double *t, int init)
-{
-    __m256d z0 = _mm256_set1_pd(z[0]), z1 = _mm256_set1_pd(z[1]), z2 = _mm256_set1_pd(z[2]), z3 = _mm256_set1_pd(z[3]);
-    int64_t i = 0;
-    for (; i + 4 <= count; i += 4) {
-        __m256d a = init ? _mm256_setzero_pd() : _mm256_loadu_pd(t + i);
-        a = _mm256_fnmadd_pd(_mm256_loadu_pd(c0 + i), z0, a);
-        a = _mm256_fnmadd_pd(_mm256_loadu_pd(c1 + i), z1, a);
-        a = _mm256_fnmadd_pd(_mm256_loadu_pd(c2 + i), z2, a);
-        a = _mm256_fnmadd_pd(_mm256_loadu_pd(c3 + i), z3, a);
-        _mm256_storeu_pd(t + i, a);
-    }
-    for (; i < count; i++) {
-        double a = init ? 0.0 : t[i];
-        a = __builtin_fma(-c0[i], z[0], a);
-        a = __builtin_fma(-c1[i], z[1], a);
-        a = __builtin_fma(-c2[i], z[2], a);
-        a = __builtin_fma(-c3[i], z[3], a);
-        t[i] = a;
-    }
-}
-
 AVX_INLINE double hsum(__m256d v)
 {
     __m128d s = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
     return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
 }
 
-AVX_INLINE void dot1(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
-                     const double *s, double *acc)
+/* One right-hand side: column by column, so that a pass reads L as one stream (forwards in
+ * the forward pass, backwards in the back pass). */
+
+/* t[i] -= c[i] z for i < count; init: t[i] = -c[i] z. */
+AVX_INLINE void axpy1(const double *c, int64_t count, double z, double *t, int init)
+{
+    __m256d zv = _mm256_set1_pd(z);
+    int64_t i = 0;
+    if (init) {
+        __m256d zero = _mm256_setzero_pd();
+        for (; i + 4 <= count; i += 4) _mm256_storeu_pd(t + i, _mm256_fnmadd_pd(_mm256_loadu_pd(c + i), zv, zero));
+        for (; i < count; i++) t[i] = -(c[i] * z);
+        return;
+    }
+    for (; i + 8 <= count; i += 8) {
+        __m256d a = _mm256_fnmadd_pd(_mm256_loadu_pd(c + i), zv, _mm256_loadu_pd(t + i));
+        __m256d b = _mm256_fnmadd_pd(_mm256_loadu_pd(c + i + 4), zv, _mm256_loadu_pd(t + i + 4));
+        _mm256_storeu_pd(t + i, a);
+        _mm256_storeu_pd(t + i + 4, b);
+    }
+    for (; i + 4 <= count; i += 4) _mm256_storeu_pd(t + i, _mm256_fnmadd_pd(_mm256_loadu_pd(c + i), zv, _mm256_loadu_pd(t + i)));
+    for (; i < count; i++) t[i] = __builtin_fma(-c[i], z, t[i]);
+}
+
+/* sum_i c[i] s[i] for i < count, read from the last entry down. */
+AVX_INLINE double dot1_down(const double *c, int64_t count, const double *s)
 {
     __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, a3 = a0;
-    int64_t i = 0;
-    for (; i + 4 <= count; i += 4) {
-        __m256d v = _mm256_loadu_pd(s + i);
-        a0 = _mm256_fmadd_pd(_mm256_loadu_pd(c0 + i), v, a0);
-        a1 = _mm256_fmadd_pd(_mm256_loadu_pd(c1 + i), v, a1);
-        a2 = _mm256_fmadd_pd(_mm256_loadu_pd(c2 + i), v, a2);
-        a3 = _mm256_fmadd_pd(_mm256_loadu_pd(c3 + i), v, a3);
+    int64_t i = count;
+    for (; i >= 16; i -= 16) {
+        a0 = _mm256_fmadd_pd(_mm256_loadu_pd(c + i - 4), _mm256_loadu_pd(s + i - 4), a0);
+        a1 = _mm256_fmadd_pd(_mm256_loadu_pd(c + i - 8), _mm256_loadu_pd(s + i - 8), a1);
+        a2 = _mm256_fmadd_pd(_mm256_loadu_pd(c + i - 12), _mm256_loadu_pd(s + i - 12), a2);
+        a3 = _mm256_fmadd_pd(_mm256_loadu_pd(c + i - 16), _mm256_loadu_pd(s + i - 16), a3);
     }
-    double r0 = hsum(a0), r1 = hsum(a1), r2 = hsum(a2), r3 = hsum(a3);
-    for (; i < count; i++) {
-        r0 = __builtin_fma(c0[i], s[i], r0);
-        r1 = __builtin_fma(c1[i], s[i], r1);
-        r2 = __builtin_fma(c2[i], s[i], r2);
-        r3 = __builtin_fma(c3[i], s[i], r3);
-    }
-    acc[0] += r0; acc[1] += r1; acc[2] += r2; acc[3] += r3;
+    for (; i >= 4; i -= 4) a0 = _mm256_fmadd_pd(_mm256_loadu_pd(c + i - 4), _mm256_loadu_pd(s + i - 4), a0);
+    double r = hsum(_mm256_add_pd(_mm256_add_pd(a0, a1), _mm256_add_pd(a2, a3)));
+    for (; i > 0; i--) r = __builtin_fma(c[i - 1], s[i - 1], r);
+    return r;
 }
 
 AVX static void fwd_avx_1(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, double *E)
 {
-    for (int64_t jb = 0; jb < nscol; jb += 4) {
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        double z[4] = { 0, 0, 0, 0 };
-        for (int q = 0; q < cb; q++) {
-            y[jb + q] /= c[q][jb + q];
-            for (int q2 = q + 1; q2 < cb; q2++) y[jb + q2] -= c[q][jb + q2] * y[jb + q];
-            z[q] = y[jb + q];
-        }
-        int64_t i0 = jb + cb;
-        upd1(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0, 0);
-    }
-    for (int64_t jb = 0; jb < nscol; jb += 4) {     /* L21, once z is final */
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        double z[4] = { 0, 0, 0, 0 };
-        for (int q = 0; q < cb; q++) z[q] = y[jb + q];
-        if (jb) upd1(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 0);
-        else upd1(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, 1);
+    for (int64_t j = 0; j < nscol; j++) {
+        const double *c = packed_col(L, ld, j);
+        double z = y[j] / c[j];
+        y[j] = z;
+        axpy1(c + j + 1, nscol - j - 1, z, y + j + 1, 0);
+        axpy1(c + nscol, nb, z, E, j == 0);
     }
 }
 
 AVX static void back_avx_1(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
 {
-    for (int64_t jb = 0; jb < nscol && nb > 0; jb += 4) {   /* y -= L21^T E first: E is final */
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        double acc[4] = { 0, 0, 0, 0 };
-        dot1(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
-        for (int q = 0; q < cb; q++) y[jb + q] -= acc[q];
-    }
-    for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        double acc[4] = { 0, 0, 0, 0 };
-        int64_t i0 = jb + cb;
-        dot1(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0, acc);
-        for (int q = cb - 1; q >= 0; q--) {
-            double v = y[jb + q] - acc[q];
-            for (int q2 = q + 1; q2 < cb; q2++) v -= c[q][jb + q2] * y[jb + q2];
-            y[jb + q] = v / c[q][jb + q];
-        }
+    for (int64_t j = nscol - 1; j >= 0; j--) {
+        const double *c = packed_col(L, ld, j);
+        double s = dot1_down(c + nscol, nb, E);
+        s += dot1_down(c + j + 1, nscol - j - 1, y + j + 1);
+        y[j] = (y[j] - s) / c[j];
     }
 }
 
@@ -541,10 +512,11 @@ AVX512_INLINE void tri8z_fwd(const double *const c[4], int cb, int64_t jb, doubl
 
 /* t_i -= sum_q c_q[i] z_q for i < count (t: count rows of 8); init: t starts at zero. */
 AVX512_INLINE void upd8z(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
-                         const __m512d *z, double *t, int init)
+                         const __m512d *z, double *t, int init, const double *pf)
 {
     __m512d z0 = z[0], z1 = z[1], z2 = z[2], z3 = z[3];
     for (int64_t i = 0; i < count; i++, t += 8) {
+        _mm_prefetch((const char *)(pf + 4 * i), _MM_HINT_T0);
         __m512d a = init ? _mm512_setzero_pd() : _mm512_loadu_pd(t);
         a = _mm512_fnmadd_pd(_mm512_set1_pd(c0[i]), z0, a);
         a = _mm512_fnmadd_pd(_mm512_set1_pd(c1[i]), z1, a);
@@ -556,12 +528,13 @@ AVX512_INLINE void upd8z(const double *c0, const double *c1, const double *c2, c
 
 /* acc_q += sum_i c_q[i] s_i for i < count (s: count rows of 8). */
 AVX512_INLINE void dot8z(const double *c0, const double *c1, const double *c2, const double *c3, int64_t count,
-                         const double *s, __m512d *acc)
+                         const double *s, __m512d *acc, const double *pf)
 {
     __m512d a0 = acc[0], a1 = acc[1], a2 = acc[2], a3 = acc[3];
     __m512d b0 = _mm512_setzero_pd(), b1 = b0, b2 = b0, b3 = b0;
     int64_t i = 0;
     for (; i + 1 < count; i += 2, s += 16) {
+        _mm_prefetch((const char *)(pf - 4 * i - 8), _MM_HINT_T0);
         __m512d u = _mm512_loadu_pd(s), v = _mm512_loadu_pd(s + 8);
         a0 = _mm512_fmadd_pd(_mm512_set1_pd(c0[i]), u, a0); b0 = _mm512_fmadd_pd(_mm512_set1_pd(c0[i + 1]), v, b0);
         a1 = _mm512_fmadd_pd(_mm512_set1_pd(c1[i]), u, a1); b1 = _mm512_fmadd_pd(_mm512_set1_pd(c1[i + 1]), v, b1);
@@ -590,42 +563,27 @@ AVX512 static void fwd_avx512_8(const double *L, int64_t ld, int64_t nscol, int6
         const double *c[4];
         int cb;
         block_cols(L, ld, nscol, jb, c, &cb);
+        const double *pf = block_end(L, ld, nscol, jb);
         tri8z_fwd(c, cb, jb, y);
         __m512d z[4];
         load_rows8z(y, jb, cb, z);
         int64_t i0 = jb + cb;
-        upd8z(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 8, 0);
-    }
-    for (int64_t jb = 0; jb < nscol; jb += 4) {     /* L21, once z is final */
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        __m512d z[4];
-        load_rows8z(y, jb, cb, z);
-        upd8z(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, jb == 0);
+        upd8z(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, z, y + i0 * 8, 0, pf);
+        upd8z(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, z, E, jb == 0, pf + 4 * (nscol - i0));
     }
 }
 
 AVX512 static void back_avx512_8(const double *L, int64_t ld, int64_t nscol, int64_t nb, double *y, const double *E)
 {
-    for (int64_t jb = 0; jb < nscol && nb > 0; jb += 4) {   /* y -= L21^T E first: E is final */
-        const double *c[4];
-        int cb;
-        block_cols(L, ld, nscol, jb, c, &cb);
-        __m512d acc[4] = { _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd() };
-        dot8z(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc);
-        for (int q = 0; q < cb; q++) {
-            double *yq = y + (jb + q) * 8;
-            _mm512_storeu_pd(yq, _mm512_sub_pd(_mm512_loadu_pd(yq), acc[q]));
-        }
-    }
     for (int64_t jb = (nscol - 1) / 4 * 4; jb >= 0; jb -= 4) {
         const double *c[4];
         int cb;
         block_cols(L, ld, nscol, jb, c, &cb);
+        const double *pf = c[0] + jb;
         __m512d acc[4] = { _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd() };
         int64_t i0 = jb + cb;
-        dot8z(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 8, acc);
+        dot8z(c[0] + nscol, c[1] + nscol, c[2] + nscol, c[3] + nscol, nb, E, acc, pf);
+        dot8z(c[0] + i0, c[1] + i0, c[2] + i0, c[3] + i0, nscol - i0, y + i0 * 8, acc, pf - 4 * nb);
         for (int q = cb - 1; q >= 0; q--) {
             double *yq = y + (jb + q) * 8;
             __m512d v = _mm512_sub_pd(_mm512_loadu_pd(yq), acc[q]);
