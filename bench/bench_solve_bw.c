@@ -192,15 +192,41 @@ static double best_solve(fem_factor *F, const double *B, double *X, int nrhs, in
  * the read speed depends on where the memory lies, and over 1.6 GB it was 36-38 GB/s a
  * thread where 256 MB gave 43-48 (22-24 December), so the 256 MB figure is a bound the
  * factor's own bytes could not reach. 0 where the array cannot be had. */
-static void read_bw_at_size(double bytes, double out[2])
+static double *read_bw_at_size(double bytes, double out[2])
 {
     size_t n = (size_t)(bytes / 8.0);
     double *a = malloc(sizeof(double) * (n ? n : 1));
     out[0] = out[1] = 0;
-    if (!a) return;
+    if (!a) return NULL;
     for (size_t i = 0; i < n; i++) a[i] = 1.0;
     for (int nt = 1; nt <= 2; nt++) out[nt - 1] = stream_bw(a, NULL, NULL, n, nt, 2, 5);
-    free(a);
+    return a;
+}
+
+/* The aim's figure: fehybrid's solve of one right-hand side on 2 threads against the read
+ * loop over one pass's bytes on 2 threads, one after the other nine times, best of each.
+ * Why alternate: this machine's two-thread bandwidth moves between about 40 and 90 GB/s
+ * from one second to the next (24 December), so a bound measured a minute before the solve
+ * can be either side of the one the solve ran under. */
+static int solve_against_read(fem_factor *F, const double *B, double *X, double bytes, double *a, fh_error *err)
+{
+    size_t n = (size_t)(bytes / 16.0);
+    fem_solve_code prev = fem_solve_set(FEM_SOLVE_OWN, 2);
+    double best_t = INFINITY, best_bw = 0;
+    int rc = fem_factor_solve(F, B, X, 1, err);
+    for (int r = 0; r < 9 && !rc; r++) {
+        double bw = stream_bw(a, NULL, NULL, n, 2, 2, 1), t0 = fh_now();
+        rc = fem_factor_solve(F, B, X, 1, err);
+        double t = fh_now() - t0;
+        if (bw > best_bw) best_bw = bw;
+        if (t < best_t) best_t = t;
+    }
+    fem_solve_set(prev, 0);
+    if (!rc)
+        printf("  the aim: fehybrid's solve, 2 threads, 1 right-hand side, alternating with the read loop over one"
+               " pass's bytes (best of 9 each): %.1f ms against a bound of %.1f ms (%.2f GB/s): %.2fx\n",
+               1e3 * best_t, 1e3 * bytes / best_bw, best_bw / 1e9, best_t / (bytes / best_bw));
+    return rc ? FH_EXIT_FAILED : 0;
 }
 
 static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err)
@@ -210,7 +236,7 @@ static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err
     printf("  LL^T: nnz(L) %.4g, %d supernodes, one pass reads %.4g entries + %.3g MB of indices;"
            " a solve reads %.3f GB\n", st->nnz_factor, st->nsuper, st->solve_entries, st->solve_index_bytes / 1e6,
            bytes / 1e9);
-    read_bw_at_size(bytes / 2, big);
+    double *big_a = read_bw_at_size(bytes / 2, big);
     printf("  read loop over one array of %.2f GB (one pass's bytes): 1 thread %.2f GB/s, 2 threads %.2f GB/s\n",
            bytes / 2e9, big[0] / 1e9, big[1] / 1e9);
     if (big[1] <= 0) big[1] = bw->read[1];
@@ -218,7 +244,7 @@ static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err
            " read 2 threads at the factor's size %.1f ms\n",
            1e3 * bytes / bw->triad[0], 1e3 * bytes / bw->triad[1], 1e3 * bytes / bw->read[1], 1e3 * bytes / big[1]);
     double *B = malloc(sizeof(double) * (size_t)n * 8), *X = malloc(sizeof(double) * (size_t)n * 8);
-    if (!B || !X) { free(B); free(X); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+    if (!B || !X) { free(B); free(X); free(big_a); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
     for (size_t i = 0; i < (size_t)n * 8; i++) B[i] = sin(0.37 * (double)i);
     int reps = env_int("BENCH_SOLVE_BW_REPS", 5), rc = 0, prev = fem_blas_solve_threads(0);
     int profile = env_int("BENCH_SOLVE_BW_PROFILE", 0);
@@ -229,7 +255,7 @@ static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err
         for (int r = 0; r < profile && !rc; r++) rc = fem_factor_solve(F, B, X, nrhs > 8 ? 8 : nrhs, err);
         printf("  %d solves of %d: %.1f ms each\n", profile, nrhs, 1e3 * (fh_now() - t0) / profile);
         fem_solve_set(was, 0);
-        free(B); free(X);
+        free(B); free(X); free(big_a);
         return rc ? rc : -1;
     }
     printf("  %-26s %4s %10s %10s %9s %18s %18s %16s %16s\n", "solve (threads)", "nrhs", "time", "CPU", "GB/s",
@@ -251,7 +277,8 @@ static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err
     }
     fem_solve_set(FEM_SOLVE_OWN, 2);
     fem_blas_solve_threads(prev);
-    free(B); free(X);
+    if (!rc && big_a) rc = solve_against_read(F, B, X, bytes, big_a, err);
+    free(B); free(X); free(big_a);
     return rc;
 }
 
