@@ -1,7 +1,8 @@
 /* The Lanczos basis' Gram-Schmidt products of src/fem/eigensolver/fem_lz_blas.c, C = A^T B
- * (fem_lz_gemm_tn) and W += alpha A C (fem_lz_gemm_nn), against their definitions summed in
- * long double, under each of fem_lz_set_simd's modes: BLAS, the default (the own AVX2
- * kernels of fem_lz_kern.c up to four columns), and the own kernels at every width. The
+ * (fem_lz_gemm_tn) and W += alpha A C (fem_lz_gemm_nn), and the Cholesky QR's W <- W R^-1
+ * (fem_lz_trsm), against their definitions summed in long double (for the last: W R against
+ * the W it started from), under each of fem_lz_set_simd's modes: BLAS, the default (the own
+ * AVX2 kernels of fem_lz_kern.c up to eight columns), and the own kernels at every width. The
  * shapes reach every path of the kernels: 1 to 9 columns (four at a time, then one at a
  * time), an odd and an even number of basis columns (the kernels pair them), row counts that
  * are not a multiple of 4 or 8 (the tails), one thread (small) and two (over 2e6 entries of
@@ -48,7 +49,21 @@ static double nn_error(int n, int q, int nb, double alpha, const double *A, cons
 
 static const char *mode_name(int mode) { return mode == 0 ? "BLAS" : mode == 1 ? "default" : "own kernels"; }
 
-/* Both products of one shape under one mode: two checks. */
+/* Largest |W R - W0| over the largest |W0|, R upper triangular (nb x nb). */
+static double trsm_error(int n, int nb, const double *R, const double *W0, const double *W)
+{
+    double worst = 0, scale = 0;
+    for (int c = 0; c < nb; c++)
+        for (int i = 0; i < n; i++) {
+            long double s = 0;
+            for (int k = 0; k <= c; k++) s += (long double)W[(size_t)k * n + i] * R[(size_t)c * nb + k];
+            scale = fmax(scale, fabs(W0[(size_t)c * n + i]));
+            worst = fmax(worst, fabs((double)s - W0[(size_t)c * n + i]));
+        }
+    return scale > 0 ? worst / scale : worst;
+}
+
+/* Both products and the triangular solve of one shape under one mode: three checks. */
 static void one(int n, int q, int nb, int mode)
 {
     double *A = malloc(sizeof(double) * (size_t)n * q), *B = malloc(sizeof(double) * (size_t)n * nb);
@@ -68,7 +83,15 @@ static void one(int n, int q, int nb, int mode)
     snprintf(name, sizeof name, "%s: W += alpha A C, n = %d, q = %d, %d column%s", mode_name(mode), n, q, nb,
              nb > 1 ? "s" : "");
     test_check(e < 1e-13, name, "largest error %.3g of the largest entry", e);
-    free(A); free(B); free(C); free(W);
+    double *R = calloc((size_t)nb * nb, sizeof(double));    /* upper triangular, diagonal in [1, 1.5] */
+    for (int c = 0; c < nb; c++)
+        for (int k = 0; k <= c; k++) R[(size_t)c * nb + k] = k == c ? 1.25 + urand() : 0.3 * urand();
+    memcpy(W, B, sizeof(double) * (size_t)n * nb);
+    fem_lz_trsm(n, nb, R, W);
+    e = trsm_error(n, nb, R, B, W);
+    snprintf(name, sizeof name, "%s: W <- W R^-1, n = %d, %d column%s", mode_name(mode), n, nb, nb > 1 ? "s" : "");
+    test_check(e < 1e-13, name, "largest error of W R %.3g of the largest entry", e);
+    free(A); free(B); free(C); free(W); free(R);
 }
 
 int main(void)
@@ -76,12 +99,12 @@ int main(void)
     /* small, one thread: every width 1..9, q odd and even, rows 1003 (tails of 3 and 3) */
     static const int widths[] = { 1, 2, 3, 4, 5, 7, 8, 9 };
     enum { NW = sizeof widths / sizeof widths[0] };
-    test_plan(3 * (NW * 2 * 2 + 2 * 2));
+    test_plan(3 * (NW * 2 * 3 + 2 * 3));
     fem_blas_threads(1);                        /* as the Lanczos run */
     for (int mode = 0; mode < 3; mode++) {
         fem_lz_set_simd(mode);
         if (mode > 0 && fem_lz_set_simd(mode) == 0) {    /* it answers 0 where there are none */
-            for (int k = 0; k < NW * 2 * 2 + 2 * 2; k++) test_skip("own Gram-Schmidt kernels", "this processor has no AVX2/FMA");
+            for (int k = 0; k < NW * 2 * 3 + 2 * 3; k++) test_skip("own Gram-Schmidt kernels", "this processor has no AVX2/FMA");
             continue;
         }
         for (int w = 0; w < NW; w++) {

@@ -10,11 +10,12 @@
  * A) stay on the calling thread.
  *
  * A^T B and W += A C with at most OWN_MAX_NB columns go through fem_lz_kern.c's own
- * kernels where the processor has AVX2: they read A once where dgemm reads it twice. On the
- * full bridge (n = 836,819, q = 60, two threads; build/bench/bench_lz_products) A^T B /
- * W += A C took, against OpenBLAS 0.3.21's Haswell kernels, 8.4 / 12.7 ms against 14.6 / 13.0
- * for one column, 15.1 / 10.3 against 19.7 / 17.1 for four, and 22.6 / 19.9 against
- * 21.6 / 19.2 for eight: with eight the flops, not the reading, bound the product, and
+ * kernels where the processor has AVX2: they read A once where dgemm reads it twice, and
+ * as a few long streams. On the full bridge (n = 836,819, q = 60, two threads;
+ * build/bench/bench_lz_products, 24 December) A^T B / W += A C took, against OpenBLAS
+ * 0.3.21's Haswell kernels, 6.9 / 9.9 ms against 13.1 / 11.8 for one column, 8.4 / 8.1
+ * against 18.2 / 15.9 for four, and 16.7 / 14.6 against 20.2 / 18.2 for eight (where the
+ * own kernels were slower than dgemm before they read A as streams, and stopped at four).
  * OpenBLAS' AVX-512 kernels, where it uses them, are twice as wide. The restart's rotation
  * (q x k, k up to q) and the triangular solve stay on BLAS. */
 #include "fem/eigensolver/fem_lz_blas.h"
@@ -25,7 +26,7 @@
 #include <string.h>
 
 #define SPLIT_WORK 2000000.0
-#define OWN_MAX_NB 4
+#define OWN_MAX_NB 8
 
 typedef enum { OP_TN, OP_NN, OP_TRSM, OP_ROTATE } op_kind;
 
@@ -86,8 +87,9 @@ static void run_part(const part *p)
         }
         break;
     case OP_TRSM:
-        cblas_dtrsm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, p->rows, p->nb, 1.0, p->B,
-                    p->nb, p->W + p->r0, p->n);
+        if (use_simd(p->nb)) fem_lzk_trsm(p->rows, p->nb, p->B, p->W + p->r0, p->n);
+        else cblas_dtrsm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, p->rows, p->nb, 1.0, p->B,
+                         p->nb, p->W + p->r0, p->n);
         break;
     }
 }

@@ -1,16 +1,23 @@
 /* The block Gram-Schmidt products on a row range, AVX2/FMA (see fem_lz_kern.h for why).
  *
- * tn (C = A^T B): the rows go in chunks of TN_CHUNK, so that B's chunk (at most 8 columns,
- * 32 KB) stays in the first-level cache while A's columns stream past it two at a time;
- * each pair of A columns meets four B columns in eight 4-wide accumulators (2 loads of A,
- * 4 of B, 8 FMAs every four rows). The accumulators of every (j, c) pair live in a small
+ * Both products go through the rows in chunks of 512, and within a chunk through A's
+ * columns two at a time, each pair's rows one stretch of 4 KB a column. Why: on the
+ * machines here a pass over memory runs at the read speed only while it reads few streams
+ * that go on long enough for the hardware prefetcher (docs/solve_bandwidth.md, 24 December);
+ * the q columns of A are q streams a page apart. So while a pair is worked on, the next
+ * pair's stretches (or the next chunk's first pair) are prefetched, and each stretch is
+ * read as one stream. (nn used to take eight rows of all q columns at a time, prefetching
+ * each column a few tiles ahead: 16.2 ms for four columns on the full bridge's basis,
+ * against 8.1 now; tn without the prefetch 13.1 ms against 8.4.)
+ *
+ * tn (C = A^T B): B's chunk (at most 8 columns, 32 KB) stays in the first-level cache while
+ * A's pairs pass; each pair meets four B columns in eight 4-wide accumulators (2 loads of
+ * A, 4 of B, 8 FMAs every four rows). The accumulators of every (j, c) pair live in a small
  * array across chunks and are summed across their four lanes once at the end.
  *
- * nn (W += A S): eight rows of four W columns are eight registers; every column j of A
- * adds two loads of A and four broadcasts of S into them. A tile's q cache lines of A are
- * read from memory for its first four W columns and from the cache for the next four, and
- * they are prefetched a few tiles ahead: the q columns of A are q streams a page apart,
- * more than the hardware prefetcher follows.
+ * nn (W += A S): each pair adds into four W columns of the chunk (16 KB, in the cache), in
+ * the order of j, so every entry of W gets the same sums in the same order as a loop over
+ * j would give it.
  *
  * Remainders (fewer than four W or B columns, an odd A column, the last rows) go through
  * narrower tiles or plain loops of the same sums. */
@@ -23,7 +30,7 @@
 #define AVX __attribute__((target("avx2,fma")))
 #define AVX_INLINE static inline __attribute__((always_inline, target("avx2,fma")))
 
-enum { TN_CHUNK = 512, NN_PREFETCH = 32 };
+enum { TN_CHUNK = 512, NN_CHUNK = 512 };
 
 int fem_lzk_have_simd(void)
 {
@@ -33,12 +40,14 @@ int fem_lzk_have_simd(void)
 
 /* Two A columns against four B columns over len rows (len a multiple of 4). */
 AVX_INLINE void tn_2x4(long len, const double *a0, const double *a1, const double *const b[4], __m256d *acc0,
-                       __m256d *acc1)
+                       __m256d *acc1, const double *p0, const double *p1)
 {
     __m256d s00 = acc0[0], s01 = acc0[1], s02 = acc0[2], s03 = acc0[3];
     __m256d s10 = acc1[0], s11 = acc1[1], s12 = acc1[2], s13 = acc1[3];
     const double *b0 = b[0], *b1 = b[1], *b2 = b[2], *b3 = b[3];
     for (long i = 0; i < len; i += 4) {
+        _mm_prefetch((const char *)(p0 + i), _MM_HINT_T0);
+        _mm_prefetch((const char *)(p1 + i), _MM_HINT_T0);
         __m256d x0 = _mm256_loadu_pd(a0 + i), x1 = _mm256_loadu_pd(a1 + i), y;
         y = _mm256_loadu_pd(b0 + i); s00 = _mm256_fmadd_pd(x0, y, s00); s10 = _mm256_fmadd_pd(x1, y, s10);
         y = _mm256_loadu_pd(b1 + i); s01 = _mm256_fmadd_pd(x0, y, s01); s11 = _mm256_fmadd_pd(x1, y, s11);
@@ -76,7 +85,11 @@ AVX_INLINE void tn_chunk(long i0, long len, int q, int nb, const double *A, long
         for (int j = 0; j < q; j += 2) {
             const double *a0 = A + j * lda + i0;
             int two = j + 1 < q;
-            tn_2x4(len, a0, two ? a0 + lda : a0, b, acc + (size_t)j * nb + c, two ? acc + (size_t)(j + 1) * nb + c : junk);
+            /* the next pair's rows (or the next chunk's first pair) are fetched while this
+             * pair is worked on: each is a new stream, which the prefetcher would start late */
+            const double *p0 = j + 2 < q ? a0 + 2 * lda : A + i0 + len, *p1 = j + 3 < q ? a0 + 3 * lda : p0 + lda;
+            tn_2x4(len, a0, two ? a0 + lda : a0, b, acc + (size_t)j * nb + c, two ? acc + (size_t)(j + 1) * nb + c : junk,
+                   p0, p1);
         }
     }
     for (; c < nb; c++) {
@@ -116,57 +129,112 @@ AVX int fem_lzk_tn(int rows, int q, int nb, const double *A, long lda, const dou
     return 0;
 }
 
-/* Eight rows of four W columns: w[c] += sum_j A[:, j] S[j nb + c]. */
-AVX_INLINE void nn_8x4(int q, const double *A, long lda, const double *S, int nb, double *const w[4])
+/* Two A columns into four W columns over len rows (a multiple of 4), in the order of j:
+ * w[c] += a0 S0[c], then += a1 S1[c]. p0, p1: the next pair's rows, prefetched. */
+AVX_INLINE void nn_2x4(long len, const double *a0, const double *a1, const double *S0, const double *S1,
+                       double *const w[4], const double *p0, const double *p1)
 {
-    __m256d w00 = _mm256_loadu_pd(w[0]), w01 = _mm256_loadu_pd(w[0] + 4);
-    __m256d w10 = _mm256_loadu_pd(w[1]), w11 = _mm256_loadu_pd(w[1] + 4);
-    __m256d w20 = _mm256_loadu_pd(w[2]), w21 = _mm256_loadu_pd(w[2] + 4);
-    __m256d w30 = _mm256_loadu_pd(w[3]), w31 = _mm256_loadu_pd(w[3] + 4);
-    for (int j = 0; j < q; j++, A += lda, S += nb) {
-        _mm_prefetch((const char *)(A + NN_PREFETCH), _MM_HINT_T0);
-        __m256d x0 = _mm256_loadu_pd(A), x1 = _mm256_loadu_pd(A + 4), s;
-        s = _mm256_broadcast_sd(S);     w00 = _mm256_fmadd_pd(x0, s, w00); w01 = _mm256_fmadd_pd(x1, s, w01);
-        s = _mm256_broadcast_sd(S + 1); w10 = _mm256_fmadd_pd(x0, s, w10); w11 = _mm256_fmadd_pd(x1, s, w11);
-        s = _mm256_broadcast_sd(S + 2); w20 = _mm256_fmadd_pd(x0, s, w20); w21 = _mm256_fmadd_pd(x1, s, w21);
-        s = _mm256_broadcast_sd(S + 3); w30 = _mm256_fmadd_pd(x0, s, w30); w31 = _mm256_fmadd_pd(x1, s, w31);
+    __m256d s00 = _mm256_broadcast_sd(S0), s01 = _mm256_broadcast_sd(S0 + 1);
+    __m256d s02 = _mm256_broadcast_sd(S0 + 2), s03 = _mm256_broadcast_sd(S0 + 3);
+    __m256d s10 = _mm256_broadcast_sd(S1), s11 = _mm256_broadcast_sd(S1 + 1);
+    __m256d s12 = _mm256_broadcast_sd(S1 + 2), s13 = _mm256_broadcast_sd(S1 + 3);
+    double *w0 = w[0], *w1 = w[1], *w2 = w[2], *w3 = w[3];
+    for (long i = 0; i < len; i += 4) {
+        _mm_prefetch((const char *)(p0 + i), _MM_HINT_T0);
+        _mm_prefetch((const char *)(p1 + i), _MM_HINT_T0);
+        __m256d x0 = _mm256_loadu_pd(a0 + i), x1 = _mm256_loadu_pd(a1 + i);
+        _mm256_storeu_pd(w0 + i, _mm256_fmadd_pd(x1, s10, _mm256_fmadd_pd(x0, s00, _mm256_loadu_pd(w0 + i))));
+        _mm256_storeu_pd(w1 + i, _mm256_fmadd_pd(x1, s11, _mm256_fmadd_pd(x0, s01, _mm256_loadu_pd(w1 + i))));
+        _mm256_storeu_pd(w2 + i, _mm256_fmadd_pd(x1, s12, _mm256_fmadd_pd(x0, s02, _mm256_loadu_pd(w2 + i))));
+        _mm256_storeu_pd(w3 + i, _mm256_fmadd_pd(x1, s13, _mm256_fmadd_pd(x0, s03, _mm256_loadu_pd(w3 + i))));
     }
-    _mm256_storeu_pd(w[0], w00); _mm256_storeu_pd(w[0] + 4, w01);
-    _mm256_storeu_pd(w[1], w10); _mm256_storeu_pd(w[1] + 4, w11);
-    _mm256_storeu_pd(w[2], w20); _mm256_storeu_pd(w[2] + 4, w21);
-    _mm256_storeu_pd(w[3], w30); _mm256_storeu_pd(w[3] + 4, w31);
 }
 
-/* Eight rows of one W column. */
-AVX_INLINE void nn_8x1(int q, const double *A, long lda, const double *S, int nb, double *w)
+/* Two A columns into one W column over len rows (a multiple of 4), j in order. */
+AVX_INLINE void nn_2x1(long len, const double *a0, const double *a1, double s0, double s1, double *w0)
 {
-    __m256d w0 = _mm256_loadu_pd(w), w1 = _mm256_loadu_pd(w + 4);
-    for (int j = 0; j < q; j++, A += lda, S += nb) {
-        __m256d s = _mm256_broadcast_sd(S);
-        w0 = _mm256_fmadd_pd(_mm256_loadu_pd(A), s, w0);
-        w1 = _mm256_fmadd_pd(_mm256_loadu_pd(A + 4), s, w1);
+    __m256d u = _mm256_set1_pd(s0), v = _mm256_set1_pd(s1);
+    for (long i = 0; i < len; i += 4)
+        _mm256_storeu_pd(w0 + i, _mm256_fmadd_pd(_mm256_loadu_pd(a1 + i), v,
+                                                 _mm256_fmadd_pd(_mm256_loadu_pd(a0 + i), u, _mm256_loadu_pd(w0 + i))));
+}
+
+/* One A column into one W column over len rows (a multiple of 4). */
+AVX_INLINE void nn_1x1(long len, const double *a0, double s0, double *w0)
+{
+    __m256d s = _mm256_set1_pd(s0);
+    for (long i = 0; i < len; i += 4) _mm256_storeu_pd(w0 + i, _mm256_fmadd_pd(_mm256_loadu_pd(a0 + i), s, _mm256_loadu_pd(w0 + i)));
+}
+
+/* One chunk of len rows (a multiple of 4) from row i0: W[:, c] += sum_j A[:, j] S[j nb + c],
+ * j in order. */
+AVX_INLINE void nn_chunk(long i0, long len, int q, int nb, const double *A, long lda, const double *S, double *W,
+                         long ldw)
+{
+    int c = 0;
+    for (; c + 4 <= nb; c += 4) {
+        double *w[4] = { W + c * ldw + i0, W + (c + 1) * ldw + i0, W + (c + 2) * ldw + i0, W + (c + 3) * ldw + i0 };
+        int j = 0;
+        for (; j + 2 <= q; j += 2) {
+            const double *a0 = A + j * lda + i0;
+            const double *p0 = j + 2 < q ? a0 + 2 * lda : A + i0 + len, *p1 = j + 3 < q ? a0 + 3 * lda : p0 + lda;
+            nn_2x4(len, a0, a0 + lda, S + (size_t)j * nb + c, S + (size_t)(j + 1) * nb + c, w, p0, p1);
+        }
+        if (j < q)
+            for (int k = 0; k < 4; k++) nn_1x1(len, A + j * lda + i0, S[(size_t)j * nb + c + k], w[k]);
     }
-    _mm256_storeu_pd(w, w0);
-    _mm256_storeu_pd(w + 4, w1);
+    for (; c < nb; c++) {
+        int j = 0;
+        for (; j + 2 <= q; j += 2)
+            nn_2x1(len, A + j * lda + i0, A + (j + 1) * lda + i0, S[(size_t)j * nb + c], S[(size_t)(j + 1) * nb + c],
+                   W + c * ldw + i0);
+        if (j < q) nn_1x1(len, A + j * lda + i0, S[(size_t)j * nb + c], W + c * ldw + i0);
+    }
 }
 
 AVX void fem_lzk_nn(int rows, int q, int nb, const double *A, long lda, const double *S, double *W, long ldw)
 {
     if (q <= 0 || nb <= 0) return;
-    long rows8 = rows & ~7L;
-    for (long i = 0; i < rows8; i += 8) {
-        int c = 0;
-        for (; c + 4 <= nb; c += 4) {
-            double *w[4] = { W + c * ldw + i, W + (c + 1) * ldw + i, W + (c + 2) * ldw + i, W + (c + 3) * ldw + i };
-            nn_8x4(q, A + i, lda, S + c, nb, w);
-        }
-        for (; c < nb; c++) nn_8x1(q, A + i, lda, S + c, nb, W + c * ldw + i);
-    }
-    for (long i = rows8; i < rows; i++)
+    long rows4 = rows & ~3L;
+    for (long i0 = 0; i0 < rows4; i0 += NN_CHUNK)
+        nn_chunk(i0, rows4 - i0 < NN_CHUNK ? rows4 - i0 : NN_CHUNK, q, nb, A, lda, S, W, ldw);
+    for (long i = rows4; i < rows; i++)
         for (int c = 0; c < nb; c++) {
             double s = W[c * ldw + i];
             for (int j = 0; j < q; j++) s += A[j * lda + i] * S[(size_t)j * nb + c];
             W[c * ldw + i] = s;
+        }
+}
+/* W <- W R^-1 on the rows of one chunk (len a multiple of 4): column by column, w_c = (w_c -
+ * sum_{k<c} R[k,c] w_k) times 1 / R[c,c], the earlier columns read back from the cache.
+ * p: the next column's rows (or the next chunk's first), prefetched. */
+AVX_INLINE void trsm_chunk(long i0, long len, int nb, const double *R, double *W, long ldw)
+{
+    for (int c = 0; c < nb; c++) {
+        double *wc = W + c * ldw + i0;
+        const double *p = c + 1 < nb ? wc + ldw : W + i0 + len;
+        __m256d d = _mm256_set1_pd(1.0 / R[(size_t)c * nb + c]);
+        for (long i = 0; i < len; i += 4) {
+            _mm_prefetch((const char *)(p + i), _MM_HINT_T0);
+            __m256d v = _mm256_loadu_pd(wc + i);
+            for (int k = 0; k < c; k++)
+                v = _mm256_fnmadd_pd(_mm256_set1_pd(R[(size_t)c * nb + k]), _mm256_loadu_pd(W + k * ldw + i0 + i), v);
+            _mm256_storeu_pd(wc + i, _mm256_mul_pd(v, d));
+        }
+    }
+}
+
+AVX void fem_lzk_trsm(int rows, int nb, const double *R, double *W, long ldw)
+{
+    if (nb <= 0) return;
+    long rows4 = rows & ~3L;
+    for (long i0 = 0; i0 < rows4; i0 += NN_CHUNK)
+        trsm_chunk(i0, rows4 - i0 < NN_CHUNK ? rows4 - i0 : NN_CHUNK, nb, R, W, ldw);
+    for (long i = rows4; i < rows; i++)
+        for (int c = 0; c < nb; c++) {
+            double v = W[c * ldw + i];
+            for (int k = 0; k < c; k++) v -= R[(size_t)c * nb + k] * W[k * ldw + i];
+            W[c * ldw + i] = v * (1.0 / R[(size_t)c * nb + c]);
         }
 }
 #else
@@ -179,5 +247,9 @@ int fem_lzk_tn(int rows, int q, int nb, const double *A, long lda, const double 
 void fem_lzk_nn(int rows, int q, int nb, const double *A, long lda, const double *S, double *W, long ldw)
 {
     (void)rows; (void)q; (void)nb; (void)A; (void)lda; (void)S; (void)W; (void)ldw;
+}
+void fem_lzk_trsm(int rows, int nb, const double *R, double *W, long ldw)
+{
+    (void)rows; (void)nb; (void)R; (void)W; (void)ldw;
 }
 #endif

@@ -10,6 +10,7 @@
  *
  *   tn:  C = A^T B   (A rows x q, B rows x nb, C q x nb written, leading dimension q)
  *   nn:  W += A S    (S q x nb given row by row: S[j nb + c]; W rows x nb)
+ *   trsm: W <- W R^-1 (the block's Cholesky QR; R upper triangular, nb x nb)
  * lda, ldb, ldw are the leading dimensions of A, B, W (n: the caller offsets the pointers
  * to the row range). */
 #ifndef FEM_LZ_KERN_H
@@ -20,4 +21,6 @@ int fem_lzk_have_simd(void);
 /* 0 when done, -1 when out of memory (nothing written). */
 int fem_lzk_tn(int rows, int q, int nb, const double *A, long lda, const double *B, long ldb, double *C);
 void fem_lzk_nn(int rows, int q, int nb, const double *A, long lda, const double *S, double *W, long ldw);
+/* W <- W R^-1, R upper triangular nb x nb (leading dimension nb), W rows x nb. */
+void fem_lzk_trsm(int rows, int nb, const double *R, double *W, long ldw);
 #endif
