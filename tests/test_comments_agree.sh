@@ -12,11 +12,12 @@ h=$(header src/fem/fem_reduce.c)
 check "fem_reduce_header_says_the_eigensolver_reuses_the_factor" bash -c '
   grep -q "mo.factor = F;" src/fem/fem_reduce.c &&
   printf "%s" "$1" | grep -q "handed the same factor" && ! printf "%s" "$1" | grep -q "factorises its own"' _ "$h"
-# fem_solver.c sends FEM_FACTOR_LDLT to MUMPS (fem_solver_mumps.c), LLT to CHOLMOD
+# fem_solver.c sends FEM_FACTOR_LDLT to MUMPS (fem_solver_mumps.c), LLT to CHOLMOD (whose
+# analysis fem_solver_analyse.c makes)
 h=$(header src/fem/solvers/fem_solver.h)
 check "fem_solver_header_names_cholmod_for_llt_and_mumps_for_ldlt" bash -c '
   grep -q "fem_mumps_factor\|fem_mumps_new\|fem_mumps_refactor" src/fem/solvers/fem_solver.c &&
-  grep -q "cholmod_analyze" src/fem/solvers/fem_solver.c &&
+  grep -q "cholmod_analyze" src/fem/solvers/fem_solver_analyse.c &&
   printf "%s" "$1" | grep -q "LLT is CHOLMOD" && printf "%s" "$1" | grep -q "LDLT is MUMPS" &&
   ! printf "%s" "$1" | grep -q "factorisation on CHOLMOD"' _ "$h"
 # the membranes test_patch_membrane.c names are those the element files say they use

@@ -1,6 +1,8 @@
 /* CHOLMOD behind fem_solver.h. Why a wrapper: the rest of the FE code sees only fem_csc
  * and plain arrays; CHOLMOD's common block, its printing and its failure codes stay here,
  * and a failure comes back as a column number the caller can turn into "node 17 DOF 2".
+ * The analysis (ordering, symbolic factorisation, fit check, out of core) is in
+ * fem_solver_analyse.c; the factor's state, shared with it, in fem_solver_int.h.
  *
  * LLT uses CHOLMOD's supernodal analysis and factor (BLAS-3, fastest) and needs a positive
  * definite matrix; its numeric factorisation is our multifrontal one on CHOLMOD's
@@ -17,15 +19,10 @@
  * Models that fit the int interface keep it: the long one cost 12 % more peak memory and
  * a slower analysis on a 237,606-equation plate (bench/bench_static.c, FEHYBRID_INDEX64=1).
  * fem_factor_options.index64 (or FEHYBRID_INDEX64=1) forces the long one, for tests. */
-#include "fem/solvers/fem_solver.h"
+#include "fem/solvers/fem_solver_int.h"
 #include "fem/solvers/fem_factor_fit.h"
-#include "fem/solvers/fem_solver_mumps.h"
-#include "fem/solvers/fem_solver_ooc.h"
 #include "fem/solvers/fem_mpi.h"
-#include "fem/solvers/fem_supersolve.h"
-#include "fem/solvers/fem_order_blocks.h"
 #include "fem/solvers/fem_multifrontal.h"
-#include <cholmod.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -33,42 +30,9 @@
 #include <string.h>
 #include "util/progress.h"
 
-struct fem_factor {
-    cholmod_common c;
-    cholmod_factor *L;
-    fem_factor_kind kind;
-    fem_csc *owned;          /* K - sigma*M when a copy was needed */
-    const fem_csc *A;        /* the matrix factorised (owned or the caller's K) */
-    cholmod_sparse view;     /* CHOLMOD header over A (or lp, li) and A's values */
-    SuiteSparse_long *lp, *li;/* wide: A's pattern in 64-bit indices */
-    int wide;                /* CHOLMOD's long interface is the one in use (c, L, X, Y, E) */
-    cholmod_dense *X, *Y, *E;/* solve workspaces reused across solves */
-    fem_ss *ss;              /* the own supernodal solve's plan for L's pattern (made at the first solve) */
-    int packed;              /* L's values are in the plan's packed layout (fem_ss_pack), L->xsize
-                                shrunk to it; xsize_full is CHOLMOD's */
-    size_t xsize_full;
-    int layout_fixed;        /* pointers into L's values are out (fem_factor_tail): never moved again */
-    int metis_given;         /* L's order is METIS' on the equations' blocks (analyze_best_blocks) */
-    fem_mumps *mu;           /* LDLT: the indefinite factorisation */
-    fem_ooc *ooc;            /* LLT out of core (MUMPS; fem_solver_ooc.h), else NULL */
-    const fem_factor_ops *ops;/* solves made by another module (fem_factor_from_ops), else NULL */
-    void *ops_ctx;
-    int *last, nlast;        /* equations the LL^T orders last (fem_factor_new_last), else 0 */
-    double ooc_cap;          /* its working-memory cap, bytes (ICNTL(23)) */
-    double held, later;      /* bytes of K, M, K - sigma M; of the Lanczos basis (fit check) */
-    const fem_csc *pend_K, *pend_M;/* owned's values still to be made, K - pend_sigma M (only
-                                during the call that formed it: fill_values) */
-    double pend_sigma;
-    fem_factor_stats st;
-    int n;                   /* equations, fixed for the factor's life */
-    int use_mumps;           /* LDLT, or any kind across several MPI ranks */
-    int analysed;            /* the analysis (L's symbolic part, or MUMPS') is that of A's pattern */
-    int ok;                  /* the last (re)factorisation succeeded: solves are allowed */
-    int own_numeric;         /* the last LL^T's values are our multifrontal one's (own_numeric) */
-};
 
 /* CHOLMOD's int or long interface (F->wide), the same calls either way. */
-static void ch_start(fem_factor *F, int wide)
+void fem_factor_ch_start(fem_factor *F, int wide)
 {
     F->wide = wide;
     if (wide) cholmod_l_start(&F->c);
@@ -80,7 +44,7 @@ static void ch_start(fem_factor *F, int wide)
     F->c.quick_return_if_not_posdef = 1;
 }
 
-static void ch_free_factor(fem_factor *F)
+void fem_factor_ch_free_factor(fem_factor *F)
 {
     fem_ss_free(F->ss);
     F->ss = NULL;
@@ -97,9 +61,9 @@ static void ch_free_dense(fem_factor *F, cholmod_dense **X)
     else cholmod_free_dense(X, &F->c);
 }
 
-static void ch_finish(fem_factor *F)
+void fem_factor_ch_finish(fem_factor *F)
 {
-    ch_free_factor(F);
+    fem_factor_ch_free_factor(F);
     ch_free_dense(F, &F->X);
     ch_free_dense(F, &F->Y);
     ch_free_dense(F, &F->E);
@@ -115,7 +79,7 @@ static long long ix(const void *a, size_t k, int wide)
 
 /* CHOLMOD's header over A: its own arrays (int), or the 64-bit copy of its pattern (wide;
  * kept when same is set: the previous matrix had that pattern). */
-static int set_view(fem_factor *F, int same, fh_error *err)
+int fem_factor_set_view(fem_factor *F, int same, fh_error *err)
 {
     const fem_csc *A = F->A;
     size_t nnz = fem_csc_nnz(A);
@@ -167,7 +131,7 @@ static int form_matrix(const fem_csc *K, const fem_csc *M, double sigma, fem_csc
 }
 
 /* The values of K - sigma M that form_matrix left to be made, now. */
-static int fill_values(fem_factor *F, fh_error *err)
+int fem_factor_fill_values(fem_factor *F, fh_error *err)
 {
     if (!F->owned || F->owned->val || !F->pend_K) return 0;
     if (fem_csc_fill_add(F->owned, F->pend_K, -F->pend_sigma, F->pend_M))
@@ -185,7 +149,7 @@ static int adopt_matrix(fem_factor *F, fem_csc *owned, const fem_csc *A, int sam
     F->owned = owned;
     F->A = A;
     if (F->use_mumps) return 0;        /* MUMPS reads fem_csc itself */
-    return set_view(F, same, err);
+    return fem_factor_set_view(F, same, err);
 }
 
 static double diag_of(const fem_csc *A, int j)
@@ -195,7 +159,7 @@ static double diag_of(const fem_csc *A, int j)
 }
 
 /* -1 never out of core, 0 when the in-core factor will not fit, 1 always (fem_solver.h). */
-static int ooc_mode(void)
+int fem_factor_ooc_mode(void)
 {
     int m = fem_factor_get_options()->ooc;
     if (m) return m;
@@ -207,6 +171,7 @@ static int ooc_mode(void)
 
 static fem_factor_method last_method = { "none", 0, 0 };
 const fem_factor_method *fem_factor_last_method(void) { return &last_method; }
+fem_factor_method *fem_factor_method_now(void) { return &last_method; }
 
 /* A's bytes: its values, and its pattern unless it shares K's (counted with K). */
 static double csc_bytes(const fem_csc *A, const fem_csc *K)
@@ -370,7 +335,7 @@ static int own_numeric(fem_factor *F, fh_error *err)
 
 static int numeric(fem_factor *F, int *bad_col, fh_error *err)
 {
-    if (F->ooc) return fill_values(F, err) ? FH_EXIT_FAILED : numeric_ooc(F, err);
+    if (F->ooc) return fem_factor_fill_values(F, err) ? FH_EXIT_FAILED : numeric_ooc(F, err);
     if (unpack_values(F, 0, err)) return FH_EXIT_FAILED;
     if (F->L->is_super && F->L->xtype == CHOLMOD_PATTERN) {     /* the factor's values first: form_matrix */
         int ok = F->wide ? cholmod_l_change_factor(CHOLMOD_REAL, 1, 1, 1, 1, F->L, &F->c)
@@ -383,7 +348,7 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     int own = own_numeric(F, err);
     if (own < 0) return FH_EXIT_FAILED;
     if (!own) {
-        if (fill_values(F, err)) return FH_EXIT_FAILED;
+        if (fem_factor_fill_values(F, err)) return FH_EXIT_FAILED;
         int prev = fem_blas_threads(0);
         if (F->wide) cholmod_l_factorize(&F->view, F->L, &F->c);
         else cholmod_factorize(&F->view, F->L, &F->c);
@@ -420,7 +385,7 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     return 0;
 }
 
-/* The out-of-core numeric factorisation (the analysis made by ooc_analyse). */
+/* The out-of-core numeric factorisation (the analysis made by fem_factor_analyse, fem_solver_analyse.c). */
 static int numeric_ooc(fem_factor *F, fh_error *err)
 {
     F->ok = 0;
@@ -429,231 +394,6 @@ static int numeric_ooc(fem_factor *F, fh_error *err)
     F->ok = 1;
     last_method.method = "mumps_out_of_core";
     last_method.scratch_bytes = fem_ooc_scratch_bytes(F->ooc);
-    return 0;
-}
-
-static void set_ordering(cholmod_common *c, fem_ordering o)
-{
-    if (o == FEM_ORDER_BEST) { c->nmethods = 0; return; }   /* CHOLMOD's own strategy */
-    c->nmethods = 1;
-    c->method[0].ordering = o == FEM_ORDER_METIS ? CHOLMOD_METIS : o == FEM_ORDER_NESDIS ? CHOLMOD_NESDIS
-                                                                                      : CHOLMOD_AMD;
-}
-
-static const char *cholmod_ordering_name(int ord)
-{
-    switch (ord) {
-    case CHOLMOD_AMD: return "AMD";
-    case CHOLMOD_METIS: return "METIS";
-    case CHOLMOD_NESDIS: return "NESDIS";
-    case CHOLMOD_COLAMD: return "COLAMD";
-    case CHOLMOD_NATURAL: return "natural";
-    default: return "given";
-    }
-}
-
-/* Bytes the numeric factorisation will allocate, from the symbolic supernodal factor: the
- * factor's values, the largest update matrix, the two permuted copies of A (values and
- * rows) cholmod_factorize makes, and O(n) integer workspace. */
-static double predicted_bytes(const fem_factor *F)
-{
-    const cholmod_factor *L = F->L;
-    double x = L->is_super ? (double)L->xsize + (double)L->maxcsize : F->c.lnz;
-    return 8.0 * x + 2.0 * (F->wide ? 16.0 : 12.0) * (double)fem_csc_nnz(F->A) + 64.0 * (double)F->n;
-}
-
-/* The int analysis cannot serve: it failed (other than for memory), or its factor or index
- * arrays come within a factor 2 of 2^31 entries. */
-static int needs_wide(const fem_factor *F)
-{
-    const double lim = INT_MAX / 2;
-    if (!F->L) return F->c.status != CHOLMOD_OUT_OF_MEMORY;
-    return F->c.lnz > lim || (F->L->is_super && ((double)F->L->xsize > lim || (double)F->L->ssize > lim));
-}
-
-/* CAMD with F->last in a constraint set of its own, ordered after every other equation,
- * and the analysis under that order (postordered: the last set, at the root of the
- * elimination tree, stays last). NULL (c.status says why) as cholmod_analyze. */
-static cholmod_factor *analyze_last(fem_factor *F)
-{
-    size_t n = (size_t)F->n, w = F->wide ? sizeof(SuiteSparse_long) : sizeof(int);
-    void *cm = calloc(n + 1, w), *perm = malloc((n + 1) * w);
-    cholmod_factor *L = NULL;
-    if (cm && perm) {
-        for (int k = 0; k < F->nlast; k++) {
-            if (F->wide) ((SuiteSparse_long *)cm)[F->last[k]] = 1;
-            else ((int *)cm)[F->last[k]] = 1;
-        }
-        int ok = F->wide ? cholmod_l_camd(&F->view, NULL, 0, cm, perm, &F->c)
-                         : cholmod_camd(&F->view, NULL, 0, cm, perm, &F->c);
-        F->c.nmethods = 1;
-        F->c.method[0].ordering = CHOLMOD_GIVEN;
-        if (ok) L = F->wide ? cholmod_l_analyze_p(&F->view, perm, NULL, 0, &F->c)
-                            : cholmod_analyze_p(&F->view, perm, NULL, 0, &F->c);
-    } else {
-        F->c.status = CHOLMOD_OUT_OF_MEMORY;
-    }
-    free(cm); free(perm);
-    return L;
-}
-
-/* CHOLMOD's own strategy for "best" (AMD; METIS too where AMD's order is poor: fl >= 500
- * nnz(L) and nnz(L) >= 5 nnz(A); the one of least nnz(L) kept, AMD on a tie), with METIS
- * ordering the graph of the equations' blocks (fem_order_blocks.c) instead of the graph of
- * the equations: on the 841k girder that try took 1.7 s where AMD's whole analysis took
- * 0.6 s. The int interface; NULL with c.status as cholmod_analyze. */
-static cholmod_factor *analyze_best_blocks(fem_factor *F)
-{
-    cholmod_common *c = &F->c;
-    c->nmethods = 1;
-    c->method[0].ordering = CHOLMOD_AMD;
-    cholmod_factor *L = cholmod_analyze(&F->view, c);
-    double lnz = c->lnz, fl = c->fl;
-    if (!L || fl < 500 * lnz || lnz < 5 * (double)fem_csc_nnz(F->A)) return L;
-    int *perm = malloc(sizeof(int) * (size_t)F->n);
-    cholmod_factor *Lm = NULL;
-    if (perm && fem_order_metis_blocks(F->A, c, perm) == 0) {
-        c->method[0].ordering = CHOLMOD_GIVEN;
-        Lm = cholmod_analyze_p(&F->view, perm, NULL, 0, c);
-    }
-    free(perm);
-    c->status = CHOLMOD_OK;                     /* a failed second try leaves AMD's */
-    if (Lm && c->lnz < lnz) {
-        cholmod_free_factor(&L, c);
-        F->metis_given = 1;
-        return Lm;
-    }
-    if (Lm) cholmod_free_factor(&Lm, c);
-    c->method[0].ordering = CHOLMOD_AMD;        /* what symbolic() reports: AMD's */
-    c->selected = 0;
-    c->lnz = lnz;
-    c->fl = fl;
-    return L;
-}
-
-/* Ordering and symbolic factorisation of A's pattern under o (or CAMD with F->last last):
- * with the int interface, and again with the long one when needs_wide (or when index64
- * forces it). */
-static int symbolic(fem_factor *F, fem_ordering o, fh_error *err)
-{
-    ch_free_factor(F);
-    int wide = fem_factor_get_options()->index64 || (getenv("FEHYBRID_INDEX64") && !strcmp(getenv("FEHYBRID_INDEX64"), "1"));
-    double t0 = fh_now();
-    for (;;) {
-        if (wide != F->wide) { ch_finish(F); ch_start(F, wide); }
-        int rc = set_view(F, 0, err);
-        if (rc) return rc;
-        set_ordering(&F->c, o);
-        F->metis_given = 0;
-        if (F->nlast > 0) F->L = analyze_last(F);
-        else if (o == FEM_ORDER_BEST && !wide) F->L = analyze_best_blocks(F);
-        else F->L = wide ? cholmod_l_analyze(&F->view, &F->c) : cholmod_analyze(&F->view, &F->c);
-        if (wide || !needs_wide(F)) break;
-        ch_free_factor(F);
-        wide = 1;
-    }
-    F->st.analyse_s = fh_now() - t0;
-    if (F->L) {
-        F->st.ordering = F->metis_given ? CHOLMOD_METIS : F->c.method[F->c.selected].ordering;
-        F->st.flops = F->c.fl;
-        F->st.nnz_factor = F->c.lnz;
-        F->st.mem_needed = predicted_bytes(F);
-    }
-    return 0;
-}
-
-/* MUMPS' ordering for the out-of-core analysis: the one asked, or for "best" the one
- * CHOLMOD's analysis chose when it ran (AMD or METIS), else AMD (forced out of core: what
- * CHOLMOD's strategy keeps on the bridges and girders; MUMPS' own choice there, SCOTCH, gave
- * a 22 % larger factor on the girder at --n 46, bench_ooc_predict). */
-static int ooc_ordering(const fem_factor *F, int cholmod_ran)
-{
-    fem_ordering o = fem_factor_get_options()->ordering;
-    if (o != FEM_ORDER_BEST) return fem_ooc_mumps_ordering(o);
-    if (cholmod_ran && F->st.ordering == CHOLMOD_AMD) return 0;
-    if (cholmod_ran && (F->st.ordering == CHOLMOD_METIS || F->st.ordering == CHOLMOD_NESDIS)) return 5;
-    return 0;
-}
-
-/* The out-of-core analysis, its fit check (MUMPS' INFOG(26) estimate of all its data with
- * the factors on disk, plus held, plus the larger of its copy of the pattern, held during
- * the factorisation only, and the Lanczos basis, allocated after it) and the cap on
- * its working memory (ICNTL(23)): what is left of the memory, at most 1.5 times the
- * estimate (MUMPS asks for room above its lower bound INFOG(26)). incore: the in-core
- * sizes refused (NULL when forced or when CHOLMOD's analysis itself ran out of memory);
- * why: what sent it here, for the note and the error. */
-static int ooc_analyse(fem_factor *F, const fem_fit_sizes *incore, const char *why, fh_error *err)
-{
-    char reason[2048];
-    snprintf(reason, sizeof reason, "%s", why);
-    if (fill_values(F, err)) return FH_EXIT_FAILED;
-    fem_ooc_estimate e;
-    int rc = fem_ooc_analyse(F->A, 1, 1, 0, ooc_ordering(F, incore != NULL), &F->ooc, &e, err);
-    if (rc) { fh_error_prefix(err, "%s; out of core: ", reason); return rc; }
-    F->st.analyse_s += e.analyse_s;
-    F->st.ordering = e.ordering;
-    F->st.flops = e.flops;
-    F->st.nnz_factor = e.nnz_l;
-    double own = 8.0 * (double)fem_csc_nnz(F->A);     /* fem_ooc's irn, jcn */
-    F->st.mem_needed = e.ooc_bytes + own;
-    fem_fit_sizes sz = { "MUMPS out-of-core LL^T", fem_ooc_ordering_name(e.ordering), F->n,
-                         (double)fem_csc_nnz(F->A), e.nnz_l, e.flops, e.ooc_bytes, 1, F->held,
-                         fmax(own, F->later) };
-    double avail;
-    const char *src;
-    int fits;
-    double total = fem_fit_total(&sz, &avail, &src, &fits);
-    char b1[32], b2[32], b3[32], b4[32];
-    if (!fits) {
-        fem_ooc_free(F->ooc);
-        F->ooc = NULL;
-        return fh_fail(err, FH_EXIT_FAILED, "%s; out of core it will not fit either: MUMPS' analysis (%s "
-                       "ordering) predicts %s in memory with the factor (%s) on disk, %s in all with the "
-                       "matrices and the Lanczos basis, %s available (%s)", reason, sz.ordering,
-                       fem_bytes_text(e.ooc_bytes + own, b1, sizeof b1), fem_bytes_text(e.factor_bytes, b2, sizeof b2),
-                       fem_bytes_text(total, b3, sizeof b3), fem_bytes_text(avail, b4, sizeof b4), src);
-    }
-    double room = avail > 0 ? avail - (total - e.ooc_bytes) : 0.0;
-    F->ooc_cap = room > 0 ? fmin(room, 1.5 * e.ooc_bytes) : 0.0;
-    if (F->ooc_cap > 0 && F->ooc_cap < e.ooc_bytes) F->ooc_cap = e.ooc_bytes;
-    last_method.mem_counted = total;
-    fh_warn(&fem_factor_get_options()->note, "%s; factorising out of core with MUMPS (%s ordering): %s in memory (%s counted with the "
-         "matrices and the Lanczos basis), the factor's %s written to a folder under %s", reason,
-         sz.ordering, fem_bytes_text(e.ooc_bytes + own, b1, sizeof b1), fem_bytes_text(total, b3, sizeof b3),
-         fem_bytes_text(e.factor_bytes, b2, sizeof b2), fem_ooc_scratch_base(fem_factor_get_options()->scratch));
-    F->analysed = 1;
-    return 0;
-}
-
-/* The ordering and symbolic factorisation of A's pattern (replacing any earlier one), and
- * the check that the numeric factorisation will fit in memory; when it will not (or
- * FEHYBRID_OOC=1 / the options force it), the out-of-core analysis (fem_solver_ooc.c). */
-static int analyse(fem_factor *F, fh_error *err)
-{
-    F->analysed = 0;
-    fem_ooc_free(F->ooc);
-    F->ooc = NULL;
-    int mode = ooc_mode();
-    if (mode == 1) { ch_free_factor(F); return ooc_analyse(F, NULL, "forced (--ooc or FEHYBRID_OOC=1)", err); }
-    int rc = symbolic(F, fem_factor_get_options()->ordering, err);
-    if (rc) return rc;
-    if (!F->L) {
-        if (F->c.status == CHOLMOD_OUT_OF_MEMORY || F->c.status == CHOLMOD_TOO_LARGE) {
-            rc = fh_fail(err, FH_EXIT_FAILED, "out of memory in the sparse analysis (ordering) of %d "
-                         "equations, nnz(K) = %zu", F->n, fem_csc_nnz(F->A));
-            return mode == 0 ? ooc_analyse(F, NULL, err->msg, err) : rc;
-        }
-        return fh_fail(err, FH_EXIT_FAILED, "sparse analysis (ordering) failed for n = %d (CHOLMOD "
-                       "status %d)", F->n, F->c.status);
-    }
-    fem_fit_sizes sz = { "CHOLMOD LL^T", cholmod_ordering_name(F->st.ordering), F->n,
-                         (double)fem_csc_nnz(F->A), F->c.lnz, F->c.fl, F->st.mem_needed, 1, F->held, F->later };
-    rc = fem_factor_fit_check(&sz, err);
-    if (rc) {
-        ch_free_factor(F);
-        return mode == 0 ? ooc_analyse(F, &sz, err->msg, err) : rc;
-    }
-    F->analysed = 1;
     return 0;
 }
 
@@ -688,7 +428,7 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
         }
         F->nlast = nlast;
     }
-    ch_start(F, 0);
+    fem_factor_ch_start(F, 0);
     F->n = K->n;
     F->use_mumps = kind == FEM_FACTOR_LDLT || fem_mpi_size() > 1;
     fem_csc *owned;
@@ -700,7 +440,7 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
     set_reserve(F, K, M && sigma != 0.0 ? M : NULL);
     F->pend_K = K; F->pend_M = M; F->pend_sigma = sigma;
     if (F->use_mumps) {
-        rc = fill_values(F, err);
+        rc = fem_factor_fill_values(F, err);
         if (!rc) rc = mumps_check_llt(F, fem_mumps_new(F->A, &F->mu, &F->st, err), err);
         if (rc) { fem_factor_free(F); return rc; }
         F->pend_K = F->pend_M = NULL;
@@ -710,7 +450,7 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
         *out = F;
         return 0;
     }
-    if ((rc = analyse(F, err)) || (rc = numeric(F, bad_col, err))) { fem_factor_free(F); return rc; }
+    if ((rc = fem_factor_analyse(F, err)) || (rc = numeric(F, bad_col, err))) { fem_factor_free(F); return rc; }
     F->pend_K = F->pend_M = NULL;     /* K and M are the caller's: not held past this call */
     *out = F;
     return 0;
@@ -755,11 +495,11 @@ int fem_factor_refactor(fem_factor *F, const fem_csc *K, const fem_csc *M, doubl
     F->pend_K = K; F->pend_M = M; F->pend_sigma = sigma;
     if (F->mu) {
         F->analysed = 0;              /* MUMPS re-analyses when the pattern changed */
-        rc = fill_values(F, err);
+        rc = fem_factor_fill_values(F, err);
         if (!rc) rc = mumps_check_llt(F, fem_mumps_refactor(F->mu, F->A, keep, &F->st, err), err);
         F->analysed = F->ok = rc == 0;
     } else {
-        rc = !keep ? analyse(F, err) : 0;
+        rc = !keep ? fem_factor_analyse(F, err) : 0;
         if (!rc) rc = numeric(F, bad_col, err);
     }
     F->pend_K = F->pend_M = NULL;     /* K and M are the caller's: not held past this call */
@@ -917,7 +657,7 @@ void fem_factor_free(fem_factor *F)
     }
     fem_mumps_free(F->mu);
     fem_ooc_free(F->ooc);
-    ch_finish(F);
+    fem_factor_ch_finish(F);
     free(F->lp); free(F->li); free(F->last);
     fem_csc_free(F->owned);
     free(F);
@@ -927,13 +667,13 @@ int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, f
 {
     fem_factor F;
     memset(&F, 0, sizeof F);
-    ch_start(&F, 0);
+    fem_factor_ch_start(&F, 0);
     F.n = A->n;
     F.A = A;
-    int rc = symbolic(&F, o, err);
+    int rc = fem_factor_symbolic(&F, o, err);
     if (!rc && !F.L) rc = fh_fail(err, FH_EXIT_FAILED, "sparse analysis failed (CHOLMOD status %d)", F.c.status);
     *st = F.st;
-    ch_finish(&F);
+    fem_factor_ch_finish(&F);
     free(F.lp); free(F.li);
     return rc;
 }
