@@ -1,7 +1,8 @@
 /* The Lanczos basis' Gram-Schmidt products of src/fem/eigensolver/fem_lz_blas.c, C = A^T B
  * (fem_lz_gemm_tn) and W += alpha A C (fem_lz_gemm_nn), and the Cholesky QR's W <- W R^-1
- * (fem_lz_trsm), against their definitions summed in long double (for the last: W R against
- * the W it started from), under each of fem_lz_set_simd's modes: BLAS, the default (the own
+ * (fem_lz_trsm) and the restart's rotation X <- X S (fem_lz_rotate), against their
+ * definitions summed in long double (for the solve: W R against the W it started from),
+ * under each of fem_lz_set_simd's modes: BLAS, the default (the own
  * AVX2 kernels of fem_lz_kern.c up to eight columns), and the own kernels at every width. The
  * shapes reach every path of the kernels: 1 to 9 columns (four at a time, then one at a
  * time), an odd and an even number of basis columns (the kernels pair them), row counts that
@@ -63,7 +64,22 @@ static double trsm_error(int n, int nb, const double *R, const double *W0, const
     return scale > 0 ? worst / scale : worst;
 }
 
-/* Both products and the triangular solve of one shape under one mode: three checks. */
+/* Largest |X1[:, c] - (X0 S)[:, c]| (c < k) over the largest |X0 S|, S ms x k. */
+static double rotate_error(int n, int ms, int k, const double *X0, const double *S, const double *X1)
+{
+    double worst = 0, scale = 0;
+    for (int c = 0; c < k; c++)
+        for (int i = 0; i < n; i++) {
+            long double s = 0;
+            for (int j = 0; j < ms; j++) s += (long double)X0[(size_t)j * n + i] * S[(size_t)c * ms + j];
+            scale = fmax(scale, fabs((double)s));
+            worst = fmax(worst, fabs(X1[(size_t)c * n + i] - (double)s));
+        }
+    return scale > 0 ? worst / scale : worst;
+}
+
+/* Both products, the triangular solve and the rotation of one shape under one mode: four
+ * checks. */
 static void one(int n, int q, int nb, int mode)
 {
     double *A = malloc(sizeof(double) * (size_t)n * q), *B = malloc(sizeof(double) * (size_t)n * nb);
@@ -91,7 +107,15 @@ static void one(int n, int q, int nb, int mode)
     e = trsm_error(n, nb, R, B, W);
     snprintf(name, sizeof name, "%s: W <- W R^-1, n = %d, %d column%s", mode_name(mode), n, nb, nb > 1 ? "s" : "");
     test_check(e < 1e-13, name, "largest error of W R %.3g of the largest entry", e);
-    free(A); free(B); free(C); free(W); free(R);
+    int k = nb < q ? nb : q;                   /* the rotation keeps k of A's q columns */
+    double *X = malloc(sizeof(double) * (size_t)n * q), *S = malloc(sizeof(double) * (size_t)q * k);
+    memcpy(X, A, sizeof(double) * (size_t)n * q);
+    for (size_t i = 0; i < (size_t)q * k; i++) S[i] = urand();
+    int rc = fem_lz_rotate(n, q, k, S, X);
+    e = rc ? INFINITY : rotate_error(n, q, k, A, S, X);
+    snprintf(name, sizeof name, "%s: X <- X S, n = %d, %d x %d", mode_name(mode), n, q, k);
+    test_check(e < 1e-13, name, "rc %d, largest error %.3g of the largest entry", rc, e);
+    free(A); free(B); free(C); free(W); free(R); free(X); free(S);
 }
 
 int main(void)
@@ -99,12 +123,12 @@ int main(void)
     /* small, one thread: every width 1..9, q odd and even, rows 1003 (tails of 3 and 3) */
     static const int widths[] = { 1, 2, 3, 4, 5, 7, 8, 9 };
     enum { NW = sizeof widths / sizeof widths[0] };
-    test_plan(3 * (NW * 2 * 3 + 2 * 3));
+    test_plan(3 * (NW * 2 * 4 + 3 * 4));
     fem_blas_threads(1);                        /* as the Lanczos run */
     for (int mode = 0; mode < 3; mode++) {
         fem_lz_set_simd(mode);
         if (mode > 0 && fem_lz_set_simd(mode) == 0) {    /* it answers 0 where there are none */
-            for (int k = 0; k < NW * 2 * 3 + 2 * 3; k++) test_skip("own Gram-Schmidt kernels", "this processor has no AVX2/FMA");
+            for (int k = 0; k < NW * 2 * 4 + 3 * 4; k++) test_skip("own Gram-Schmidt kernels", "this processor has no AVX2/FMA");
             continue;
         }
         for (int w = 0; w < NW; w++) {
@@ -114,6 +138,7 @@ int main(void)
         /* two threads: n q above 2e6, an odd n; 4 and 8 columns */
         one(100001, 21, 4, mode);
         one(100001, 21, 8, mode);
+        one(100001, 21, 23, mode);              /* the rotation with k = q = 21: five blocks of four columns and one */
     }
     fem_lz_set_simd(1);
     return test_summary();

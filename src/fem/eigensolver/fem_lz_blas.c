@@ -16,8 +16,11 @@
  * 0.3.21's Haswell kernels, 6.9 / 9.9 ms against 13.1 / 11.8 for one column, 8.4 / 8.1
  * against 18.2 / 15.9 for four, and 16.7 / 14.6 against 20.2 / 18.2 for eight (where the
  * own kernels were slower than dgemm before they read A as streams, and stopped at four).
- * OpenBLAS' AVX-512 kernels, where it uses them, are twice as wide. The restart's rotation
- * (q x k, k up to q) and the triangular solve stay on BLAS. */
+ * OpenBLAS' AVX-512 kernels, where it uses them, are twice as wide. The Cholesky QR's
+ * triangular solve and the restart's rotation X S (q x k, k up to q) are own kernels too;
+ * the rotation packs each chunk's rows and multiplies them in AVX-512 where the processor
+ * has it: 54 ms against dgemm's 80 (n = 836,819, q = 70, k = 50, two threads), and in AVX2
+ * as fast as dgemm (83 ms) where not. */
 #include "fem/eigensolver/fem_lz_blas.h"
 #include "fem/eigensolver/fem_lz_kern.h"
 #include <cblas.h>
@@ -31,6 +34,7 @@
 typedef enum { OP_TN, OP_NN, OP_TRSM, OP_ROTATE } op_kind;
 
 enum { ROTATE_ROWS = 2048 };   /* per dgemm call: fewer, larger calls (OpenBLAS packs per call) */
+enum { ROTATE_OWN_ROWS = 512 };/* per own call: its packed rows (q x 512) stay in the second-level cache */
 
 typedef struct part {
     op_kind op;
@@ -41,6 +45,7 @@ typedef struct part {
     double *W;
     double *tmp;            /* OP_ROTATE: ROTATE_ROWS x nb of this part's own */
     const double *S;        /* OP_NN with the own kernel: alpha C^T (q x nb row by row); NULL: dgemm */
+    int own;                /* OP_ROTATE by the own kernel (tmp then holds ROTATE_OWN_ROWS x (nb + q + 8)) */
 } part;
 
 /* Whether the own kernels serve A^T B and W += A C of nb columns: where the processor has
@@ -78,6 +83,16 @@ static void run_part(const part *p)
                     1.0, p->W + p->r0, p->n);
         break;
     case OP_ROTATE:         /* W = X (n x q), q = ms, nb = k, B = S */
+        if (p->own) {
+            double *xp = p->tmp + (size_t)ROTATE_OWN_ROWS * p->nb;
+            for (int r0 = p->r0; r0 < p->r0 + p->rows; r0 += ROTATE_OWN_ROWS) {
+                int nr = p->r0 + p->rows - r0 < ROTATE_OWN_ROWS ? p->r0 + p->rows - r0 : ROTATE_OWN_ROWS;
+                fem_lzk_rotate(nr, p->q, p->nb, p->W + r0, p->n, p->B, p->tmp, xp);
+                for (int c = 0; c < p->nb; c++)
+                    memcpy(p->W + (size_t)c * p->n + r0, p->tmp + (size_t)c * nr, (size_t)nr * sizeof *p->tmp);
+            }
+            break;
+        }
         for (int r0 = p->r0; r0 < p->r0 + p->rows; r0 += ROTATE_ROWS) {
             int nr = p->r0 + p->rows - r0 < ROTATE_ROWS ? p->r0 + p->rows - r0 : ROTATE_ROWS;
             cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nr, p->nb, p->q, 1.0, p->W + r0, p->n, p->B,
@@ -133,7 +148,7 @@ void fem_lz_gemm_tn(int n, int q, int nb, const double *A, const double *B, doub
     size_t m = (size_t)q * nb;
     double work = (double)n * q;
     double *C1 = work >= SPLIT_WORK ? malloc(m * sizeof *C1) : NULL;
-    part p = { OP_TN, 0, 0, n, q, nb, 1.0, A, B, C, NULL, NULL, NULL };
+    part p = { OP_TN, 0, 0, n, q, nb, 1.0, A, B, C, NULL, NULL, NULL, 0 };
     if (run_split(p, work, C1))
         for (size_t k = 0; k < m; k++) C[k] += C1[k];
     free(C1);
@@ -146,7 +161,7 @@ void fem_lz_gemm_nn(int n, int q, int nb, double alpha, const double *A, const d
     if (S)                  /* the own kernel reads alpha C row by row */
         for (int j = 0; j < q; j++)
             for (int c = 0; c < nb; c++) S[(size_t)j * nb + c] = alpha * C[(size_t)c * q + j];
-    part p = { OP_NN, 0, 0, n, q, nb, alpha, A, C, NULL, W, NULL, S };
+    part p = { OP_NN, 0, 0, n, q, nb, alpha, A, C, NULL, W, NULL, S, 0 };
     run_split(p, (double)n * q, NULL);
     free(S);
 }
@@ -154,17 +169,18 @@ void fem_lz_gemm_nn(int n, int q, int nb, double alpha, const double *A, const d
 void fem_lz_trsm(int n, int nb, const double *R, double *W)
 {
     if (nb <= 0) return;
-    part p = { OP_TRSM, 0, 0, n, 0, nb, 1.0, NULL, R, NULL, W, NULL, NULL };
+    part p = { OP_TRSM, 0, 0, n, 0, nb, 1.0, NULL, R, NULL, W, NULL, NULL, 0 };
     run_split(p, (double)n * nb, NULL);
 }
 
 int fem_lz_rotate(int n, int ms, int k, const double *S, double *X)
 {
     if (k <= 0) return 0;
-    size_t m = (size_t)ROTATE_ROWS * k;
+    int own = use_simd(1) && simd_wanted != 0;
+    size_t m = own ? (size_t)ROTATE_OWN_ROWS * ((size_t)k + (size_t)ms + 8) : (size_t)ROTATE_ROWS * k;
     double *tmp = malloc(2 * m * sizeof *tmp);
     if (!tmp) return -1;
-    part p = { OP_ROTATE, 0, 0, n, ms, k, 1.0, NULL, S, NULL, X, tmp, NULL };
+    part p = { OP_ROTATE, 0, 0, n, ms, k, 1.0, NULL, S, NULL, X, tmp, NULL, own };
     run_split(p, (double)n * ms, tmp + m);
     free(tmp);
     return 0;

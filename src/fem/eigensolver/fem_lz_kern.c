@@ -20,7 +20,11 @@
  * j would give it.
  *
  * Remainders (fewer than four W or B columns, an odd A column, the last rows) go through
- * narrower tiles or plain loops of the same sums. */
+ * narrower tiles or plain loops of the same sums.
+ *
+ * trsm (W <- W R^-1) and rotate (X S, the thick restart) go by the same row chunks; rotate
+ * is a small matrix product with as many flops an entry as S has columns, so it is bound by
+ * the arithmetic, and where the processor has AVX-512 its tiles go in 8-wide registers. */
 #include "fem/eigensolver/fem_lz_kern.h"
 #include <stdlib.h>
 #include <string.h>
@@ -237,6 +241,111 @@ AVX void fem_lzk_trsm(int rows, int nb, const double *R, double *W, long ldw)
             W[c * ldw + i] = v * (1.0 / R[(size_t)c * nb + c]);
         }
 }
+/* The rotation X S on one chunk of rows: X's rows packed first into tiles of eight rows
+ * (tile t: xp[(t q + j) 8 + r], row 8 t + r of column j; rows past nr zero), each column
+ * read as one stream; then every tile times four columns of S at a time in eight
+ * accumulators (two loads of the tile, four broadcasts of S, eight FMAs a column j), the
+ * tile (q x 8) staying in the first-level cache while the columns of S pass. */
+AVX_INLINE void rot_pack(int nr, int q, const double *X, long ldx, double *xp)
+{
+    int nt = (nr + 7) / 8;
+    for (int j = 0; j < q; j++) {
+        const double *x = X + j * ldx;
+        for (int t = 0; t < nt; t++) {
+            double *d = xp + ((size_t)t * q + j) * 8;
+            int r0 = 8 * t, m = nr - r0 < 8 ? nr - r0 : 8;
+            if (m == 8) {
+                _mm256_storeu_pd(d, _mm256_loadu_pd(x + r0));
+                _mm256_storeu_pd(d + 4, _mm256_loadu_pd(x + r0 + 4));
+            } else
+                for (int r = 0; r < 8; r++) d[r] = r < m ? x[r0 + r] : 0.0;
+        }
+    }
+}
+
+/* Rows 8 t .. of out's columns c0 .. c0 + cw - 1 (cw <= 4) = the tile times S's columns. */
+AVX_INLINE void rot_tile(int q, const double *tile, const double *S, int c0, int cw, double *out, int nr, int t)
+{
+    __m256d a0 = _mm256_setzero_pd(), a1 = a0, b0 = a0, b1 = a0, e0 = a0, e1 = a0, f0 = a0, f1 = a0;
+    const double *s0 = S + (size_t)c0 * q, *s1 = cw > 1 ? s0 + q : s0, *s2 = cw > 2 ? s0 + 2 * q : s0;
+    const double *s3 = cw > 3 ? s0 + 3 * q : s0;
+    for (int j = 0; j < q; j++, tile += 8) {
+        __m256d x0 = _mm256_loadu_pd(tile), x1 = _mm256_loadu_pd(tile + 4), v;
+        v = _mm256_broadcast_sd(s0 + j); a0 = _mm256_fmadd_pd(x0, v, a0); a1 = _mm256_fmadd_pd(x1, v, a1);
+        v = _mm256_broadcast_sd(s1 + j); b0 = _mm256_fmadd_pd(x0, v, b0); b1 = _mm256_fmadd_pd(x1, v, b1);
+        v = _mm256_broadcast_sd(s2 + j); e0 = _mm256_fmadd_pd(x0, v, e0); e1 = _mm256_fmadd_pd(x1, v, e1);
+        v = _mm256_broadcast_sd(s3 + j); f0 = _mm256_fmadd_pd(x0, v, f0); f1 = _mm256_fmadd_pd(x1, v, f1);
+    }
+    __m256d r[4][2] = { { a0, a1 }, { b0, b1 }, { e0, e1 }, { f0, f1 } };
+    int r0 = 8 * t, m = nr - r0 < 8 ? nr - r0 : 8;
+    for (int c = 0; c < cw; c++) {
+        double *o = out + (size_t)(c0 + c) * nr + r0;
+        if (m == 8) {
+            _mm256_storeu_pd(o, r[c][0]);
+            _mm256_storeu_pd(o + 4, r[c][1]);
+        } else {
+            double v8[8];
+            _mm256_storeu_pd(v8, r[c][0]);
+            _mm256_storeu_pd(v8 + 4, r[c][1]);
+            for (int i = 0; i < m; i++) o[i] = v8[i];
+        }
+    }
+}
+
+#define AVX512_INLINE static inline __attribute__((always_inline, target("avx512f,avx2,fma")))
+/* Two tiles (rows 8 t .. 8 t + 15) times four columns of S, AVX-512: eight accumulators of
+ * eight rows. */
+AVX512_INLINE void rot_tile2z(int q, const double *tile, const double *S, int c0, int cw, double *out, int nr, int t)
+{
+    __m512d a0 = _mm512_setzero_pd(), a1 = a0, b0 = a0, b1 = a0, e0 = a0, e1 = a0, f0 = a0, f1 = a0;
+    const double *s0 = S + (size_t)c0 * q, *s1 = cw > 1 ? s0 + q : s0, *s2 = cw > 2 ? s0 + 2 * q : s0;
+    const double *s3 = cw > 3 ? s0 + 3 * q : s0;
+    const double *u = tile, *w = tile + (size_t)q * 8;
+    for (int j = 0; j < q; j++, u += 8, w += 8) {
+        __m512d x0 = _mm512_loadu_pd(u), x1 = _mm512_loadu_pd(w), v;
+        v = _mm512_set1_pd(s0[j]); a0 = _mm512_fmadd_pd(x0, v, a0); a1 = _mm512_fmadd_pd(x1, v, a1);
+        v = _mm512_set1_pd(s1[j]); b0 = _mm512_fmadd_pd(x0, v, b0); b1 = _mm512_fmadd_pd(x1, v, b1);
+        v = _mm512_set1_pd(s2[j]); e0 = _mm512_fmadd_pd(x0, v, e0); e1 = _mm512_fmadd_pd(x1, v, e1);
+        v = _mm512_set1_pd(s3[j]); f0 = _mm512_fmadd_pd(x0, v, f0); f1 = _mm512_fmadd_pd(x1, v, f1);
+    }
+    __m512d r[4][2] = { { a0, a1 }, { b0, b1 }, { e0, e1 }, { f0, f1 } };
+    for (int h = 0; h < 2; h++) {
+        int r0 = 8 * (t + h), m = nr - r0 < 8 ? nr - r0 : 8;
+        for (int c = 0; c < cw; c++) {
+            double *o = out + (size_t)(c0 + c) * nr + r0;
+            if (m == 8) _mm512_storeu_pd(o, r[c][h]);
+            else {
+                double v8[8];
+                _mm512_storeu_pd(v8, r[c][h]);
+                for (int i = 0; i < m; i++) o[i] = v8[i];
+            }
+        }
+    }
+}
+
+/* Tile pairs from the first; returns the first tile left to do. */
+__attribute__((target("avx512f,avx2,fma"))) static int rot_tiles_avx512(int nt, int q, int k, const double *xp,
+                                                                        const double *S, double *out, int nr)
+{
+    int t = 0;
+    for (; t + 2 <= nt; t += 2)
+        for (int c0 = 0; c0 < k; c0 += 4) rot_tile2z(q, xp + (size_t)t * q * 8, S, c0, k - c0 < 4 ? k - c0 : 4, out, nr, t);
+    return t;
+}
+
+AVX void fem_lzk_rotate(int nr, int q, int k, const double *X, long ldx, const double *S, double *out, double *xp)
+{
+    if (nr <= 0 || k <= 0) return;
+    if (q <= 0) {
+        memset(out, 0, sizeof(double) * (size_t)nr * k);
+        return;
+    }
+    rot_pack(nr, q, X, ldx, xp);
+    int nt = (nr + 7) / 8, t = 0;
+    if (__builtin_cpu_supports("avx512f")) t = rot_tiles_avx512(nt, q, k, xp, S, out, nr);
+    for (; t < nt; t++)
+        for (int c0 = 0; c0 < k; c0 += 4) rot_tile(q, xp + (size_t)t * q * 8, S, c0, k - c0 < 4 ? k - c0 : 4, out, nr, t);
+}
 #else
 int fem_lzk_have_simd(void) { return 0; }
 int fem_lzk_tn(int rows, int q, int nb, const double *A, long lda, const double *B, long ldb, double *C)
@@ -251,5 +360,9 @@ void fem_lzk_nn(int rows, int q, int nb, const double *A, long lda, const double
 void fem_lzk_trsm(int rows, int nb, const double *R, double *W, long ldw)
 {
     (void)rows; (void)nb; (void)R; (void)W; (void)ldw;
+}
+void fem_lzk_rotate(int nr, int q, int k, const double *X, long ldx, const double *S, double *out, double *xp)
+{
+    (void)nr; (void)q; (void)k; (void)X; (void)ldx; (void)S; (void)out; (void)xp;
 }
 #endif

@@ -11,6 +11,7 @@
  *   tn:  C = A^T B   (A rows x q, B rows x nb, C q x nb written, leading dimension q)
  *   nn:  W += A S    (S q x nb given row by row: S[j nb + c]; W rows x nb)
  *   trsm: W <- W R^-1 (the block's Cholesky QR; R upper triangular, nb x nb)
+ *   rotate: X S on a chunk of rows (the thick restart's rotation of the basis)
  * lda, ldb, ldw are the leading dimensions of A, B, W (n: the caller offsets the pointers
  * to the row range). */
 #ifndef FEM_LZ_KERN_H
@@ -23,4 +24,7 @@ int fem_lzk_tn(int rows, int q, int nb, const double *A, long lda, const double 
 void fem_lzk_nn(int rows, int q, int nb, const double *A, long lda, const double *S, double *W, long ldw);
 /* W <- W R^-1, R upper triangular nb x nb (leading dimension nb), W rows x nb. */
 void fem_lzk_trsm(int rows, int nb, const double *R, double *W, long ldw);
+/* out (nr x k, leading dimension nr) = X S for X nr x q (leading dimension ldx), S q x k
+ * (leading dimension q); xp: room for ((nr + 7) / 8) 8 q doubles. */
+void fem_lzk_rotate(int nr, int q, int k, const double *X, long ldx, const double *S, double *out, double *xp);
 #endif
