@@ -64,20 +64,6 @@ static double trsm_error(int n, int nb, const double *R, const double *W0, const
     return scale > 0 ? worst / scale : worst;
 }
 
-/* Largest |X1[:, c] - (X0 S)[:, c]| (c < k) over the largest |X0 S|, S ms x k. */
-static double rotate_error(int n, int ms, int k, const double *X0, const double *S, const double *X1)
-{
-    double worst = 0, scale = 0;
-    for (int c = 0; c < k; c++)
-        for (int i = 0; i < n; i++) {
-            long double s = 0;
-            for (int j = 0; j < ms; j++) s += (long double)X0[(size_t)j * n + i] * S[(size_t)c * ms + j];
-            scale = fmax(scale, fabs((double)s));
-            worst = fmax(worst, fabs(X1[(size_t)c * n + i] - (double)s));
-        }
-    return scale > 0 ? worst / scale : worst;
-}
-
 /* Both products, the triangular solve and the rotation of one shape under one mode: four
  * checks. */
 static void one(int n, int q, int nb, int mode)
@@ -109,13 +95,14 @@ static void one(int n, int q, int nb, int mode)
     test_check(e < 1e-13, name, "largest error of W R %.3g of the largest entry", e);
     int k = nb < q ? nb : q;                   /* the rotation keeps k of A's q columns */
     double *X = malloc(sizeof(double) * (size_t)n * q), *S = malloc(sizeof(double) * (size_t)q * k);
+    double *zero = calloc((size_t)n * k, sizeof(double));
     memcpy(X, A, sizeof(double) * (size_t)n * q);
     for (size_t i = 0; i < (size_t)q * k; i++) S[i] = urand();
     int rc = fem_lz_rotate(n, q, k, S, X);
-    e = rc ? INFINITY : rotate_error(n, q, k, A, S, X);
+    e = rc ? INFINITY : nn_error(n, q, k, 1.0, A, S, zero, X);    /* X S is 0 + 1 A S */
     snprintf(name, sizeof name, "%s: X <- X S, n = %d, %d x %d", mode_name(mode), n, q, k);
     test_check(e < 1e-13, name, "rc %d, largest error %.3g of the largest entry", rc, e);
-    free(A); free(B); free(C); free(W); free(R); free(X); free(S);
+    free(A); free(B); free(C); free(W); free(R); free(X); free(S); free(zero);
 }
 
 int main(void)
