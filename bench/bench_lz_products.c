@@ -11,7 +11,9 @@
  * Sizes: n = BENCH_LZ_N (836,819: the full bridge's equations), q = BENCH_LZ_Q (60: about the
  * hung model's basis), nb = 1, 2, 4 and 8; best of BENCH_LZ_REPS (5) after one warm-up.
  * Printed for dgemm, the default (fem_lz_set_simd(1)) and the own kernels at every width:
- * ms per product, GB/s of A and GFLOP/s, and the ratio dgemm / own. */
+ * ms per product, GB/s of A and GFLOP/s, and the ratio dgemm / own. Then the thick
+ * restart's rotation X <- X S of the basis (fem_lz_rotate; X n x q, S q x 5q/7, as 70 -> 50)
+ * by dgemm, the default, and the own kernel with its tiles in AVX2 (fem_lz_set_simd(3)). */
 #include "fem/eigensolver/fem_lz_blas.h"
 #include "fem/solvers/fem_solver.h"
 #include <stdio.h>
@@ -79,6 +81,28 @@ int main(void)
         }
         printf("%3d  dgemm / own: A^T B %.2fx, W += A C %.2fx\n", nb, t[0][0] / t[2][0], t[0][1] / t[2][1]);
     }
+    int k = 5 * q / 7 > 0 ? 5 * q / 7 : 1;    /* the restart keeps about 5/7 of the basis (70 -> 50) */
+    double *S = malloc(sizeof(double) * (size_t)q * k);
+    if (!S) { fprintf(stderr, "bench_lz_products: out of memory\n"); free(A); free(B); free(C); return 1; }
+    for (size_t i = 0; i < (size_t)q * k; i++) S[i] = 1e-2 * (double)(i % 13);
+    printf("== the restart's rotation X <- X S, X n x %d, S %d x %d, two threads\n", q, q, k);
+    const char *rname[4] = { "dgemm", "default", "own", "own AVX2" };
+    double rt[4];
+    for (int mode = 0; mode < 4; mode++) {         /* 3: the own kernel's tiles in AVX2 */
+        int prev = fem_lz_set_simd(mode);
+        rt[mode] = 1e30;
+        for (int r = 0; r <= reps; r++) {
+            for (size_t i = 0; i < (size_t)n * q; i++) A[i] = 1e-3 * (double)(i % 97);   /* X S S ... would grow */
+            double t0 = now();
+            if (fem_lz_rotate(n, q, k, S, A)) { fprintf(stderr, "bench_lz_products: out of memory\n"); return 1; }
+            double t = now() - t0;
+            if (r > 0 && t < rt[mode]) rt[mode] = t;
+        }
+        fem_lz_set_simd(prev);
+        printf("     %-9s %10.2f ms %8.1f GFLOP/s\n", rname[mode], rt[mode] * 1e3, 2.0 * n * q * k / 1e9 / rt[mode]);
+    }
+    printf("     dgemm / own: %.2fx\n", rt[0] / rt[2]);
+    free(S);
     free(A); free(B); free(C);
     return 0;
 }

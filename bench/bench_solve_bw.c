@@ -191,7 +191,7 @@ static double best_solve(fem_factor *F, const double *B, double *X, int nrhs, in
  * the solve reads (best of 5). Why beside the 256 MB arrays: on the virtual machines here
  * the read speed depends on where the memory lies, and over 1.6 GB it was 36-38 GB/s a
  * thread where 256 MB gave 43-48 (22-24 December), so the 256 MB figure is a bound the
- * factor's own bytes could not reach. 0 where the array cannot be had. */
+ * factor's own bytes could not reach. NULL (and out 0) where the array cannot be had. */
 static double *read_bw_at_size(double bytes, double out[2])
 {
     size_t n = (size_t)(bytes / 8.0);
@@ -210,7 +210,7 @@ static double *read_bw_at_size(double bytes, double out[2])
  * can be either side of the one the solve ran under. */
 static int solve_against_read(fem_factor *F, const double *B, double *X, double bytes, double *a, fh_error *err)
 {
-    size_t n = (size_t)(bytes / 16.0);
+    size_t n = (size_t)(bytes / 16.0);      /* a's doubles: one pass, half the solve's bytes */
     fem_solve_code prev = fem_solve_set(FEM_SOLVE_OWN, 2);
     double best_t = INFINITY, best_bw = 0;
     int rc = fem_factor_solve(F, B, X, 1, err);
@@ -237,9 +237,14 @@ static int bench_solves(fem_factor *F, int n, const bandwidth *bw, fh_error *err
            " a solve reads %.3f GB\n", st->nnz_factor, st->nsuper, st->solve_entries, st->solve_index_bytes / 1e6,
            bytes / 1e9);
     double *big_a = read_bw_at_size(bytes / 2, big);
-    printf("  read loop over one array of %.2f GB (one pass's bytes): 1 thread %.2f GB/s, 2 threads %.2f GB/s\n",
-           bytes / 2e9, big[0] / 1e9, big[1] / 1e9);
-    if (big[1] <= 0) big[1] = bw->read[1];
+    if (big_a)
+        printf("  read loop over one array of %.2f GB (one pass's bytes): 1 thread %.2f GB/s, 2 threads %.2f GB/s\n",
+               bytes / 2e9, big[0] / 1e9, big[1] / 1e9);
+    else {
+        printf("  no room for one array of %.2f GB (one pass's bytes): the bound at the factor's size below is the"
+               " 256 MB read's, and the aim's line is left out\n", bytes / 2e9);
+        big[1] = bw->read[1];
+    }
     printf("  bound = bytes / bandwidth: triad 1 thread %.1f ms, triad 2 threads %.1f ms, read 2 threads %.1f ms,"
            " read 2 threads at the factor's size %.1f ms\n",
            1e3 * bytes / bw->triad[0], 1e3 * bytes / bw->triad[1], 1e3 * bytes / bw->read[1], 1e3 * bytes / big[1]);

@@ -2,8 +2,9 @@
  * (fem_lz_gemm_tn) and W += alpha A C (fem_lz_gemm_nn), and the Cholesky QR's W <- W R^-1
  * (fem_lz_trsm) and the restart's rotation X <- X S (fem_lz_rotate), against their
  * definitions summed in long double (for the solve: W R against the W it started from),
- * under each of fem_lz_set_simd's modes: BLAS, the default (the own
- * AVX2 kernels of fem_lz_kern.c up to eight columns), and the own kernels at every width. The
+ * under each of fem_lz_set_simd's modes: BLAS, the default (the own AVX2 kernels of
+ * fem_lz_kern.c up to eight columns), the own kernels at every width, and the same with the
+ * rotation's tiles in AVX2 (where the processor has AVX-512 the others take its tiles). The
  * shapes reach every path of the kernels: 1 to 9 columns (four at a time, then one at a
  * time), an odd and an even number of basis columns (the kernels pair them), row counts that
  * are not a multiple of 4 or 8 (the tails), one thread (small) and two (over 2e6 entries of
@@ -48,7 +49,10 @@ static double nn_error(int n, int q, int nb, double alpha, const double *A, cons
     return scale > 0 ? worst / scale : worst;
 }
 
-static const char *mode_name(int mode) { return mode == 0 ? "BLAS" : mode == 1 ? "default" : "own kernels"; }
+static const char *mode_name(int mode)
+{
+    return mode == 0 ? "BLAS" : mode == 1 ? "default" : mode == 2 ? "own kernels" : "own kernels, AVX2 rotation";
+}
 
 /* Largest |W R - W0| over the largest |W0|, R upper triangular (nb x nb). */
 static double trsm_error(int n, int nb, const double *R, const double *W0, const double *W)
@@ -110,9 +114,9 @@ int main(void)
     /* small, one thread: every width 1..9, q odd and even, rows 1003 (tails of 3 and 3) */
     static const int widths[] = { 1, 2, 3, 4, 5, 7, 8, 9 };
     enum { NW = sizeof widths / sizeof widths[0] };
-    test_plan(3 * (NW * 2 * 4 + 3 * 4));
+    test_plan(4 * (NW * 2 * 4 + 3 * 4));
     fem_blas_threads(1);                        /* as the Lanczos run */
-    for (int mode = 0; mode < 3; mode++) {
+    for (int mode = 0; mode < 4; mode++) {
         fem_lz_set_simd(mode);
         if (mode > 0 && fem_lz_set_simd(mode) == 0) {    /* it answers 0 where there are none */
             for (int k = 0; k < NW * 2 * 4 + 3 * 4; k++) test_skip("own Gram-Schmidt kernels", "this processor has no AVX2/FMA");

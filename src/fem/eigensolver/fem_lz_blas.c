@@ -19,8 +19,8 @@
  * OpenBLAS' AVX-512 kernels, where it uses them, are twice as wide. The Cholesky QR's
  * triangular solve and the restart's rotation X S (q x k, k up to q) are own kernels too;
  * the rotation packs each chunk's rows and multiplies them in AVX-512 where the processor
- * has it: 54 ms against dgemm's 80 (n = 836,819, q = 70, k = 50, two threads), and in AVX2
- * as fast as dgemm (83 ms) where not. */
+ * has it: 54-67 ms against dgemm's 80-89 (n = 836,819, q = 70, k = 50, two threads;
+ * bench_lz_products), and in AVX2 as fast as dgemm where not. */
 #include "fem/eigensolver/fem_lz_blas.h"
 #include "fem/eigensolver/fem_lz_kern.h"
 #include <cblas.h>
@@ -45,19 +45,19 @@ typedef struct part {
     double *W;
     double *tmp;            /* OP_ROTATE: ROTATE_ROWS x nb of this part's own */
     const double *S;        /* OP_NN with the own kernel: alpha C^T (q x nb row by row); NULL: dgemm */
-    int own;                /* OP_ROTATE by the own kernel (tmp then holds ROTATE_OWN_ROWS x (nb + q + 8)) */
+    int own;                /* OP_ROTATE by the own kernel (tmp then holds ROTATE_OWN_ROWS x (nb + q)) */
 } part;
 
 /* Whether the own kernels serve A^T B and W += A C of nb columns: where the processor has
  * them and nb <= OWN_MAX_NB, unless a test or bench asked otherwise (fem_lz_set_simd: 0
- * BLAS, 2 the own kernels at every width). */
+ * BLAS, 2 the own kernels at every width, 3 the same without the rotation's AVX-512 tiles). */
 static int simd_wanted = 1, simd_on = -1;
 static pthread_once_t simd_once = PTHREAD_ONCE_INIT;
 static void choose_simd(void) { simd_on = fem_lzk_have_simd(); }
 static int use_simd(int nb)
 {
     pthread_once(&simd_once, choose_simd);
-    return simd_on && (simd_wanted == 2 || (simd_wanted == 1 && nb <= OWN_MAX_NB));
+    return simd_on && (simd_wanted >= 2 || (simd_wanted == 1 && nb <= OWN_MAX_NB));
 }
 
 int fem_lz_set_simd(int mode)
@@ -87,7 +87,7 @@ static void run_part(const part *p)
             double *xp = p->tmp + (size_t)ROTATE_OWN_ROWS * p->nb;
             for (int r0 = p->r0; r0 < p->r0 + p->rows; r0 += ROTATE_OWN_ROWS) {
                 int nr = p->r0 + p->rows - r0 < ROTATE_OWN_ROWS ? p->r0 + p->rows - r0 : ROTATE_OWN_ROWS;
-                fem_lzk_rotate(nr, p->q, p->nb, p->W + r0, p->n, p->B, p->tmp, xp);
+                fem_lzk_rotate(nr, p->q, p->nb, p->W + r0, p->n, p->B, p->tmp, xp, simd_wanted != 3);
                 for (int c = 0; c < p->nb; c++)
                     memcpy(p->W + (size_t)c * p->n + r0, p->tmp + (size_t)c * nr, (size_t)nr * sizeof *p->tmp);
             }
@@ -176,8 +176,8 @@ void fem_lz_trsm(int n, int nb, const double *R, double *W)
 int fem_lz_rotate(int n, int ms, int k, const double *S, double *X)
 {
     if (k <= 0) return 0;
-    int own = use_simd(1) && simd_wanted != 0;
-    size_t m = own ? (size_t)ROTATE_OWN_ROWS * ((size_t)k + (size_t)ms + 8) : (size_t)ROTATE_ROWS * k;
+    int own = use_simd(1);
+    size_t m = own ? (size_t)ROTATE_OWN_ROWS * ((size_t)k + (size_t)ms) : (size_t)ROTATE_ROWS * k;
     double *tmp = malloc(2 * m * sizeof *tmp);
     if (!tmp) return -1;
     part p = { OP_ROTATE, 0, 0, n, ms, k, 1.0, NULL, S, NULL, X, tmp, NULL, own };

@@ -333,7 +333,8 @@ __attribute__((target("avx512f,avx2,fma"))) static int rot_tiles_avx512(int nt, 
     return t;
 }
 
-AVX void fem_lzk_rotate(int nr, int q, int k, const double *X, long ldx, const double *S, double *out, double *xp)
+AVX void fem_lzk_rotate(int nr, int q, int k, const double *X, long ldx, const double *S, double *out, double *xp,
+                        int avx512)
 {
     if (nr <= 0 || k <= 0) return;
     if (q <= 0) {
@@ -342,7 +343,7 @@ AVX void fem_lzk_rotate(int nr, int q, int k, const double *X, long ldx, const d
     }
     rot_pack(nr, q, X, ldx, xp);
     int nt = (nr + 7) / 8, t = 0;
-    if (__builtin_cpu_supports("avx512f")) t = rot_tiles_avx512(nt, q, k, xp, S, out, nr);
+    if (avx512 && __builtin_cpu_supports("avx512f")) t = rot_tiles_avx512(nt, q, k, xp, S, out, nr);
     for (; t < nt; t++)
         for (int c0 = 0; c0 < k; c0 += 4) rot_tile(q, xp + (size_t)t * q * 8, S, c0, k - c0 < 4 ? k - c0 : 4, out, nr, t);
 }
@@ -361,8 +362,9 @@ void fem_lzk_trsm(int rows, int nb, const double *R, double *W, long ldw)
 {
     (void)rows; (void)nb; (void)R; (void)W; (void)ldw;
 }
-void fem_lzk_rotate(int nr, int q, int k, const double *X, long ldx, const double *S, double *out, double *xp)
+void fem_lzk_rotate(int nr, int q, int k, const double *X, long ldx, const double *S, double *out, double *xp,
+                    int avx512)
 {
-    (void)nr; (void)q; (void)k; (void)X; (void)ldx; (void)S; (void)out; (void)xp;
+    (void)nr; (void)q; (void)k; (void)X; (void)ldx; (void)S; (void)out; (void)xp; (void)avx512;
 }
 #endif

@@ -25,6 +25,8 @@ void fem_lzk_nn(int rows, int q, int nb, const double *A, long lda, const double
 /* W <- W R^-1, R upper triangular nb x nb (leading dimension nb), W rows x nb. */
 void fem_lzk_trsm(int rows, int nb, const double *R, double *W, long ldw);
 /* out (nr x k, leading dimension nr) = X S for X nr x q (leading dimension ldx), S q x k
- * (leading dimension q); xp: room for ((nr + 7) / 8) 8 q doubles. */
-void fem_lzk_rotate(int nr, int q, int k, const double *X, long ldx, const double *S, double *out, double *xp);
+ * (leading dimension q); xp: room for ((nr + 7) / 8) 8 q doubles; avx512: its tiles may go
+ * in AVX-512 where the processor has it. */
+void fem_lzk_rotate(int nr, int q, int k, const double *X, long ldx, const double *S, double *out, double *xp,
+                    int avx512);
 #endif

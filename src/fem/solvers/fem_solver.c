@@ -23,7 +23,6 @@
 #include "fem/solvers/fem_factor_fit.h"
 #include "fem/solvers/fem_mpi.h"
 #include "fem/solvers/fem_multifrontal.h"
-#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
