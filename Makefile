@@ -1,6 +1,9 @@
 # fehybrid build. `make` builds bin/fehybrid; `make run` runs the whole study (MESH=full: on the full mesh); `make test`
 # runs every test; `make bench` prints the benchmarks; `make test SAN=1` runs the tests
-# under AddressSanitizer + UndefinedBehaviorSanitizer (in a build folder of its own).
+# under AddressSanitizer + UndefinedBehaviorSanitizer (in a build folder of its own), and
+# `make test SAN=ub` under UndefinedBehaviorSanitizer alone, optimised. TEST_SCRIPTS="a.sh
+# b.sh" runs those scripts of tests/ beside every compiled test, in place of all of them, and
+# TEST_LEAVE_OUT="c.sh" leaves those out.
 # System packages are installed by scripts/install-deps.sh, only when missing.
 # `make MPI=1` builds build-mpi/fehybrid with mpicc against Debian's OpenMPI build of MUMPS
 # (-DFH_MPI=1): run it under mpirun and the factorisations spread over the ranks
@@ -22,6 +25,12 @@ ifeq ($(SAN),1)
 BUILD   ?= build-san
 SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 OPT      = -O1 -g
+else ifeq ($(SAN),ub)
+# UndefinedBehaviorSanitizer alone, optimised: it costs little, so the whole suite can run
+# under it where ASan's several-fold slowdown would not fit CI's time.
+BUILD   ?= build-ub
+SANFLAGS = -fsanitize=undefined -fno-sanitize-recover=undefined
+OPT      = -O2 -g
 else
 BUILD   ?= build
 SANFLAGS =
@@ -116,8 +125,10 @@ run: bin/fehybrid $(RUN_MESH)
 
 # tests run TEST_JOBS at a time (tests/run.sh -j); one per processor by default
 TEST_JOBS ?= $(shell nproc 2>/dev/null || echo 1)
+TEST_SCRIPTS ?=
+TEST_LEAVE_OUT ?=
 test: $(EXE) $(TEST_BIN) | $(TEST_DEPS_STAMP)
-	@FEHYBRID=$(abspath $(EXE)) BUILD=$(BUILD) bash tests/run.sh -j $(TEST_JOBS) $(TEST_BIN)
+	@FEHYBRID=$(abspath $(EXE)) BUILD=$(BUILD) TESTS_SCRIPTS="$(TEST_SCRIPTS)" TESTS_LEAVE_OUT="$(TEST_LEAVE_OUT)" bash tests/run.sh -j $(TEST_JOBS) $(TEST_BIN)
 
 # BENCH_GIRDER_BIG=1 adds bench/bench_girder_big.sh's hour-long run of the 6-million-equation
 # girder deck (out of core, docs/ooc.md); without it that script only says it was skipped.
@@ -128,7 +139,7 @@ bench: $(EXE) $(BENCH_BIN)
 	  bash $$s $(EXE) || exit 1; done
 
 clean:
-	rm -rf build build-san build-clang build-san-clang build-mpi build-mpi-san bin out tests/out
+	rm -rf build build-san build-ub build-clang build-san-clang build-ub-clang build-mpi build-mpi-san bin out tests/out
 
 -include $(LIB_OBJ:.o=.d) $(BUILD)/src/cli/main.d $(TEST_BIN:=.d) $(BENCH_BIN:=.d)
 

@@ -109,9 +109,32 @@ launch() {
   start_one "$@"
 }
 
+# TESTS_SCRIPTS (make test TEST_SCRIPTS="..."): the scripts to run, by name, in place of
+# all of them; TESTS_LEAVE_OUT (make test TEST_LEAVE_OUT="..."): scripts not to run. A name
+# that is not a script is an error, not a check that silently is not run, and the summary
+# says how many were left out.
+is_script() {
+  [ -f "$scripts_dir/$1" ] || { echo "run.sh: $2 names $1, which is not in $scripts_dir/" >&2; exit 2; }
+}
+for n in ${TESTS_LEAVE_OUT:-}; do is_script "$n" TESTS_LEAVE_OUT; done
+scripts=()
+if [ -n "${TESTS_SCRIPTS:-}" ]; then
+  for n in $TESTS_SCRIPTS; do is_script "$n" TESTS_SCRIPTS; scripts+=("$scripts_dir/$n"); done
+else
+  for s in "$scripts_dir"/test_*.sh; do [ -e "$s" ] && scripts+=("$s"); done
+fi
+chosen=()
+for s in "${scripts[@]}"; do
+  [[ " ${TESTS_LEAVE_OUT:-} " == *" $(basename "$s") "* ]] || chosen+=("$s")
+done
+all_scripts=$(find "$scripts_dir" -maxdepth 1 -name 'test_*.sh' | wc -l)
+unset TESTS_SCRIPTS TESTS_LEAVE_OUT   # not handed on: a runner run by a test chooses its own
+
 for t in "$@"; do launch "$t" "$t"; done
-for s in "$scripts_dir"/test_*.sh; do [ -e "$s" ] && launch "$s" bash "$s"; done
+for s in "${chosen[@]}"; do launch "$s" bash "$s"; done
 while [ "${#running[@]}" -gt 0 ]; do collect_one; done
 [ -n "$failures" ] && echo "failed:$failures"
+[ "${#chosen[@]}" -eq "$all_scripts" ] ||
+  echo "TESTS_SCRIPTS/TESTS_LEAVE_OUT chose ${#chosen[@]} of the $all_scripts scripts of $scripts_dir/; the others were not run"
 echo "$passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ]

@@ -9,7 +9,7 @@ source tests/lib.sh
 # run by the runner under test: it ignored TESTS_SCRIPTS_DIR; stop here, not recurse
 if [ -n "${TESTS_RUNNER_NESTED:-}" ]; then plan 1; fail "runner_keeps_to_TESTS_SCRIPTS_DIR"; exit 1; fi
 export TESTS_RUNNER_NESTED=1
-plan 29
+plan 34
 R="$TESTS_OUT/runner"; rm -rf "$R"; mkdir -p "$R/scripts" "$R/bin" "$R/empty" "$R/good"
 fake() { printf '%s\n' "source tests/lib.sh" "$2" > "$R/scripts/test_$1.sh"; }
 fake silent  ':'
@@ -104,5 +104,16 @@ TESTS_SCRIPTS_DIR="$R/scripts" TESTS_OUT="$R/out_j3" bash tests/run.sh -j 3 \
 table() { grep -E ' passed +[0-9]+ failed' "$1" | awk '{ print $1, $2, $4, $6 }' | sort; }
 check "runner_three_at_a_time_gives_the_same_counts_per_program" test "$(table "$R/run.txt")" = "$(table "$R/run_j3.txt")"
 check "runner_three_at_a_time_gives_the_same_summary" test "$(tail -n 1 "$R/run_j3.txt")" = "18 passed, 9 failed, 2 skipped"
+TESTS_SCRIPTS="test_full.sh test_skip.sh" TESTS_SCRIPTS_DIR="$R/scripts" TESTS_OUT="$R/out_some" bash tests/run.sh > "$R/some.txt" 2>&1
+check "runner_with_TESTS_SCRIPTS_runs_only_those (status $?)" test $? -eq 0 -a "$(tail -n 1 "$R/some.txt")" = "5 passed, 0 failed, 1 skipped"
+check "runner_with_TESTS_SCRIPTS_says_how_many_were_left_out" grep -q "chose 2 of the 9 scripts" "$R/some.txt"
+TESTS_SCRIPTS="test_full.sh test_nosuch.sh" TESTS_SCRIPTS_DIR="$R/scripts" TESTS_OUT="$R/out_nosuch" bash tests/run.sh > "$R/nosuch.txt" 2>&1
+check "runner_refuses_a_TESTS_SCRIPTS_name_that_is_no_script (status $?)" \
+  bash -c '[ "$1" -eq 2 ] && grep -q "test_nosuch.sh, which is not" "$2"' _ $? "$R/nosuch.txt"
+TESTS_LEAVE_OUT="test_crash.sh test_silent.sh" TESTS_SCRIPTS_DIR="$R/scripts" TESTS_OUT="$R/out_less" bash tests/run.sh > "$R/less.txt" 2>&1
+check "runner_with_TESTS_LEAVE_OUT_runs_the_others (status $?)" test $? -ne 0 -a "$(tail -n 1 "$R/less.txt")" = "12 passed, 5 failed, 1 skipped"
+TESTS_LEAVE_OUT="test_nosuch.sh" TESTS_SCRIPTS_DIR="$R/scripts" TESTS_OUT="$R/out_lessbad" bash tests/run.sh > "$R/lessbad.txt" 2>&1
+check "runner_refuses_a_TESTS_LEAVE_OUT_name_that_is_no_script (status $?)" \
+  bash -c '[ "$1" -eq 2 ] && grep -q "test_nosuch.sh, which is not" "$2"' _ $? "$R/lessbad.txt"
 TESTS_SCRIPTS_DIR="$R/empty" TESTS_OUT="$R/out_bad" bash tests/run.sh -j 0 > "$R/bad_j.txt" 2>&1
 check "runner_refuses_a_bad_job_count (status $?)" bash -c '[ "$1" -eq 2 ] && grep -q "positive whole number" "$2"' _ $? "$R/bad_j.txt"
