@@ -11,48 +11,13 @@
 # closed form. A utilisation above 1 warns. A yield strength or a partial factor <= 0 is exit 2 naming the key; an
 # implausible yield strength warns with the usual range.
 source tests/lib.sh
+source tests/rated_beam.sh
 plan 11
 out="$TESTS_OUT/rated_load"
 rm -rf "$out"; mkdir -p "$out"
-python3 - "$out/beam.inp" <<'PY'
-import sys
-L, n = 10.0, 40
-with open(sys.argv[1], "w") as f:
-    f.write("*NODE, NSET=ALL\n")
-    for i in range(n + 1):
-        f.write("%d, %.6f, 0., 0.\n" % (i + 1, L * i / n))
-    for name, a, b in (("END", 1, 10), ("CENTRE", 11, 30), ("FAR", 31, 40)):
-        f.write("*ELEMENT, TYPE=B31, ELSET=%s\n" % name)
-        for e in range(a, b + 1):
-            f.write("%d, %d, %d\n" % (e, e, e + 1))
-    f.write("*NSET, NSET=LEFT\n1\n*NSET, NSET=RIGHT\n%d\n" % (n + 1))
-    f.write("*NSET, NSET=TROLLEY\n%d\n*NSET, NSET=S\n%d\n" % (n // 2 + 1, n // 2 + 1))
-    f.write("*MATERIAL, NAME=STEEL\n*ELASTIC\n2.1E11, 0.3\n*DENSITY\n7850.\n")
-    for name in ("END", "CENTRE", "FAR"):
-        f.write("*BEAM SECTION, ELSET=%s, MATERIAL=STEEL, SECTION=RECT\n0.2, 0.5\n0., 1., 0.\n" % name)
-    f.write("*BOUNDARY\nLEFT, 1, 4\nRIGHT, 2, 3\n")
-PY
-cat > "$out/beam.toml" <<EOF2
-title = "simply supported beam, rated load at mid-span"
-[startup]
-mode = "loose"
-slack_m = 0.010
-[drive]
-kind = "speed_limited"
-torque_factor = 2
-[simulation]
-duration_s = 0.6
-h_s = 1e-4
-[en13001]
-hoisting_class = "HC2"
-drive_class = "HD1"
-[structure]
-mesh = "beam.inp"
-attach = "TROLLEY"
-nev = 2
-[transient]
-probes = ["S"]
-end_s = 0.2
+rated_beam_deck "$out/beam.inp" "END:1:10 CENTRE:11:30 FAR:31:40"
+rated_beam_case "$out/beam.toml" "simply supported beam, rated load at mid-span" 'attach = "TROLLEY"'
+cat >> "$out/beam.toml" <<EOF2
 [stress]
 rated_load_kg = 5000.0
 yield_pa = 355e6

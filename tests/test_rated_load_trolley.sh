@@ -11,48 +11,13 @@
 # bridge (below) a sweep over trolley.position_m collects the hot spots' rated-load stress,
 # the utilisation and the fatigue damage as figures.
 source tests/lib.sh
+source tests/rated_beam.sh
 plan 7
 out="$TESTS_OUT/rated_load_trolley"
 rm -rf "$out"; mkdir -p "$out"
-python3 - "$out/beam.inp" <<'PY'
-import sys
-L, n = 10.0, 40
-with open(sys.argv[1], "w") as f:
-    f.write("*NODE, NSET=ALL\n")
-    for i in range(n + 1):
-        f.write("%d, %.6f, 0., 0.\n" % (i + 1, L * i / n))
-    for name, a, b in (("LEFT_PART", 1, 19), ("MID", 20, 21), ("RIGHT_PART", 22, 40)):
-        f.write("*ELEMENT, TYPE=B31, ELSET=%s\n" % name)
-        for e in range(a, b + 1):
-            f.write("%d, %d, %d\n" % (e, e, e + 1))
-    f.write("*NSET, NSET=LEFT\n1\n*NSET, NSET=RIGHT\n%d\n" % (n + 1))
-    f.write("*NSET, NSET=RAIL\n" + "\n".join(str(i + 1) for i in range(n + 1)) + "\n")
-    f.write("*NSET, NSET=TROLLEY\n%d\n*NSET, NSET=S\n%d\n" % (n // 2 + 1, n // 2 + 1))
-    f.write("*MATERIAL, NAME=STEEL\n*ELASTIC\n2.1E11, 0.3\n*DENSITY\n7850.\n")
-    for name in ("LEFT_PART", "MID", "RIGHT_PART"):
-        f.write("*BEAM SECTION, ELSET=%s, MATERIAL=STEEL, SECTION=RECT\n0.2, 0.5\n0., 1., 0.\n" % name)
-    f.write("*BOUNDARY\nLEFT, 1, 4\nRIGHT, 2, 3\n")
-PY
-cat > "$out/beam.toml" <<EOF2
-title = "simply supported beam, the trolley on a rail"
-[startup]
-mode = "loose"
-slack_m = 0.010
-[drive]
-kind = "speed_limited"
-torque_factor = 2
-[simulation]
-duration_s = 0.6
-h_s = 1e-4
-[en13001]
-hoisting_class = "HC2"
-drive_class = "HD1"
-[structure]
-mesh = "beam.inp"
-nev = 2
-[transient]
-probes = ["S"]
-end_s = 0.2
+rated_beam_deck "$out/beam.inp" "LEFT_PART:1:19 MID:20:21 RIGHT_PART:22:40" RAIL
+rated_beam_case "$out/beam.toml" "simply supported beam, the trolley on a rail"
+cat >> "$out/beam.toml" <<EOF2
 drive = "coupled"
 [trolley]
 rail = "RAIL"

@@ -24,45 +24,11 @@ rm -rf "$D"; mkdir -p "$D"
 F="$FEHYBRID"
 
 python3 - "$D" <<'PY'
-import math, random, sys
+import sys
+sys.path.insert(0, "tests")
+from chain_record import K as k, M as m, simulate, write_uff
 d = sys.argv[1]
-m, k, zeta, dt, n, N = 25.91, 1.0e4, 0.02, 0.01, 30001, 5
-om = [2 * math.sqrt(k / m) * math.sin((2 * j + 1) * math.pi / 22) for j in range(N)]
-phi = []
-for j in range(N):
-    v = [math.sin((r + 1) * (2 * j + 1) * math.pi / 11) for r in range(N)]
-    s = math.sqrt(m * sum(x * x for x in v))
-    phi.append([x / s for x in v])
-co = []
-for w in om:
-    s = zeta * w; wd = w * math.sqrt(1 - zeta * zeta); e = math.exp(-s * dt); c = math.cos(wd * dt); sn = math.sin(wd * dt)
-    a00, a01, a10, a11 = e * (c + s / wd * sn), e * sn / wd, -e * w * w / wd * sn, e * (c - s / wd * sn)
-    co.append((a00, a01, a10, a11, (1 - a00) / (w * w), a01))
-rng = random.Random(7)
-q = [0.0] * N; v = [0.0] * N
-y = [[0.0] * n for _ in range(N)]
-for t in range(n):
-    f = [rng.gauss(0, 1) for _ in range(N)]
-    for j in range(N):
-        p = sum(phi[j][r] * f[r] for r in range(N))
-        acc = p - 2 * zeta * om[j] * v[j] - om[j] ** 2 * q[j]
-        for r in range(N):
-            y[r][t] += phi[j][r] * acc
-        a00, a01, a10, a11, b0, b1 = co[j]
-        q[j], v[j] = a00 * q[j] + a01 * v[j] + b0 * p, a10 * q[j] + a11 * v[j] + b1 * p
-for r in range(N):
-    sd = math.sqrt(sum(x * x for x in y[r]) / n)
-    y[r] = [x + 0.1 * sd * rng.gauss(0, 1) for x in y[r]]
-with open(d + "/chain.uff", "w") as fh:
-    for r in range(N):
-        fh.write("    -1\n    58\nNONE\nNONE\nNONE\nNONE\nNONE\n")
-        fh.write("%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n" % (1, 0, 0, 0, "NONE", r + 2, 1, "NONE", 0, 0))
-        fh.write("%10d%10d%10d%13.5E%13.5E%13.5E\n" % (4, n, 1, 0.0, dt, 0.0))
-        for lab in (("Time", "s", 17), ("Acceleration", "m/s^2", 12), ("NONE", "NONE", 0), ("NONE", "NONE", 0)):
-            fh.write("%10d%5d%5d%5d %-20s %-20s\n" % (lab[2], 0, 0, 0, lab[0], lab[1]))
-        for i in range(0, n, 4):
-            fh.write("".join("%20.12E" % x for x in y[r][i:i + 4]) + "\n")
-        fh.write("    -1\n")
+write_uff(d + "/chain.uff", simulate(7), [2, 3, 4, 5, 6])
 def deck(path, k_low, m_low):
     with open(path, "w") as fh:
         fh.write("*NODE\n" + "".join("%d, %d, 0, 0\n" % (i, i - 1) for i in range(1, 7)))

@@ -24,39 +24,18 @@
 #    horizontal force) it keeps the drum hung there and says so;
 #  - a profile that takes the wheel off the rail exits 2.
 source tests/lib.sh
+source tests/travel_case.sh
 plan 8
 D="$TESTS_OUT/transient_coupled_travel"
 rm -rf "$D"; mkdir -p "$D"
-MESH="$PWD/meshes/bridge_coarse.inp"
 # mkcase NAME POSITION METHOD DT END ZETA "[travel.trolley] lines or nothing"
-mkcase() { cat > "$D/$1.toml" <<TOML
-title = "the coupled drive riding the rail"
-[hoist]
-m2 = 1800.0
-g = 9.81
-[startup]
-mode = "tensioned"
-[drive]
-kind = "speed_limited"
-torque_factor = 2
-[simulation]
-duration_s = 7.0
-integrator = "rk4"
-h_s = 1e-4
-[structure]
-mesh = "$MESH"
-nev = 10
-[trolley]
-position_m = $2
-wheelbase_m = 0
-[transient]
-drive = "coupled"
-method = "$3"
+mkcase() {
+  travel_case "$D/$1.toml" "the coupled drive riding the rail" "$2" 0 "drive = \"coupled\"
+method = \"$3\"
 dt_s = $4
 end_s = $5
 zeta = $6
-$7
-TOML
+$7"
 }
 profile() { printf '[travel.trolley]\nkind = "move"\nstart_s = %s\nfrom_m = %s\nto_m = %s\nv_max_m_s = 2.5\naccel_m_s2 = 2.0\ndecel_m_s2 = 2.0\n' "$1" "$2" "$3"; }
 run() { "$FEHYBRID" transient "$D/$1.toml" -o "$D/$1" --json >"$D/$1.json" 2>"$D/$1.err"; }

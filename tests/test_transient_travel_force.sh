@@ -22,38 +22,17 @@
 #  - bad input exits 2: a profile that takes a wheel off the rail (naming travel.trolley,
 #    the time and the wheel's place), and a mesh without the rail set (naming trolley.rail).
 source tests/lib.sh
+source tests/travel_case.sh
 plan 6
 D="$TESTS_OUT/transient_travel_force"
 rm -rf "$D"; mkdir -p "$D"
-MESH="$PWD/meshes/bridge_coarse.inp"
 # mkcase NAME POSITION "[travel.trolley] lines or nothing"
-mkcase() { cat > "$D/$1.toml" <<TOML
-title = "the force drive following the trolley"
-[hoist]
-m2 = 1800.0
-g = 9.81
-[startup]
-mode = "tensioned"
-[drive]
-kind = "speed_limited"
-torque_factor = 2
-[simulation]
-duration_s = 7.0
-integrator = "rk4"
-h_s = 1e-4
-[structure]
-mesh = "$MESH"
-nev = 10
-[trolley]
-position_m = $2
-wheelbase_m = 2.5
-[transient]
-drive = "force"
-method = "direct"
+mkcase() {
+  travel_case "$D/$1.toml" "the force drive following the trolley" "$2" 2.5 "drive = \"force\"
+method = \"direct\"
 dt_s = 1e-2
 zeta = 0.3
-$3
-TOML
+$3"
 }
 PROFILE='[travel.trolley]
 kind = "move"

@@ -60,23 +60,7 @@ done
 # ---- the coarse bridge with five rails through TROLLEY's nodes
 bridge=meshes/bridge_coarse.inp
 deck="$out/bridge_rails.inp"
-awk -v sets="$out/rails.inp" -v info="$out/rails.txt" '
-  /^\*/ { innode = ($0 ~ /^\*NODE/); intro = ($0 ~ /^\*NSET, NSET=TROLLEY$/); next }
-  innode { split($0, f, /, */); x[f[1]] = f[2]; y[f[1]] = f[3]; z[f[1]] = f[4]; ids[++n] = f[1] }
-  intro { m = split($0, t, /, */); for (i = 1; i <= m; i++) if (t[i] != "") tr[++nt] = t[i] + 0 }
-  END {
-    for (r = 1; r <= nt; r++) {
-      k = 0; delete line
-      for (i = 1; i <= n; i++) { id = ids[i]
-        if ((y[id] - y[tr[r]])^2 < 1e-18 && (z[id] - z[tr[r]])^2 < 1e-18 && !((x[id] "") in taken)) {
-          taken[x[id] ""] = 1; line[++k] = id } }
-      delete taken
-      for (i = 2; i <= k; i++) { v = line[i]; j = i - 1
-        while (j > 0 && x[line[j]] > x[v]) { line[j + 1] = line[j]; j-- } line[j + 1] = v }
-      print "*NSET, NSET=R" r > sets; for (i = 1; i <= k; i++) print line[i] > sets
-      for (i = 1; i <= k; i++) if (line[i] == tr[r]) nx = line[i + 1]
-      printf "%.17g %.17g\n", x[tr[r]] - x[line[1]], x[nx] - x[line[1]] > info
-    } }' "$bridge"
+awk -v sets="$out/rails.inp" -v info="$out/rails.txt" -f tests/trolley_rails.awk "$bridge"
 awk -v sets="$out/rails.inp" '/^\*STEP/ && !done { while ((getline l < sets) > 0) print l; done = 1 } { print }' "$bridge" > "$deck"
 s0=$(awk 'NR == 1 { print $1 }' "$out/rails.txt"); s1=$(awk 'NR == 1 { print $2 }' "$out/rails.txt")
 rails=R1,R2,R3,R4,R5

@@ -23,25 +23,7 @@ deck="$out/bridge_rails.inp"
 # trolley pads' node beside it) and BADRAIL (R1 with two nodes swapped) into
 # rails.inp; rails.txt gets each rail's arc length at its TROLLEY node, at the next node
 # and at its end
-awk -v sets="$out/rails.inp" -v info="$out/rails.txt" '
-  /^\*/ { innode = ($0 ~ /^\*NODE/); intro = ($0 ~ /^\*NSET, NSET=TROLLEY$/); next }
-  innode { split($0, f, /, */); x[f[1]] = f[2]; y[f[1]] = f[3]; z[f[1]] = f[4]; ids[++n] = f[1] }
-  intro { m = split($0, t, /, */); for (i = 1; i <= m; i++) if (t[i] != "") tr[++nt] = t[i] + 0 }
-  END {
-    for (r = 1; r <= nt; r++) {
-      k = 0; delete line
-      for (i = 1; i <= n; i++) { id = ids[i]
-        if ((y[id] - y[tr[r]])^2 < 1e-18 && (z[id] - z[tr[r]])^2 < 1e-18 && !((x[id] "") in taken)) {
-          taken[x[id] ""] = 1; line[++k] = id } }
-      delete taken
-      for (i = 2; i <= k; i++) { v = line[i]; j = i - 1
-        while (j > 0 && x[line[j]] > x[v]) { line[j + 1] = line[j]; j-- } line[j + 1] = v }
-      print "*NSET, NSET=R" r > sets; for (i = 1; i <= k; i++) print line[i] > sets
-      if (r == 1) { print "*NSET, NSET=BADRAIL" > sets
-        for (i = 1; i <= k; i++) print line[i == 2 ? 3 : (i == 3 ? 2 : i)] > sets }
-      for (i = 1; i <= k; i++) if (line[i] == tr[r]) nx = line[i + 1]
-      printf "%.17g %.17g %.17g\n", x[tr[r]] - x[line[1]], x[nx] - x[line[1]], x[line[k]] - x[line[1]] > info
-    } }' "$bridge"
+awk -v sets="$out/rails.inp" -v info="$out/rails.txt" -f tests/trolley_rails.awk "$bridge"
 awk -v sets="$out/rails.inp" '/^\*STEP/ && !done { while ((getline l < sets) > 0) print l; done = 1 } { print }' "$bridge" > "$deck"
 s_mid=$(awk 'NR == 1 { print $1 }' "$out/rails.txt"); s_next=$(awk 'NR == 1 { print $2 }' "$out/rails.txt")
 len=$(awk 'NR == 1 { print $3 }' "$out/rails.txt")
