@@ -36,9 +36,11 @@ sys.exit(0 if abs(a-d['dynamic_factor']) <= 1e-12*abs(a) and abs(b-d['probes']['
 
 # 1-4: one worker: computed once, reused after, results as uncached
 "$FEHYBRID" sweep s.toml -o j1 -j 1 >/dev/null 2>&1
-check "-j 1: the first case computes the modes, the next two reuse them and the factor" test \
-  "$(q j1 "SELECT group_concat(fe_modes || '/' || fe_factor_reused, ' ') FROM (SELECT * FROM cases ORDER BY idx)")" = \
-  "computed/0 memory/1 memory/1"
+# (the factor is not kept: each case borders its own from the study's shared bare LL^T, as
+# the plain study does, so a case's results are the plain study's bit for bit)
+check "-j 1: the first case computes the modes, the next two reuse them, each factor bordered from the bare LL^T" test \
+  "$(q j1 "SELECT group_concat(fe_modes || '/' || fe_factor_reused, ' ') FROM (SELECT * FROM cases ORDER BY idx)") $(
+     cat j1/cases/*/transient/transient.json | grep -c '"factor_shared": true')" = "computed/0 memory/0 memory/0 3"
 ok=1
 while IFS='|' read -r id m2; do
   same_as_own_run j1 "$id" "$m2" force girder_case.toml --set transient.nmodes=3 --set transient.end_s=0.3 || ok=0
@@ -56,7 +58,8 @@ rerun() {   # DIR: the first case's folder removed, so --resume runs it again
 }
 cp -r j1 corrupt
 m=$(ls corrupt/fe_cache/*/modes.bin)
-python3 -c "import sys; p=sys.argv[1]; b=bytearray(open(p,'rb').read()); b[len(b)//2] ^= 0x55; open(p,'wb').write(b)" "$m"
+# one byte of the last mode shape's (the payload's end) flipped
+python3 -c "import sys; p=sys.argv[1]; b=bytearray(open(p,'rb').read()); b[len(b) - 9] ^= 0x55; open(p,'wb').write(b)" "$m"
 before=$(q corrupt "SELECT \"transient.dynamic_factor\" FROM cases WHERE idx = 0")
 rerun corrupt
 check "a corrupted modes.bin is refused (checksum) and the modes recomputed, same result" test \

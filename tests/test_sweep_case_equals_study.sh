@@ -8,10 +8,11 @@
 # CSV the case wrote is byte for byte the plain study's, every figure of summary.json is the
 # same number (times, the folder names and the study's work counters aside: the lent case
 # assembles and factorises nothing for its reduce), and the case's summary.json names its
-# final folder DIR/cases/ID, never the work folder it was written in.
+# final folder DIR/cases/ID, never the work folder it was written in. The same two cases by
+# the modal method, the second taking the first one's transient modes from the study cache.
 source tests/lib.sh
 source tests/sweep_vs_study.sh
-plan 5
+plan 8
 out="$TESTS_OUT/sweep_case_equals_study"
 rm -rf "$out"; mkdir -p "$out"
 root=$PWD
@@ -70,3 +71,29 @@ for pr in sys.argv[1:]:
     if n < 10: print(d, "names only", n, "files"); ok = False
 sys.exit(0 if ok else 1)
 PY
+
+# The same by the modal method: the second case takes the first one's transient modes from
+# the study cache (no Lanczos, no factorisation), the system and factor from the bare ones
+# the plain study borders its own from, so its results are still the plain study's.
+cat > m.toml <<EOF
+[sweep]
+case = "case_loose.toml"
+structure_modes = true
+set = ["${short[0]}", "${short[1]}", "transient.method=\"modal\""]
+[vary]
+"hoist.m2" = [5000, 6000]
+EOF
+"$FEHYBRID" sweep m.toml -o mw -j 1 >mw.log 2>&1
+for m2 in 5000 6000; do
+  "$FEHYBRID" case_loose.toml -o "mplain_$m2" --set "${short[0]}" --set "${short[1]}" --set "hoist.m2=$m2" \
+    --set 'transient.method="modal"' >"mplain_$m2.log" 2>&1
+done
+pairs=()
+for d in mw/cases/*/; do
+  m2=$(sed -n 's/^hoist.m2=//p' "$d/params.txt"); pairs+=("${d%/}:mplain_$m2")
+done
+check "modal: the second case took the first one's transient modes (no factorisation), each factor bordered" \
+  test "${#pairs[@]} $(sqlite3 mw/results.sqlite "SELECT group_concat(fe_modes, ' ') FROM (SELECT * FROM cases ORDER BY idx)") $(
+    cat mw/cases/*/transient/transient.json | grep -c '"factor_shared": true')" = "2 computed memory 2"
+check "modal: every CSV of each case equals its plain study's, byte for byte" sweep_same_csv 20 "${pairs[@]}"
+check "modal: summary.json: every figure equals the plain study's, bit for bit" sweep_same_summary "${pairs[@]}"

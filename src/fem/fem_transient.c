@@ -271,7 +271,7 @@ static int initial_state(run *r, fh_error *err)
      * correction; a direct run from an unloaded state (the displacement drive's motion
      * starts at zero) needs none, only K_eff's. */
     int rc = 0;
-    fem_transient_reuse *ru = r->o.reuse;
+    fem_transient_reuse *ru = r->keep;
     if (ru && ru->Kfac) {
         r->Kfac = ru->Kfac;
         ru->factor_reused = 1;
@@ -465,7 +465,7 @@ static void run_free(run *r)
 static int setup(run *r, fh_error *err)
 {
     fem_assembly_opts ao = { r->o.lumped_mass, 1, 1, 0 };   /* factorised next when no factor is given */
-    fem_transient_reuse *ru = r->o.reuse;
+    fem_transient_reuse *ru = r->keep;
     int rc = split_step(r, err);
     if (rc) return rc;
     if (ru && ru->s && ru->s->nnode == r->m->nnode) {
@@ -541,8 +541,9 @@ int fem_transient_run(const fem_model *m, int step, const fem_transient_opts *o,
     r.st = &m->step[step];
     r.o = *o;
     r.integ = o->method == FEM_TR_MODAL ? &fem_tr_integ_modal : &fem_tr_integ_newmark;
+    r.keep = r.o.reuse && !r.o.reuse->modes_only ? r.o.reuse : NULL;
     if (r.o.reuse) r.o.reuse->system_reused = r.o.reuse->factor_reused = r.o.reuse->modes_reused = 0;
-    if (r.o.factor && (r.o.reuse || !r.o.system || fem_factor_n(r.o.factor) != r.o.system->neq)) {
+    if (r.o.factor && (r.keep || !r.o.system || fem_factor_n(r.o.factor) != r.o.system->neq)) {
         fem_factor_free(r.o.factor);   /* of no use here: K is factorised as without it */
         r.o.factor = NULL;
     }
@@ -564,7 +565,7 @@ int fem_transient_run(const fem_model *m, int step, const fem_transient_opts *o,
         r.u0_full = NULL;
     }
     free(r.u0_full);
-    if (r.o.reuse) { r.s = NULL; r.Kfac = NULL; r.cp = NULL; }   /* the reuse owns them */
+    if (r.keep) { r.s = NULL; r.Kfac = NULL; r.cp = NULL; }   /* the reuse owns them */
     if (r.res->system_given) r.s = NULL;                       /* the caller's */
     run_free(&r);
     if (rc) { fem_transient_result_free(r.res); return rc; }
@@ -585,6 +586,19 @@ void fem_transient_result_free(fem_transient_result *r)
     free(r->u0);
     free(r->lin_t); free(r->lin);
     free(r);
+}
+
+void fem_transient_reuse_modes_only(fem_transient_reuse *r, int modes_only)
+{
+    r->modes_only = modes_only;
+    if (!modes_only) return;
+    fem_factor_free(r->Kfac);
+    r->Kfac = NULL;
+    fem_coupling_free(r->cp);
+    r->cp = NULL;
+    r->np = 0;
+    fem_system_free(r->s);
+    r->s = NULL;
 }
 
 void fem_transient_reuse_release(fem_transient_reuse *r)

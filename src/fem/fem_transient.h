@@ -99,7 +99,12 @@ typedef struct fem_transient_reuse {
     fem_modes *modes;
     int modes_computed;         /* set by a run that solved for the modes (to save them) */
     int system_reused, factor_reused, modes_reused;   /* set by each run: what it found */
+    int modes_only;             /* 1: the caller hands each run its system and factor (the
+                                   options' system and factor), and only the modes are kept */
 } fem_transient_reuse;
+/* modes_only 1: keep only the modes from now on (the system, factor and coupling freed);
+ * 0: keep everything a run makes. */
+void fem_transient_reuse_modes_only(fem_transient_reuse *r, int modes_only);
 void fem_transient_reuse_release(fem_transient_reuse *r);
 
 typedef struct fem_transient_opts {
@@ -150,12 +155,13 @@ typedef struct fem_transient_opts {
     fem_system *system;         /* optional: this model's system for this step, assembled already
                                    (fem_system_new(m, step, {lumped_mass, 1}) or the same made
                                    otherwise), used instead of assembling and left to the caller;
-                                   ignored when reuse holds one */
+                                   ignored when reuse keeps more than modes */
     fem_factor *factor;         /* optional, with `system`: a factor of its K (sigma 0; an LL^T or
                                    one that solves with it, fem_bordered.h) for the static state,
                                    the static cases, the modes and the modal static correction,
                                    instead of factorising K; taken over (the run frees it), and
-                                   freed unused with reuse or without a system */
+                                   freed unused with a reuse that keeps more than modes, or
+                                   without a system */
 } fem_transient_opts;
 
 void fem_transient_opts_default(fem_transient_opts *o);

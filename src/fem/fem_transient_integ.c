@@ -24,7 +24,7 @@ static int nm_setup(run *r, fh_error *err)
     no.C = r->C;
     /* The LL^T of K is not needed any more: free it before K_eff's factor exists (unless
      * it is kept for later runs). */
-    if (!r->o.reuse) fem_factor_free(r->Kfac);
+    if (!r->keep) fem_factor_free(r->Kfac);
     r->Kfac = NULL;
     double t1 = fh_now();
     int rc = fem_newmark_new(r->s->K, r->s->M, r->cp, &no, &r->nm, err);

@@ -30,6 +30,8 @@ typedef struct run {
     const fem_model *m;
     const fem_step *st;
     fem_transient_opts o;
+    fem_transient_reuse *keep; /* o.reuse where it keeps the system, the LL^T and the coupling
+                                  too; NULL where it keeps only the modes, or with no reuse */
     fem_system *s;
     fem_step cstep;            /* the step's constant part: loads without amplitude */
     fem_cload *ccload;

@@ -491,34 +491,39 @@ static int save_modes(const study_cache *c, const char *key, const fem_modes *md
     return write_blob(c, key, "modes.bin", KIND_MODES, n, m, part, len, 7, err);
 }
 
-static int transient_key(study_cache *c, const fh_case *cs, int drive, char *key, size_t n, fh_error *err)
+static int transient_key(study_cache *c, const fh_case *cs, int drive, int shared, char *key, size_t n,
+                         fh_error *err)
 {
     unsigned long long mh;
     int rc = mesh_of(c, cs, &mh, err);
     if (rc) return rc;
     char abuf[400];
-    int k = snprintf(key, n, "what=transient_modes\nmesh=%016llx\nattach=%s\nnmodes=%d\nlumped_mass=%d\n", mh,
-                     attach_of(cs, abuf, sizeof abuf), cs->transient.nmodes, cs->transient.lumped_mass);
+    /* the system extended from the shared bare one numbers its equations its own way */
+    int k = snprintf(key, n, "what=transient_modes\nmesh=%016llx\nattach=%s\nnmodes=%d\nlumped_mass=%d\nsystem=%s\n",
+                     mh, attach_of(cs, abuf, sizeof abuf), cs->transient.nmodes, cs->transient.lumped_mass,
+                     shared ? "extended from the bare one" : "own");
     if (drive == FH_TR_DRIVE_DISPLACEMENT) snprintf(key + k, n - (size_t)k, "structure=bare, trolley prescribed in z\n");
     else if (pipeline_coupled_travel_on(cs, drive)) snprintf(key + k, n - (size_t)k, "structure=bare, drum riding\n");
     else snprintf(key + k, n - (size_t)k, "structure=with drum\nm3=%.17g\nc3=%.17g\n", cs->hoist.m3, cs->hoist.c3);
     return 0;
 }
 
-int study_cache_transient(study_cache *c, const fh_case *cs, int drive, int method, fem_transient_reuse **reuse,
-                          fh_error *err)
+int study_cache_transient(study_cache *c, const fh_case *cs, int drive, int method, int shared,
+                          fem_transient_reuse **reuse, fh_error *err)
 {
     *reuse = NULL;
     if (method != 1 || !study_cache_between_cases(c)) return 0;
     char key[8192];
-    int rc = transient_key(c, cs, drive, key, sizeof key, err);
+    int rc = transient_key(c, cs, drive, shared, key, sizeof key, err);
     if (rc) return rc;
     if (!strcmp(key, c->tr_key) && c->tr.modes) {
         c->st.modes_in_memory = 1;
+        fem_transient_reuse_modes_only(&c->tr, shared);
         *reuse = &c->tr;
         return 0;
     }
     fem_transient_reuse_release(&c->tr);     /* another configuration: free the last one's */
+    fem_transient_reuse_modes_only(&c->tr, shared);
     snprintf(c->tr_key, sizeof c->tr_key, "%s", key);
     if (key_dir(c, key, err)) return FH_EXIT_FAILED;
     char lp[8300];

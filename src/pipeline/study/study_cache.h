@@ -100,10 +100,12 @@ int study_cache_free_static(study_cache *c, const fh_case *cs, int n6, study_sta
 
 /* The transient's kept work for case cs with this drive (FH_TR_DRIVE_*) and nmodes: *reuse
  * (owned by the cache) for fem_transient_opts.reuse, its modes filled from disk when there;
- * NULL (no reuse) unless method is modal. Call study_cache_transient_done after the run
- * (it saves modes the run computed and releases the lock). */
-int study_cache_transient(study_cache *c, const fh_case *cs, int drive, int method, fem_transient_reuse **reuse,
-                          fh_error *err);
+ * NULL (no reuse) unless method is modal. shared 1: the run is handed its system and factor
+ * (extended and bordered from the study's shared bare ones), and only the modes are kept;
+ * 0: the run's own system and LL^T are kept too. Call study_cache_transient_done after the
+ * run (it saves modes the run computed and releases the lock). */
+int study_cache_transient(study_cache *c, const fh_case *cs, int drive, int method, int shared,
+                          fem_transient_reuse **reuse, fh_error *err);
 int study_cache_transient_done(study_cache *c, int run_ok, fh_error *err);
 
 /* 64-bit FNV-1a of a file's bytes / of a buffer (continue from h; start with

@@ -436,7 +436,7 @@ static int read_structure(const fh_case *c, const pipeline_transient_opts *o, fe
  * from the bare K's LL^T (*F, NULL where none); the bare system is then freed: the
  * transient is its last user (the LL^T goes after the run). *sys stays NULL where nothing
  * is shared (the driver assembles). */
-static int shared_structure(const fh_case *c, const pipeline_transient_opts *o, pipeline_shared_system *sh, build *b,
+static int shared_structure(const fh_case *c, pipeline_shared_system *sh, build *b,
                             pipeline_transient_result *r, fem_system **sys, fem_factor **F, fh_error *err)
 {
     *sys = NULL;
@@ -444,9 +444,7 @@ static int shared_structure(const fh_case *c, const pipeline_transient_opts *o, 
     r->free_static_shared = b->fs.shared;
     r->free_static_solved = b->fs.solved;
     if (!sh) return 0;
-    /* a modal run with a sweep's kept work (study_cache.h) takes its system and factor from there */
-    int reuse = o->cache && study_cache_between_cases(o->cache) && r->method == 1;
-    if (!sh->bare || reuse || r->drive == FH_TR_DRIVE_DISPLACEMENT) {
+    if (!sh->bare || r->drive == FH_TR_DRIVE_DISPLACEMENT) {
         if (!sh->keep) pipeline_shared_release(sh);
         return 0;
     }
@@ -607,7 +605,10 @@ static int run_driver(build *b, const fh_case *c, const pipeline_transient_opts 
                       snap_ctx *sn, fem_transient_opts *to, fh_error *err)
 {
     int rc = 0;
-    if (o->cache) rc = study_cache_transient(o->cache, c, r->drive, r->method, &to->reuse, err);
+    /* A sweep's kept work (study_cache.h) holds the modal run's modes; where the study hands
+     * the run its system and factor (from the shared bare ones) it keeps only those, so a
+     * case computes what the plain study of it computes, bit for bit. */
+    if (o->cache) rc = study_cache_transient(o->cache, c, r->drive, r->method, to->system != NULL, &to->reuse, err);
     if (o->out_dir) {
         sn->buf = malloc(sizeof(double) * 9 * (size_t)(b->m->nnode + 1));
         if (!rc && !sn->buf) rc = oom(err);
@@ -711,7 +712,7 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
     if (!rc) rc = find_probes(b.m, c, sets, &r->s_probe, err);
     fem_system *shared_sys = NULL;
     fem_factor *shared_factor = NULL;
-    if (!rc) rc = shared_structure(c, o, sh, &b, r, &shared_sys, &shared_factor, err);
+    if (!rc) rc = shared_structure(c, sh, &b, r, &shared_sys, &shared_factor, err);
     snap_ctx sn = { b.m, o->out_dir, b.fs.u, NULL, 0, NULL, 0 };
     fem_transient_opts to;
     fem_transient_opts_default(&to);
