@@ -20,23 +20,25 @@ cd "$out" || exit 1
 cp "$root/cases/case_loose.toml" "$root/cases/measured_loose.csv" "$root/meshes/bridge_coarse.inp" .
 sed -i 's#^mesh = .*#mesh = "bridge_coarse.inp"#' case_loose.toml
 short=("transient.end_s=0.2" "simulation.duration_s=0.5")
-cat > s.toml <<EOF
-[sweep]
-case = "case_loose.toml"
-structure_modes = true
-set = ["${short[0]}", "${short[1]}"]
-[vary]
-"hoist.m2" = [5000, 6000]
-EOF
-"$FEHYBRID" sweep s.toml -o sw -j 1 >sw.log 2>&1
-for m2 in 5000 6000; do
-  "$FEHYBRID" case_loose.toml -o "plain_$m2" --set "${short[0]}" --set "${short[1]}" --set "hoist.m2=$m2" \
-    >"plain_$m2.log" 2>&1
-done
-pairs=()   # CASE_DIR:PLAIN_DIR
-for d in sw/cases/*/; do
-  m2=$(sed -n 's/^hoist.m2=//p' "$d/params.txt"); pairs+=("${d%/}:plain_$m2")
-done
+# sweep_and_plain NAME [SET]: the sweep of the two cases into NAME_sw (one worker) and their
+# plain studies into NAME_M2, with SET (one more setting) in both; pairs=(CASE_DIR:PLAIN_DIR...)
+sweep_and_plain() {
+  local sets=("${short[@]}") extra=""
+  [ -n "${2:-}" ] && { sets+=("$2"); extra=", \"${2//\"/\\\"}\""; }
+  printf '[sweep]\ncase = "case_loose.toml"\nstructure_modes = true\nset = ["%s", "%s"%s]\n[vary]\n"hoist.m2" = [5000, 6000]\n' \
+    "${short[0]}" "${short[1]}" "$extra" > "$1.toml"
+  "$FEHYBRID" sweep "$1.toml" -o "$1_sw" -j 1 >"$1_sw.log" 2>&1
+  for m2 in 5000 6000; do
+    local args=()
+    for kv in "${sets[@]}"; do args+=(--set "$kv"); done
+    "$FEHYBRID" case_loose.toml -o "$1_$m2" "${args[@]}" --set "hoist.m2=$m2" >"$1_$m2.log" 2>&1
+  done
+  pairs=()
+  for d in "$1_sw"/cases/*/; do
+    m2=$(sed -n 's/^hoist.m2=//p' "$d/params.txt"); pairs+=("${d%/}:$1_$m2")
+  done
+}
+sweep_and_plain plain
 check "the sweep's two cases and both plain studies ran" \
   test "${#pairs[@]}" = 2 -a -f plain_5000/summary.json -a -f plain_6000/summary.json
 check "the second case was lent the first one's bare system and LL^T (no assembly, no read)" python3 - "${pairs[@]}" <<'PY'
@@ -64,7 +66,7 @@ for pr in sys.argv[1:]:
         global n, ok
         if isinstance(x, dict): [walk(v) for v in x.values()]
         elif isinstance(x, list): [walk(v) for v in x]
-        elif isinstance(x, str) and x.startswith("sw/"):
+        elif isinstance(x, str) and x.startswith("plain_sw/"):
             n += 1
             if not x.startswith(d + "/") or not os.path.exists(x): print(d, "names", x); ok = False
     walk(json.load(open(d + "/summary.json")))
@@ -75,25 +77,9 @@ PY
 # The same by the modal method: the second case takes the first one's transient modes from
 # the study cache (no Lanczos, no factorisation), the system and factor from the bare ones
 # the plain study borders its own from, so its results are still the plain study's.
-cat > m.toml <<EOF
-[sweep]
-case = "case_loose.toml"
-structure_modes = true
-set = ["${short[0]}", "${short[1]}", "transient.method=\"modal\""]
-[vary]
-"hoist.m2" = [5000, 6000]
-EOF
-"$FEHYBRID" sweep m.toml -o mw -j 1 >mw.log 2>&1
-for m2 in 5000 6000; do
-  "$FEHYBRID" case_loose.toml -o "mplain_$m2" --set "${short[0]}" --set "${short[1]}" --set "hoist.m2=$m2" \
-    --set 'transient.method="modal"' >"mplain_$m2.log" 2>&1
-done
-pairs=()
-for d in mw/cases/*/; do
-  m2=$(sed -n 's/^hoist.m2=//p' "$d/params.txt"); pairs+=("${d%/}:mplain_$m2")
-done
+sweep_and_plain modal 'transient.method="modal"'
 check "modal: the second case took the first one's transient modes (no factorisation), each factor bordered" \
-  test "${#pairs[@]} $(sqlite3 mw/results.sqlite "SELECT group_concat(fe_modes, ' ') FROM (SELECT * FROM cases ORDER BY idx)") $(
-    cat mw/cases/*/transient/transient.json | grep -c '"factor_shared": true')" = "2 computed memory 2"
+  test "${#pairs[@]} $(sqlite3 modal_sw/results.sqlite "SELECT group_concat(fe_modes, ' ') FROM (SELECT * FROM cases ORDER BY idx)") $(
+    cat modal_sw/cases/*/transient/transient.json | grep -c '"factor_shared": true')" = "2 computed memory 2"
 check "modal: every CSV of each case equals its plain study's, byte for byte" sweep_same_csv 20 "${pairs[@]}"
 check "modal: summary.json: every figure equals the plain study's, bit for bit" sweep_same_summary "${pairs[@]}"
