@@ -80,7 +80,7 @@ static void one(int n, int per_col, const char *what)
     for (int simd = 1; simd >= 0; simd--) {
         fh_cpu_cap(simd ? FH_CPU_AVX512 : FH_CPU_SCALAR);
         if (simd && fh_cpu_detected() < FH_CPU_AVX2) {
-            for (int k = 0; k < 6; k++) test_skip("AVX2 product kernels", "this processor has no AVX2/FMA");
+            for (int k = 0; k < 6; k++) test_skip("AVX2 product kernels", fh_cpu_why_not());
             continue;
         }
         for (int k = 0; k < 5; k++) {

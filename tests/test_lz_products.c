@@ -129,7 +129,7 @@ int main(void)
     for (int mode = 0; mode < 4; mode++) {
         set_mode(mode);
         if (mode > 0 && fh_cpu_detected() < FH_CPU_AVX2) {
-            for (int k = 0; k < NW * 2 * 4 + 3 * 4; k++) test_skip("own Gram-Schmidt kernels", "this processor has no AVX2/FMA");
+            for (int k = 0; k < NW * 2 * 4 + 3 * 4; k++) test_skip("own Gram-Schmidt kernels", fh_cpu_why_not());
             continue;
         }
         for (int w = 0; w < NW; w++) {

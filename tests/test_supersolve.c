@@ -158,7 +158,7 @@ static void one_matrix(int g, int three, int *split, int *widest)
     for (int simd = 0; simd <= 2; simd++) {     /* fh_cpu_cap: C, AVX2, AVX-512 for 8 */
         if ((int)fh_cpu_detected() < simd) {
             for (int k = 0; k < 6; k++)
-                test_skip(simd == 1 ? "AVX2 kernels" : "AVX-512 kernel", "this processor does not have it");
+                test_skip(simd == 1 ? "AVX2 kernels" : "AVX-512 kernel", fh_cpu_why_not());
             continue;
         }
         fh_cpu_level prev = fh_cpu_cap((fh_cpu_level)simd);

@@ -35,3 +35,12 @@ fh_cpu_level fh_cpu_cap(fh_cpu_level cap)
     cap_level = cap;
     return prev;
 }
+
+const char *fh_cpu_why_not(void)
+{
+#ifdef FH_SIMD_OFF
+    return "every SIMD kernel of our own is off in this build (make SIMD=0)";
+#else
+    return "this processor does not have the instructions";
+#endif
+}

@@ -24,4 +24,7 @@ fh_cpu_level fh_cpu_level_now(void);
  * (FH_CPU_AVX512: no cap, the default); returns the cap before. Process-wide, not
  * thread-safe against kernels running meanwhile. */
 fh_cpu_level fh_cpu_cap(fh_cpu_level cap);
+/* Why a level above fh_cpu_detected() is not there, for a test's skip line: the build has
+ * every SIMD path off (make SIMD=0), or the processor lacks the instructions. */
+const char *fh_cpu_why_not(void);
 #endif
