@@ -5,8 +5,9 @@
 # its cost over a modes run is 1 + update.json's cost.sensitivities_per_modes_run. The
 # measured frequencies are the mesh's own shifted by 1 %, so that the fit has a step to
 # take; two parameters: the WEBS thickness (S4, semi-analytic) and the TROLLEY_MASS masses.
-# Prints the modes run's wall time, the update's modes runs, the time of one modes run and
-# of one sensitivity pass inside it, and the ratio.
+# Prints the modes run's wall and processor time, the update's modes runs, the time of one
+# modes run and of one sensitivity pass inside it, and the ratio, in wall time and in
+# processor time (every thread; the machine may be shared, so both are shown).
 # Usage: bench_update_full.sh FEHYBRID   (`make bench` runs it; BENCH_MESH another mesh to
 # try it out, e.g. meshes/bridge_coarse.inp; TMPDIR its outputs)
 set -eu
@@ -17,9 +18,8 @@ rm -rf "$dir"; mkdir -p "$dir"
 full="${BENCH_MESH:-$PWD/meshes/bridge_full.inp}"
 [ -s "$full" ] || "$exe" mesh bridge --preset full -o "$full" >/dev/null
 cp "$full" "$dir/deck.inp"
-t0=$(date +%s.%N)
-"$exe" modes "$dir/deck.inp" --nev "$nev" --json >"$dir/modes.json" 2>"$dir/modes.err"
-t1=$(date +%s.%N)
+TIMEFORMAT='%R %U %S'   # bash's own timer: wall, user and system seconds of the command
+{ time "$exe" modes "$dir/deck.inp" --nev "$nev" --json >"$dir/modes.json" 2>"$dir/modes.err"; } 2>"$dir/modes.time"
 python3 - "$dir" "$nev" <<'PY'
 import json, sys
 d, nev = sys.argv[1], int(sys.argv[2])
@@ -41,21 +41,20 @@ kind = "mass"
 target = "TROLLEY_MASS"
 ''' % nev)
 PY
-t2=$(date +%s.%N)
-"$exe" update "$dir/case.toml" -o "$dir/out" >"$dir/update.out" 2>"$dir/update.err"
-t3=$(date +%s.%N)
-python3 - "$dir/out/update.json" "$t0" "$t1" "$t2" "$t3" "$full" <<'PY'
+{ time "$exe" update "$dir/case.toml" -o "$dir/out" >"$dir/update.out" 2>"$dir/update.err"; } 2>"$dir/update.time"
+python3 - "$dir/out/update.json" "$dir/modes.time" "$dir/update.time" "$full" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
-t0, t1, t2, t3 = (float(x) for x in sys.argv[2:6])
+(mw, mu, ms), (uw, uu, us) = ([float(x) for x in open(f).read().split()[-3:]] for f in sys.argv[2:4])
 c = r["cost"]
-one = c["modes_s"] / c["modes_runs"]
-print("bench_update_full: %s" % sys.argv[6])
-print("  modes run (fehybrid modes, wall)          %8.2f s" % (t1 - t0))
-print("  update, max_iterations = 1 (wall)         %8.2f s  (%d modes runs, %d accepted steps)"
-      % (t3 - t2, c["modes_runs"], r["iterations"]))
-print("  one modes run inside update               %8.2f s" % one)
-print("  one sensitivity pass                      %8.2f s  (%.3f of a modes run)"
-      % (c["sensitivities_per_modes_run"] * one, c["sensitivities_per_modes_run"]))
-print("  one iteration / one modes run             %8.2f    (aim <= 2)" % (1 + c["sensitivities_per_modes_run"]))
+one, one_cpu = c["modes_s"] / c["modes_runs"], c["modes_cpu_s"] / c["modes_runs"]
+sw, sc = c["sensitivities_per_modes_run"], c["sensitivities_per_modes_run_cpu"]
+print("bench_update_full: %s" % sys.argv[4])
+print("  modes run (fehybrid modes)                %8.2f s wall, %8.2f s CPU" % (mw, mu + ms))
+print("  update, max_iterations = 1                %8.2f s wall, %8.2f s CPU  (%d modes runs, %d accepted steps)"
+      % (uw, uu + us, c["modes_runs"], r["iterations"]))
+print("  one modes run inside update               %8.2f s wall, %8.2f s CPU" % (one, one_cpu))
+print("  one sensitivity pass                      %8.2f s wall, %8.2f s CPU  (%.3f, %.3f of a modes run)"
+      % (sw * one, sc * one_cpu, sw, sc))
+print("  one iteration / one modes run: wall %.2f, CPU %.2f (aim <= 2)" % (1 + sw, 1 + sc))
 PY

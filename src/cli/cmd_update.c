@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "pipeline/identify/sensors.h"
 #include "pipeline/identify/update.h"
+#include "signal/sig_mac.h"
 #include "util/outdir.h"
 #include "util/outfile.h"
 
@@ -29,7 +30,8 @@ static const char *help =
     "--json            print update.json on stdout: parameters {name: scale}, parameter_details[],\n"
     "                  frequencies_before_hz[], frequencies_after_hz[], frequencies_measured_hz[],\n"
     "                  mac[] and mac_before[] (paired, null without measured shapes), fe_modes[],\n"
-    "                  iterations, converged, objective_terms, damping, singular_values[],\n"
+    "                  left_out[] (measured modes like no FE mode, not fitted), iterations,\n"
+    "                  converged, objective_terms, damping, singular_values[], sensitivities,\n"
     "                  unidentifiable[], gradient_check, gradient_check_mac, cost\n"
     "--check-gradient  compare the analytic frequency (and MAC) sensitivities with central differences\n"
     "                  (two more modes runs per parameter) at the start\n"
@@ -63,6 +65,11 @@ static void print_table(const fh_case *c, const update_result *r)
 
 static void say_unidentifiable(const fh_case *c, const update_result *r)
 {
+    for (int l = 0; l < r->nleft; l++)
+        fh_warn(&cli_warn_stderr, "%s: measured mode %d (%g Hz) is like no FE mode (its largest MAC, %.3f with FE "
+                "mode %d, is below %g): left out of the fit (a spurious pole, a motion the model lacks, or a mode "
+                "above the update.nev computed)", c->update.measured, r->left_mode[l] + 1, r->left_f_hz[l],
+                r->left_mac[l], r->left_fe[l] + 1, SIG_MAC_PAIR_MIN);
     for (int k = 0; k < r->np; k++)
         if (r->unidentifiable[k])
             fh_warn(&cli_warn_stderr, "update.parameters.%s (%s of %s): the measured modes cannot determine it "

@@ -12,6 +12,9 @@ void sig_mac_matrix(const double *A, int na, const double *B, int nb, int n, dou
  * B of A_i's partner, -1 when none (more A than B, or its MAC is below min_mac). Returns
  * the number of pairs. */
 int sig_mac_pair(const double *M, int na, int nb, double min_mac, int *pair);
+/* The least MAC of a pair of shapes taken for one mode (identified against FE, measured
+ * against FE): below it the sensors do not see the same motion. */
+#define SIG_MAC_PAIR_MIN 0.5
 /* The largest MAC between two different shapes of B (the auto-MAC), and which; 0 (i = j = -1)
  * when nb < 2. */
 double sig_mac_auto_max(const double *B, int nb, int n, int *i, int *j);

@@ -11,6 +11,13 @@ double fh_now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+double fh_cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 void fh_progress_start(fh_progress *p, const char *what, const char *unit, double total, int quiet)
 {
     p->enabled = !quiet && isatty(2);

@@ -16,4 +16,5 @@ void fh_progress_start(fh_progress *p, const char *what, const char *unit, doubl
 void fh_progress_update(fh_progress *p, double done);
 void fh_progress_end(fh_progress *p);
 double fh_now(void);   /* monotonic seconds */
+double fh_cpu_now(void);   /* processor seconds of the process, all its threads together */
 #endif

@@ -76,7 +76,7 @@ static int compare(const sig_oma_result *r, int nch, oma_fe_result *o, fh_error 
         for (int k = 0; k < nfe; k++)
             score[(size_t)i * nfe + k] = o->mac[(size_t)i * nfe + k] -
                                          0.01 * fmin(1, fabs(r->modes[i].f_hz - o->fe_f_hz[k]) / o->fe_f_hz[k]);
-    sig_mac_pair(score, nid, nfe, 0.5, o->pair);
+    sig_mac_pair(score, nid, nfe, SIG_MAC_PAIR_MIN, o->pair);
     free(score);
     free(A);
     for (int a = 0; a < nfe; a++)

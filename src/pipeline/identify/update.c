@@ -95,14 +95,60 @@ static int first_pair(upd *U, int *pair, fh_error *err)
             score[(size_t)i * nev + k] = sig_mac_real(U->ms->shape + (size_t)i * nch, v, nch) - 0.01 * df;
         }
     }
-    if (!rc && nch) sig_mac_pair(score, nm, nev, 0.0, pair);
-    for (int i = 0; !rc && i < nm; i++)
+    if (!rc && nch) sig_mac_pair(score, nm, nev, SIG_MAC_PAIR_MIN, pair);
+    for (int i = 0; !rc && !nch && i < nm; i++)   /* by frequency every mode has one when nev >= nm */
         if (pair[i] < 0)
             rc = fh_fail(err, FH_EXIT_BADINPUT, "measured mode %d (%g Hz) has no FE mode to pair with among the %d "
                          "computed: raise update.nev", i + 1, U->ms->f_hz[i], nev);
     free(score);
     free(v);
     return rc;
+}
+
+/* With shapes, a measured mode like none of the FE modes computed (no MAC of
+ * SIG_MAC_PAIR_MIN with any left) is left out of the fit: a spurious pole of the
+ * identification (an excitation's colour, the noise), a motion the model lacks, or a mode
+ * above the update.nev computed. Fitted, it would drag the parameters towards a mode it is
+ * not. The others are kept, in their order, in U->kept (with their weights, damping
+ * ratios and pairs); what was left out is said in update.json (left_out[]). */
+static int leave_out_unpaired(upd *U, int *pair, fh_error *err)
+{
+    const update_measured *ms = U->ms;
+    int nm = U->nm, nch = ms->nch, nev = U->an->md->nev, keep = 0;
+    for (int i = 0; i < nm; i++) keep += pair[i] >= 0;
+    if (keep == nm) return 0;
+    if (!keep)
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: no measured mode is like any of the %d FE modes computed (a MAC "
+                       "of %g with none): check the sensors' nodes and directions, or raise update.nev",
+                       U->c->update.measured, nev, SIG_MAC_PAIR_MIN);
+    update_measured *k = &U->kept;
+    k->f_hz = malloc(sizeof(double) * (size_t)keep);
+    k->shape = malloc(sizeof(double) * (size_t)keep * nch);
+    double *v = malloc(sizeof(double) * (size_t)nch);
+    if (!k->f_hz || !k->shape || !v) { free(v); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+    k->nm = keep; k->nch = nch; k->node = ms->node; k->dir = ms->dir;
+    for (int i = 0, j = 0; i < nm; i++) {
+        if (pair[i] < 0) {   /* its likest FE mode, by MAC alone */
+            int l = U->nleft++;
+            U->left[l] = i; U->left_fe[l] = 0; U->left_mac[l] = -1;
+            for (int q = 0; q < nev; q++) {
+                update_at_sensors(U, q, v);
+                double mq = sig_mac_real(ms->shape + (size_t)i * nch, v, nch);
+                if (mq > U->left_mac[l]) { U->left_mac[l] = mq; U->left_fe[l] = q; }
+            }
+            continue;
+        }
+        k->f_hz[j] = ms->f_hz[i];
+        memcpy(k->shape + (size_t)j * nch, ms->shape + (size_t)i * nch, sizeof(double) * (size_t)nch);
+        U->w[j] = U->w[i];
+        if (U->zeta) U->zeta[j] = U->zeta[i];
+        pair[j++] = pair[i];
+    }
+    free(v);
+    U->ms = k;
+    U->nm = keep;
+    U->nr = U->mac_w > 0 ? 2 * keep : keep;
+    return 0;
 }
 
 /* Tracking: each measured mode follows the FE mode most like (MAC over every equation)
@@ -137,18 +183,20 @@ static int modes_run(upd *U, fh_error *err)
     for (int i = 0; i < U->m->nstep && !U->an->step; i++)
         if (U->m->step[i].type == FEM_STEP_FREQUENCY) U->an->step = &U->m->step[i];
     pipeline_modes_request rq = { .nev = U->nev, .quiet = 1, .keep_factor = 1 };
-    double t0 = fh_now();
+    double t0 = fh_now(), c0 = fh_cpu_now();
     int rc = 0, of_k = 0;
     if (U->mac_w > 0) {
         fem_assembly_opts ao = { .want_mass = 1 };
         rc = fem_system_new(U->m, U->an->step, &ao, &U->an->sys, err);
-        double t1 = fh_now();
+        double t1 = fh_now(), c1 = fh_cpu_now();
         if (!rc) rc = update_mac_factor(U, U->an->sys, &of_k, err);
         t0 += fh_now() - t1;   /* the factor's time is counted apart (factor_s) */
+        c0 += fh_cpu_now() - c1;
         if (of_k) rq.factor = U->F;
     }
     if (!rc) rc = pipeline_modes_solve(U->m, &rq, U->nev, U->an, err);
     U->modes_s += fh_now() - t0;
+    U->modes_cpu_s += fh_cpu_now() - c0;
     U->nmodes_runs++;
     return rc;
 }
@@ -162,6 +210,7 @@ int update_evaluate(upd *U, const double *scale, int first, int *pair, double *f
     int rc = modes_run(U, err);
     if (rc) return rc;
     if ((rc = first ? first_pair(U, pair, err) : track_pair(U, pair, err))) return rc;
+    if (first && U->ms->nch && (rc = leave_out_unpaired(U, pair, err))) return rc;
     int nch = U->ms->nch;
     double *v = malloc(sizeof(double) * (size_t)(nch + 1));
     if (!v) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
@@ -183,9 +232,10 @@ int update_evaluate(upd *U, const double *scale, int first, int *pair, double *f
  * d MAC_i / d s_k. */
 int update_jacobian(upd *U, const double *scale, const int *pair, const double *f, double *J, fh_error *err)
 {
-    double t0 = fh_now();
+    double t0 = fh_now(), c0 = fh_cpu_now();
     int rc = fem_sens_eigen(U->m, U->an->sys, U->an->md, pair, U->nm, U->p, scale, U->np, 0, J, err);
     U->sens_s += fh_now() - t0;
+    U->sens_cpu_s += fh_cpu_now() - c0;
     U->njac++;
     for (int i = 0; !rc && i < U->nm; i++)
         for (int k = 0; k < U->np; k++) J[(size_t)i * U->np + k] /= 8 * FH_PI * FH_PI * f[i];
@@ -212,6 +262,8 @@ static void upd_free(upd *U)
     free(U->pair_acc);
     free(U->shape_acc);
     free(U->zeta);
+    free(U->kept.f_hz);
+    free(U->kept.shape);
 }
 
 /* What needs the measured file's contents: MAC terms need shapes, a Rayleigh fit damping ratios. */
@@ -273,21 +325,27 @@ static int result_alloc(update_result *r, int np, int nm)
     r->scale = calloc((size_t)np + 1, sizeof(double));
     r->value = calloc((size_t)np + 1, sizeof(double));
     r->sv = calloc((size_t)np + 1, sizeof(double));
+    r->sens = calloc((size_t)np * nm + 1, sizeof(double));
     r->unidentifiable = calloc((size_t)np + 1, sizeof(int));
     double **a[8] = { &r->f_before, &r->f_after, &r->f_meas, &r->mac, &r->mac_before, &r->zeta_meas, &r->zeta_before,
                       &r->zeta_after };
-    int ok = r->scale && r->value && r->sv && r->unidentifiable;
+    int ok = r->scale && r->value && r->sv && r->sens && r->unidentifiable;
     for (int i = 0; i < 8; i++) ok = (*a[i] = calloc((size_t)nm + 1, sizeof(double))) && ok;
     r->fe_mode = calloc((size_t)nm + 1, sizeof(int));
+    r->left_mode = calloc((size_t)nm + 1, sizeof(int));
+    r->left_fe = calloc((size_t)nm + 1, sizeof(int));
+    r->left_f_hz = calloc((size_t)nm + 1, sizeof(double));
+    r->left_mac = calloc((size_t)nm + 1, sizeof(double));
     r->gradient_check = r->gradient_check_mac = NAN;
-    return ok && r->fe_mode;
+    return ok && r->fe_mode && r->left_mode && r->left_fe && r->left_f_hz && r->left_mac;
 }
 
 void update_result_free(update_result *r)
 {
-    free(r->scale); free(r->value); free(r->sv); free(r->unidentifiable);
+    free(r->scale); free(r->value); free(r->sv); free(r->sens); free(r->unidentifiable);
     free(r->f_before); free(r->f_after); free(r->f_meas); free(r->mac); free(r->fe_mode);
     free(r->mac_before); free(r->zeta_meas); free(r->zeta_before); free(r->zeta_after);
+    free(r->left_mode); free(r->left_fe); free(r->left_f_hz); free(r->left_mac);
     memset(r, 0, sizeof *r);
 }
 
@@ -330,12 +388,15 @@ static int iterate(upd *U, upd_pt *a, double *J, const int *unid, update_result 
 {
     int np = U->np, pair[64], rc = 0;
     upd_pt t;
-    double mu = 1e-3;
+    double mu = 1e-3, pred;
     while (r->iterations < U->c->update.max_iterations && a->obj > 0) {
-        if ((rc = update_lm_step(U, J, a->f, a->mac, a->s, unid, mu, t.s, err))) return rc;
+        if ((rc = update_lm_step(U, J, a->f, a->mac, a->s, unid, mu, t.s, &pred, err))) return rc;
         double move = 0;
         for (int k = 0; k < np; k++) move = fmax(move, fabs(t.s[k] - a->s[k]));
         if (move <= 1e-14) { r->converged = 1; break; }   /* pinned at the bounds: nothing left to move */
+        /* A step whose linear model lowers the objective by less than the tolerance cannot
+         * pay for its modes run: what it would gain is below the eigen-solver's own error. */
+        if (a->obj - pred <= U->c->update.tolerance * a->obj) { r->converged = 1; break; }
         if ((rc = update_evaluate(U, t.s, 0, pair, t.f, t.mac, &t.obj, err))) return rc;
         if (!(t.obj < a->obj)) {
             mu *= 10;
@@ -360,6 +421,7 @@ static int iterate(upd *U, upd_pt *a, double *J, const int *unid, update_result 
 static int start(upd *U, upd_pt *a, double **J, update_result *r, fh_error *err)
 {
     int pair[64];
+    const update_measured *ms0 = U->ms;   /* as read, before any mode is left out */
     for (int k = 0; k < U->np; k++) a->s[k] = U->c->update.par[k].initial;
     int rc = update_evaluate(U, a->s, 1, pair, a->f, a->mac, &a->obj, err);
     if (!rc) {
@@ -374,6 +436,16 @@ static int start(upd *U, upd_pt *a, double **J, update_result *r, fh_error *err)
     memcpy(r->f_before, a->f, sizeof(double) * (size_t)U->nm);
     memcpy(r->mac_before, a->mac, sizeof(double) * (size_t)U->nm);
     memcpy(r->f_meas, U->ms->f_hz, sizeof(double) * (size_t)U->nm);
+    r->nm = U->nm;   /* the modes kept */
+    r->nleft = U->nleft;
+    for (int l = 0; l < U->nleft; l++) {
+        r->left_mode[l] = U->left[l];
+        r->left_fe[l] = U->left_fe[l];
+        r->left_mac[l] = U->left_mac[l];
+        r->left_f_hz[l] = ms0->f_hz[U->left[l]];
+    }
+    for (int i = 0; i < U->nm; i++)
+        for (int k = 0; k < U->np; k++) r->sens[(size_t)i * U->np + k] = (*J)[(size_t)i * U->np + k] / U->ms->f_hz[i];
     r->objective_before = a->obj;
     update_objective_terms(U, a->f, a->mac, &r->obj_f[0], &r->obj_mac[0]);
     return 0;
@@ -384,9 +456,9 @@ int update_run(const fh_case *c, const update_measured *ms, const update_opts *o
 {
     upd U;
     upd_pt a;
-    int rc = upd_setup(&U, c, ms, warn, err), np = U.np, nm = U.nm;
-    if (!rc && nm > 64) rc = fh_fail(err, FH_EXIT_BADINPUT, "%s: at most 64 measured modes", c->update.measured);
-    if (!rc && !result_alloc(r, np, nm)) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    int rc = upd_setup(&U, c, ms, warn, err), np = U.np;
+    if (!rc && U.nm > 64) rc = fh_fail(err, FH_EXIT_BADINPUT, "%s: at most 64 measured modes", c->update.measured);
+    if (!rc && !result_alloc(r, np, U.nm)) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory");
     double *J = NULL, gw[2];
     if (!rc) rc = start(&U, &a, &J, r, err);
     if (!rc && o->check_gradient && !(rc = gradient_check(&U, a.s, J, gw, err))) {
@@ -396,7 +468,7 @@ int update_run(const fh_case *c, const update_measured *ms, const update_opts *o
     if (!rc) rc = iterate(&U, &a, J, r->unidentifiable, r, err);
     if (!rc) {
         r->mac_weight = U.mac_w;
-        memcpy(r->f_after, a.f, sizeof(double) * (size_t)nm);
+        memcpy(r->f_after, a.f, sizeof(double) * (size_t)U.nm);
         memcpy(r->scale, a.s, sizeof(double) * (size_t)np);
         for (int k = 0; k < np; k++) r->value[k] = U.p[k].base * a.s[k];
         r->objective_after = a.obj;
@@ -405,11 +477,13 @@ int update_run(const fh_case *c, const update_measured *ms, const update_opts *o
         r->njac = U.njac;
         r->modes_s = U.modes_s;
         r->sens_s = U.sens_s;
+        r->modes_cpu_s = U.modes_cpu_s;
+        r->sens_cpu_s = U.sens_cpu_s;
         r->shape_s = U.shape_s;
         r->factor_s = U.factor_s;
         r->shape_solves = U.shape_solves;
         r->shape_iterations = U.shape_iterations;
-        if (U.zeta && c->update.damping != FH_UPDATE_DAMPING_NONE) rc = update_damping(c, ms, U.zeta, r, err);
+        if (U.zeta && c->update.damping != FH_UPDATE_DAMPING_NONE) rc = update_damping(c, U.ms, U.zeta, U.w, r, err);
     }
     free(J);
     upd_free(&U);

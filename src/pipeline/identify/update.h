@@ -48,15 +48,22 @@ typedef struct update_result {
     double *zeta_before, *zeta_after;   /* nm each: at the paired FE modes (with has_damping) */
     double damping_rms;      /* rms of (zeta_fit - zeta_measured) over the measured modes */
     int *fe_mode;            /* nm: the FE mode paired with each measured one, after (0-based) */
+    int nleft;               /* measured modes like no FE mode (MAC below SIG_MAC_PAIR_MIN), left out;
+                              * nm and every array by measured mode hold the others */
+    int *left_mode, *left_fe;      /* nleft: each one's index in the measured file, its likest FE mode (0-based) */
+    double *left_f_hz, *left_mac;  /* nleft: its frequency, its MAC with that FE mode (at the start) */
     int iterations;          /* accepted Levenberg-Marquardt steps */
     int converged;
     double objective_before, objective_after;
     int nsv;
     double *sv;              /* singular values of the weighted sensitivity matrix at the start */
+    double *sens;            /* nm x np at the start: (d f_i / d s_k) / f~_i, the relative change of
+                              * measured mode i's frequency per unit of scale k */
     int *unidentifiable;     /* np: 1 when the data cannot determine it (kept at its initial scale) */
     double gradient_check;   /* largest relative difference analytic vs central differences (NaN: not run) */
     int nmodes_runs;
     double modes_s, sens_s;  /* total time in modes runs and in sensitivity sums */
+    double modes_cpu_s, sens_cpu_s;   /* the same in processor time (every thread) */
     int njac;                /* sensitivity evaluations */
     double shape_s, factor_s;      /* of which in shape sensitivities; time of the factors of K made for them */
     int shape_solves, shape_iterations;   /* right-hand sides solved, the most CG iterations */

@@ -67,14 +67,15 @@ static double zeta_of(double al, double be, double f_hz)
     return al / (2 * om) + be * om / 2;
 }
 
-int update_damping(const fh_case *c, const update_measured *ms, const double *zeta, update_result *r, fh_error *err)
+int update_damping(const fh_case *c, const update_measured *ms, const double *zeta, const double *w, update_result *r,
+                   fh_error *err)
 {
     int nm = ms->nm;
     double om[64], wt[64];
     if (nm > 64) return fh_fail(err, FH_EXIT_BADINPUT, "update: at most 64 measured modes");
     for (int i = 0; i < nm; i++) {
         om[i] = 2 * FH_PI * ms->f_hz[i];
-        wt[i] = c->update.nweight ? c->update.weights[i] : 1;
+        wt[i] = w[i];
     }
     r->has_damping = 1;
     damping_before(c, &r->alpha[0], &r->beta[0]);

@@ -90,12 +90,13 @@ int update_identify(const upd *U, const double *J, double *sv, int *nsv, int *un
 }
 
 int update_lm_step(const upd *U, const double *J, const double *f, const double *mac, const double *s,
-                   const int *unid, double mu, double *s_new, fh_error *err)
+                   const int *unid, double mu, double *s_new, double *pred, fh_error *err)
 {
     int np = U->np, nm = U->nr, col[FH_UPDATE_MAXPAR], nc = 0;
     for (int k = 0; k < np; k++)
         if (!unid[k]) col[nc++] = k;
     memcpy(s_new, s, sizeof(double) * (size_t)np);
+    *pred = 0;
     if (!nc) return 0;
     double Jw[128 * FH_UPDATE_MAXPAR], A[FH_UPDATE_MAXPAR * FH_UPDATE_MAXPAR], g[FH_UPDATE_MAXPAR], r[128];
     if (nm > 128) return fh_fail(err, FH_EXIT_BADINPUT, "update: at most 64 measured modes");
@@ -117,6 +118,11 @@ int update_lm_step(const upd *U, const double *J, const double *f, const double 
         const fh_update_param *p = &U->c->update.par[col[a]];
         double v = s[col[a]] + g[a];
         s_new[col[a]] = v < p->lower ? p->lower : v > p->upper ? p->upper : v;
+    }
+    for (int i = 0; i < nm; i++) {   /* the linear model at the projected step */
+        double ri = r[i];
+        for (int a = 0; a < nc; a++) ri += Jw[(size_t)a * nm + i] * (s_new[col[a]] - s[col[a]]);
+        *pred += ri * ri;
     }
     return 0;
 }

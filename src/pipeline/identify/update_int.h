@@ -23,7 +23,12 @@ typedef struct upd {
     double *shape_acc;        /* nm x neq: those FE modes' vectors */
     int nmodes_runs, njac, shape_solves, shape_iterations;
     double modes_s, sens_s, shape_s, factor_s;
+    double modes_cpu_s, sens_cpu_s;   /* processor time of the modes runs and the sensitivity sums */
     double *zeta;             /* nm measured damping ratios, NULL: none */
+    update_measured kept;     /* the measured modes kept when some are like no FE mode (ms then points
+                               * here; node and dir are the caller's) */
+    int nleft, left[64], left_fe[64];   /* the measured modes left out (0-based), each one's likest FE mode */
+    double left_mac[64];      /* and its MAC with it */
 } upd;
 
 /* update.c. An evaluation: f[] (nm) the paired FE frequencies, mac[] (nm) their MAC at the
@@ -42,9 +47,10 @@ void update_objective_terms(const upd *U, const double *f, const double *mac, do
 /* the singular values of the weighted Jacobian (nr x np) and the parameters the data
  * cannot determine (unid[k] = 1); a parameter with no effect is FH_EXIT_BADINPUT; */
 int update_identify(const upd *U, const double *J, double *sv, int *nsv, int *unid, fh_error *err);
-/* one projected Levenberg-Marquardt step from s with damping mu over the fitted parameters. */
+/* one projected Levenberg-Marquardt step from s with damping mu over the fitted parameters,
+ * and *pred the objective the linearised residuals predict at s_new. */
 int update_lm_step(const upd *U, const double *J, const double *f, const double *mac, const double *s,
-                   const int *unid, double mu, double *s_new, fh_error *err);
+                   const int *unid, double mu, double *s_new, double *pred, fh_error *err);
 
 /* update_mac.c: d MAC_i / d s_k (nm x np into Jm) from the shape sensitivities at the
  * sensors; the factor they solve with (*of_k = 1: of K itself, which the modes can share). */
@@ -53,5 +59,6 @@ int update_mac_factor(upd *U, fem_system *sys, int *of_k, fh_error *err);
 
 /* update_damp.c: Rayleigh alpha, beta fitted to the measured damping ratios (r->has_damping
  * and the damping fields), from the frequencies after. */
-int update_damping(const fh_case *c, const update_measured *ms, const double *zeta, update_result *r, fh_error *err);
+int update_damping(const fh_case *c, const update_measured *ms, const double *zeta, const double *w, update_result *r,
+                   fh_error *err);
 #endif

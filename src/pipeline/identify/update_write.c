@@ -295,6 +295,10 @@ static void json_cost(json_writer *w, const update_result *r)
     json_kv_num(w, "sensitivities_s", r->sens_s);
     json_kv_num_or_null(w, "sensitivities_per_modes_run", r->nmodes_runs && r->modes_s > 0 && r->njac ?
                         (r->sens_s / r->njac) / (r->modes_s / r->nmodes_runs) : NAN);
+    json_kv_num(w, "modes_cpu_s", r->modes_cpu_s);
+    json_kv_num(w, "sensitivities_cpu_s", r->sens_cpu_s);
+    json_kv_num_or_null(w, "sensitivities_per_modes_run_cpu", r->nmodes_runs && r->modes_cpu_s > 0 && r->njac ?
+                        (r->sens_cpu_s / r->njac) / (r->modes_cpu_s / r->nmodes_runs) : NAN);
     json_kv_int(w, "sensitivity_evaluations", r->njac);
     json_kv_num(w, "shape_sensitivities_s", r->shape_s);
     json_kv_num(w, "shape_factor_s", r->factor_s);
@@ -349,6 +353,17 @@ static void json_members(json_writer *w, const void *vctx)
     json_begin_array(w);
     for (int i = 0; i < r->nm; i++) json_int(w, r->fe_mode[i]);
     json_end_array(w);
+    json_key(w, "left_out");
+    json_begin_array(w);
+    for (int l = 0; l < r->nleft; l++) {
+        json_begin_object(w);
+        json_kv_int(w, "index", r->left_mode[l]);
+        json_kv_num(w, "f_hz", r->left_f_hz[l]);
+        json_kv_int(w, "fe_mode", r->left_fe[l]);
+        json_kv_num(w, "mac", r->left_mac[l]);
+        json_end_object(w);
+    }
+    json_end_array(w);
     json_kv_int(w, "iterations", r->iterations);
     json_kv_bool(w, "converged", r->converged);
     json_kv_num(w, "objective_before", r->objective_before);
@@ -363,6 +378,15 @@ static void json_members(json_writer *w, const void *vctx)
     json_end_object(w);
     json_damping(w, r);
     json_kv_num_array(w, "singular_values", r->sv, r->nsv);
+    json_key(w, "sensitivities");
+    json_begin_object(w);
+    for (int k = 0; k < r->np; k++) {
+        json_key(w, u->par[k].name);
+        json_begin_array(w);
+        for (int i = 0; i < r->nm; i++) json_num(w, r->sens[(size_t)i * r->np + k]);
+        json_end_array(w);
+    }
+    json_end_object(w);
     json_kv_num(w, "svd_tolerance", u->svd_tolerance);
     json_key(w, "unidentifiable");
     json_begin_array(w);
