@@ -56,5 +56,6 @@ print("  update, max_iterations = 1                %8.2f s wall, %8.2f s CPU  (%
 print("  one modes run inside update               %8.2f s wall, %8.2f s CPU" % (one, one_cpu))
 print("  one sensitivity pass                      %8.2f s wall, %8.2f s CPU  (%.3f, %.3f of a modes run)"
       % (sw * one, sc * one_cpu, sw, sc))
-print("  one iteration / one modes run: wall %.2f, CPU %.2f (aim <= 2)" % (1 + sw, 1 + sc))
+print("  one iteration / one modes run: wall %.2f, CPU %.2f (aim <= 2); / the fehybrid modes run: wall %.2f, CPU %.2f"
+      % (1 + sw, 1 + sc, one * (1 + sw) / mw, one_cpu * (1 + sc) / (mu + ms)))
 PY

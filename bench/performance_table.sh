@@ -52,4 +52,5 @@ awk -v m="$machine" -v d="$date" -v c="$commit" '
   /^ +ratio with \/ without: wall .* CPU /                { row("bench_hotspots", $0); next }
   /^rainflow \+ Miner \+ s_m, /                           { row("bench_rainflow", $0); next }
   /^ +stress field, best of /                             { row("bench_stress_full", $0); next }
+  /^ +one iteration \/ one modes run: wall /              { row("bench_update_full", $0); next }
 ' "$log"

@@ -1,5 +1,7 @@
 # Helpers of tests/test_update_known_truth.sh, standard library only (no numpy):
-#   decks NOMINAL.inp CHANGED.inp            the coarse bridge with three values changed
+#   nominal COARSE.inp NOMINAL.inp           the coarse bridge with its trolley held along the
+#                                            rail by its braked travel drive (DRIVE_N_PER_M)
+#   decks NOMINAL.inp CHANGED.inp            the same with three values changed
 #   sensors NOMINAL.inp OUT.txt              the sensor layout: column, nearest node (found
 #                                            here, independently of the program), direction, x y z
 #   dynamic CHANGED.inp SENSORS.txt OUT.inp T DT ZETA SEED
@@ -9,7 +11,16 @@
 #   shapes MODES.vtu SENSORS.txt OUT.csv     the modes' frequencies and shapes at the sensors
 import math, random, sys
 
-# the changes of the known truth: (keyword line, old value, scale)
+# Along the rail (x) the trolley is held by its braked travel drive, not by the wheels'
+# contact: the three TROLLEY_WHEELS_X springs of the generated bridge (1e9 N/m, a steel
+# wheel's contact stiffness, which leaves the trolley rigid along the rail below 130 Hz)
+# stand here for the drive's torsion at the wheel's rim, G Ip / (L R^2): a 50 mm wheel shaft
+# 0.3 m long to the braked gearbox under a 0.1 m wheel gives 1.7e7 N/m. With 1e7 N/m a
+# spring the trolley rides along the rail on them at 15 Hz (with the bridge's sway), in
+# the measured band.
+DRIVE_KEY, DRIVE_N_PER_M = "*SPRING, ELSET=TROLLEY_WHEELS_X", 1e7
+
+# the changes of the known truth: (keyword line, scale)
 CHANGES = [("*SHELL SECTION, ELSET=WEBS, MATERIAL=STEEL", 1.05),
            ("*MASS, ELSET=TROLLEY_MASS", 1.20),
            ("*SPRING, ELSET=TROLLEY_WHEELS_X", 1.50)]
@@ -20,6 +31,12 @@ LAYOUT = [(2.5, 0, 0, 'y'), (2.5, 0, 0, 'z'), (6.0, 0, 0, 'y'), (6.0, 0, 0, 'z')
           (5.0, 0.25, 1.0, 'z'), (15.0, -0.25, 1.0, 'z'), (5.0, 0, 0, 'x'), (10.0, 0.25, 1.0, 'x'),
           (9.0, -0.25, 1.4, 'x'), (9.0, -0.25, 1.4, 'y'), (9.0, -0.25, 1.4, 'z')]
 FORCES = [(3.5, 0.25, 1.0), (8.5, -0.25, 0.0), (12.0, 0.25, 0.5), (17.5, -0.25, 1.0), (9.5, 0.25, 1.4)]
+
+
+def nominal(coarse, out):
+    lines = open(coarse).read().split("\n")
+    lines[lines.index(DRIVE_KEY) + 2] = "%.9E" % DRIVE_N_PER_M   # after the DOF line
+    open(out, "w").write("\n".join(lines))
 
 
 def decks(nominal, changed):
@@ -134,7 +151,8 @@ def shapes(vtu, sens, out):
 
 if __name__ == "__main__":
     c, a = sys.argv[1], sys.argv[2:]
-    if c == "decks": decks(*a)
+    if c == "nominal": nominal(*a)
+    elif c == "decks": decks(*a)
     elif c == "sensors": sensors(*a)
     elif c == "dynamic": dynamic(a[0], a[1], a[2], float(a[3]), float(a[4]), float(a[5]), int(a[6]))
     elif c == "record": record(a[0], a[1], a[2], float(a[3]), float(a[4]), int(a[5]))

@@ -309,6 +309,36 @@ static void json_cost(json_writer *w, const update_result *r)
     json_end_object(w);
 }
 
+/* left_out[]: the measured modes like no FE mode, not fitted. */
+static void json_left_out(json_writer *w, const update_result *r)
+{
+    json_key(w, "left_out");
+    json_begin_array(w);
+    for (int l = 0; l < r->nleft; l++) {
+        json_begin_object(w);
+        json_kv_int(w, "index", r->left_mode[l]);
+        json_kv_num(w, "f_hz", r->left_f_hz[l]);
+        json_kv_int(w, "fe_mode", r->left_fe[l]);
+        json_kv_num(w, "mac", r->left_mac[l]);
+        json_end_object(w);
+    }
+    json_end_array(w);
+}
+
+/* sensitivities {name: [(d f_i / d s_k) / f~_i by measured mode]} at the start. */
+static void json_sensitivities(json_writer *w, const fh_case_update *u, const update_result *r)
+{
+    json_key(w, "sensitivities");
+    json_begin_object(w);
+    for (int k = 0; k < r->np; k++) {
+        json_key(w, u->par[k].name);
+        json_begin_array(w);
+        for (int i = 0; i < r->nm; i++) json_num(w, r->sens[(size_t)i * r->np + k]);
+        json_end_array(w);
+    }
+    json_end_object(w);
+}
+
 typedef struct json_ctx { const fh_case *c; const update_measured *ms; const update_result *r; } json_ctx;
 
 static void json_members(json_writer *w, const void *vctx)
@@ -353,17 +383,7 @@ static void json_members(json_writer *w, const void *vctx)
     json_begin_array(w);
     for (int i = 0; i < r->nm; i++) json_int(w, r->fe_mode[i]);
     json_end_array(w);
-    json_key(w, "left_out");
-    json_begin_array(w);
-    for (int l = 0; l < r->nleft; l++) {
-        json_begin_object(w);
-        json_kv_int(w, "index", r->left_mode[l]);
-        json_kv_num(w, "f_hz", r->left_f_hz[l]);
-        json_kv_int(w, "fe_mode", r->left_fe[l]);
-        json_kv_num(w, "mac", r->left_mac[l]);
-        json_end_object(w);
-    }
-    json_end_array(w);
+    json_left_out(w, r);
     json_kv_int(w, "iterations", r->iterations);
     json_kv_bool(w, "converged", r->converged);
     json_kv_num(w, "objective_before", r->objective_before);
@@ -378,15 +398,7 @@ static void json_members(json_writer *w, const void *vctx)
     json_end_object(w);
     json_damping(w, r);
     json_kv_num_array(w, "singular_values", r->sv, r->nsv);
-    json_key(w, "sensitivities");
-    json_begin_object(w);
-    for (int k = 0; k < r->np; k++) {
-        json_key(w, u->par[k].name);
-        json_begin_array(w);
-        for (int i = 0; i < r->nm; i++) json_num(w, r->sens[(size_t)i * r->np + k]);
-        json_end_array(w);
-    }
-    json_end_object(w);
+    json_sensitivities(w, u, r);
     json_kv_num(w, "svd_tolerance", u->svd_tolerance);
     json_key(w, "unidentifiable");
     json_begin_array(w);
