@@ -392,11 +392,12 @@ static int iterate(upd *U, upd_pt *a, double *J, const int *unid, update_result 
     while (r->iterations < U->c->update.max_iterations && a->obj > 0) {
         if ((rc = update_lm_step(U, J, a->f, a->mac, a->s, unid, mu, t.s, &pred, err))) return rc;
         double move = 0;
-        for (int k = 0; k < np; k++) move = fmax(move, fabs(t.s[k] - a->s[k]));
-        if (move <= 1e-14) { r->converged = 1; break; }   /* pinned at the bounds: nothing left to move */
-        /* A step whose linear model lowers the objective by less than the tolerance cannot
-         * pay for its modes run: what it would gain is below the eigen-solver's own error. */
-        if (a->obj - pred <= U->c->update.tolerance * a->obj) { r->converged = 1; break; }
+        for (int k = 0; k < np; k++) move = fmax(move, fabs(t.s[k] - a->s[k]) / fabs(a->s[k]));
+        /* Nothing left to move (pinned at the bounds, or a step of 1e-8 of the scales: the
+         * frequencies would move by about 1e-9, the eigen-solver's own error, where an
+         * objective of exact data comes to rest), or a step whose linear model lowers the
+         * objective by less than the tolerance: neither can pay for its modes run. */
+        if (move <= 1e-8 || a->obj - pred <= U->c->update.tolerance * a->obj) { r->converged = 1; break; }
         if ((rc = update_evaluate(U, t.s, 0, pair, t.f, t.mac, &t.obj, err))) return rc;
         if (!(t.obj < a->obj)) {
             mu *= 10;
