@@ -130,13 +130,14 @@ expect_exit "a sensor 50 m above the bridge: on no node, the item named, exit 2"
 case_toml truth.csv "lost: 999999 +z" >"$D/lost.toml"
 expect_exit "a sensor at a node id the mesh lacks: exit 2" 2 "sensor on no node: node 999999 is not in" -- \
   "$F" update "$D/lost.toml" -o "$D/x"
+head -12001 "$D/record.csv" >"$D/minute.csv"   # 60 s: enough for --fmin 2, and quick
 printf '[measured]\nsensors = ["a1 203 +z"]\n' >"$D/syntax.toml"
 expect_exit "a sensor item without its ':': exit 2 naming the key and the form" 2 \
-  'measured.sensors item 1 .*COLUMN: NODE DIR' -- "$F" oma "$D/record.csv" --sensors "$D/syntax.toml" --model "$D/nominal.inp"
+  'measured.sensors item 1 .*COLUMN: NODE DIR' -- "$F" oma "$D/minute.csv" --sensors "$D/syntax.toml" --model "$D/nominal.inp"
 printf '[structure]\nmesh = "nominal.inp"\n\n[measured]\nsensors = ["a1: 10 1.2 0.2 +z"]\n' >"$D/aside.toml"
 expect_exit "a sensor off the structure (beside the girder, inside the bridge's box): read at its nearest node, with a warning" 0 \
   "warning: measured.sensors item 1 \(column 'a1'\): the point \(10, 1.2, 0.2\) is 0\.[0-9]+ m from its nearest node" -- \
-  "$F" oma "$D/record.csv" --fmin 2 --fmax 30 --sensors "$D/aside.toml"
+  "$F" oma "$D/minute.csv" --fmin 2 --fmax 30 --sensors "$D/aside.toml"
 cut -d, -f1-5 "$D/truth.csv" >"$D/three.csv"
 case_toml three.csv >"$D/three.toml"
 expect_exit "twelve modes with shapes at three channels: fewer channels than modes, exit 2" 2 \
