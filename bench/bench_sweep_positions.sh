@@ -10,14 +10,19 @@
 # The positions lie between rail nodes (0.37 of a rail segment past a node), where the bare
 # LL^T is in AMD's own order and so the same for every position.
 # -j 1: one case at a time, about 6 GB each on the full mesh.
+# The transient's modes are synthesised from the bare bridge's (transient.modes_method =
+# "synthesis", docs/transient.md "Modes by synthesis"), which the first case solves and the
+# study cache lends on with the bare LL^T; BENCH_MODES=lanczos solves each position's by
+# Lanczos instead, for the comparison.
 # Usage: bench_sweep_positions.sh FEHYBRID   (`make bench` runs it; BENCH_MESH
-# (meshes/bridge_full.inp), BENCH_POSITIONS (20), BENCH_END (the lift's end time, 2 s) and
-# TMPDIR (where its outputs go) tune it)
+# (meshes/bridge_full.inp), BENCH_POSITIONS (20), BENCH_END (the lift's end time, 2 s),
+# BENCH_MODES (synthesis) and TMPDIR (where its outputs go) tune it)
 set -eu
 exe="$1"
 mesh="${BENCH_MESH:-$PWD/meshes/bridge_full.inp}"
 npos="${BENCH_POSITIONS:-20}"
 end="${BENCH_END:-2.0}"
+modes="${BENCH_MODES:-synthesis}"
 dir="${TMPDIR:-/tmp}/fehybrid_bench_sweep_positions"
 rm -rf "$dir"; mkdir -p "$dir"
 [ -s "$mesh" ] || "$exe" mesh bridge --preset full -o "$mesh" >/dev/null
@@ -54,12 +59,12 @@ PY
 cat > "$dir/positions.toml" <<EOF
 [sweep]
 case = "$PWD/cases/bench_full.toml"
-figures = ["transient.dynamic_factor", "transient.timing.modes_s", "transient.timing.factor_s", "transient.wall_s", "study_work.bare_system_lent", "study_work.assemblies"]
-set = ["structure.mesh=\"$mesh\"", "transient.method=\"modal\"", "trolley.rail=\"RAIL\"", "transient.end_s=$end"]
+figures = ["transient.dynamic_factor", "transient.timing.modes_s", "structure.timing.reduce_s", "rated_load_check.wall_s", "transient.timing.factor_s", "transient.wall_s", "study_work.bare_system_lent", "study_work.assemblies"]
+set = ["structure.mesh=\"$mesh\"", "transient.method=\"modal\"", "trolley.rail=\"RAIL\"", "transient.end_s=$end", "transient.modes_method=\"$modes\""]
 [vary]
 "trolley.position_m" = [$vals]
 EOF
-echo "bench_sweep_positions: fehybrid sweep of $npos trolley positions (between rail nodes) on $(basename "$mesh"), -j 1"
+echo "bench_sweep_positions: fehybrid sweep of $npos trolley positions (between rail nodes) on $(basename "$mesh"), -j 1, modes by $modes"
 t0=$(date +%s.%N)
 "$exe" sweep "$dir/positions.toml" -o "$dir/out" -j 1 >"$dir/sweep.out" 2>&1 || { cat "$dir/sweep.out" >&2; exit 1; }
 t1=$(date +%s.%N)

@@ -35,6 +35,7 @@ static const char *const trdrive_names[] = { "displacement", "force", "coupled",
 static const char *const trmethod_names[] = { "direct", "modal", NULL };
 static const char *const trinteg_names[] = { "newmark", "hht", NULL };
 static const char *const trscheme_names[] = { "newmark", "exact", NULL };   /* fem_modal_scheme */
+static const char *const trmodes_names[] = { "lanczos", "synthesis", NULL };   /* how the modal method's modes are made */
 static const char *const trdamp_names[] = { "rayleigh", "modal", NULL };
 static const char *const unit_names[] = { "file", "ms2", "g", NULL };
 static const char *const travel_kind_names[] = { "move", "brake", NULL };
@@ -111,6 +112,8 @@ static const case_key keys[] = {
     F("transient", "rayleigh_beta", transient.rayleigh_beta, 0, INFINITY, 0, 1),
     { "transient", "nmodes", K_INT, offsetof(fh_case, transient.nmodes), 0, 1, 5000, 0, 0, NULL, 0 },
     E("transient", "modal_scheme", transient.modal_scheme, trscheme_names, 0),
+    E("transient", "modes_method", transient.modes_method, trmodes_names, 0),
+    { "transient", "bare_modes", K_INT, offsetof(fh_case, transient.bare_modes), 0, 1, 5000, 0, 0, NULL, 0 },
     { "transient", "static_correction", K_BOOL, offsetof(fh_case, transient.static_correction), 0, 0, 0, 0, 0, NULL, 0 },
     { "transient", "probes", K_STRLIST, offsetof(fh_case, transient.probes), sizeof(((fh_case *)0)->transient.probes[0]), 1, 16, 0, 0, NULL, 0 },
     F("transient", "output_dt_s", transient.output_dt_s, 0, 1e3, 0, 0),

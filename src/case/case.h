@@ -48,6 +48,10 @@ typedef struct fh_case {
         int nmodes;             /* modal: modes used */
         int static_correction;
         int modal_scheme;       /* modal: 0 newmark (the integrator's), 1 exact (fem_modal_scheme) */
+        int modes_method;       /* modal: 0 lanczos (the model's own modes), 1 synthesis (from the bare
+                                   bridge's modes and the static responses to the attachment's rows,
+                                   docs/transient.md "Modes by synthesis") */
+        int bare_modes;         /* synthesis: the bare bridge's modes it starts from (0: 2 x nmodes) */
         int nprobe;
         char probes[16][80];    /* node sets */
         double output_dt_s;     /* 0: every step */

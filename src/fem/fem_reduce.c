@@ -87,10 +87,44 @@ static int static_part(const fem_system *s, fem_factor *F, const int *eq, const 
     return rc;
 }
 
+/* The mode among md's that the reduction takes (fem_reduce.h), its figures into r. final =
+ * 0: a larger search follows when no mode takes half the flexibility; then this one only
+ * reports that (r->share = 0, returns -1), without choosing. */
+static int choose_mode(const fem_modes *md, int final, const int *eq, const double *w, int n, fem_reduce_result *r,
+                       fh_error *err)
+{
+    r->nmodes = md->nev;
+    r->share_sum = 0;
+    int best = -1, first = -1;
+    double best_share = 0;
+    for (int j = 0; j < md->nev; j++) {   /* the figures of the first FEM_REDUCE_MAX_MODES are kept */
+        double phi = set_mean(md->phi + (size_t)j * md->n, eq, w, n);
+        double w2 = md->omega2[j], share = w2 > 0 ? phi * phi / (w2 * r->u_mean) : 0;
+        if (j < FEM_REDUCE_MAX_MODES) { r->freq_hz[j] = md->freq_hz[j]; r->shares[j] = share; }
+        r->share_sum += share;
+        if (best < 0 || share > best_share) { best = j; best_share = share; }
+        if (first < 0 && share >= 0.5) first = j;
+    }
+    if (r->nmodes > FEM_REDUCE_MAX_MODES) r->nmodes = FEM_REDUCE_MAX_MODES;
+    if (first < 0 && !final) { r->share = 0; return -1; }
+    int j = first >= 0 ? first : best;
+    if (j < 0 || !(md->omega2[j] > 0)) return fh_fail(err, FH_EXIT_FAILED, "reduce: no mode with a positive frequency moves the set");
+    double phi = set_mean(md->phi + (size_t)j * md->n, eq, w, n);
+    r->mode = j;
+    r->omega1 = sqrt(md->omega2[j]);
+    r->f1_hz = md->freq_hz[j];
+    r->share = phi * phi / (md->omega2[j] * r->u_mean);
+    r->gen_mass = 1.0 / (phi * phi);
+    r->gen_stiffness = md->omega2[j] / (phi * phi);
+    r->m1 = r->c1 / md->omega2[j];
+    return 0;
+}
+
 /* final = 0: a larger search follows when no mode takes half the flexibility; then this
- * one only reports that (r->share = 0), without choosing. */
+ * one only reports that (r->share = 0), without choosing. keep: the modes are handed back
+ * there instead of freed. */
 static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts *o, int nev, int final,
-                      const int *eq, const double *w, int n, fem_reduce_result *r, fh_error *err)
+                      const int *eq, const double *w, int n, fem_reduce_result *r, fem_modes **keep, fh_error *err)
 {
     fem_modes_opts mo = { 0 };
     mo.has_sigma = 1;       /* sigma = 0: K itself, already factorised for the static part */
@@ -100,7 +134,7 @@ static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts 
                                            Sturm count, unless the caller keeps it */
     mo.nev = nev;
     mo.no_sturm = !final;   /* see fem_reduce_opts.nev_more: the first search needs no count */
-    if (mo.nev > FEM_REDUCE_MAX_MODES) mo.nev = FEM_REDUCE_MAX_MODES;
+    if (mo.nev > FEM_REDUCE_MAX_MODES && !keep) mo.nev = FEM_REDUCE_MAX_MODES;
     if (mo.nev > s->neq) mo.nev = s->neq;
     mo.quiet = o->quiet;
     fem_modes *md = NULL;
@@ -112,38 +146,10 @@ static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts 
     r->check_s += md->check_s;
     r->sturm_s += md->sturm_s;
     r->nfactor += md->nfactor;
-    r->nmodes = md->nev;
-    r->share_sum = 0;
-    int best = -1, first = -1;
-    for (int j = 0; j < md->nev; j++) {
-        double phi = set_mean(md->phi + (size_t)j * md->n, eq, w, n);
-        double w2 = md->omega2[j];
-        r->freq_hz[j] = md->freq_hz[j];
-        r->shares[j] = w2 > 0 ? phi * phi / (w2 * r->u_mean) : 0;
-        r->share_sum += r->shares[j];
-        if (best < 0 || r->shares[j] > r->shares[best]) best = j;
-        if (first < 0 && r->shares[j] >= 0.5) first = j;
-    }
-    if (first < 0 && !final) {
-        fem_modes_free(md);
-        r->share = 0;
-        return 0;
-    }
-    int j = first >= 0 ? first : best;
-    if (j < 0 || !(md->omega2[j] > 0)) {
-        fem_modes_free(md);
-        return fh_fail(err, FH_EXIT_FAILED, "reduce: no mode with a positive frequency moves the set");
-    }
-    double phi = set_mean(md->phi + (size_t)j * md->n, eq, w, n);
-    r->mode = j;
-    r->omega1 = sqrt(md->omega2[j]);
-    r->f1_hz = md->freq_hz[j];
-    r->share = r->shares[j];
-    r->gen_mass = 1.0 / (phi * phi);
-    r->gen_stiffness = md->omega2[j] / (phi * phi);
-    r->m1 = r->c1 / md->omega2[j];
-    fem_modes_free(md);
-    return 0;
+    rc = choose_mode(md, final, eq, w, n, r, err);
+    if (keep && rc == 0) *keep = md;
+    else fem_modes_free(md);
+    return rc < 0 ? 0 : rc;
 }
 
 /* The set (or the coupling vector) checked before any assembly. */
@@ -222,7 +228,11 @@ int fem_reduce_system(const fem_model *m, const fem_system *s, const fem_reduce_
     if (!rc) {
         r->c1 = 1.0 / r->u_mean;
         int nev = o->nev > 0 ? o->nev : 12, more = o->nev_more > nev;
-        rc = modal_part(s, F, o, nev, !more, eq, w, n, r, err);
+        if (o->keep_modes) { nev = o->keep_nev > 0 ? o->keep_nev : nev; more = 0; }
+        int have = o->keep_modes && *o->keep_modes;
+        if (have) rc = choose_mode(*o->keep_modes, 1, eq, w, n, r, err);   /* solved by an earlier case */
+        else rc = modal_part(s, F, o, nev, !more, eq, w, n, r, o->keep_modes, err);
+        if (have && !o->keep_factor) fem_factor_free(F);
         if (!o->keep_factor) F = NULL;          /* the modal part took it */
         /* none of the first nev took half the flexibility: the mode may be further up (a
          * mode with share >= 1/2 is the only one, so one found among the first nev is the
@@ -231,7 +241,7 @@ int fem_reduce_system(const fem_model *m, const fem_system *s, const fem_reduce_
             if (!F) rc = fem_static_factorise_last(m, s, o->last_eqs, o->nlast, &F, err);
             if (!rc) {
                 r->nfactor += !o->keep_factor;
-                rc = modal_part(s, F, o, o->nev_more, 1, eq, w, n, r, err);
+                rc = modal_part(s, F, o, o->nev_more, 1, eq, w, n, r, NULL, err);
                 if (!o->keep_factor) F = NULL;
             }
         }

@@ -49,6 +49,13 @@ typedef struct fem_reduce_opts {
                                   already holds the LL^T of this very K (with these last_eqs),
                                   it is used and not made again (nfactor, factor_s 0): a
                                   sweep's case lent an earlier case's bare system */
+    struct fem_modes **keep_modes;  /* not NULL: the modes are keep_nev of them, solved once with every
+                                  check (no two-stage search) and handed back here for the
+                                  caller's later use of this K's modes (a study's synthesis of
+                                  the hung models' modes, fem_cms.h); where *keep_modes already
+                                  holds modes of this very K (a sweep's earlier case), the mode
+                                  is chosen among them and nothing is solved */
+    int keep_nev;
 } fem_reduce_opts;
 
 #define FEM_REDUCE_MAX_MODES 64

@@ -214,9 +214,10 @@ int fem_static_solve(const fem_model *m, fem_static_run **out, fh_error *err)
 
 /* ---- extending an assembled system (fem_system_extend) ---- */
 
-/* Equations of the extension: the base's, then the new nodes' in node order. *ok = 0 when
- * a new element makes a base DOF active (the base's numbers would shift). */
-static int extend_numbers(const fem_system *b, int nelem0, const fem_model *m, fem_system *s, int *ok,
+/* Equations of the extension: the base's, then the new nodes' in node order (their DOFs held
+ * by the boundary conditions after the base's nbc0 get none). *ok = 0 when a new element
+ * makes a base DOF active (the base's numbers would shift). */
+static int extend_numbers(const fem_system *b, int nelem0, int nbc0, const fem_model *m, fem_system *s, int *ok,
                           fh_error *err)
 {
     size_t n6 = 6 * (size_t)m->nnode, b6 = 6 * (size_t)b->nnode;
@@ -240,8 +241,14 @@ static int extend_numbers(const fem_system *b, int nelem0, const fem_model *m, f
             s->active[g] = 1;
         }
     }
+    for (int i = nbc0; i < m->nbc; i++)   /* the new nodes' supports (a ground node of springs) */
+        for (int d = m->bc[i].dof_first; d <= m->bc[i].dof_last; d++) {
+            if (d < 1 || d > 6 || m->bc[i].node < 0 || m->bc[i].node >= m->nnode) continue;
+            s->fixed[6 * (size_t)m->bc[i].node + d - 1] = 1;
+            s->prescribed[6 * (size_t)m->bc[i].node + d - 1] = m->bc[i].value;
+        }
     int neq = b->neq;
-    for (size_t g = b6; g < n6; g++) s->eq_of_dof[g] = s->active[g] ? neq++ : -1;
+    for (size_t g = b6; g < n6; g++) s->eq_of_dof[g] = s->active[g] && !s->fixed[g] ? neq++ : -1;
     s->neq = neq;
     s->dof_of_eq = malloc(sizeof(int) * (size_t)(neq + 1));
     if (!s->dof_of_eq) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
@@ -392,13 +399,14 @@ int fem_system_extend(fem_system *base, int take, int nelem0, int nbc0, const fe
 {
     double t0 = fh_now();
     *out = NULL;
-    if (!base || m->nnode < base->nnode || m->nelem < nelem0 || m->nbc != nbc0 || (step && step->nbc > 0)
+    if (!base || m->nnode < base->nnode || m->nelem < nelem0 || m->nbc < nbc0 || (step && step->nbc > 0)
         || (ao->want_mass && !base->M))
         return 0;
-    for (int i = 0; i < m->nbc; i++) if (m->bc[i].node >= base->nnode) return 0;
+    for (int i = 0; i < nbc0; i++) if (m->bc[i].node >= base->nnode) return 0;
+    for (int i = nbc0; i < m->nbc; i++) if (m->bc[i].node < base->nnode) return 0;   /* only new nodes held */
     fem_system *s = calloc(1, sizeof *s);
     if (!s) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
-    int ok = 0, rc = extend_numbers(base, nelem0, m, s, &ok, err);
+    int ok = 0, rc = extend_numbers(base, nelem0, nbc0, m, s, &ok, err);
     if (!rc && ok) rc = extend_pattern(base, take, nelem0, m, s, err);
     if (!rc && ok && ao->want_mass) {
         s->M = share_grown(base->M, s->K);

@@ -54,14 +54,16 @@ void fem_static_resultant(const fem_model *m, const double *v_full, double out[6
 
 /* The system of model m from the assembled system `base` of a model that m extends: m is
  * that model with nodes and elements appended (base->nnode nodes and nelem0 elements
- * first, unchanged) and no boundary condition added (nbc0 model boundary conditions, the
- * same; step NULL or without boundary conditions); base was assembled with the options
+ * first, unchanged) and no boundary condition added on the base's nodes (its first nbc0
+ * model boundary conditions the same; those after them only on new nodes, such as the
+ * fixed ground node of springs; step NULL or without boundary conditions); base was assembled with the options
  * ao (with M when ao->want_mass). Equations are numbered node by node, so the base's keep
  * their numbers and its columns their pattern; the new elements' matrices are added to a
  * copy of base's K and M in element order, as fem_system_new adds them after the base's
  * elements: the same system, bit for bit, without assembling the base's elements again.
  * Returns 0 with *out set, 0 with *out NULL when m is not such an extension (a new element
- * gives a base DOF its first stiffness or mass, a boundary condition was added), or an
+ * gives a base DOF its first stiffness or mass, a boundary condition was added on a base
+ * node), or an
  * error. take = 1: base's K and M are not needed any more, their arrays are grown in
  * place (no copy) and base is left without K and M (free it as usual); a declined
  * extension leaves base whole. Used by a study that builds several models on one mesh. */

@@ -111,7 +111,7 @@ static void combine(int n, int r, int m, const double *psi, const double *W, dou
 
 /* W (r x *nz) with W^T G W = I and W^T H W = diag(lam): G = V mu V^T, T = V_kept mu^-1/2,
  * T^T H T = Y lam Y^T, W = T Y. */
-static int reduce_pencil(int r, double *G, double *H, double *W, double *lam, int *nz, fh_error *err)
+int fem_ritz_pencil(int r, double *G, double *H, double *W, double *lam, int *nz, fh_error *err)
 {
     double *mu = malloc(sizeof(double) * (size_t)r), *T = malloc(sizeof(double) * (size_t)r * r);
     double *HT = malloc(sizeof(double) * (size_t)r * r);
@@ -166,7 +166,7 @@ int fem_modal_ritz(const fem_csc *K, const fem_csc *M, int nm, const double *phi
     if (r == 0) goto out;
     gram(M, r, psi, AP, Y, G);
     gram(K, r, psi, AP, Y, H);
-    rc = reduce_pencil(r, G, H, W, L, &m, err);
+    rc = fem_ritz_pencil(r, G, H, W, L, &m, err);
     if (rc || m == 0) goto out;
     double *z = malloc(sizeof(double) * (size_t)n * m);
     if (!z) { rc = fh_fail(err, FH_EXIT_FAILED, "pseudo-modes: out of memory"); goto out; }

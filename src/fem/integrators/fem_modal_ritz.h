@@ -18,4 +18,9 @@
  * (neq x *nz) and *lam (*nz, ascending) are malloc'ed (NULL when *nz = 0), 0 <= *nz <= nc. */
 int fem_modal_ritz(const fem_csc *K, const fem_csc *M, int nm, const double *phi, int nc, double *psi,
                    const double *ref2, double **Z, double **lam, int *nz, fh_error *err);
+/* The pencil (H, G) of order r (both symmetric, column-major; G positive semidefinite,
+ * overwritten): W (r x *nz) with W^T G W = I and W^T H W = diag(lam), lam ascending, the
+ * directions whose G-eigenvalue is below 1e-10 of the largest dropped as dependent. A
+ * stiffness eigenvalue that is not positive is an error. */
+int fem_ritz_pencil(int r, double *G, double *H, double *W, double *lam, int *nz, fh_error *err);
 #endif

@@ -450,3 +450,25 @@ int fem_bordered_get_info(const fem_factor *F, fem_bordered_info *info)
     *info = (fem_bordered_info){ b->r, b->p, b->z_reused, b->tail };
     return 0;
 }
+
+int fem_bordered_get_z(const fem_factor *F, const int **P, int *r, const double **Z)
+{
+    const bordered *b = fem_factor_ops_ctx(F, &bordered_ops);
+    if (!b) return -1;
+    *P = b->P;
+    *r = b->r;
+    *Z = b->tail ? NULL : b->Z;
+    return 0;
+}
+
+int fem_bordered_changed_rows(const fem_csc *A0, const fem_csc *A, int **P)
+{
+    *P = NULL;
+    char *mark = calloc((size_t)A0->n + 1, 1);
+    if (!mark) return -1;
+    int count = mark_changes(A0, A, mark);
+    if (count >= 0 && !(*P = malloc(sizeof(int) * ((size_t)count + 1)))) count = -1;
+    for (int i = 0, k = 0; count >= 0 && i < A0->n; i++) if (mark[i]) (*P)[k++] = i;
+    free(mark);
+    return count;
+}

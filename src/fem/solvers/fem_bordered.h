@@ -69,4 +69,12 @@ typedef struct fem_bordered_info {
     int tail;          /* the changed rows are the base factor's last block: refactorised, no Z */
 } fem_bordered_info;
 int fem_bordered_get_info(const fem_factor *F, fem_bordered_info *info);
+/* The rows of A0's block where A differs from A0 or couples to A's appended equations (as
+ * fem_factor_bordered_new finds them): *P (malloc'ed, ascending) and the count, or -1 (a
+ * column's rows out of order, or out of memory). */
+int fem_bordered_changed_rows(const fem_csc *A0, const fem_csc *A, int **P);
+/* The changed rows of a factor fem_factor_bordered_new made (*P, *r, borrowed) and, the
+ * general way, its Z = A0^-1 E (A0->n x r, borrowed; NULL the tail way). 0, or -1 for
+ * another factor. */
+int fem_bordered_get_z(const fem_factor *F, const int **P, int *r, const double **Z);
 #endif

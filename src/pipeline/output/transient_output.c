@@ -218,6 +218,19 @@ void pipeline_transient_json(json_writer *w, const fh_case *c, const pipeline_tr
     json_kv_num(w, "read_s", r->read_s);
     json_kv_bool(w, "system_extended", r->system_extended);
     json_kv_bool(w, "factor_shared", r->factor_shared);
+    if (r->method == 1) {   /* how the modal method's modes were made (docs/transient.md "Modes by synthesis") */
+        json_kv_str(w, "modes_method", r->modes_synthesised ? "synthesis" : "lanczos");
+        if (r->modes_synthesised) {
+            json_key(w, "synthesis");
+            json_begin_object(w);
+            json_kv_int(w, "bare_modes", r->synthesis_bare_modes);
+            json_kv_num(w, "bare_fmax_hz", r->synthesis_bare_fmax_hz);
+            json_kv_int(w, "static_vectors", r->synthesis_static);
+            json_kv_int(w, "appended_equations", r->synthesis_appended);
+            json_kv_int(w, "basis", r->synthesis_basis);
+            json_end_object(w);
+        }
+    }
     if (r->drive == FH_TR_DRIVE_DISPLACEMENT) json_kv_bool(w, "free_static_shared", r->free_static_shared);
     json_kv_num(w, "wall_s", r->total_s);
     pipeline_transient_fe_json(w, r->fe, dir);

@@ -159,8 +159,29 @@ static void take_factors(const fh_case *c, const lumped_en13001 *en, pipeline_ra
     r->trolley_position_m = c->trolley.position_m;
 }
 
-/* The unit states: the study's (from its reduce), a sweep's cache's (the transient's free
- * static vectors, which are these where the transient's mass is consistent), or solved. */
+/* The two unit states solved with the study's LL^T of the bare K (the reduce's, or one a
+ * sweep's earlier case lent it) on its bare system: two solves, no assembly or factorisation. */
+static int solve_units_shared(const fh_case *c, const fem_model *m, int attach, const pipeline_shared_system *sh,
+                              double *ug, double *unit, fh_error *err)
+{
+    double *f = NULL;
+    int neq = sh->bare->neq;
+    int rc = pipeline_shared_free_static_rhs(sh, m, c->hoist.g, attach, &f, err);
+    if (!rc && attach < 0) rc = wheels_rhs(c, m, sh->bare, f, err);
+    if (!rc) rc = fem_factor_solve(sh->Kfac, f, f + 2 * (size_t)neq, 2, err);
+    if (!rc) {
+        const double *x = f + 2 * (size_t)neq;
+        fem_system_expand(sh->bare, x, ug);
+        for (size_t g = 0; g < 6 * (size_t)m->nnode; g++)
+            unit[g] = sh->bare->eq_of_dof[g] >= 0 ? x[neq + sh->bare->eq_of_dof[g]] : 0;
+    }
+    free(f);
+    return rc;
+}
+
+/* The unit states: the study's (from its reduce), solved with its LL^T, a sweep's cache's
+ * (the transient's free static vectors, which are these where the transient's mass is
+ * consistent), or solved. */
 static int unit_states(const fh_case *c, const fem_model *m, int attach, const pipeline_shared_system *sh,
                        struct study_cache *cache, double *own, const double **ug, const double **unit,
                        pipeline_rated_load *r, fh_error *err)
@@ -169,6 +190,12 @@ static int unit_states(const fh_case *c, const fem_model *m, int attach, const p
     units_job job = { c, m, attach };
     r->shared = sh && sh->free_u_grav && sh->free_unit && sh->nnode == m->nnode && sh->nelem == m->nelem;
     if (r->shared) { *ug = sh->free_u_grav; *unit = sh->free_unit; return 0; }
+    if (sh && sh->Kfac && sh->bare && sh->bare->K && sh->nnode == m->nnode && sh->nelem == m->nelem) {
+        *ug = own;
+        *unit = own + n6;
+        r->shared = 1;
+        return solve_units_shared(c, m, attach, sh, own, own + n6, err);
+    }
     if (cache && !c->transient.lumped_mass) return study_cache_free_static(cache, c, (int)n6, solve_units, &job, ug, unit, err);
     *ug = own;
     *unit = own + n6;

@@ -8,6 +8,7 @@
 #include "mesh/mesh_bridge.h"
 #include "pipeline/study/check.h"
 #include "pipeline/study/shared_system.h"
+#include "pipeline/study/transient_synthesis.h"
 #include "pipeline/study/trolley.h"
 #include "util/progress.h"
 
@@ -52,9 +53,11 @@ static int reduce_at_points(const fh_case *c, int quiet, fem_model *bare, fem_re
         }
         sh->factor_last = 0;
         ro->keep_factor = &sh->Kfac;
+        pipeline_synthesis_reduce_opts(c, sh, ro);   /* the bare modes, once, for the transient's */
         if (!rc) rc = fem_reduce_system(bare, sh->bare, ro, r, err);
         if (!rc) r->assemble_s = lent ? 0 : sh->bare->assemble_s;
         ro->keep_factor = NULL;
+        ro->keep_modes = NULL;
     } else if (!rc) {
         rc = fem_reduce(bare, ro, r, err);
     }
@@ -105,11 +108,12 @@ int pipeline_reduce_girder_on(const fh_case *c, int quiet, fem_model *bare, fem_
         ro->last_eqs = last;
         ro->nlast = nlast;
         sh->factor_last = nlast > 0;
+        pipeline_synthesis_reduce_opts(c, sh, ro);
         if (!rc) rc = fem_reduce_system(bare, sh->bare, ro, r, err);
         if (!rc && f) rc = pipeline_shared_keep_free_static(sh, f + 2 * (size_t)sh->bare->neq, err);
         if (!rc) r->assemble_s = sh->bare->assemble_s;
         free(f);
-        ro->nextra = 0; ro->extra_rhs = NULL; ro->extra_x = NULL; ro->keep_factor = NULL;
+        ro->nextra = 0; ro->extra_rhs = NULL; ro->extra_x = NULL; ro->keep_factor = NULL; ro->keep_modes = NULL;
         free(last);
         ro->last_eqs = NULL; ro->nlast = 0;
     } else {

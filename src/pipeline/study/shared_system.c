@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "fem/fem_static.h"
+#include "fem/eigensolver/fem_modes.h"
 #include "fem/solvers/fem_bordered.h"
 #include "util/progress.h"
 
@@ -137,4 +138,6 @@ void pipeline_shared_release(pipeline_shared_system *sh)
     sh->zcache = NULL;
     fem_factor_free(sh->Kfac);
     sh->Kfac = NULL;
+    fem_modes_free(sh->bare_modes);
+    sh->bare_modes = NULL;
 }

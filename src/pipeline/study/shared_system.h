@@ -39,6 +39,9 @@ typedef struct pipeline_shared_system {
     int bordered;               /* factors made from it for other models (fem_bordered.h) */
     int bordered_tail;          /* of which by refactorising its last block (no Z) */
     double bordered_s;          /* their set-up time */
+    struct fem_modes *bare_modes;   /* the bare K's modes the reduce solved for a synthesis of the
+                                   transient's (transient_synthesis.h), or NULL; they go with the
+                                   bare system and its LL^T */
     int keep;                   /* 1: a sweep's cache keeps it for the next case (study_cache.h):
                                    its users leave it whole instead of releasing it early */
 } pipeline_shared_system;
@@ -74,6 +77,6 @@ void pipeline_shared_release_bare(pipeline_shared_system *sh);
 /* Frees what belongs to one attachment (the free static vectors, the bordered solves for
  * its rows) and keeps the bare system and Kfac, for a case at another position. */
 void pipeline_shared_forget_attachment(pipeline_shared_system *sh);
-/* Frees all: the bare system, the free static vectors and Kfac. */
+/* Frees all: the bare system, the free static vectors, Kfac and the bare modes. */
 void pipeline_shared_release(pipeline_shared_system *sh);
 #endif

@@ -24,6 +24,7 @@
 #include "pipeline/study/coupled_travel.h"
 #include "pipeline/study/travel_loads.h"
 #include "pipeline/study/trolley.h"
+#include "pipeline/study/transient_synthesis.h"
 #include "fem/fem_moving_load.h"
 #include "pipeline/study/moving_mass.h"
 #include "signal/sig_filter.h"
@@ -273,6 +274,9 @@ typedef struct build {
     pipeline_moving_mass mm;            /* moving_mass: the oscillator and its rails */
     int riding;                         /* coupled with [travel.trolley]: the drum rides the rail */
     pipeline_coupled_travel ct;
+    int synth;                          /* transient.modes_method = "synthesis" applies (transient_synthesis.h) */
+    fem_modes *syn_modes;               /* the modes it made, handed to the run */
+    double syn_s;
 } build;
 
 /* The verification drives: no hoist, a load or an oscillator moving along the rails. */
@@ -432,6 +436,33 @@ static int read_structure(const fh_case *c, const pipeline_transient_opts *o, fe
     return rc;
 }
 
+/* transient.modes_method = "synthesis": the modes from the bare bridge's (transient_synthesis.h),
+ * where the study's bare system, its LL^T and modes are at hand and the structure's system
+ * and factor were made from them; else the Lanczos run's, with a warning. */
+static int synthesise(const fh_case *c, const pipeline_transient_opts *o, const pipeline_shared_system *sh, build *b,
+                      pipeline_transient_result *r, const fem_system *sys, const fem_factor *F, fh_error *err)
+{
+    if (!b->synth) return 0;
+    if (!sys || !F || !sh->bare_modes || !r->system_extended) {
+        fh_warn(o->warn, "%s: transient.modes_method = \"synthesis\": the transient's model is no extension of the "
+                "bare bridge's system and factor here; its modes are solved by Lanczos", c->path);
+        b->synth = 0;
+        return 0;
+    }
+    pipeline_synthesis info;
+    double t0 = fh_now();
+    int rc = pipeline_synthesis_modes(c, sh, sys, F, &b->syn_modes, &info, err);
+    b->syn_s = fh_now() - t0;
+    if (rc) return rc;
+    r->modes_synthesised = 1;
+    r->synthesis_bare_modes = info.info.nbase;
+    r->synthesis_bare_fmax_hz = info.info.base_fmax_hz;
+    r->synthesis_static = info.info.nstatic;
+    r->synthesis_appended = info.info.nappended;
+    r->synthesis_basis = info.info.nbasis;
+    return 0;
+}
+
 /* The structure's system from the study's bare one (shared_system.h), and a factor of its K
  * from the bare K's LL^T (*F, NULL where none); the bare system is then freed: the
  * transient is its last user (the LL^T goes after the run). *sys stays NULL where nothing
@@ -444,8 +475,9 @@ static int shared_structure(const fh_case *c, const pipeline_transient_opts *o, 
     r->free_static_shared = b->fs.shared;
     r->free_static_solved = b->fs.solved;
     if (!sh) return 0;
-    /* a modal run with a sweep's kept work (study_cache.h) takes its system and factor from there */
-    int reuse = o->cache && study_cache_between_cases(o->cache) && r->method == 1;
+    /* a modal run with a sweep's kept work (study_cache.h) takes its system and factor from
+       there, unless its modes are synthesised from the bare bridge's (made afresh each case) */
+    int reuse = o->cache && study_cache_between_cases(o->cache) && r->method == 1 && !b->synth;
     if (!sh->bare || reuse || r->drive == FH_TR_DRIVE_DISPLACEMENT) {
         if (!sh->keep) pipeline_shared_release(sh);
         return 0;
@@ -454,6 +486,7 @@ static int shared_structure(const fh_case *c, const pipeline_transient_opts *o, 
     int rc = pipeline_shared_system_for(sh, b->m, &b->m->step[b->step], &ao, 1, sys, &r->system_extended, err);
     if (!rc) *F = pipeline_shared_factor_for(sh, *sys);
     r->factor_shared = *F != NULL;
+    if (!rc) rc = synthesise(c, o, sh, b, r, *sys, *F, err);
     if (!sh->keep) pipeline_shared_release_bare(sh);
     if (!*F && !sh->keep) pipeline_shared_release(sh);   /* no use for the LL^T any more */
     return rc;
@@ -607,7 +640,8 @@ static int run_driver(build *b, const fh_case *c, const pipeline_transient_opts 
                       snap_ctx *sn, fem_transient_opts *to, fh_error *err)
 {
     int rc = 0;
-    if (o->cache) rc = study_cache_transient(o->cache, c, r->drive, r->method, &to->reuse, err);
+    if (o->cache && !b->syn_modes) rc = study_cache_transient(o->cache, c, r->drive, r->method, &to->reuse, err);
+    to->modes = b->syn_modes;   /* synthesised (transient_synthesis.h), or NULL: solved by the run */
     if (o->out_dir) {
         sn->buf = malloc(sizeof(double) * 9 * (size_t)(b->m->nnode + 1));
         if (!rc && !sn->buf) rc = oom(err);
@@ -689,6 +723,18 @@ static void build_free(build *b)
     lumped_result_free(&b->lr);
     lumped_side_free(b->cc.side);
     free(b->cc.rows);
+    fem_modes_free(b->syn_modes);
+}
+
+/* Whether the run's model is one the synthesis serves (the drum hung on the bridge), warning
+ * where the case asks for it on another. */
+static int synthesis_applies(const fh_case *c, const pipeline_transient_result *r, const build *b,
+                             const pipeline_transient_opts *o)
+{
+    if ((r->drive == FH_TR_DRIVE_FORCE || r->drive == FH_TR_DRIVE_COUPLED) && !b->riding) return 1;
+    fh_warn(o->warn, "%s: transient.modes_method = \"synthesis\" serves the force and coupled drives with the drum "
+            "hung on the bridge; the %s drive's modes are solved by Lanczos", c->path, fh_case_tr_drive_name(r->drive));
+    return 0;
 }
 
 int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts *o, pipeline_shared_system *sh,
@@ -707,6 +753,7 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
         rc = own_girder(c, o, &b.m, &r->read_s, err);   /* no study around: the mesh read once here */
     r->model = b.m;   /* freed with r on a failure */
     if (!rc) rc = setup_run(&b, c, o, r, t_end, err);
+    b.synth = !rc && c->transient.modes_method == 1 && r->method == 1 && synthesis_applies(c, r, &b, o);
     int sets[16];
     if (!rc) rc = find_probes(b.m, c, sets, &r->s_probe, err);
     fem_system *shared_sys = NULL;
@@ -727,6 +774,7 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
         int rc2 = study_cache_transient_done(o->cache, !rc, err);
         if (!rc) rc = rc2;
     }
+    if (!rc && r->fe) r->fe->modes_s += b.syn_s;   /* the synthesis is how the run's modes were made */
     if (!rc && sn.n > 0) rc = pipeline_tr_write_pvd(&sn, err);
     r->nsnapshot = sn.n;
     r->peak_vtu = o->out_dir != NULL;

@@ -56,6 +56,9 @@ typedef struct pipeline_transient_result {
     int free_static_shared;         /* displacement: the free static vectors came from the study's reduce */
     int free_static_solved;         /* displacement: they took an assembly and an LL^T here */
     double read_s;                  /* reading the mesh */
+    int modes_synthesised;          /* modal: the modes came from the bare bridge's (transient_synthesis.h) */
+    int synthesis_bare_modes, synthesis_static, synthesis_appended, synthesis_basis;
+    double synthesis_bare_fmax_hz;
     struct pipeline_hotspots *hot;  /* stress histories at the hot spots (hotspots.h), or NULL */
     struct pipeline_travel_loads *travel;   /* [travel]: the loads it put on the structure
                                                (travel_loads.h), or NULL */

@@ -1,0 +1,247 @@
+/* See fem_cms.h: the extended model's modes by a Rayleigh-Ritz step on the base modes, the
+ * changed rows' residual flexibility and the appended equations. */
+#include "fem/eigensolver/fem_cms.h"
+#include <cblas.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "fem/integrators/fem_modal_ritz.h"
+#include "fem/solvers/fem_bordered.h"
+#include "util/progress.h"
+
+static int oom(fh_error *err) { return fh_fail(err, FH_EXIT_FAILED, "mode synthesis: out of memory"); }
+
+/* What the synthesis holds: sizes, the changed rows, the basis' blocks and the pencil. */
+typedef struct cms {
+    int n0, n, p, m0, r, q, nb;   /* base and extended equations, appended, base modes, rows P, |Q|, basis */
+    const int *P;
+    int *pos;                     /* n0: index in P, or -1 */
+    const double *phi, *w2;       /* the base modes (n0 x m0) and their omega^2 */
+    double *Zp;                   /* Z' (n0 x r) */
+    double *VQ;                   /* the basis' rows at Q (q x nb) */
+    double *Kr, *Mr;              /* nb x nb */
+} cms;
+
+static void cms_free(cms *c)
+{
+    free(c->pos); free(c->Zp); free(c->VQ); free(c->Kr); free(c->Mr);
+}
+
+/* Z (the bordered factor's, else K0^-1 E_P by one block solve) into c->Zp. */
+static int static_vectors(cms *c, fem_factor *base_factor, const double *Zf, fh_error *err)
+{
+    size_t nz = (size_t)c->n0 * c->r;
+    c->Zp = malloc(sizeof(double) * (nz + 1));
+    if (!c->Zp) return oom(err);
+    if (Zf) { memcpy(c->Zp, Zf, sizeof(double) * nz); return 0; }
+    memset(c->Zp, 0, sizeof(double) * nz);
+    for (int k = 0; k < c->r; k++) c->Zp[(size_t)k * c->n0 + c->P[k]] = 1.0;
+    int prev = fem_blas_solve_threads(2);
+    int rc = c->r > 0 ? fem_factor_solve(base_factor, c->Zp, c->Zp, c->r, err) : 0;
+    fem_blas_solve_threads(prev);
+    return rc;
+}
+
+/* A(i, j) - A0(i, j) for i, j in Q into D (q x q, symmetric): the columns of Q scanned. */
+static void change_block(const cms *c, const fem_csc *A0, const fem_csc *A, double *D)
+{
+    memset(D, 0, sizeof(double) * (size_t)c->q * c->q);
+    for (int j = 0; j < A->n; j++) {
+        int qj = j < c->n0 ? c->pos[j] : c->r + (j - c->n0);
+        if (qj < 0) continue;
+        for (int e = A->colptr[j]; e < A->colptr[j + 1]; e++) {
+            int i = A->rowind[e], qi = i < c->n0 ? c->pos[i] : c->r + (i - c->n0);
+            if (qi < 0) continue;
+            D[(size_t)qj * c->q + qi] += A->val[e];
+            if (qi != qj) D[(size_t)qi * c->q + qj] += A->val[e];
+        }
+        if (j >= c->n0) continue;
+        for (int e = A0->colptr[j]; e < A0->colptr[j + 1]; e++) {
+            int i = A0->rowind[e], qi = c->pos[i];
+            if (qi < 0) continue;
+            D[(size_t)qj * c->q + qi] -= A0->val[e];
+            if (qi != qj) D[(size_t)qi * c->q + qj] -= A0->val[e];
+        }
+    }
+}
+
+/* Z' = Z - Phi0 W0^-2 Phi0_P^T, and the basis' rows at Q: [Phi0_P Z'_P 0; 0 0 I]. */
+static int residual_basis(cms *c, fh_error *err)
+{
+    int n0 = c->n0, m0 = c->m0, r = c->r, q = c->q, nb = c->nb;
+    double *C = malloc(sizeof(double) * ((size_t)m0 * r + 1));
+    c->VQ = calloc((size_t)q * nb + 1, sizeof(double));
+    if (!C || !c->VQ) { free(C); return oom(err); }
+    for (int k = 0; k < r; k++)
+        for (int j = 0; j < m0; j++) C[(size_t)k * m0 + j] = c->phi[(size_t)j * n0 + c->P[k]] / c->w2[j];
+    if (r > 0 && m0 > 0)
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, r, m0, -1.0, c->phi, n0, C, m0, 1.0, c->Zp, n0);
+    free(C);
+    for (int k = 0; k < r; k++) {
+        for (int j = 0; j < m0; j++) c->VQ[(size_t)j * q + k] = c->phi[(size_t)j * n0 + c->P[k]];
+        for (int l = 0; l < r; l++) c->VQ[(size_t)(m0 + l) * q + k] = c->Zp[(size_t)l * n0 + c->P[k]];
+    }
+    for (int i = 0; i < c->p; i++) c->VQ[(size_t)(m0 + r + i) * q + r + i] = 1.0;
+    return 0;
+}
+
+/* The base parts of V^T K V and V^T M V (fem_cms.h), with the one product M0 Z'. */
+static int base_blocks(cms *c, const fem_csc *M0, fh_error *err)
+{
+    int n0 = c->n0, m0 = c->m0, r = c->r, nb = c->nb;
+    c->Kr = calloc((size_t)nb * nb + 1, sizeof(double));
+    c->Mr = calloc((size_t)nb * nb + 1, sizeof(double));
+    double *MZ = malloc(sizeof(double) * ((size_t)n0 * r + 1)), *X = malloc(sizeof(double) * ((size_t)m0 * r + 1));
+    double *S = malloc(sizeof(double) * ((size_t)r * r + 1));
+    int rc = !c->Kr || !c->Mr || !MZ || !X || !S ? oom(err) : 0;
+    if (!rc && r > 0) {
+        fem_csc_symm(M0, c->Zp, MZ, r);
+        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, m0, r, n0, 1.0, c->phi, n0, MZ, n0, 0.0, X, m0);
+        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, r, r, n0, 1.0, c->Zp, n0, MZ, n0, 0.0, S, r);
+    }
+    for (int j = 0; !rc && j < m0; j++) { c->Kr[(size_t)j * nb + j] = c->w2[j]; c->Mr[(size_t)j * nb + j] = 1.0; }
+    for (int k = 0; !rc && k < r; k++)
+        for (int j = 0; j < m0; j++) {   /* Phi0^T M0 Z' = X, Phi0^T K0 Z' = W0^2 X */
+            double x = X[(size_t)k * m0 + j];
+            c->Mr[(size_t)(m0 + k) * nb + j] = c->Mr[(size_t)j * nb + m0 + k] = x;
+            c->Kr[(size_t)(m0 + k) * nb + j] = c->Kr[(size_t)j * nb + m0 + k] = c->w2[j] * x;
+        }
+    for (int k = 0; !rc && k < r; k++)   /* Z'^T K0 Z' = Z'_P - X^T Phi0_P^T, Z'^T M0 Z' = S */
+        for (int l = 0; l < r; l++) {
+            double a = c->Zp[(size_t)l * n0 + c->P[k]], b = c->Zp[(size_t)k * n0 + c->P[l]];
+            for (int j = 0; j < m0; j++) {
+                a -= X[(size_t)k * m0 + j] * c->phi[(size_t)j * n0 + c->P[l]];
+                b -= X[(size_t)l * m0 + j] * c->phi[(size_t)j * n0 + c->P[k]];
+            }
+            c->Kr[(size_t)(m0 + l) * nb + m0 + k] = 0.5 * (a + b);
+            c->Mr[(size_t)(m0 + l) * nb + m0 + k] = 0.5 * (S[(size_t)l * r + k] + S[(size_t)k * r + l]);
+        }
+    free(MZ); free(X); free(S);
+    return rc;
+}
+
+/* R += V_Q^T D V_Q for the change D (q x q). */
+static int add_change(const cms *c, const double *D, double *R, fh_error *err)
+{
+    int q = c->q, nb = c->nb;
+    double *T = malloc(sizeof(double) * ((size_t)q * nb + 1));
+    if (!T) return oom(err);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, q, nb, q, 1.0, D, q, c->VQ, q, 0.0, T, q);
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, nb, nb, q, 1.0, c->VQ, q, T, q, 1.0, R, nb);
+    free(T);
+    return 0;
+}
+
+/* The modes from the pencil's solution W (nb x nev): x = [Phi0 W_phi + Z' W_z; W_N]. */
+static int ritz_modes(const cms *c, const double *W, const double *lam, int nev, fem_modes **out, fh_error *err)
+{
+    int n0 = c->n0, n = c->n, m0 = c->m0, r = c->r, nb = c->nb;
+    fem_modes *md = calloc(1, sizeof *md);
+    if (!md) return oom(err);
+    md->n = n; md->nev = nev; md->sturm_count = -1;
+    md->phi = calloc((size_t)n * nev + 1, sizeof(double));
+    md->omega2 = malloc(sizeof(double) * ((size_t)nev + 1));
+    md->freq_hz = malloc(sizeof(double) * ((size_t)nev + 1));
+    md->residual = calloc((size_t)nev + 1, sizeof(double));
+    if (!md->phi || !md->omega2 || !md->freq_hz || !md->residual) { fem_modes_free(md); return oom(err); }
+    if (m0 > 0) cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nev, m0, 1.0, c->phi, n0, W, nb, 0.0, md->phi, n);
+    if (r > 0) cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nev, r, 1.0, c->Zp, n0, W + m0, nb, 1.0, md->phi, n);
+    for (int j = 0; j < nev; j++) {
+        for (int i = 0; i < c->p; i++) md->phi[(size_t)j * n + n0 + i] = W[(size_t)j * nb + m0 + r + i];
+        md->omega2[j] = lam[j];
+        md->freq_hz[j] = sqrt(lam[j]) / (2 * 3.14159265358979323846);
+    }
+    *out = md;
+    return 0;
+}
+
+/* The pencil with its columns scaled to unit M-norm (the base modes' are 1, the static
+ * vectors' are flexibilities), solved; the lowest nev pairs kept as modes. */
+static int solve_pencil(cms *c, int nev, fem_modes **out, int *nkept, fh_error *err)
+{
+    int nb = c->nb;
+    double *s = malloc(sizeof(double) * ((size_t)nb + 1)), *W = malloc(sizeof(double) * ((size_t)nb * nb + 1));
+    double *lam = malloc(sizeof(double) * ((size_t)nb + 1));
+    int rc = !s || !W || !lam ? oom(err) : 0, nz = 0;
+    for (int a = 0; !rc && a < nb; a++) {
+        double d = c->Mr[(size_t)a * nb + a];
+        s[a] = d > 0 ? 1 / sqrt(d) : 0;
+    }
+    for (int a = 0; !rc && a < nb; a++)
+        for (int b = 0; b < nb; b++) {
+            c->Mr[(size_t)a * nb + b] *= s[a] * s[b];
+            c->Kr[(size_t)a * nb + b] *= s[a] * s[b];
+        }
+    if (!rc) rc = fem_ritz_pencil(nb, c->Mr, c->Kr, W, lam, &nz, err);
+    if (rc) fh_error_prefix(err, "mode synthesis: ");
+    if (!rc && nz < nev)
+        rc = fh_fail(err, FH_EXIT_BADINPUT, "mode synthesis: the basis holds %d independent directions, fewer than "
+                     "the %d modes asked for", nz, nev);
+    if (!rc && c->m0 > 0 && lam[nev - 1] > c->w2[c->m0 - 1])
+        rc = fh_fail(err, FH_EXIT_BADINPUT, "mode synthesis: mode %d at %.4g Hz lies past the highest base mode "
+                     "(%.4g Hz); more base modes are needed", nev, sqrt(lam[nev - 1]) / (2 * 3.14159265358979323846),
+                     sqrt(c->w2[c->m0 - 1]) / (2 * 3.14159265358979323846));
+    for (int j = 0; !rc && j < nev; j++)
+        for (int a = 0; a < nb; a++) W[(size_t)j * nb + a] *= s[a];
+    if (!rc) rc = ritz_modes(c, W, lam, nev, out, err);
+    *nkept = nz;
+    free(s); free(W); free(lam);
+    return rc;
+}
+
+/* P (the bordered factor's or found here) and Z, with the mass's changes checked to lie in P. */
+static int changed_rows(cms *c, const fem_csc *K0, const fem_csc *M0, const fem_csc *K, const fem_csc *M,
+                        const fem_factor *F, int **own_P, const double **Zf, fh_error *err)
+{
+    *own_P = NULL;
+    *Zf = NULL;
+    if (!F || fem_bordered_get_z(F, &c->P, &c->r, Zf) != 0) {
+        c->r = fem_bordered_changed_rows(K0, K, own_P);
+        if (c->r < 0) return oom(err);
+        c->P = *own_P;
+    }
+    c->pos = malloc(sizeof(int) * ((size_t)c->n0 + 1));
+    if (!c->pos) return oom(err);
+    for (int i = 0; i < c->n0; i++) c->pos[i] = -1;
+    for (int k = 0; k < c->r; k++) c->pos[c->P[k]] = k;
+    int *PM = NULL, rm = fem_bordered_changed_rows(M0, M, &PM), outside = rm < 0;
+    for (int k = 0; k < rm && !outside; k++) outside = c->pos[PM[k]] < 0;
+    free(PM);
+    if (outside)
+        return fh_fail(err, FH_EXIT_BADINPUT, "mode synthesis: the mass changes in rows where the stiffness does not");
+    if (c->r + c->p > FEM_BORDERED_MAX_RANK)
+        return fh_fail(err, FH_EXIT_BADINPUT, "mode synthesis: %d changed and %d appended equations: more than %d",
+                       c->r, c->p, FEM_BORDERED_MAX_RANK);
+    return 0;
+}
+
+int fem_modes_synthesis(const fem_csc *K0, const fem_csc *M0, const fem_modes *base, fem_factor *base_factor,
+                        const fem_csc *K, const fem_csc *M, const fem_factor *F, int nev, fem_modes **out,
+                        fem_cms_info *info, fh_error *err)
+{
+    double t0 = fh_now();
+    *out = NULL;
+    memset(info, 0, sizeof *info);
+    if (!base || base->n != K0->n || K->n < K0->n || M->n != K->n || M0->n != K0->n || nev < 1)
+        return fh_fail(err, FH_EXIT_BADINPUT, "mode synthesis: the base modes or matrices do not match");
+    cms c = { .n0 = K0->n, .n = K->n, .p = K->n - K0->n, .m0 = base->nev, .phi = base->phi, .w2 = base->omega2 };
+    int *own_P = NULL;
+    const double *Zf = NULL;
+    int rc = changed_rows(&c, K0, M0, K, M, F, &own_P, &Zf, err);
+    c.q = c.r + c.p;
+    c.nb = c.m0 + c.r + c.p;
+    double *D = rc ? NULL : malloc(sizeof(double) * ((size_t)c.q * c.q + 1));
+    if (!rc && !D) rc = oom(err);
+    if (!rc) rc = static_vectors(&c, base_factor, Zf, err);
+    if (!rc) rc = residual_basis(&c, err);
+    if (!rc) rc = base_blocks(&c, M0, err);
+    if (!rc) { change_block(&c, K0, K, D); rc = add_change(&c, D, c.Kr, err); }
+    if (!rc) { change_block(&c, M0, M, D); rc = add_change(&c, D, c.Mr, err); }
+    int nz = 0;
+    if (!rc) rc = solve_pencil(&c, nev, out, &nz, err);
+    *info = (fem_cms_info){ c.m0, c.r, c.p, nz, Zf != NULL, c.m0 ? base->freq_hz[c.m0 - 1] : 0, fh_now() - t0 };
+    free(D);
+    free(own_P);
+    cms_free(&c);
+    return rc;
+}
