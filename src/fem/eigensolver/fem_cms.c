@@ -18,13 +18,14 @@ typedef struct cms {
     int *pos;                     /* n0: index in P, or -1 */
     const double *phi, *w2;       /* the base modes (n0 x m0) and their omega^2 */
     double *Zp;                   /* Z' (n0 x r) */
+    double *MZ, *Y, *MY;          /* M0 Z', Y = K0^-1 M0 Z' (the second-order vectors), M0 Y */
     double *VQ;                   /* the basis' rows at Q (q x nb) */
     double *Kr, *Mr;              /* nb x nb */
 } cms;
 
 static void cms_free(cms *c)
 {
-    free(c->pos); free(c->Zp); free(c->VQ); free(c->Kr); free(c->Mr);
+    free(c->pos); free(c->Zp); free(c->MZ); free(c->Y); free(c->MY); free(c->VQ); free(c->Kr); free(c->Mr);
 }
 
 /* Z (the bordered factor's, else K0^-1 E_P by one block solve) into c->Zp. */
@@ -65,58 +66,113 @@ static void change_block(const cms *c, const fem_csc *A0, const fem_csc *A, doub
     }
 }
 
-/* Z' = Z - Phi0 W0^-2 Phi0_P^T, and the basis' rows at Q: [Phi0_P Z'_P 0; 0 0 I]. */
-static int residual_basis(cms *c, fh_error *err)
+/* Z' = Z - Phi0 W0^-2 Phi0_P^T. */
+static int residual_flexibility(cms *c, fh_error *err)
 {
-    int n0 = c->n0, m0 = c->m0, r = c->r, q = c->q, nb = c->nb;
+    int n0 = c->n0, m0 = c->m0, r = c->r;
     double *C = malloc(sizeof(double) * ((size_t)m0 * r + 1));
-    c->VQ = calloc((size_t)q * nb + 1, sizeof(double));
-    if (!C || !c->VQ) { free(C); return oom(err); }
+    if (!C) return oom(err);
     for (int k = 0; k < r; k++)
         for (int j = 0; j < m0; j++) C[(size_t)k * m0 + j] = c->phi[(size_t)j * n0 + c->P[k]] / c->w2[j];
     if (r > 0 && m0 > 0)
         cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, r, m0, -1.0, c->phi, n0, C, m0, 1.0, c->Zp, n0);
     free(C);
-    for (int k = 0; k < r; k++) {
-        for (int j = 0; j < m0; j++) c->VQ[(size_t)j * q + k] = c->phi[(size_t)j * n0 + c->P[k]];
-        for (int l = 0; l < r; l++) c->VQ[(size_t)(m0 + l) * q + k] = c->Zp[(size_t)l * n0 + c->P[k]];
-    }
-    for (int i = 0; i < c->p; i++) c->VQ[(size_t)(m0 + r + i) * q + r + i] = 1.0;
     return 0;
 }
 
-/* The base parts of V^T K V and V^T M V (fem_cms.h), with the one product M0 Z'. */
-static int base_blocks(cms *c, const fem_csc *M0, fh_error *err)
+/* M0 Z', the second-order vectors Y = K0^-1 M0 Z' (the inertia of the residual flexibility's
+ * shapes, statically answered: the next term of the truncated modes' series in lam / w^2) and
+ * M0 Y: one block solve and two products of r columns. */
+static int second_order(cms *c, const fem_csc *M0, fem_factor *base_factor, fh_error *err)
 {
-    int n0 = c->n0, m0 = c->m0, r = c->r, nb = c->nb;
+    size_t nz = (size_t)c->n0 * c->r + 1;
+    c->MZ = malloc(sizeof(double) * nz);
+    c->Y = malloc(sizeof(double) * nz);
+    c->MY = malloc(sizeof(double) * nz);
+    if (!c->MZ || !c->Y || !c->MY) return oom(err);
+    if (c->r == 0) return 0;
+    fem_csc_symm(M0, c->Zp, c->MZ, c->r);
+    int prev = fem_blas_solve_threads(2);
+    int rc = fem_factor_solve(base_factor, c->MZ, c->Y, c->r, err);
+    fem_blas_solve_threads(prev);
+    if (!rc) fem_csc_symm(M0, c->Y, c->MY, c->r);
+    return rc;
+}
+
+/* The basis' rows at Q: [Phi0_P Z'_P Y_P 0; 0 0 0 I]. */
+static int rows_at_q(cms *c, fh_error *err)
+{
+    int n0 = c->n0, m0 = c->m0, r = c->r, q = c->q, nb = c->nb;
+    c->VQ = calloc((size_t)q * nb + 1, sizeof(double));
+    if (!c->VQ) return oom(err);
+    for (int k = 0; k < r; k++) {
+        size_t i = (size_t)c->P[k];
+        for (int j = 0; j < m0; j++) c->VQ[(size_t)j * q + k] = c->phi[(size_t)j * n0 + i];
+        for (int l = 0; l < r; l++) {
+            c->VQ[(size_t)(m0 + l) * q + k] = c->Zp[(size_t)l * n0 + i];
+            c->VQ[(size_t)(m0 + r + l) * q + k] = c->Y[(size_t)l * n0 + i];
+        }
+    }
+    for (int i = 0; i < c->p; i++) c->VQ[(size_t)(m0 + 2 * r + i) * q + r + i] = 1.0;
+    return 0;
+}
+
+/* R's block at (i0, j0) and its mirror <- A (rows x cols, leading dimension rows), times the
+ * diagonal d (one per row, or NULL); a diagonal block (i0 == j0) is symmetrised. */
+static void put_block(double *R, int nb, int i0, int j0, const double *A, int rows, int cols, const double *d)
+{
+    for (int j = 0; j < cols; j++)
+        for (int i = 0; i < rows; i++) {
+            double v = A[(size_t)j * rows + i] * (d ? d[i] : 1);
+            if (i0 == j0) v = 0.5 * (v + A[(size_t)i * rows + j]);
+            R[(size_t)(j0 + j) * nb + i0 + i] = R[(size_t)(i0 + i) * nb + j0 + j] = v;
+        }
+}
+
+/* C (a x b) = A^T B for A (n0 x a), B (n0 x b). */
+static void atb(int n0, int a, int b, const double *A, const double *B, double *C)
+{
+    if (a > 0 && b > 0) cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, a, b, n0, 1.0, A, n0, B, n0, 0.0, C, a);
+}
+
+/* The base parts of V^T K V and V^T M V (fem_cms.h) from the products made: K0 Z' by K0 Z =
+ * E_P and K0 Y = M0 Z', the base modes by K0 Phi0 = M0 Phi0 W0^2. */
+static int base_blocks(cms *c, fh_error *err)
+{
+    int n0 = c->n0, m0 = c->m0, r = c->r, nb = c->nb, zy = m0 + r;
     c->Kr = calloc((size_t)nb * nb + 1, sizeof(double));
     c->Mr = calloc((size_t)nb * nb + 1, sizeof(double));
-    double *MZ = malloc(sizeof(double) * ((size_t)n0 * r + 1)), *X = malloc(sizeof(double) * ((size_t)m0 * r + 1));
-    double *S = malloc(sizeof(double) * ((size_t)r * r + 1));
-    int rc = !c->Kr || !c->Mr || !MZ || !X || !S ? oom(err) : 0;
-    if (!rc && r > 0) {
-        fem_csc_symm(M0, c->Zp, MZ, r);
-        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, m0, r, n0, 1.0, c->phi, n0, MZ, n0, 0.0, X, m0);
-        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, r, r, n0, 1.0, c->Zp, n0, MZ, n0, 0.0, S, r);
-    }
-    for (int j = 0; !rc && j < m0; j++) { c->Kr[(size_t)j * nb + j] = c->w2[j]; c->Mr[(size_t)j * nb + j] = 1.0; }
-    for (int k = 0; !rc && k < r; k++)
-        for (int j = 0; j < m0; j++) {   /* Phi0^T M0 Z' = X, Phi0^T K0 Z' = W0^2 X */
-            double x = X[(size_t)k * m0 + j];
-            c->Mr[(size_t)(m0 + k) * nb + j] = c->Mr[(size_t)j * nb + m0 + k] = x;
-            c->Kr[(size_t)(m0 + k) * nb + j] = c->Kr[(size_t)j * nb + m0 + k] = c->w2[j] * x;
-        }
-    for (int k = 0; !rc && k < r; k++)   /* Z'^T K0 Z' = Z'_P - X^T Phi0_P^T, Z'^T M0 Z' = S */
-        for (int l = 0; l < r; l++) {
-            double a = c->Zp[(size_t)l * n0 + c->P[k]], b = c->Zp[(size_t)k * n0 + c->P[l]];
-            for (int j = 0; j < m0; j++) {
-                a -= X[(size_t)k * m0 + j] * c->phi[(size_t)j * n0 + c->P[l]];
-                b -= X[(size_t)l * m0 + j] * c->phi[(size_t)j * n0 + c->P[k]];
+    size_t mr = (size_t)m0 * r + 1, rr = (size_t)r * r + 1;
+    double *X = malloc(sizeof(double) * mr), *XY = malloc(sizeof(double) * mr), *S = malloc(sizeof(double) * rr);
+    double *ZY = malloc(sizeof(double) * rr), *YY = malloc(sizeof(double) * rr), *KY = malloc(sizeof(double) * rr);
+    double *ZP = malloc(sizeof(double) * rr);
+    int rc = !c->Kr || !c->Mr || !X || !XY || !S || !ZY || !YY || !KY || !ZP ? oom(err) : 0;
+    if (!rc) {
+        atb(n0, m0, r, c->phi, c->MZ, X);    /* Phi0^T M0 Z' (about 0) */
+        atb(n0, m0, r, c->phi, c->MY, XY);
+        atb(n0, r, r, c->Zp, c->MZ, S);
+        atb(n0, r, r, c->Zp, c->MY, ZY);
+        atb(n0, r, r, c->Y, c->MY, YY);
+        atb(n0, r, r, c->Y, c->MZ, KY);      /* Y^T K0 Y = Y^T M0 Z' */
+        for (int j = 0; j < m0; j++) { c->Kr[(size_t)j * nb + j] = c->w2[j]; c->Mr[(size_t)j * nb + j] = 1.0; }
+        for (int k = 0; k < r; k++)          /* Z'^T K0 Z' = Z'_P - X^T Phi0_P^T */
+            for (int l = 0; l < r; l++) {
+                double v = c->Zp[(size_t)l * n0 + c->P[k]];
+                for (int j = 0; j < m0; j++) v -= X[(size_t)k * m0 + j] * c->phi[(size_t)j * n0 + c->P[l]];
+                ZP[(size_t)l * r + k] = v;
             }
-            c->Kr[(size_t)(m0 + l) * nb + m0 + k] = 0.5 * (a + b);
-            c->Mr[(size_t)(m0 + l) * nb + m0 + k] = 0.5 * (S[(size_t)l * r + k] + S[(size_t)k * r + l]);
-        }
-    free(MZ); free(X); free(S);
+        put_block(c->Kr, nb, 0, m0, X, m0, r, c->w2);
+        put_block(c->Kr, nb, m0, m0, ZP, r, r, NULL);
+        put_block(c->Kr, nb, 0, zy, X, m0, r, NULL);
+        put_block(c->Kr, nb, m0, zy, S, r, r, NULL);
+        put_block(c->Kr, nb, zy, zy, KY, r, r, NULL);
+        put_block(c->Mr, nb, 0, m0, X, m0, r, NULL);
+        put_block(c->Mr, nb, m0, m0, S, r, r, NULL);
+        put_block(c->Mr, nb, 0, zy, XY, m0, r, NULL);
+        put_block(c->Mr, nb, m0, zy, ZY, r, r, NULL);
+        put_block(c->Mr, nb, zy, zy, YY, r, r, NULL);
+    }
+    free(X); free(XY); free(S); free(ZY); free(YY); free(KY); free(ZP);
     return rc;
 }
 
@@ -132,7 +188,7 @@ static int add_change(const cms *c, const double *D, double *R, fh_error *err)
     return 0;
 }
 
-/* The modes from the pencil's solution W (nb x nev): x = [Phi0 W_phi + Z' W_z; W_N]. */
+/* The modes from the pencil's solution W (nb x nev): x = [Phi0 W_phi + Z' W_z + Y W_y; W_N]. */
 static int ritz_modes(const cms *c, const double *W, const double *lam, int nev, fem_modes **out, fh_error *err)
 {
     int n0 = c->n0, n = c->n, m0 = c->m0, r = c->r, nb = c->nb;
@@ -145,9 +201,12 @@ static int ritz_modes(const cms *c, const double *W, const double *lam, int nev,
     md->residual = calloc((size_t)nev + 1, sizeof(double));
     if (!md->phi || !md->omega2 || !md->freq_hz || !md->residual) { fem_modes_free(md); return oom(err); }
     if (m0 > 0) cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nev, m0, 1.0, c->phi, n0, W, nb, 0.0, md->phi, n);
-    if (r > 0) cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nev, r, 1.0, c->Zp, n0, W + m0, nb, 1.0, md->phi, n);
+    if (r > 0) {
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nev, r, 1.0, c->Zp, n0, W + m0, nb, 1.0, md->phi, n);
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nev, r, 1.0, c->Y, n0, W + m0 + r, nb, 1.0, md->phi, n);
+    }
     for (int j = 0; j < nev; j++) {
-        for (int i = 0; i < c->p; i++) md->phi[(size_t)j * n + n0 + i] = W[(size_t)j * nb + m0 + r + i];
+        for (int i = 0; i < c->p; i++) md->phi[(size_t)j * n + n0 + i] = W[(size_t)j * nb + m0 + 2 * r + i];
         md->omega2[j] = lam[j];
         md->freq_hz[j] = sqrt(lam[j]) / (2 * 3.14159265358979323846);
     }
@@ -229,12 +288,14 @@ int fem_modes_synthesis(const fem_csc *K0, const fem_csc *M0, const fem_modes *b
     const double *Zf = NULL;
     int rc = changed_rows(&c, K0, M0, K, M, F, &own_P, &Zf, err);
     c.q = c.r + c.p;
-    c.nb = c.m0 + c.r + c.p;
+    c.nb = c.m0 + 2 * c.r + c.p;
     double *D = rc ? NULL : malloc(sizeof(double) * ((size_t)c.q * c.q + 1));
     if (!rc && !D) rc = oom(err);
     if (!rc) rc = static_vectors(&c, base_factor, Zf, err);
-    if (!rc) rc = residual_basis(&c, err);
-    if (!rc) rc = base_blocks(&c, M0, err);
+    if (!rc) rc = residual_flexibility(&c, err);
+    if (!rc) rc = second_order(&c, M0, base_factor, err);
+    if (!rc) rc = rows_at_q(&c, err);
+    if (!rc) rc = base_blocks(&c, err);
     if (!rc) { change_block(&c, K0, K, D); rc = add_change(&c, D, c.Kr, err); }
     if (!rc) { change_block(&c, M0, M, D); rc = add_change(&c, D, c.Mr, err); }
     int nz = 0;
