@@ -444,8 +444,9 @@ static int synthesise(const fh_case *c, const pipeline_transient_opts *o, const 
 {
     if (!b->synth) return 0;
     if (!sys || !F || !sh->bare_modes || !r->system_extended) {
-        fh_warn(o->warn, "%s: transient.modes_method = \"synthesis\": the transient's model is no extension of the "
-                "bare bridge's system and factor here; its modes are solved by Lanczos", c->path);
+        fh_warn(o->warn, "%s: transient.modes_method = \"synthesis\": no study's bare bridge (system, LL^T and modes) "
+                "to synthesise from here (the transient alone, or a study without the sharing), or the transient's "
+                "model is no extension of it; its modes are solved by Lanczos", c->path);
         b->synth = 0;
         return 0;
     }
@@ -474,13 +475,13 @@ static int shared_structure(const fh_case *c, const pipeline_transient_opts *o, 
     *F = NULL;
     r->free_static_shared = b->fs.shared;
     r->free_static_solved = b->fs.solved;
-    if (!sh) return 0;
+    if (!sh) return synthesise(c, o, NULL, b, r, NULL, NULL, err);   /* no bare system: the warning */
     /* a modal run with a sweep's kept work (study_cache.h) takes its system and factor from
        there, unless its modes are synthesised from the bare bridge's (made afresh each case) */
     int reuse = o->cache && study_cache_between_cases(o->cache) && r->method == 1 && !b->synth;
     if (!sh->bare || reuse || r->drive == FH_TR_DRIVE_DISPLACEMENT) {
         if (!sh->keep) pipeline_shared_release(sh);
-        return 0;
+        return synthesise(c, o, NULL, b, r, NULL, NULL, err);
     }
     fem_assembly_opts ao = { c->transient.lumped_mass, 1, 0, 0 };   /* extended: no factor of its own */
     int rc = pipeline_shared_system_for(sh, b->m, &b->m->step[b->step], &ao, 1, sys, &r->system_extended, err);
