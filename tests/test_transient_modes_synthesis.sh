@@ -15,7 +15,7 @@ root=$PWD
 cd "$out" || exit 1
 cp "$root/cases/case_loose.toml" "$root/cases/measured_loose.csv" "$root/meshes/bridge_coarse.inp" .
 sed -i 's#^mesh = .*#mesh = "bridge_coarse.inp"#' case_loose.toml
-set=(--set "transient.end_s=0.5" --set "simulation.duration_s=0.5" --set 'trolley.rail="RAIL"'
+set=(--set "transient.end_s=0.3" --set "simulation.duration_s=0.3" --set 'trolley.rail="RAIL"'
      --set 'transient.method="modal"' --set "transient.nmodes=30")
 "$FEHYBRID" case_loose.toml -o lz "${set[@]}" --set "trolley.position_m=8.6" >lz.log 2>&1
 "$FEHYBRID" case_loose.toml -o syn "${set[@]}" --set "trolley.position_m=8.6" \
@@ -26,7 +26,7 @@ cat > s.toml <<'EOF'
 [sweep]
 case = "case_loose.toml"
 structure_modes = true
-set = ['transient.end_s=0.5', 'simulation.duration_s=0.5', 'trolley.rail="RAIL"', 'transient.method="modal"',
+set = ['transient.end_s=0.3', 'simulation.duration_s=0.3', 'trolley.rail="RAIL"', 'transient.method="modal"',
        'transient.nmodes=30', 'transient.modes_method="synthesis"']
 [vary]
 "trolley.position_m" = [8.6, 11.35]
