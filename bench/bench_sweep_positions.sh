@@ -59,7 +59,7 @@ PY
 cat > "$dir/positions.toml" <<EOF
 [sweep]
 case = "$PWD/cases/bench_full.toml"
-figures = ["transient.dynamic_factor", "transient.timing.modes_s", "structure.timing.reduce_s", "rated_load_check.wall_s", "transient.timing.factor_s", "transient.wall_s", "study_work.bare_system_lent", "study_work.assemblies"]
+figures = ["transient.dynamic_factor", "transient.timing.modes_s", "structure.timing.reduce_s", "rated_load_check.wall_s", "transient.timing.factor_s", "transient.wall_s", "study_work.bare_system_lent", "study_work.assemblies", "study_work.cpu_s"]
 set = ["structure.mesh=\"$mesh\"", "transient.method=\"modal\"", "trolley.rail=\"RAIL\"", "transient.end_s=$end", "transient.modes_method=\"$modes\""]
 [vary]
 "trolley.position_m" = [$vals]
@@ -74,21 +74,27 @@ q() { sqlite3 "$dir/out/results.sqlite" "$1"; }
 first=$(q "SELECT wall_s FROM cases WHERE idx = 0")
 mean=$(q "SELECT avg(wall_s) FROM cases WHERE idx > 0")
 max=$(q "SELECT max(wall_s) FROM cases WHERE idx > 0")
+cfirst=$(q "SELECT \"study_work.cpu_s\" FROM cases WHERE idx = 0")
+cmean=$(q "SELECT avg(\"study_work.cpu_s\") FROM cases WHERE idx > 0")
+cmax=$(q "SELECT max(\"study_work.cpu_s\") FROM cases WHERE idx > 0")
 lent=$(q "SELECT count(*) FROM cases WHERE idx > 0 AND \"study_work.bare_system_lent\" = 1")
-modes=$(q "SELECT avg(\"transient.timing.modes_s\") FROM cases WHERE idx > 0")
+tmodes=$(q "SELECT avg(\"transient.timing.modes_s\") FROM cases WHERE idx > 0")
 trw=$(q "SELECT avg(\"transient.wall_s\") FROM cases WHERE idx > 0")
 asm=$(q "SELECT avg(\"study_work.assemblies\") FROM cases WHERE idx > 0")
+red=$(q "SELECT avg(\"structure.timing.reduce_s\") FROM cases WHERE idx > 0")
+rated=$(q "SELECT avg(\"rated_load_check.wall_s\") FROM cases WHERE idx > 0")
 echo "  per case: $(q "SELECT group_concat(printf('%.1f s', wall_s), ', ') FROM (SELECT * FROM cases ORDER BY idx)")"
-awk -v first="$first" -v mean="$mean" -v max="$max" -v lent="$lent" -v n="$npos" -v modes="$modes" -v trw="$trw" \
+awk -v first="$first" -v mean="$mean" -v max="$max" -v cfirst="$cfirst" -v cmean="$cmean" -v cmax="$cmax" -v modes="$modes" -v lent="$lent" -v n="$npos" -v tmodes="$tmodes" -v trw="$trw" -v red="$red" -v rated="$rated" \
     -v asm="$asm" -v wall="$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" -v mesh="$(basename "$mesh")" \
     -v load0="$load0" -v load1="$load1" -v end="$end" 'BEGIN {
-  printf "\nSweep of the trolley position on %s (coupled drive, modal, 30 modes, %s s of lift), -j 1\n", mesh, end
+  printf "\nSweep of the trolley position on %s (coupled drive, modal, 30 modes by %s, %s s of lift), -j 1\n", mesh, modes, end
   printf "load average (1, 5, 15 min) at the start %s, at the end %s\n", load0, load1
   printf "  %-62s %12s\n", "figure", "value"
-  printf "  %-62s %10.1f s\n", "the first position (assembles and factorises the bare bridge)", first
-  printf "  %-62s %10.1f s / %.1f s   (aim <= 5 s a case)\n", sprintf("the other %d positions: mean / max", n - 1), mean, max
+  printf "  %-62s %10.1f s, CPU %.1f s\n", "the first position (assembles and factorises the bare bridge)", first, cfirst
+  printf "  %-62s %10.1f s / %.1f s, CPU %.1f s / %.1f s   (aim <= 5 s a case)\n", sprintf("the other %d positions: mean / max", n - 1), mean, max, cmean, cmax
   printf "  %-62s %10d of %d\n", "of them lent the bare system and its LL^T", lent, n - 1
   printf "  %-62s %10.1f\n", "of them: assemblies a case (the transient model with the wheels)", asm
-  printf "  %-62s %10.1f s / %.1f s\n", "of them: the transient, of which its modes (mean)", trw, modes
+  printf "  %-62s %10.1f s / %.1f s\n", "of them: the transient, of which its modes (mean)", trw, tmodes
+  printf "  %-62s %10.1f s / %.1f s\n", "of them: the reduce / the rated-load check (mean)", red, rated
   printf "  %-62s %10.1f s\n", "the whole sweep", wall
 }'

@@ -26,6 +26,25 @@ static double now_s(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+/* The process's CPU time, every thread's: with the wall time it tells a case's own work from
+ * its wait on a shared machine. */
+static double cpu_now_s(void)
+{
+    struct timespec ts;
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0) return 0;
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int study_stages(const fh_case *c_in, const pipeline_study_opts *o, pipeline_study *s, fh_error *err);
+
+int pipeline_study_run(const fh_case *c_in, const pipeline_study_opts *o, pipeline_study *s, fh_error *err)
+{
+    double c0 = cpu_now_s();
+    int rc = study_stages(c_in, o, s, err);
+    s->cpu_s = cpu_now_s() - c0;
+    return rc;
+}
+
 void pipeline_default_dir(char *buf, size_t n, const char *case_path)
 {
     const char *base = strrchr(case_path, '/');
@@ -35,7 +54,7 @@ void pipeline_default_dir(char *buf, size_t n, const char *case_path)
     snprintf(buf, n, "out/%.*s", (int)len, base);
 }
 
-int pipeline_study_run(const fh_case *c_in, const pipeline_study_opts *o, pipeline_study *s, fh_error *err)
+static int study_stages(const fh_case *c_in, const pipeline_study_opts *o, pipeline_study *s, fh_error *err)
 {
     memset(s, 0, sizeof *s);
     if (strlen(o->dir) >= sizeof s->dir) return fh_fail(err, FH_EXIT_BADINPUT, "output folder name too long");
@@ -167,6 +186,7 @@ static void study_work_json(json_writer *w, const pipeline_study *s)
     json_kv_num(w, "bordered_setup_s", sh->bordered_s);
     json_kv_bool(w, "bare_system_lent", st->bare_lent);   /* a sweep's earlier case made it */
     json_kv_int(w, "mesh_reads", s->mesh_reads);   /* 0 where a sweep's earlier case read it */
+    json_kv_num(w, "cpu_s", s->cpu_s);             /* the stages' CPU time, every thread's */
     json_end_object(w);
 }
 

@@ -39,6 +39,7 @@ typedef struct pipeline_study {
     int have_cmp;               /* the case names a measured record: compared with it */
     pipeline_compare cmp;
     double stage_s[4];          /* wall time: structure+hoist, transient, spectra, compare */
+    double cpu_s;               /* the process's CPU time (all threads) over the stages */
     int mesh_reads;             /* meshes its stages read (fem_inp_read_count; summary.json's
                                    study_work.mesh_reads): 1, 0 in a sweep's case whose mesh an
                                    earlier case read */
