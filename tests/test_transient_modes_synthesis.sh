@@ -5,10 +5,11 @@
 # transient solves its modes by Lanczos; transient.json and summary.json say how the modes
 # were made; and a sweep over two positions with the synthesis lends the second case the bare
 # bridge's LL^T and modes (no factorisation, no Lanczos there), each case equal to its plain
-# study bit for bit.
+# study bit for bit; transient.bare_modes not above nmodes is refused before anything is
+# solved.
 source tests/lib.sh
 source tests/sweep_vs_study.sh
-plan 5
+plan 6
 out="$TESTS_OUT/transient_modes_synthesis"
 rm -rf "$out"; mkdir -p "$out"
 root=$PWD
@@ -73,3 +74,6 @@ raise SystemExit(not (s["study_work"]["bare_system_lent"] and s["study_work"]["f
 PY
 check "each sweep case's summary.json and CSVs are its plain study's, bit for bit" \
   bash -c "$(declare -f sweep_same_summary sweep_same_csv); sweep_same_summary ${pairs[*]} && sweep_same_csv 10 ${pairs[*]}"
+expect_exit "transient.bare_modes not above nmodes: exit 2 naming both keys, before any stage (no output)" 2 \
+  "transient.bare_modes = 20 must be above transient.nmodes = 30" -- \
+  "$FEHYBRID" case_loose.toml -o bad "${set[@]}" --set 'transient.modes_method="synthesis"' --set transient.bare_modes=20

@@ -598,6 +598,10 @@ static int finish(fh_case *c, fh_error *err)
     if (c->transient.f2_hz <= c->transient.f1_hz)
         return fh_fail(err, FH_EXIT_BADINPUT, "%s: transient.f2_hz = %g must be above f1_hz = %g", c->path,
                        c->transient.f2_hz, c->transient.f1_hz);
+    if (c->transient.bare_modes > 0 && c->transient.bare_modes <= c->transient.nmodes)   /* docs/transient.md */
+        return fh_fail(err, FH_EXIT_BADINPUT, "%s: transient.bare_modes = %d must be above transient.nmodes = %d (the "
+                       "synthesis starts from more bare modes than it makes; default 2 x nmodes)", c->path,
+                       c->transient.bare_modes, c->transient.nmodes);
     if (c->transient.end_s > c->sim.duration_s && c->transient.drive != FH_TR_DRIVE_MOVING_FORCE
         && c->transient.drive != FH_TR_DRIVE_MOVING_MASS)   /* no hoist there */
         return fh_fail(err, FH_EXIT_BADINPUT, "%s: transient.end_s = %g is after the hoist's end, simulation.duration_s = %g",
