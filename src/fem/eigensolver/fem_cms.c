@@ -18,22 +18,24 @@ typedef struct cms {
     int *pos;                     /* n0: index in P, or -1 */
     const double *phi, *w2;       /* the base modes (n0 x m0) and their omega^2 */
     double *Zp;                   /* Z' (n0 x r) */
-    double *MZ, *Y, *MY;          /* M0 Z', Y = K0^-1 M0 Z' (the second-order vectors), M0 Y */
+    double *Y;                    /* Y = K0^-1 M0 Z' (the second-order vectors), in Zp's block after Z' */
+    double *MZ, *MY;              /* M0 Z' and M0 Y, one block (n0 x 2r) */
     double *VQ;                   /* the basis' rows at Q (q x nb) */
     double *Kr, *Mr;              /* nb x nb */
 } cms;
 
 static void cms_free(cms *c)
 {
-    free(c->pos); free(c->Zp); free(c->MZ); free(c->Y); free(c->MY); free(c->VQ); free(c->Kr); free(c->Mr);
+    free(c->pos); free(c->Zp); free(c->MZ); free(c->VQ); free(c->Kr); free(c->Mr);
 }
 
 /* Z (the bordered factor's, else K0^-1 E_P by one block solve) into c->Zp. */
 static int static_vectors(cms *c, fem_factor *base_factor, const double *Zf, fh_error *err)
 {
     size_t nz = (size_t)c->n0 * c->r;
-    c->Zp = malloc(sizeof(double) * (nz + 1));
+    c->Zp = malloc(sizeof(double) * (2 * nz + 1));   /* [Z' Y]: the products take both at once */
     if (!c->Zp) return oom(err);
+    c->Y = c->Zp + nz;
     if (Zf) { memcpy(c->Zp, Zf, sizeof(double) * nz); return 0; }
     memset(c->Zp, 0, sizeof(double) * nz);
     for (int k = 0; k < c->r; k++) c->Zp[(size_t)k * c->n0 + c->P[k]] = 1.0;
@@ -85,11 +87,10 @@ static int residual_flexibility(cms *c, fh_error *err)
  * M0 Y: one block solve and two products of r columns. */
 static int second_order(cms *c, const fem_csc *M0, fem_factor *base_factor, fh_error *err)
 {
-    size_t nz = (size_t)c->n0 * c->r + 1;
-    c->MZ = malloc(sizeof(double) * nz);
-    c->Y = malloc(sizeof(double) * nz);
-    c->MY = malloc(sizeof(double) * nz);
-    if (!c->MZ || !c->Y || !c->MY) return oom(err);
+    size_t nz = (size_t)c->n0 * c->r;
+    c->MZ = malloc(sizeof(double) * (2 * nz + 1));
+    if (!c->MZ) return oom(err);
+    c->MY = c->MZ + nz;
     if (c->r == 0) return 0;
     fem_csc_symm(M0, c->Zp, c->MZ, c->r);
     int prev = fem_blas_solve_threads(2);
@@ -117,14 +118,14 @@ static int rows_at_q(cms *c, fh_error *err)
     return 0;
 }
 
-/* R's block at (i0, j0) and its mirror <- A (rows x cols, leading dimension rows), times the
+/* R's block at (i0, j0) and its mirror <- A (rows x cols, leading dimension lda), times the
  * diagonal d (one per row, or NULL); a diagonal block (i0 == j0) is symmetrised. */
-static void put_block(double *R, int nb, int i0, int j0, const double *A, int rows, int cols, const double *d)
+static void put_block(double *R, int nb, int i0, int j0, const double *A, int lda, int rows, int cols, const double *d)
 {
     for (int j = 0; j < cols; j++)
         for (int i = 0; i < rows; i++) {
-            double v = A[(size_t)j * rows + i] * (d ? d[i] : 1);
-            if (i0 == j0) v = 0.5 * (v + A[(size_t)i * rows + j]);
+            double v = A[(size_t)j * lda + i] * (d ? d[i] : 1);
+            if (i0 == j0) v = 0.5 * (v + A[(size_t)i * lda + j]);
             R[(size_t)(j0 + j) * nb + i0 + i] = R[(size_t)(i0 + i) * nb + j0 + j] = v;
         }
 }
@@ -139,40 +140,37 @@ static void atb(int n0, int a, int b, const double *A, const double *B, double *
  * E_P and K0 Y = M0 Z', the base modes by K0 Phi0 = M0 Phi0 W0^2. */
 static int base_blocks(cms *c, fh_error *err)
 {
-    int n0 = c->n0, m0 = c->m0, r = c->r, nb = c->nb, zy = m0 + r;
+    int n0 = c->n0, m0 = c->m0, r = c->r, nb = c->nb, zy = m0 + r, r2 = 2 * r;
     c->Kr = calloc((size_t)nb * nb + 1, sizeof(double));
     c->Mr = calloc((size_t)nb * nb + 1, sizeof(double));
-    size_t mr = (size_t)m0 * r + 1, rr = (size_t)r * r + 1;
-    double *X = malloc(sizeof(double) * mr), *XY = malloc(sizeof(double) * mr), *S = malloc(sizeof(double) * rr);
-    double *ZY = malloc(sizeof(double) * rr), *YY = malloc(sizeof(double) * rr), *KY = malloc(sizeof(double) * rr);
-    double *ZP = malloc(sizeof(double) * rr);
-    int rc = !c->Kr || !c->Mr || !X || !XY || !S || !ZY || !YY || !KY || !ZP ? oom(err) : 0;
+    /* A = Phi0^T [M0 Z' M0 Y] (m0 x 2r: X, about 0, and XY); B = [Z' Y]^T [M0 Z' M0 Y] (2r x 2r:
+       S = Z'^T M0 Z', Z'^T M0 Y, Y^T M0 Z' = Y^T K0 Y, Y^T M0 Y) */
+    double *A = malloc(sizeof(double) * ((size_t)m0 * r2 + 1)), *B = malloc(sizeof(double) * ((size_t)r2 * r2 + 1));
+    double *ZP = malloc(sizeof(double) * ((size_t)r * r + 1));
+    int rc = !c->Kr || !c->Mr || !A || !B || !ZP ? oom(err) : 0;
     if (!rc) {
-        atb(n0, m0, r, c->phi, c->MZ, X);    /* Phi0^T M0 Z' (about 0) */
-        atb(n0, m0, r, c->phi, c->MY, XY);
-        atb(n0, r, r, c->Zp, c->MZ, S);
-        atb(n0, r, r, c->Zp, c->MY, ZY);
-        atb(n0, r, r, c->Y, c->MY, YY);
-        atb(n0, r, r, c->Y, c->MZ, KY);      /* Y^T K0 Y = Y^T M0 Z' */
+        atb(n0, m0, r2, c->phi, c->MZ, A);
+        atb(n0, r2, r2, c->Zp, c->MZ, B);
         for (int j = 0; j < m0; j++) { c->Kr[(size_t)j * nb + j] = c->w2[j]; c->Mr[(size_t)j * nb + j] = 1.0; }
         for (int k = 0; k < r; k++)          /* Z'^T K0 Z' = Z'_P - X^T Phi0_P^T */
             for (int l = 0; l < r; l++) {
                 double v = c->Zp[(size_t)l * n0 + c->P[k]];
-                for (int j = 0; j < m0; j++) v -= X[(size_t)k * m0 + j] * c->phi[(size_t)j * n0 + c->P[l]];
+                for (int j = 0; j < m0; j++) v -= A[(size_t)k * m0 + j] * c->phi[(size_t)j * n0 + c->P[l]];
                 ZP[(size_t)l * r + k] = v;
             }
-        put_block(c->Kr, nb, 0, m0, X, m0, r, c->w2);
-        put_block(c->Kr, nb, m0, m0, ZP, r, r, NULL);
-        put_block(c->Kr, nb, 0, zy, X, m0, r, NULL);
-        put_block(c->Kr, nb, m0, zy, S, r, r, NULL);
-        put_block(c->Kr, nb, zy, zy, KY, r, r, NULL);
-        put_block(c->Mr, nb, 0, m0, X, m0, r, NULL);
-        put_block(c->Mr, nb, m0, m0, S, r, r, NULL);
-        put_block(c->Mr, nb, 0, zy, XY, m0, r, NULL);
-        put_block(c->Mr, nb, m0, zy, ZY, r, r, NULL);
-        put_block(c->Mr, nb, zy, zy, YY, r, r, NULL);
+        const double *X = A, *XY = A + (size_t)m0 * r, *S = B, *ZY = B + (size_t)r * r2, *KY = B + r, *YY = ZY + r;
+        put_block(c->Kr, nb, 0, m0, X, m0, m0, r, c->w2);   /* Phi0^T K0 Z' = W0^2 X */
+        put_block(c->Kr, nb, m0, m0, ZP, r, r, r, NULL);
+        put_block(c->Kr, nb, 0, zy, X, m0, m0, r, NULL);    /* Phi0^T K0 Y = Phi0^T M0 Z' */
+        put_block(c->Kr, nb, m0, zy, S, r2, r, r, NULL);    /* Z'^T K0 Y = Z'^T M0 Z' */
+        put_block(c->Kr, nb, zy, zy, KY, r2, r, r, NULL);
+        put_block(c->Mr, nb, 0, m0, X, m0, m0, r, NULL);
+        put_block(c->Mr, nb, m0, m0, S, r2, r, r, NULL);
+        put_block(c->Mr, nb, 0, zy, XY, m0, m0, r, NULL);
+        put_block(c->Mr, nb, m0, zy, ZY, r2, r, r, NULL);
+        put_block(c->Mr, nb, zy, zy, YY, r2, r, r, NULL);
     }
-    free(X); free(XY); free(S); free(ZY); free(YY); free(KY); free(ZP);
+    free(A); free(B); free(ZP);
     return rc;
 }
 
@@ -201,10 +199,8 @@ static int ritz_modes(const cms *c, const double *W, const double *lam, int nev,
     md->residual = calloc((size_t)nev + 1, sizeof(double));
     if (!md->phi || !md->omega2 || !md->freq_hz || !md->residual) { fem_modes_free(md); return oom(err); }
     if (m0 > 0) cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nev, m0, 1.0, c->phi, n0, W, nb, 0.0, md->phi, n);
-    if (r > 0) {
-        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nev, r, 1.0, c->Zp, n0, W + m0, nb, 1.0, md->phi, n);
-        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nev, r, 1.0, c->Y, n0, W + m0 + r, nb, 1.0, md->phi, n);
-    }
+    if (r > 0)   /* [Z' Y] is one block */
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n0, nev, 2 * r, 1.0, c->Zp, n0, W + m0, nb, 1.0, md->phi, n);
     for (int j = 0; j < nev; j++) {
         for (int i = 0; i < c->p; i++) md->phi[(size_t)j * n + n0 + i] = W[(size_t)j * nb + m0 + 2 * r + i];
         md->omega2[j] = lam[j];
