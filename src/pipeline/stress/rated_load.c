@@ -159,21 +159,47 @@ static void take_factors(const fh_case *c, const lumped_en13001 *en, pipeline_ra
     r->trolley_position_m = c->trolley.position_m;
 }
 
-/* The two unit states solved with the study's LL^T of the bare K (the reduce's, or one a
- * sweep's earlier case lent it) on its bare system: two solves, no assembly or factorisation. */
-static int solve_units_shared(const fh_case *c, const fem_model *m, int attach, const pipeline_shared_system *sh,
-                              double *ug, double *unit, fh_error *err)
+/* The self-weight state with the study's LL^T of the bare K: it does not depend on the
+ * trolley's position, so it is kept with the bare system (sh->bare_u_grav, for gravity g)
+ * and a sweep's case at another position is lent it with the LL^T; one solve of its own, so
+ * that the lent state is the one a plain study solves, bit for bit. */
+static int self_weight_shared(const fem_model *m, double g, pipeline_shared_system *sh, fh_error *err)
 {
+    if (sh->bare_u_grav && sh->bare_g == g) return 0;
     double *f = NULL;
     int neq = sh->bare->neq;
-    int rc = pipeline_shared_free_static_rhs(sh, m, c->hoist.g, attach, &f, err);
-    if (!rc && attach < 0) rc = wheels_rhs(c, m, sh->bare, f, err);
-    if (!rc) rc = fem_factor_solve(sh->Kfac, f, f + 2 * (size_t)neq, 2, err);
+    int rc = pipeline_shared_free_static_rhs(sh, m, g, -1, &f, err);
+    free(sh->bare_u_grav);
+    sh->bare_u_grav = rc ? NULL : malloc(sizeof(double) * (6 * (size_t)m->nnode + 1));
+    if (!rc && !sh->bare_u_grav) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    if (!rc) rc = fem_factor_solve(sh->Kfac, f, f + 2 * (size_t)neq, 1, err);
+    if (!rc) { fem_system_expand(sh->bare, f + 2 * (size_t)neq, sh->bare_u_grav); sh->bare_g = g; }
+    if (rc) { free(sh->bare_u_grav); sh->bare_u_grav = NULL; }
+    free(f);
+    return rc;
+}
+
+/* The two unit states solved with the study's LL^T of the bare K (the reduce's, or one a
+ * sweep's earlier case lent it) on its bare system: no assembly or factorisation, and under
+ * the wheels one solve. */
+static int solve_units_shared(const fh_case *c, const fem_model *m, int attach, pipeline_shared_system *sh,
+                              double *ug, double *unit, fh_error *err)
+{
+    int neq = sh->bare->neq, rc = self_weight_shared(m, c->hoist.g, sh, err);
+    double *f = rc ? NULL : calloc(3 * (size_t)neq + 1, sizeof(double));   /* [unused, rhs, x] */
+    if (!rc && !f) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    const fem_set *a = attach >= 0 ? &m->set[attach] : NULL;
+    for (int i = 0; !rc && a && i < a->n; i++) {   /* 1 N down spread over the set, as the reduce's */
+        int q = sh->bare->eq_of_dof[6 * a->items[i] + 2];
+        if (q >= 0) f[neq + q] -= 1.0 / a->n;
+    }
+    if (!rc && !a) rc = wheels_rhs(c, m, sh->bare, f, err);
+    if (!rc) rc = fem_factor_solve(sh->Kfac, f + neq, f + 2 * (size_t)neq, 1, err);
     if (!rc) {
         const double *x = f + 2 * (size_t)neq;
-        fem_system_expand(sh->bare, x, ug);
+        memcpy(ug, sh->bare_u_grav, sizeof(double) * 6 * (size_t)m->nnode);
         for (size_t g = 0; g < 6 * (size_t)m->nnode; g++)
-            unit[g] = sh->bare->eq_of_dof[g] >= 0 ? x[neq + sh->bare->eq_of_dof[g]] : 0;
+            unit[g] = sh->bare->eq_of_dof[g] >= 0 ? x[sh->bare->eq_of_dof[g]] : 0;
     }
     free(f);
     return rc;
@@ -182,7 +208,7 @@ static int solve_units_shared(const fh_case *c, const fem_model *m, int attach, 
 /* The unit states: the study's (from its reduce), solved with its LL^T, a sweep's cache's
  * (the transient's free static vectors, which are these where the transient's mass is
  * consistent), or solved. */
-static int unit_states(const fh_case *c, const fem_model *m, int attach, const pipeline_shared_system *sh,
+static int unit_states(const fh_case *c, const fem_model *m, int attach, pipeline_shared_system *sh,
                        struct study_cache *cache, double *own, const double **ug, const double **unit,
                        pipeline_rated_load *r, fh_error *err)
 {
@@ -202,7 +228,7 @@ static int unit_states(const fh_case *c, const fem_model *m, int attach, const p
     return solve_units(&job, own, own + n6, err);
 }
 
-int pipeline_rated_load_run(const fh_case *c, const fem_model *m, const pipeline_shared_system *sh,
+int pipeline_rated_load_run(const fh_case *c, const fem_model *m, pipeline_shared_system *sh,
                             struct study_cache *cache, pipeline_rated_load *r, fh_error *err)
 {
     memset(r, 0, sizeof *r);

@@ -51,16 +51,17 @@ typedef struct pipeline_rated_load {
     rated_load_point *point;     /* the case's [stress] points, else the generated bridge's defaults */
     double max_utilisation;
     int governing;               /* index into group, -1 when none gave a stress */
-    int shared;                  /* 1: the unit states came from the study's reduce */
+    int shared;                  /* 1: the unit states came from the study's reduce or its LL^T */
     double seconds;              /* wall time of the check (solve, if any, and stresses) */
 } pipeline_rated_load;
 
 /* The check of case c on the bare bridge m (before the hoist is hung on it). sh: the
- * study's shared system holding the free static vectors of m, or NULL; cache: a sweep's
- * cache (study_cache.h) that keeps them from case to case, or NULL. Neither: they are
- * solved here. */
+ * study's shared system holding the free static vectors of m, or the LL^T of its bare K to
+ * solve them with (the self-weight state is kept there, sh->bare_u_grav), or NULL; cache: a
+ * sweep's cache (study_cache.h) that keeps them from case to case, or NULL. Neither: they
+ * are solved here. */
 struct study_cache;
-int pipeline_rated_load_run(const fh_case *c, const fem_model *m, const pipeline_shared_system *sh,
+int pipeline_rated_load_run(const fh_case *c, const fem_model *m, pipeline_shared_system *sh,
                             struct study_cache *cache, pipeline_rated_load *r, fh_error *err);
 void pipeline_rated_load_free(pipeline_rated_load *r);
 /* summary.json's rated_load_check members (inside an object the caller opened). */

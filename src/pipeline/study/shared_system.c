@@ -140,4 +140,6 @@ void pipeline_shared_release(pipeline_shared_system *sh)
     sh->Kfac = NULL;
     fem_modes_free(sh->bare_modes);
     sh->bare_modes = NULL;
+    free(sh->bare_u_grav);
+    sh->bare_u_grav = NULL;
 }

@@ -39,6 +39,9 @@ typedef struct pipeline_shared_system {
     int bordered;               /* factors made from it for other models (fem_bordered.h) */
     int bordered_tail;          /* of which by refactorising its last block (no Z) */
     double bordered_s;          /* their set-up time */
+    double *bare_u_grav;        /* the bare bridge under its self-weight (gravity bare_g, 6*nnode),
+                                   solved with Kfac by the rated-load check; it goes with Kfac */
+    double bare_g;
     struct fem_modes *bare_modes;   /* the bare K's modes the reduce solved for a synthesis of the
                                    transient's (transient_synthesis.h), or NULL; they go with the
                                    bare system and its LL^T */
