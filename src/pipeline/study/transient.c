@@ -436,32 +436,15 @@ static int read_structure(const fh_case *c, const pipeline_transient_opts *o, fe
     return rc;
 }
 
-/* transient.modes_method = "synthesis": the modes from the bare bridge's (transient_synthesis.h),
- * where the study's bare system, its LL^T and modes are at hand and the structure's system
- * and factor were made from them; else the Lanczos run's, with a warning. */
+/* transient.modes_method = "synthesis" (transient_synthesis.h), its time kept for the run's. */
 static int synthesise(const fh_case *c, const pipeline_transient_opts *o, const pipeline_shared_system *sh, build *b,
                       pipeline_transient_result *r, const fem_system *sys, const fem_factor *F, fh_error *err)
 {
     if (!b->synth) return 0;
-    if (!sys || !F || !sh->bare_modes || !r->system_extended) {
-        fh_warn(o->warn, "%s: transient.modes_method = \"synthesis\": no study's bare bridge (system, LL^T and modes) "
-                "to synthesise from here (the transient alone, or a study without the sharing), or the transient's "
-                "model is no extension of it; its modes are solved by Lanczos", c->path);
-        b->synth = 0;
-        return 0;
-    }
-    pipeline_synthesis info;
     double t0 = fh_now();
-    int rc = pipeline_synthesis_modes(c, sh, sys, F, &b->syn_modes, &info, err);
+    int rc = pipeline_synthesis_for_run(c, o->warn, sh, sys, F, &b->synth, &b->syn_modes, r, err);
     b->syn_s = fh_now() - t0;
-    if (rc) return rc;
-    r->modes_synthesised = 1;
-    r->synthesis_bare_modes = info.info.nbase;
-    r->synthesis_bare_fmax_hz = info.info.base_fmax_hz;
-    r->synthesis_static = info.info.nstatic;
-    r->synthesis_appended = info.info.nappended;
-    r->synthesis_basis = info.info.nbasis;
-    return 0;
+    return rc;
 }
 
 /* The structure's system from the study's bare one (shared_system.h), and a factor of its K
@@ -727,17 +710,6 @@ static void build_free(build *b)
     fem_modes_free(b->syn_modes);
 }
 
-/* Whether the run's model is one the synthesis serves (the drum hung on the bridge), warning
- * where the case asks for it on another. */
-static int synthesis_applies(const fh_case *c, const pipeline_transient_result *r, const build *b,
-                             const pipeline_transient_opts *o)
-{
-    if ((r->drive == FH_TR_DRIVE_FORCE || r->drive == FH_TR_DRIVE_COUPLED) && !b->riding) return 1;
-    fh_warn(o->warn, "%s: transient.modes_method = \"synthesis\" serves the force and coupled drives with the drum "
-            "hung on the bridge; the %s drive's modes are solved by Lanczos", c->path, fh_case_tr_drive_name(r->drive));
-    return 0;
-}
-
 int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts *o, pipeline_shared_system *sh,
                               pipeline_transient_result *r, fh_error *err)
 {
@@ -754,7 +726,8 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
         rc = own_girder(c, o, &b.m, &r->read_s, err);   /* no study around: the mesh read once here */
     r->model = b.m;   /* freed with r on a failure */
     if (!rc) rc = setup_run(&b, c, o, r, t_end, err);
-    b.synth = !rc && c->transient.modes_method == 1 && r->method == 1 && synthesis_applies(c, r, &b, o);
+    b.synth = !rc && c->transient.modes_method == 1 && r->method == 1
+              && pipeline_synthesis_applies(c, r->drive, b.riding, o->warn);
     int sets[16];
     if (!rc) rc = find_probes(b.m, c, sets, &r->s_probe, err);
     fem_system *shared_sys = NULL;

@@ -2,6 +2,7 @@
 #include "pipeline/study/transient_synthesis.h"
 #include <stdio.h>
 #include "pipeline/study/coupled_travel.h"
+#include "pipeline/study/transient.h"
 
 int pipeline_synthesis_wanted(const fh_case *c)
 {
@@ -37,5 +38,36 @@ int pipeline_synthesis_modes(const fh_case *c, const pipeline_shared_system *sh,
     if (rc) { fh_error_prefix(err, "%s: transient.modes_method = \"synthesis\" (transient.bare_modes = %d): ", c->path,
                               pipeline_synthesis_bare_nev(c)); return rc; }
     info->used = 1;
+    return 0;
+}
+
+int pipeline_synthesis_applies(const fh_case *c, int drive, int riding, const fh_warn_sink *warn)
+{
+    if ((drive == FH_TR_DRIVE_FORCE || drive == FH_TR_DRIVE_COUPLED) && !riding) return 1;
+    fh_warn(warn, "%s: transient.modes_method = \"synthesis\" serves the force and coupled drives with the drum hung on "
+            "the bridge; the %s drive's modes are solved by Lanczos", c->path, fh_case_tr_drive_name(drive));
+    return 0;
+}
+
+int pipeline_synthesis_for_run(const fh_case *c, const fh_warn_sink *warn, const pipeline_shared_system *sh,
+                               const fem_system *sys, const fem_factor *F, int *synth, fem_modes **out,
+                               struct pipeline_transient_result *r, fh_error *err)
+{
+    if (!sys || !F || !sh || !sh->bare_modes || !r->system_extended) {
+        fh_warn(warn, "%s: transient.modes_method = \"synthesis\": no study's bare bridge (system, LL^T and modes) "
+                "to synthesise from here (the transient alone, or a study without the sharing), or the transient's "
+                "model is no extension of it; its modes are solved by Lanczos", c->path);
+        *synth = 0;
+        return 0;
+    }
+    pipeline_synthesis info;
+    int rc = pipeline_synthesis_modes(c, sh, sys, F, out, &info, err);
+    if (rc) return rc;
+    r->modes_synthesised = 1;
+    r->synthesis_bare_modes = info.info.nbase;
+    r->synthesis_bare_fmax_hz = info.info.base_fmax_hz;
+    r->synthesis_static = info.info.nstatic;
+    r->synthesis_appended = info.info.nappended;
+    r->synthesis_basis = info.info.nbasis;
     return 0;
 }

@@ -37,4 +37,15 @@ typedef struct pipeline_synthesis {
  * K bordered from sh->Kfac) into *out, nmodes of them. */
 int pipeline_synthesis_modes(const fh_case *c, const pipeline_shared_system *sh, const fem_system *sys,
                              const fem_factor *F, fem_modes **out, pipeline_synthesis *info, fh_error *err);
+/* In the transient (transient.c): whether its model is one the synthesis serves (the force
+ * or coupled drive, the drum hung, not riding), warning where the case asks for it on another. */
+int pipeline_synthesis_applies(const fh_case *c, int drive, int riding, const fh_warn_sink *warn);
+/* The run's modes into *out where the study's bare system, LL^T and modes are at hand (sh)
+ * and the structure's system and factor were made from them (sys extended, F bordered;
+ * r->system_extended); else *synth = 0 with a warning: the run solves them by Lanczos. The
+ * synthesis' figures go into r. */
+struct pipeline_transient_result;
+int pipeline_synthesis_for_run(const fh_case *c, const fh_warn_sink *warn, const pipeline_shared_system *sh,
+                               const fem_system *sys, const fem_factor *F, int *synth, fem_modes **out,
+                               struct pipeline_transient_result *r, fh_error *err);
 #endif
