@@ -24,6 +24,7 @@
 #include "pipeline/study/coupled_travel.h"
 #include "pipeline/study/travel_loads.h"
 #include "pipeline/study/trolley.h"
+#include "pipeline/study/transient_synthesis.h"
 #include "fem/fem_moving_load.h"
 #include "pipeline/study/moving_mass.h"
 #include "signal/sig_filter.h"
@@ -273,6 +274,9 @@ typedef struct build {
     pipeline_moving_mass mm;            /* moving_mass: the oscillator and its rails */
     int riding;                         /* coupled with [travel.trolley]: the drum rides the rail */
     pipeline_coupled_travel ct;
+    int synth;                          /* transient.modes_method = "synthesis" applies (transient_synthesis.h) */
+    fem_modes *syn_modes;               /* the modes it made, handed to the run */
+    double syn_s;
 } build;
 
 /* The verification drives: no hoist, a load or an oscillator moving along the rails. */
@@ -432,26 +436,38 @@ static int read_structure(const fh_case *c, const pipeline_transient_opts *o, fe
     return rc;
 }
 
+/* transient.modes_method = "synthesis" (transient_synthesis.h), its time kept for the run's. */
+static int synthesise(const fh_case *c, const pipeline_transient_opts *o, const pipeline_shared_system *sh, build *b,
+                      pipeline_transient_result *r, const fem_system *sys, const fem_factor *F, fh_error *err)
+{
+    if (!b->synth) return 0;
+    double t0 = fh_now();
+    int rc = pipeline_synthesis_for_run(c, o->warn, sh, sys, F, &b->synth, &b->syn_modes, r, err);
+    b->syn_s = fh_now() - t0;
+    return rc;
+}
+
 /* The structure's system from the study's bare one (shared_system.h), and a factor of its K
  * from the bare K's LL^T (*F, NULL where none); the bare system is then freed: the
  * transient is its last user (the LL^T goes after the run). *sys stays NULL where nothing
  * is shared (the driver assembles). */
-static int shared_structure(const fh_case *c, pipeline_shared_system *sh, build *b,
+static int shared_structure(const fh_case *c, const pipeline_transient_opts *o, pipeline_shared_system *sh, build *b,
                             pipeline_transient_result *r, fem_system **sys, fem_factor **F, fh_error *err)
 {
     *sys = NULL;
     *F = NULL;
     r->free_static_shared = b->fs.shared;
     r->free_static_solved = b->fs.solved;
-    if (!sh) return 0;
+    if (!sh) return synthesise(c, o, NULL, b, r, NULL, NULL, err);   /* no bare system: the warning */
     if (!sh->bare || r->drive == FH_TR_DRIVE_DISPLACEMENT) {
         if (!sh->keep) pipeline_shared_release(sh);
-        return 0;
+        return synthesise(c, o, NULL, b, r, NULL, NULL, err);
     }
     fem_assembly_opts ao = { c->transient.lumped_mass, 1, 0, 0 };   /* extended: no factor of its own */
     int rc = pipeline_shared_system_for(sh, b->m, &b->m->step[b->step], &ao, 1, sys, &r->system_extended, err);
     if (!rc) *F = pipeline_shared_factor_for(sh, *sys);
     r->factor_shared = *F != NULL;
+    if (!rc) rc = synthesise(c, o, sh, b, r, *sys, *F, err);
     if (!sh->keep) pipeline_shared_release_bare(sh);
     if (!*F && !sh->keep) pipeline_shared_release(sh);   /* no use for the LL^T any more */
     return rc;
@@ -605,10 +621,13 @@ static int run_driver(build *b, const fh_case *c, const pipeline_transient_opts 
                       snap_ctx *sn, fem_transient_opts *to, fh_error *err)
 {
     int rc = 0;
-    /* A sweep's kept work (study_cache.h) holds the modal run's modes; where the study hands
-     * the run its system and factor (from the shared bare ones) it keeps only those, so a
-     * case computes what the plain study of it computes, bit for bit. */
-    if (o->cache) rc = study_cache_transient(o->cache, c, r->drive, r->method, to->system != NULL, &to->reuse, err);
+    /* A sweep's kept work (study_cache.h) holds the modal run's modes (unless they are
+     * synthesised from the bare bridge's each case); where the study hands the run its system
+     * and factor (from the shared bare ones) it keeps only those, so a case computes what the
+     * plain study of it computes, bit for bit. */
+    if (o->cache && !b->syn_modes)
+        rc = study_cache_transient(o->cache, c, r->drive, r->method, to->system != NULL, &to->reuse, err);
+    to->modes = b->syn_modes;   /* synthesised (transient_synthesis.h), or NULL: solved by the run */
     if (o->out_dir) {
         sn->buf = malloc(sizeof(double) * 9 * (size_t)(b->m->nnode + 1));
         if (!rc && !sn->buf) rc = oom(err);
@@ -690,6 +709,7 @@ static void build_free(build *b)
     lumped_result_free(&b->lr);
     lumped_side_free(b->cc.side);
     free(b->cc.rows);
+    fem_modes_free(b->syn_modes);
 }
 
 int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts *o, pipeline_shared_system *sh,
@@ -708,11 +728,13 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
         rc = own_girder(c, o, &b.m, &r->read_s, err);   /* no study around: the mesh read once here */
     r->model = b.m;   /* freed with r on a failure */
     if (!rc) rc = setup_run(&b, c, o, r, t_end, err);
+    b.synth = !rc && c->transient.modes_method == 1 && r->method == 1
+              && pipeline_synthesis_applies(c, r->drive, b.riding, o->warn);
     int sets[16];
     if (!rc) rc = find_probes(b.m, c, sets, &r->s_probe, err);
     fem_system *shared_sys = NULL;
     fem_factor *shared_factor = NULL;
-    if (!rc) rc = shared_structure(c, sh, &b, r, &shared_sys, &shared_factor, err);
+    if (!rc) rc = shared_structure(c, o, sh, &b, r, &shared_sys, &shared_factor, err);
     snap_ctx sn = { b.m, o->out_dir, b.fs.u, NULL, 0, NULL, 0 };
     fem_transient_opts to;
     fem_transient_opts_default(&to);
@@ -728,6 +750,7 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
         int rc2 = study_cache_transient_done(o->cache, !rc, err);
         if (!rc) rc = rc2;
     }
+    if (!rc && r->fe) r->fe->modes_s += b.syn_s;   /* the synthesis is how the run's modes were made */
     if (!rc && sn.n > 0) rc = pipeline_tr_write_pvd(&sn, err);
     r->nsnapshot = sn.n;
     r->peak_vtu = o->out_dir != NULL;
