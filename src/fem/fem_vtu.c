@@ -8,6 +8,7 @@
 #include "util/outfile.h"
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int cell_of(const fem_element *el, int *nn)
@@ -49,17 +50,25 @@ static int check_fields(const fem_vtu_field *fl, int n, int count, const char *w
     return 0;
 }
 
-static void write_fields(FILE *f, const fem_vtu_field *fl, int n, int count)
+/* A field's lines: each node's (or element's) ncomp values. */
+static void field_body(FILE *f, const fem_vtu_field *fl, int count)
+{
+    for (int e = 0; e < count; e++) {
+        fputs("         ", f);
+        for (int c = 0; c < fl->ncomp; c++) fprintf(f, " %.10g", fl->data[(size_t)e * fl->ncomp + c]);
+        fputc('\n', f);
+    }
+}
+
+/* text: NULL, or each field's lines as fem_vtu_field_text made them */
+static void write_fields(FILE *f, const fem_vtu_field *fl, const char *const *text, int n, int count)
 {
     for (int i = 0; i < n; i++) {
         fputs("        <DataArray type=\"Float64\" Name=\"", f);
         put_name(f, fl[i].name);
         fprintf(f, "\" NumberOfComponents=\"%d\" format=\"ascii\">\n", fl[i].ncomp);
-        for (int e = 0; e < count; e++) {
-            fputs("         ", f);
-            for (int c = 0; c < fl[i].ncomp; c++) fprintf(f, " %.10g", fl[i].data[(size_t)e * fl[i].ncomp + c]);
-            fputc('\n', f);
-        }
+        if (text) fputs(text[i], f);
+        else field_body(f, &fl[i], count);
         fputs("        </DataArray>\n", f);
     }
 }
@@ -86,30 +95,34 @@ static void write_field_data(FILE *f, const fem_vtu_field *fd, int n)
     fputs("    </FieldData>\n", f);
 }
 
-int fem_vtu_write_fd(const char *path, const fem_model *m,
-                     const fem_vtu_field *point_fields, int npoint,
-                     const fem_vtu_field *cell_fields, int ncell,
-                     const fem_vtu_field *field_data, int nfield, fh_error *err)
+/* The file's first lines, up to the point fields' DataArrays (its node ids). */
+static void write_head(FILE *f, const fem_model *m, const fem_vtu_field *field_data, int nfield)
 {
-    if (check_fields(point_fields, npoint, m->nnode, "point", err)) return FH_EXIT_FAILED;
-    if (check_fields(cell_fields, ncell, m->nelem, "cell", err)) return FH_EXIT_FAILED;
-    fh_outfile o;
-    if (fh_outfile_open(&o, path, err)) return FH_EXIT_FAILED;
-    FILE *f = o.f;
     fputs("<?xml version=\"1.0\"?>\n"
           "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
           "  <UnstructuredGrid>\n", f);
     write_field_data(f, field_data, nfield);
     fprintf(f, "    <Piece NumberOfPoints=\"%d\" NumberOfCells=\"%d\">\n", m->nnode, m->nelem);
+}
+
+static void write_node_ids(FILE *f, const fem_model *m)
+{
     fputs("      <PointData>\n        <DataArray type=\"Int32\" Name=\"node_id\" format=\"ascii\">\n", f);
     for (int i = 0; i < m->nnode; i++) fprintf(f, "          %d\n", m->node_id[i]);
     fputs("        </DataArray>\n", f);
-    write_fields(f, point_fields, npoint, m->nnode);
+}
+
+static void write_elem_ids(FILE *f, const fem_model *m)
+{
     fputs("      </PointData>\n      <CellData>\n"
           "        <DataArray type=\"Int32\" Name=\"element_id\" format=\"ascii\">\n", f);
     for (int e = 0; e < m->nelem; e++) fprintf(f, "          %d\n", m->elem[e].id);
     fputs("        </DataArray>\n", f);
-    write_fields(f, cell_fields, ncell, m->nelem);
+}
+
+/* After the cell fields: the points, the cells and the end of the file. */
+static void write_tail(FILE *f, const fem_model *m)
+{
     fputs("      </CellData>\n      <Points>\n"
           "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n", f);
     for (int i = 0; i < m->nnode; i++)
@@ -137,5 +150,86 @@ int fem_vtu_write_fd(const char *path, const fem_model *m,
         fprintf(f, "          %d\n", cell_of(&m->elem[e], &nn));
     }
     fputs("        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n", f);
+}
+
+int fem_vtu_write_fd(const char *path, const fem_model *m,
+                     const fem_vtu_field *point_fields, int npoint,
+                     const fem_vtu_field *cell_fields, int ncell,
+                     const fem_vtu_field *field_data, int nfield, fh_error *err)
+{
+    if (check_fields(point_fields, npoint, m->nnode, "point", err)) return FH_EXIT_FAILED;
+    if (check_fields(cell_fields, ncell, m->nelem, "cell", err)) return FH_EXIT_FAILED;
+    fh_outfile o;
+    if (fh_outfile_open(&o, path, err)) return FH_EXIT_FAILED;
+    FILE *f = o.f;
+    write_head(f, m, field_data, nfield);
+    write_node_ids(f, m);
+    write_fields(f, point_fields, NULL, npoint, m->nnode);
+    write_elem_ids(f, m);
+    write_fields(f, cell_fields, NULL, ncell, m->nelem);
+    write_tail(f, m);
+    return fh_outfile_commit(&o, err) ? FH_EXIT_FAILED : 0;
+}
+
+/* The text of fem_vtu_write_fd's sections that depend on the model alone. */
+struct fem_vtu_mesh {
+    char *node_ids, *elem_ids, *tail;
+    size_t n_node_ids, n_elem_ids, n_tail;
+};
+
+/* What one of the writers above prints, as a string (NULL: out of memory). */
+static char *text_of(void (*put)(FILE *, const fem_model *), const fem_model *m, size_t *len)
+{
+    char *buf = NULL;
+    FILE *f = open_memstream(&buf, len);
+    if (!f) return NULL;
+    put(f, m);
+    if (fclose(f) != 0) { free(buf); return NULL; }
+    return buf;
+}
+
+fem_vtu_mesh *fem_vtu_mesh_new(const fem_model *m)
+{
+    fem_vtu_mesh *t = calloc(1, sizeof *t);
+    if (!t) return NULL;
+    t->node_ids = text_of(write_node_ids, m, &t->n_node_ids);
+    t->elem_ids = text_of(write_elem_ids, m, &t->n_elem_ids);
+    t->tail = text_of(write_tail, m, &t->n_tail);
+    if (!t->node_ids || !t->elem_ids || !t->tail) { fem_vtu_mesh_free(t); return NULL; }
+    return t;
+}
+
+void fem_vtu_mesh_free(fem_vtu_mesh *t)
+{
+    if (!t) return;
+    free(t->node_ids); free(t->elem_ids); free(t->tail);
+    free(t);
+}
+
+int fem_vtu_field_text(const fem_vtu_field *fl, int count, char **text, fh_error *err)
+{
+    *text = NULL;
+    if (check_fields(fl, 1, count, "point", err)) return FH_EXIT_FAILED;
+    size_t len = 0;
+    FILE *f = open_memstream(text, &len);
+    if (!f) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    field_body(f, fl, count);
+    if (fclose(f) != 0) { free(*text); *text = NULL; return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
+    return 0;
+}
+
+int fem_vtu_write_mesh(const char *path, const fem_model *m, const fem_vtu_mesh *t,
+                       const fem_vtu_field *point_fields, const char *const *text, int npoint,
+                       const fem_vtu_field *field_data, int nfield, fh_error *err)
+{
+    /* the fields' values were checked when their text was made */
+    fh_outfile o;
+    if (fh_outfile_open(&o, path, err)) return FH_EXIT_FAILED;
+    FILE *f = o.f;
+    write_head(f, m, field_data, nfield);
+    fwrite(t->node_ids, 1, t->n_node_ids, f);
+    write_fields(f, point_fields, text, npoint, m->nnode);
+    fwrite(t->elem_ids, 1, t->n_elem_ids, f);
+    fwrite(t->tail, 1, t->n_tail, f);
     return fh_outfile_commit(&o, err) ? FH_EXIT_FAILED : 0;
 }

@@ -21,4 +21,17 @@ int fem_vtu_write_fd(const char *path, const fem_model *m,
                      const fem_vtu_field *point_fields, int npoint,
                      const fem_vtu_field *cell_fields, int ncell,
                      const fem_vtu_field *field_data, int nfield, fh_error *err);
+
+/* Several files of one model (a mode each): the text that does not change between them is
+ * formatted once. fem_vtu_mesh_new formats the model's ids, points and cells;
+ * fem_vtu_field_text a field's lines (checked finite; *text malloc'd, the caller frees it).
+ * fem_vtu_write_mesh writes what fem_vtu_write_fd writes with these point fields and no cell
+ * field, byte for byte, from them: point field i's lines are text[i] (its data unread). */
+typedef struct fem_vtu_mesh fem_vtu_mesh;
+fem_vtu_mesh *fem_vtu_mesh_new(const fem_model *m);   /* NULL: out of memory */
+void fem_vtu_mesh_free(fem_vtu_mesh *t);
+int fem_vtu_field_text(const fem_vtu_field *f, int count, char **text, fh_error *err);
+int fem_vtu_write_mesh(const char *path, const fem_model *m, const fem_vtu_mesh *t,
+                       const fem_vtu_field *point_fields, const char *const *text, int npoint,
+                       const fem_vtu_field *field_data, int nfield, fh_error *err);
 #endif

@@ -283,7 +283,11 @@ static int sturm(const fem_csc *K, const fem_csc *M, run_state *st, double s, in
 static int converge(const fem_csc *K, const fem_csc *M, int count0, int nev, int quiet, run_state *st,
                     fem_modes *md, fh_error *err)
 {
-    int n = K->n, nextra = fem_lz_extra_modes(nev), nwant = nev + nextra;
+    /* The extra modes are there for the Sturm count: its shift goes in a clear gap past mode
+     * nev. Without a count (no_sturm) only the nev asked are converged: the extra ones would
+     * cost solves (a larger basis, more restarts) and serve nothing (fem_modes_opts.no_sturm's
+     * caller reads the nev it asked for). */
+    int n = K->n, nextra = st->no_sturm ? 0 : fem_lz_extra_modes(nev), nwant = nev + nextra;
     if (nwant > n) nwant = n;
     for (int attempt = 0; attempt < 5; attempt++) {
         if (!st->F) {                     /* freed for the last Sturm count: made again */

@@ -129,9 +129,10 @@ static void vtu_stem(char *buf, size_t n, const char *path)
 
 /* STEM/mode_NNN.vtu, one a mode, each with the same field "mode_shape" (so ParaView can
  * colour every frame by it) and its frequency as field data, and STEM.pvd playing them
- * with the mode's number as the time step. */
-static int write_mode_series(const char *path, const fem_model *m, const pipeline_modes *an, double *full,
-                             double *d, fh_error *err)
+ * with the mode's number as the time step. The mesh's text and each mode's lines are the
+ * ones modes.vtu was written from (t, text): formatted once for all the files. */
+static int write_mode_series(const char *path, const fem_model *m, const pipeline_modes *an, const fem_vtu_mesh *t,
+                             const char *const *text, fh_error *err)
 {
     char stem[4096], file[4200], pvd[4200];
     vtu_stem(stem, sizeof stem, path);
@@ -139,12 +140,12 @@ static int write_mode_series(const char *path, const fem_model *m, const pipelin
     if (an->md->nev == 0) return 0;     /* no folder without a mode to put in it */
     if (fh_mkdir_p(stem, err)) return FH_EXIT_FAILED;
     for (int j = 0; j < an->md->nev; j++) {
-        mode_shape(m, an, j, full, d);
         double no = j + 1, f = an->md->freq_hz[j];
-        fem_vtu_field pf = { "mode_shape", 3, d };
+        fem_vtu_field pf = { "mode_shape", 3, NULL };
         fem_vtu_field fd[2] = { { "mode_no", 1, &no }, { "frequency_hz", 1, &f } };
+        const char *tx[1] = { text[j] };
         snprintf(file, sizeof file, "%s/mode_%03d.vtu", stem, j + 1);
-        if (fem_vtu_write_fd(file, m, &pf, 1, NULL, 0, fd, 2, err)) return FH_EXIT_FAILED;
+        if (fem_vtu_write_mesh(file, m, t, &pf, tx, 1, fd, 2, err)) return FH_EXIT_FAILED;
     }
     snprintf(pvd, sizeof pvd, "%s.pvd", stem);
     fh_outfile o;
@@ -164,23 +165,26 @@ int modes_write_vtu(const char *path, const fem_model *m, const pipeline_modes *
 {
     int k = an->md->nev, nn = m->nnode;
     double *full = malloc((size_t)6 * (nn ? nn : 1) * sizeof *full);
-    double *data = malloc((size_t)3 * (nn ? nn : 1) * (k ? k : 1) * sizeof *data);
+    double *d = malloc((size_t)3 * (nn ? nn : 1) * sizeof *d);
     fem_vtu_field *f = calloc(k ? k : 1, sizeof *f);
     char (*names)[48] = calloc(k ? k : 1, sizeof *names);
+    char **text = calloc(k ? k : 1, sizeof *text);
+    fem_vtu_mesh *t = fem_vtu_mesh_new(m);
     int rc = 0;
-    if (!full || !data || !f || !names) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    if (!full || !d || !f || !names || !text || !t) rc = fh_fail(err, FH_EXIT_FAILED, "out of memory");
     for (int j = 0; !rc && j < k; j++) {
-        double *d = data + (size_t)3 * nn * j;
         mode_shape(m, an, j, full, d);
         snprintf(names[j], sizeof names[j], "mode_%03d_%.4gHz", j + 1, an->md->freq_hz[j]);
-        f[j].name = names[j];
-        f[j].ncomp = 3;
-        f[j].data = d;
+        f[j] = (fem_vtu_field){ names[j], 3, d };
+        rc = fem_vtu_field_text(&f[j], nn, &text[j], err);
+        f[j].data = NULL;   /* d is the next mode's: the file takes the text */
     }
     fem_vtu_field fd = { "frequencies_hz", k, an->md->freq_hz };
-    if (!rc) rc = fem_vtu_write_fd(path, m, f, k, NULL, 0, &fd, k > 0, err);
-    if (!rc) rc = write_mode_series(path, m, an, full, data, err);
-    free(full); free(data); free(f); free(names);
+    if (!rc) rc = fem_vtu_write_mesh(path, m, t, f, (const char *const *)text, k, &fd, k > 0, err);
+    if (!rc) rc = write_mode_series(path, m, an, t, (const char *const *)text, err);
+    for (int j = 0; text && j < k; j++) free(text[j]);
+    fem_vtu_mesh_free(t);
+    free(full); free(d); free(f); free(names); free(text);
     return rc;
 }
 
