@@ -551,6 +551,7 @@ int fem_transient_run(const fem_model *m, int step, const fem_transient_opts *o,
     if (!r.o.has_alpha) r.o.hht_alpha = r.st->type == FEM_STEP_DYNAMIC ? r.st->hht_alpha : 0;
     r.res = calloc(1, sizeof *r.res);
     if (!r.res) return oom(err);
+    r.res->watch.nmode = -1;   /* none kept (keep_watch, fem_transient_integ.c) */
     r.res->method = r.o.method;
     r.res->modal_scheme = r.o.method == FEM_TR_MODAL ? r.o.modal_scheme : FEM_MODAL_NEWMARK;
     r.res->dt = r.o.dt;
@@ -584,6 +585,7 @@ void fem_transient_result_free(fem_transient_result *r)
     free(r->probe);
     free(r->u0);
     free(r->lin_t); free(r->lin);
+    free((double *)r->watch.lambda); free((double *)r->watch.phi);
     free(r);
 }
 

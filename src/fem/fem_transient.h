@@ -22,6 +22,7 @@
 #ifndef FEM_TRANSIENT_H
 #define FEM_TRANSIENT_H
 #include "fem/eigensolver/fem_modes.h"
+#include "fem/eigensolver/fem_sturm_extended.h"
 #include "fem/fem_assembly.h"
 #include "fem/fem_coupling.h"
 #include "fem/fem_model.h"
@@ -146,6 +147,10 @@ typedef struct fem_transient_opts {
     double (*lin_measure)(void *ctx, const double *row);
     void *lin_ctx;
     int quiet;                  /* no progress line */
+    /* modal method: DOFs (6 * node + d, at most FEM_STURM_EXT_MAXE) whose view of the
+       spectrum the result keeps (fem_transient_result.watch) when the modes are solved here */
+    int nwatch;
+    const int *watch_dof;
     fem_transient_reuse *reuse; /* optional: work kept between runs (see above) */
     fem_system *system;         /* optional: this model's system for this step, assembled already
                                    (fem_system_new(m, step, {lumped_mass, 1}) or the same made
@@ -211,6 +216,10 @@ typedef struct fem_transient_result {
     int factor_given;           /* and the factor of its K (nothing factorised for it here) */
     int nfactor;                /* factorisations made by this run (the LL^T of K, K_eff's, the
                                    modes' own and their Sturm counts; none for what reuse held) */
+    /* with opts.nwatch: the modes and the flexibility at those DOFs (fem_sturm_extended.h),
+       where the modes were solved here and every one below their Sturm shift is among those
+       used; watch.nmode -1 otherwise. Its arrays are the result's. */
+    fem_spectrum_at watch;
 } fem_transient_result;
 
 /* Runs step `step` of m (a FEM_STEP_DYNAMIC or FEM_STEP_MODAL_DYNAMIC step, or any step

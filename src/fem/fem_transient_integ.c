@@ -247,6 +247,40 @@ static int load_idle(const run *r, int k)
     return 1;
 }
 
+/* The modes' view from the watched DOFs (fem_transient_opts.nwatch): their values there,
+ * the eigenvalues, the Sturm shift and E^T K^-1 E, by ne solves with the run's factor.
+ * Kept only where every eigenvalue below the shift is among the modes used. */
+static int keep_watch(run *r, const fem_modes *md, fh_error *err)
+{
+    fem_spectrum_at *w = &r->res->watch;
+    int ne = r->o.nwatch, n = r->s->neq, below = 0;
+    for (int j = 0; j < md->nev; j++) below += md->omega2[j] < md->sturm_shift;
+    if (ne < 1 || ne > FEM_STURM_EXT_MAXE || md->sturm_count < 0 || md->sturm_count != below || below < 1) return 0;
+    for (int a = 0; a < ne; a++) {
+        w->e[a] = r->s->eq_of_dof[r->o.watch_dof[a]];
+        if (w->e[a] < 0) return 0;
+    }
+    double *lam = malloc(sizeof(double) * (size_t)below), *phi = malloc(sizeof(double) * (size_t)below * ne);
+    double *E = calloc((size_t)n * ne, sizeof(double));
+    int rc = lam && phi && E ? 0 : fh_fail(err, FH_EXIT_FAILED, "out of memory");
+    for (int a = 0; !rc && a < ne; a++) E[(size_t)a * n + w->e[a]] = 1;
+    if (!rc) rc = fem_factor_solve(r->Kfac, E, E, ne, err);
+    for (int j = 0; !rc && j < below; j++) {
+        lam[j] = md->omega2[j];
+        for (int a = 0; a < ne; a++) phi[(size_t)j * ne + a] = md->phi[(size_t)j * n + w->e[a]];
+    }
+    for (int a = 0; !rc && a < ne; a++)
+        for (int b = 0; b < ne; b++) w->flex[a * ne + b] = 0.5 * (E[(size_t)a * n + w->e[b]] + E[(size_t)b * n + w->e[a]]);
+    free(E);
+    if (rc) { free(lam); free(phi); return rc; }
+    w->ne = ne;
+    w->nmode = below;
+    w->lambda = lam;
+    w->phi = phi;
+    w->shift = md->sturm_shift;
+    return 0;
+}
+
 static int md_setup(run *r, fh_error *err)
 {
     double t1 = fh_now();
@@ -264,6 +298,7 @@ static int md_setup(run *r, fh_error *err)
         mo.factor = r->Kfac;
         mo.quiet = r->o.quiet;
         int rc = fem_modal_solve(r->m, r->s, &mo, &r->modes, err);
+        if (!rc && r->o.nwatch) rc = keep_watch(r, r->modes, err);
         if (rc) return rc;
         r->res->nfactor += r->modes->nfactor;
         r->res->modes_lanczos_s = r->modes->lanczos_s;

@@ -149,6 +149,7 @@ typedef struct run_state {
     int *order;       /* the LL^T's fill-reducing order, kept for the Sturm counts (NULL: none) */
     fem_mf_tree *tree;  /* the LL^T's supernodes, kept for the Sturm counts (NULL: none) */
     int no_sturm;     /* fem_modes_opts.no_sturm */
+    int defer;        /* fem_modes_opts.defer_sturm */
 } run_state;
 
 /* The testing hook: forgets mode k (1-based) of those found. */
@@ -319,6 +320,14 @@ static int converge(const fem_csc *K, const fem_csc *M, int count0, int nev, int
         }
         int expect, cnt;
         double s = sturm_shift(st->lam, st->nhave, nev, st->exhausted, st->c, &expect), s_used;
+        if (st->defer) {                  /* the caller counts (fem_modes_opts.defer_sturm) */
+            int below = 0;
+            for (int i = 0; i < st->nhave; i++) below += st->lam[i] < s;
+            md->sturm_count = -1;
+            md->sturm_shift = s;
+            md->sturm_expect = below + count0;
+            return 0;
+        }
         if (sturm(K, M, st, s, &cnt, &s_used, md, err)) return FH_EXIT_FAILED;
         int below = 0;
         for (int i = 0; i < st->nhave; i++) if (st->lam[i] < s_used) below++;
@@ -392,7 +401,7 @@ int fem_modes_solve_eq(const fem_csc *K, const fem_csc *M, const fem_modes_opts 
     fem_modes *md = calloc(1, sizeof *md);
     if (!md) { if (opts->take_factor) fem_factor_free(given); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
     run_state st = { NULL, NULL, NULL, 0, 0, 0, c, 0, opts->block, sigma, given, opts->take_factor,
-                     opts->test_drop_mode, NULL, NULL, opts->no_sturm };
+                     opts->test_drop_mode, NULL, NULL, opts->no_sturm, opts->defer_sturm };
     if (given && (!opts->has_sigma || fem_factor_n(given) != K->n))
         rc = fh_fail(err, FH_EXIT_FAILED, "modes: a factorisation given without its shift, or of another size");
     else if (!given) {

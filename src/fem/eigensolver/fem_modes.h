@@ -26,6 +26,11 @@ typedef struct fem_modes_opts {
     int no_sturm;           /* 1: no Sturm count (sturm_count -1): for a caller whose use of the
                                modes needs no proof that none was missed (fem_reduce's first
                                search); residuals and M-orthonormality are checked as always */
+    int defer_sturm;        /* 1: the Sturm shift is chosen (in a clear gap past mode nev, the
+                               extra modes converged for it) but no count is taken: sturm_count
+                               -1, sturm_shift and sturm_expect say where and what a caller's
+                               count must find (fem_sturm_extended.h: one from another system's
+                               verified spectrum, or fem_lz_sturm) */
     int block;              /* Lanczos block size, right-hand sides per solve (0: the default,
                                fem_lz_default_block: 4, and 8 from 21 modes on; 1:
                                single-vector Lanczos) */
@@ -42,7 +47,9 @@ typedef struct fem_modes {
                                shift-invert operator (why not / ||K phi||: fem_lanczos_check.c) */
     double max_orth_err;    /* max |phi_i^T M phi_j - delta_ij| */
     int sturm_count;        /* eigenvalues below the Sturm shift, from LDL^T inertia */
-    double sturm_shift;     /* where that count was taken */
+    double sturm_shift;     /* where that count was taken (defer_sturm: is to be taken) */
+    int sturm_expect;       /* defer_sturm: the count that proves no mode was missed (the modes
+                               found below sturm_shift, those past nev included) */
     int sturm_own_ldlt;     /* 1: the last count was fem_multifrontal's (the LL^T's supernodes), 0: MUMPS' */
     /* statistics for `make bench` */
     int nsolves, iterations, restarts;
