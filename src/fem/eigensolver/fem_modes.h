@@ -50,7 +50,9 @@ typedef struct fem_modes {
     double sturm_shift;     /* where that count was taken (defer_sturm: is to be taken) */
     int sturm_expect;       /* defer_sturm: the count that proves no mode was missed (the modes
                                found below sturm_shift, those past nev included) */
-    int sturm_own_ldlt;     /* 1: the last count was fem_multifrontal's (the LL^T's supernodes), 0: MUMPS' */
+    int sturm_own_ldlt;     /* 1: the last count was fem_multifrontal's (the LL^T's supernodes), 0: MUMPS';
+                               2: no LDL^T, from another system's checked modes (defer_sturm's
+                               caller, fem_sturm_extended.h) */
     /* statistics for `make bench` */
     int nsolves, iterations, restarts;
     int nblocks, block;     /* solve calls (block solves), right-hand sides per block */

@@ -39,7 +39,8 @@ void modes_analysis_json(json_writer *w, const fem_model *m, const pipeline_mode
     json_kv_num(w, "max_orth_error", md->max_orth_err);
     json_kv_int(w, "sturm_count", md->sturm_count);
     json_kv_num(w, "sturm_shift", md->sturm_shift);
-    json_kv_str(w, "sturm_factorisation", md->sturm_own_ldlt ? "supernodal_ldlt" : "mumps");
+    json_kv_str(w, "sturm_factorisation", md->sturm_own_ldlt == 2 ? "none_from_transient_modes"
+                : md->sturm_own_ldlt ? "supernodal_ldlt" : "mumps");
     json_end_object(w);
     json_key(w, "timing");
     json_begin_object(w);

@@ -21,6 +21,8 @@ typedef struct pipeline_modes_request {
                                used where no shift and no "every mode up to" is asked */
     int keep_factor;        /* 1: that factor stays the caller's, never freed here (the
                                updating's shape sensitivities solve with it afterwards) */
+    int defer_sturm;        /* 1: no Sturm count here (fem_modes_opts.defer_sturm): the study's
+                               transient settles it (pipeline_transient_opts.hung) */
 } pipeline_modes_request;
 
 /* One analysis. Timings: sys->assemble_s, md->factor_s, md->lanczos_s, md->check_s. */

@@ -92,7 +92,9 @@ static int structure_stage(pipeline_run *run, int quiet, const fh_warn_sink *war
     rc = pipeline_hang_hoist(s->model, c, err);     /* on the copy the reduce used */
     s->hang_s = fh_now() - t1;
     if (rc) return rc;
-    pipeline_modes_request req = { .quiet = quiet };
+    /* 2: the hung model's Sturm count is left to the transient, which counts it from its own
+       checked modes (pipeline_transient_opts.hung, docs/study_sharing.md) */
+    pipeline_modes_request req = { .quiet = quiet, .defer_sturm = structure_modes == 2 && share };
     t1 = fh_now();
     if (s->shared.bare) {   /* the hung model's system: the bare one extended by the hoist */
         fem_assembly_opts ao = { 0, 1, 0, 0 };   /* extended, solved with the shared factor */

@@ -65,7 +65,9 @@ typedef struct pipeline_run {
 int pipeline_run_stages(const fh_case *c, int quiet, const fh_warn_sink *warn, pipeline_run *r, fh_error *err);
 /* The same with the study's cache (NULL: the run makes one of its own, in memory alone; a
  * sweep gives the one it keeps between cases) and, with structure_modes 0, no modes of the
- * bridge with the hoist hung (structure.an stays empty: an.md NULL). share 0: the bare
+ * bridge with the hoist hung (structure.an stays empty: an.md NULL); with 2 (and share)
+ * their Sturm count is not taken (an.md->sturm_count -1): the caller's transient takes it
+ * (pipeline_transient_opts.hung). share 0: the bare
  * system and its factorisation are not shared between the models (each assembled and
  * factorised by itself; docs/study_sharing.md). */
 int pipeline_run_stages_cached(const fh_case *c, int quiet, const fh_warn_sink *warn, study_cache *cache,

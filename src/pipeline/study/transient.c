@@ -8,6 +8,7 @@
  * displacement drive, of the free structure). "Unloaded" is F = 0 (the load's weight on the
  * ground), "hanging" is F = m2 g, as the lumped model's q1_unloaded and q1_hanging. */
 #include "pipeline/study/transient.h"
+#include "pipeline/study/hung_count.h"
 #include "pipeline/study/transient_int.h"
 #include "fem/fem_assembly.h"
 #include "fem/fem_static.h"
@@ -573,6 +574,12 @@ static int check_run(const fh_case *c, const pipeline_transient_opts *o, pipelin
     return 0;
 }
 
+/* The study's hung model's modes wait for their Sturm count (pipeline_transient_opts.hung). */
+static int hung_deferred(const pipeline_transient_opts *o)
+{
+    return o->hung && o->hung->md && o->hung->md->sturm_count < 0;
+}
+
 /* The driver's options from the case: method, time, damping (*zeta: the modal ratio, held by
  * the caller), modes, output. */
 static void driver_opts(const fh_case *c, const pipeline_transient_opts *o, const build *b,
@@ -711,6 +718,7 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
     if (!rc) rc = find_probes(b.m, c, sets, &r->s_probe, err);
     fem_system *shared_sys = NULL;
     fem_factor *shared_factor = NULL;
+    int watch[3] = { 6 * b.drum, 6 * b.drum + 1, 6 * b.drum + 2 };
     if (!rc) rc = shared_structure(c, o, sh, &b, r, &shared_sys, &shared_factor, err);
     snap_ctx sn = { b.m, o->out_dir, b.fs.u, NULL, 0, NULL, 0 };
     fem_transient_opts to;
@@ -718,6 +726,10 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
     double zeta = 0;
     if (!rc) {
         driver_opts(c, o, &b, r, t_end, sets, &zeta, &to);
+        if (hung_deferred(o) && b.drum >= 0) {   /* the drum's view of the modes: the hung count */
+            to.nwatch = 3;
+            to.watch_dof = watch;
+        }
         to.system = shared_sys;
         to.factor = shared_factor;      /* taken over by the run */
         shared_factor = NULL;
@@ -727,6 +739,8 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
         int rc2 = study_cache_transient_done(o->cache, !rc, err);
         if (!rc) rc = rc2;
     }
+    if (!rc && hung_deferred(o))   /* before the drum model's system goes */
+        rc = pipeline_hung_count(o->hung, shared_sys, r->fe ? &r->fe->watch : NULL, err);
     if (!rc && sn.n > 0) rc = pipeline_tr_write_pvd(&sn, err);
     r->nsnapshot = sn.n;
     r->peak_vtu = o->out_dir != NULL;

@@ -29,6 +29,10 @@ typedef struct pipeline_transient_opts {
                                  whose case c carries the girder reduced on it already
                                  (girder_from_mesh); NULL: the transient reads the mesh and,
                                  with girder_from_mesh, reduces it itself */
+    struct pipeline_modes *hung;  /* the study's hung model's modes; where their Sturm count was
+                                     left to the transient (sturm_count -1, run.h), it is taken
+                                     here: from the run's own checked modes of the drum model
+                                     (fem_sturm_extended.h), else by an LDL^T */
 } pipeline_transient_opts;
 
 typedef struct pipeline_transient_result {
