@@ -52,4 +52,6 @@ awk -v m="$machine" -v d="$date" -v c="$commit" '
   /^ +ratio with \/ without: wall .* CPU /                { row("bench_hotspots", $0); next }
   /^rainflow \+ Miner \+ s_m, /                           { row("bench_rainflow", $0); next }
   /^ +stress field, best of /                             { row("bench_stress_full", $0); next }
+  /^bench_crane: mesh crane --type /                      { sub(/^bench_crane: /, ""); row("bench_crane", $0); next }
+  /^bench_crane: the study on the full double_box/        { sub(/^bench_crane: /, ""); row("bench_crane", $0); next }
 ' "$log"

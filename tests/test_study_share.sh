@@ -9,7 +9,8 @@
 # of the same bare K) with the sharing and with it turned off (`fehybrid run --no-share`: every model
 # assembled and factorised by itself, as before), and checks that summary.json counts one
 # assembly and two extended systems against three assemblies, one LL^T against three (the
-# structure modes and the transient make only their Sturm counts), and that every figure of
+# transient makes only its Sturm count; the structure modes' count comes from the
+# transient's modes, and is the count the unshared run's own LDL^T makes), and that every figure of
 # summary.json and every probe history, mode table and hoist history agree to 1e-9: scalars
 # relative to themselves, an array or a CSV column relative to its largest entry (a history
 # crosses zero, a mode's small components are set by round-off beside its large ones), mode
@@ -41,7 +42,7 @@ print(a, b)
 assert a["sharing"] and a["assemblies"] == 1 and a["systems_extended"] == 2
 assert not b["sharing"] and b["assemblies"] == 3 and b["systems_extended"] == 0
 PY
-check "one LL^T (the reduce's): the structure modes and the modal transient make only their Sturm counts; 3 LL^T alone" py shared alone <<'PY'
+check "one LL^T (the reduce's) and one Sturm count (the transient's; the hung model's from its modes, the LDL^T count alone); 3 LL^T alone" py shared alone <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1] + "/" + sys.argv[2] + "/summary.json"))
 e = json.load(open(sys.argv[1] + "/" + sys.argv[3] + "/summary.json"))
@@ -50,10 +51,16 @@ print(t["factorisations"], w, e["study_work"])
 assert t["factorisations"] == 1 and t["system_given"] and t["factor_given"] and d["transient"]["system_extended"]
 assert d["transient"]["factor_shared"] and d["structure"]["timing"]["modes_factor_shared"]
 assert d["structure"]["timing"]["modes_system_extended"]
-# the reduce's first search takes no Sturm count (src/fem/fem_reduce.h, nev_more): 1 LL^T and
-# the two Sturm counts, against 3 LL^T and the same two counts
-assert w["factorisations"] == 3 and w["factors_bordered"] == 2 and w["factorisations_structure_modes"] == 1
+# the reduce's first search takes no Sturm count (src/fem/fem_reduce.h, nev_more); the hung
+# model's count comes from the transient's checked modes (docs/study_sharing.md): 1 LL^T and
+# the transient's Sturm count, against 3 LL^T and two counts alone, where the hung model's
+# own LDL^T finds the same count at the same shift
+assert w["factorisations"] == 2 and w["factors_bordered"] == 2 and w["factorisations_structure_modes"] == 0
 assert e["study_work"]["factorisations"] == 5 and e["study_work"]["factors_bordered"] == 0
+c, ce = d["structure"]["modes"]["checks"], e["structure"]["modes"]["checks"]
+assert c["sturm_factorisation"] == "none_from_transient_modes" and ce["sturm_factorisation"] != c["sturm_factorisation"]
+assert c["sturm_count"] == ce["sturm_count"] == len(d["structure"]["modes"]["frequencies_hz"]), (c, ce)
+assert abs(c["sturm_shift"] - ce["sturm_shift"]) <= 1e-9 * ce["sturm_shift"]
 PY
 # every number of summary.json that is not a time, and every CSV, to 1e-9
 cat > "$out/same.py" <<'PY'
