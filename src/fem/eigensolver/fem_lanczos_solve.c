@@ -286,8 +286,7 @@ static int converge(const fem_csc *K, const fem_csc *M, int count0, int nev, int
 {
     /* The extra modes are there for the Sturm count: its shift goes in a clear gap past mode
      * nev. Without a count (no_sturm) only the nev asked are converged: the extra ones would
-     * cost solves (a larger basis, more restarts) and serve nothing (fem_modes_opts.no_sturm's
-     * caller reads the nev it asked for). */
+     * serve nothing (fem_modes_opts.no_sturm's caller reads the nev it asked for). */
     int n = K->n, nextra = st->no_sturm ? 0 : fem_lz_extra_modes(nev), nwant = nev + nextra;
     if (nwant > n) nwant = n;
     for (int attempt = 0; attempt < 5; attempt++) {
