@@ -149,6 +149,7 @@ typedef struct run_state {
     int *order;       /* the LL^T's fill-reducing order, kept for the Sturm counts (NULL: none) */
     fem_mf_tree *tree;  /* the LL^T's supernodes, kept for the Sturm counts (NULL: none) */
     int no_sturm;     /* fem_modes_opts.no_sturm */
+    int defer;        /* fem_modes_opts.defer_sturm */
 } run_state;
 
 /* The testing hook: forgets mode k (1-based) of those found. */
@@ -283,7 +284,10 @@ static int sturm(const fem_csc *K, const fem_csc *M, run_state *st, double s, in
 static int converge(const fem_csc *K, const fem_csc *M, int count0, int nev, int quiet, run_state *st,
                     fem_modes *md, fh_error *err)
 {
-    int n = K->n, nextra = fem_lz_extra_modes(nev), nwant = nev + nextra;
+    /* The extra modes are there for the Sturm count: its shift goes in a clear gap past mode
+     * nev. Without a count (no_sturm) only the nev asked are converged: the extra ones would
+     * serve nothing (fem_modes_opts.no_sturm's caller reads the nev it asked for). */
+    int n = K->n, nextra = st->no_sturm ? 0 : fem_lz_extra_modes(nev), nwant = nev + nextra;
     if (nwant > n) nwant = n;
     for (int attempt = 0; attempt < 5; attempt++) {
         if (!st->F) {                     /* freed for the last Sturm count: made again */
@@ -315,6 +319,14 @@ static int converge(const fem_csc *K, const fem_csc *M, int count0, int nev, int
         }
         int expect, cnt;
         double s = sturm_shift(st->lam, st->nhave, nev, st->exhausted, st->c, &expect), s_used;
+        if (st->defer) {                  /* the caller counts (fem_modes_opts.defer_sturm) */
+            int below = 0;
+            for (int i = 0; i < st->nhave; i++) below += st->lam[i] < s;
+            md->sturm_count = -1;
+            md->sturm_shift = s;
+            md->sturm_expect = below + count0;
+            return 0;
+        }
         if (sturm(K, M, st, s, &cnt, &s_used, md, err)) return FH_EXIT_FAILED;
         int below = 0;
         for (int i = 0; i < st->nhave; i++) if (st->lam[i] < s_used) below++;
@@ -388,7 +400,7 @@ int fem_modes_solve_eq(const fem_csc *K, const fem_csc *M, const fem_modes_opts 
     fem_modes *md = calloc(1, sizeof *md);
     if (!md) { if (opts->take_factor) fem_factor_free(given); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
     run_state st = { NULL, NULL, NULL, 0, 0, 0, c, 0, opts->block, sigma, given, opts->take_factor,
-                     opts->test_drop_mode, NULL, NULL, opts->no_sturm };
+                     opts->test_drop_mode, NULL, NULL, opts->no_sturm, opts->defer_sturm };
     if (given && (!opts->has_sigma || fem_factor_n(given) != K->n))
         rc = fh_fail(err, FH_EXIT_FAILED, "modes: a factorisation given without its shift, or of another size");
     else if (!given) {
