@@ -391,7 +391,7 @@ static int bench_numeric(fem_factor *F, const fem_system *sy, double c, fh_error
         if (k == 1) fem_testing_numeric_cholmod(0);
         if (rc) return rc;
         t[k] = fem_factor_get_stats(F)->factor_s;
-        method[k] = fem_factor_last_method()->method;
+        method[k] = fem_factor_get_method(F)->method;
     }
     printf("  LL^T numeric factorisation, the same analysis: %s %.2f s, %s %.2f s (%.2fx)\n", method[0], t[0],
            method[1], t[1], t[1] / t[0]);

@@ -59,7 +59,7 @@ int main(void)
         fem_testing_numeric_cholmod(k == 1);
         fem_factor *F = NULL;
         if (fem_factor_new(s->K, s->M, shift, FEM_FACTOR_LLT, &F, NULL, &err) == 0) {
-            method[k] = fem_factor_last_method()->method;
+            method[k] = fem_factor_get_method(F)->method;
             e[k] = solve_error(s->K, s->M, shift, F);
         } else printf("  %s\n", err.msg);
         fem_factor_free(F);
@@ -102,7 +102,7 @@ int main(void)
     const char *m3 = "";
     if (s && fem_factor_new(s->K, s->M, shift, FEM_FACTOR_LLT, &F, NULL, &err) == 0 &&
         fem_factor_refactor(F, s->K, s->M, 2 * shift, NULL, &err) == 0) {
-        m3 = fem_factor_last_method()->method;
+        m3 = fem_factor_get_method(F)->method;
         e3 = solve_error(s->K, s->M, 2 * shift, F);
     }
     fem_factor_free(F);

@@ -291,6 +291,7 @@ static int converge(const fem_csc *K, const fem_csc *M, int count0, int nev, int
             if (rc) return rc;
             st->own = 1;
             md->nfactor++;
+            md->factor_method = *fem_factor_get_method(st->F);
             const fem_factor_stats *fs = fem_factor_get_stats(st->F);
             md->factor_s += fs->analyse_s + fs->factor_s;
         }
@@ -399,6 +400,7 @@ int fem_modes_solve_eq(const fem_csc *K, const fem_csc *M, const fem_modes_opts 
     if (rc) { if (st.own) fem_factor_free(st.F); free(md); return rc; }
     const fem_factor_stats *fs = fem_factor_get_stats(st.F);
     md->factor_s = fs->analyse_s + fs->factor_s;
+    md->factor_method = *fem_factor_get_method(st.F);
     int count0 = sigma <= 0 ? 0 : fs->negative_pivots;
     double t0 = fh_now(), f0 = md->factor_s;
     rc = converge(K, M, count0, opts->nev, opts->quiet, &st, md, err);

@@ -51,6 +51,8 @@ typedef struct fem_modes {
     double factor_s, lanczos_s, check_s;
     double sturm_s;         /* of check_s: the Sturm counts */
     double solve_s;         /* of lanczos_s: the block solves */
+    fem_factor_method factor_method;   /* how the factor of the solves was last made
+                               (fem_factor_get_method; the JSON timing's factor_method) */
 } fem_modes;
 
 int fem_modes_solve(const fem_csc *K, const fem_csc *M, const fem_modes_opts *opts,

@@ -376,7 +376,14 @@ static fem_mf_tree *bordered_tree(const void *ctx)
     return t;
 }
 
-static const fem_factor_ops bordered_ops = { bordered_solve, bordered_order, bordered_free, bordered_tree };
+/* The solves are the base factor's, so its record says how they were factorised. */
+static const fem_factor_method *bordered_method(const void *ctx)
+{
+    return fem_factor_get_method(((const bordered *)ctx)->base);
+}
+
+static const fem_factor_ops bordered_ops = { .solve = bordered_solve, .order = bordered_order, .free = bordered_free,
+                                             .tree = bordered_tree, .method = bordered_method };
 
 /* P from the marks, pos[] its inverse; the blocks allocated. */
 static int collect(bordered *b, const char *mark, int count, int *pos, fh_error *err)

@@ -172,9 +172,10 @@ int fem_factor_ooc_mode(const fem_factor *F)
     return F->opt.ooc;
 }
 
-static fem_factor_method last_method = { "none", 0, 0 };
-const fem_factor_method *fem_factor_last_method(void) { return &last_method; }
-fem_factor_method *fem_factor_method_now(void) { return &last_method; }
+const fem_factor_method *fem_factor_get_method(const fem_factor *F)
+{
+    return F->ops && F->ops->method ? F->ops->method(F->ops_ctx) : &F->method;
+}
 
 /* A's bytes: its values, and its pattern unless it shares K's (counted with K). */
 static double csc_bytes(const fem_csc *A, const fem_csc *K)
@@ -408,8 +409,8 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     if (F->wide) cholmod_l_free_work(&F->c);
     else cholmod_free_work(&F->c);
     pack_for_own_solve(F);
-    last_method.method = F->own_numeric ? "multifrontal_in_core" : "cholmod_in_core";
-    last_method.scratch_bytes = 0;
+    F->method.method = F->own_numeric ? "multifrontal_in_core" : "cholmod_in_core";
+    F->method.scratch_bytes = 0;
     return 0;
 }
 
@@ -420,8 +421,8 @@ static int numeric_ooc(fem_factor *F, fh_error *err)
     int rc = fem_ooc_factorise(F->ooc, F->A, F->opt.scratch, F->ooc_cap, &F->st, err);
     if (rc) return rc;
     F->ok = 1;
-    last_method.method = "mumps_out_of_core";
-    last_method.scratch_bytes = fem_ooc_scratch_bytes(F->ooc);
+    F->method.method = "mumps_out_of_core";
+    F->method.scratch_bytes = fem_ooc_scratch_bytes(F->ooc);
     return 0;
 }
 
@@ -446,6 +447,7 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
     fem_factor *F = calloc(1, sizeof *F);
     if (!F) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     F->kind = kind;
+    F->method.method = "none";
     F->opt = o ? *o : *fem_factor_get_options();
     F->opt.solve_threads = solve_threads_of(F->opt.solve_threads);
     /* all equations last is no constraint (and CAMD aborts on it for n = 1) */
@@ -479,8 +481,8 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
         if (rc) { fem_factor_free(F); return rc; }
         F->pend_K = F->pend_M = NULL;
         F->analysed = F->ok = 1;
-        last_method.method = "mumps_in_core";
-        last_method.scratch_bytes = 0;
+        F->method.method = "mumps_in_core";
+        F->method.scratch_bytes = 0;
         *out = F;
         return 0;
     }
@@ -769,6 +771,7 @@ fem_factor *fem_factor_from_ops(int n, const fem_factor_ops *ops, void *ctx, con
     F->ops_ctx = ctx;
     F->n = n;
     F->ok = 1;
+    F->method.method = "none";
     F->st = *st;
     F->st.zero_pivot_col = F->st.min_pivot_col = -1;
     return F;

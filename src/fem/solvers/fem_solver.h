@@ -85,15 +85,16 @@ typedef struct fem_factor_options {
 } fem_factor_options;
 #define FEM_FIT_LANCZOS_DEFAULT 186   /* fem_lz_memory_vectors(20, 4), src/fem/eigensolver/fem_lanczos.h */
 
-/* How the last successful factorisation of this process was made, for reports (the modes'
- * JSON timing): method "cholmod_in_core", "mumps_in_core" or "mumps_out_of_core", and for
- * the last: the scratch bytes its factor files took, and the bytes the fit check counted. */
+/* How a factor's last successful factorisation was made, for reports (the modes' JSON
+ * timing, fem_modes.factor_method): method "multifrontal_in_core", "cholmod_in_core",
+ * "mumps_in_core" or "mumps_out_of_core" ("none" before any succeeded), and for the last:
+ * the scratch bytes its factor files took, and the bytes the fit check counted. A record of
+ * the factor, not of the process: two factors made side by side each report their own. */
 typedef struct fem_factor_method {
     const char *method;
     double scratch_bytes;
     double mem_counted;
 } fem_factor_method;
-const fem_factor_method *fem_factor_last_method(void);
 
 /* The process defaults that fem_factor_new and fem_factor_new_last copy into each factor they
  * make (the CLI sets them once, from its options, before any factorisation; a factor keeps
@@ -228,6 +229,9 @@ struct fem_mf_tree *fem_factor_tree(const fem_factor *F);
  * whose factor's tree does not fit its matrix well. NULL on failure. */
 struct fem_mf_tree *fem_factor_analysed_tree(const fem_csc *A);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
+/* How F's last successful factorisation was made (see fem_factor_method); a factor made by
+ * fem_factor_from_ops reports what its ops->method says ("none" without one). */
+const fem_factor_method *fem_factor_get_method(const fem_factor *F);
 int fem_factor_n(const fem_factor *F);
 /* A factor whose solves another module makes (fem_bordered.h: a matrix that differs from a
  * factorised one in a few rows and columns): fem_factor_solve calls ops->solve, and
@@ -239,6 +243,7 @@ typedef struct fem_factor_ops {
     int (*order)(const void *ctx, int *order);
     void (*free)(void *ctx);
     struct fem_mf_tree *(*tree)(const void *ctx);   /* fem_factor_tree; NULL: none */
+    const fem_factor_method *(*method)(const void *ctx);   /* fem_factor_get_method; NULL: "none" */
 } fem_factor_ops;
 fem_factor *fem_factor_from_ops(int n, const fem_factor_ops *ops, void *ctx, const fem_factor_stats *st);
 /* The ctx of a factor made by fem_factor_from_ops with these very ops, else NULL. */

@@ -196,7 +196,7 @@ static int ooc_analyse(fem_factor *F, const fem_fit_sizes *incore, const char *w
     double room = avail > 0 ? avail - (total - e.ooc_bytes) : 0.0;
     F->ooc_cap = room > 0 ? fmin(room, 1.5 * e.ooc_bytes) : 0.0;
     if (F->ooc_cap > 0 && F->ooc_cap < e.ooc_bytes) F->ooc_cap = e.ooc_bytes;
-    fem_factor_method_now()->mem_counted = total;
+    F->method.mem_counted = total;
     fh_warn(&F->opt.note, "%s; factorising out of core with MUMPS (%s ordering): %s in memory (%s counted with the "
          "matrices and the Lanczos basis), the factor's %s written to a folder under %s", reason,
          sz.ordering, fem_bytes_text(e.ooc_bytes + own, b1, sizeof b1), fem_bytes_text(total, b3, sizeof b3),

@@ -49,6 +49,7 @@ struct fem_factor {
     double pend_sigma;
     fem_factor_options opt;  /* this factor's options, copied when it was made */
     fem_factor_stats st;
+    fem_factor_method method; /* how its last successful factorisation was made (fem_factor_get_method) */
     int n;                   /* equations, fixed for the factor's life */
     int use_mumps;           /* LDLT, or any kind across several MPI ranks */
     int analysed;            /* the analysis (L's symbolic part, or MUMPS') is that of A's pattern */
@@ -66,8 +67,6 @@ int fem_factor_set_view(fem_factor *F, int same, fh_error *err);
 int fem_factor_fill_values(fem_factor *F, fh_error *err);
 /* -1 never out of core, 0 when the in-core factor will not fit, 1 always (fem_solver.h). */
 int fem_factor_ooc_mode(const fem_factor *F);
-/* What fem_factor_last_method reports, to be filled in. */
-fem_factor_method *fem_factor_method_now(void);
 
 /* fem_solver_analyse.c: the ordering and symbolic factorisation of F->A's pattern under o
  * (or CAMD with F->last last); and the whole analysis, with the fit check and, where the

@@ -55,8 +55,8 @@ void modes_analysis_json(json_writer *w, const fem_model *m, const pipeline_mode
     json_kv_num(w, "lanczos_solves_s", md->solve_s);
     json_kv_num(w, "sturm_s", md->sturm_s);
     json_kv_int(w, "factorisations", md->nfactor);
-    const fem_factor_method *fm = fem_factor_last_method();
-    json_kv_str(w, "factor_method", fm->method);
+    const fem_factor_method *fm = &md->factor_method;
+    json_kv_str(w, "factor_method", fm->method ? fm->method : "none");
     json_kv_num(w, "ooc_scratch_bytes", fm->scratch_bytes);
     json_end_object(w);
 }
