@@ -88,7 +88,7 @@ int main(void)
     int *last = NULL, nlast = 0, s = fem_model_find_set(bare, "TROLLEY", 0);
     if (!rc && s >= 0) rc = pipeline_shared_attach_equations(&sh, bare, s, &last, &nlast, &err);
     t0 = fh_now();
-    if (!rc) rc = fem_factor_new_last(sh.bare->K, NULL, 0, last, nlast, &Ft, NULL, &err);
+    if (!rc) rc = fem_factor_new_last(sh.bare->K, NULL, 0, last, nlast, NULL, &Ft, NULL, &err);
     double t_tail = fh_now() - t0;
     free(last);
     t0 = fh_now();

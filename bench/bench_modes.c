@@ -207,7 +207,7 @@ static int bench_sturm(const char *path, double s)
             if (!rc) { st = *fem_factor_get_stats(F); neg = st.negative_pivots; }
             fem_factor_free(F);
         } else {
-            rc = fem_inertia(sy->K, sy->M, s, &neg, &st, &err);
+            rc = fem_inertia(sy->K, sy->M, s, NULL, &neg, &st, &err);
         }
         if (!rc)
             printf("  Sturm count, %-34s %d below %.6g: %6.1f s, nnz(factor) %.4g, peak RSS +%.0f MB\n",

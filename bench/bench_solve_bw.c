@@ -313,7 +313,8 @@ static const char *const icntl7_names[] = { "amd", NULL, "amf", "scotch", "pord"
 static int sturm_one(const fem_system *sy, double s, const char *w, const int *llt, const fem_mf_tree *tree, int *neg,
                      fh_error *err)
 {
-    fem_mumps_inertia_opts o = { NULL, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP, FEM_MUMPS_KEEP };
+    fem_mumps_inertia_opts o = { .order = NULL, .icntl7 = FEM_MUMPS_KEEP, .icntl8 = FEM_MUMPS_KEEP,
+                                 .icntl12 = FEM_MUMPS_KEEP, .icntl14 = FEM_MUMPS_KEEP };
     int camd = 0, used = !strcmp(w, "used"), old = !strcmp(w, "old"), own = !strcmp(w, "tree");
     char base[32];
     snprintf(base, sizeof base, "%s", w);
@@ -335,8 +336,8 @@ static int sturm_one(const fem_system *sy, double s, const char *w, const int *l
     fem_factor_stats st;
     memset(&st, 0, sizeof st);
     int rc;
-    if (own) rc = tree ? fem_inertia_tree(sy->K, sy->M, s, tree, NULL, neg, &st, err) : fh_fail(err, FH_EXIT_FAILED, "no tree");
-    else if (used) rc = fem_inertia(sy->K, sy->M, s, neg, &st, err);
+    if (own) rc = tree ? fem_inertia_tree(sy->K, sy->M, s, NULL, tree, NULL, neg, &st, err) : fh_fail(err, FH_EXIT_FAILED, "no tree");
+    else if (used) rc = fem_inertia(sy->K, sy->M, s, NULL, neg, &st, err);
     else if (old) {
         fem_csc *A = fem_csc_add(sy->K, -s, sy->M);
         rc = A ? fem_mumps_inertia(A, neg, &st, err) : fh_fail(err, FH_EXIT_FAILED, "out of memory");

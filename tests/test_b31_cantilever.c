@@ -96,7 +96,7 @@ static void cantilever(const char *tag, fem_beam_shape shape, const double *dims
         fem_step_add_bc(&m->step[st], nel, 2, 2, delta);
     }
     fem_static_run *run = NULL;
-    int rc = fem_static_solve(m, &run, &err);
+    int rc = fem_static_solve(m, NULL, &run, &err);
     char label[128];
     snprintf(label, sizeof label, "b31_%s_solves", tag);
     test_check(rc == 0, label, "%s", rc ? err.msg : "");

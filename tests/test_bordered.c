@@ -79,7 +79,7 @@ static void tail_sturm(const fem_factor *F, const fem_csc *A)
                err.msg);
     int merged = t && t->merged_root;
     fem_mf_tree_free(t);
-    t = info ? NULL : fem_factor_analysed_tree(A);
+    t = info ? NULL : fem_factor_analysed_tree(A, NULL);
     fem_mf_result r2 = { 0 };
     rc = t ? fem_mf_inertia(t, A, eye, sigma, 2, &r2, &err) : -1;
     test_check(merged && t && !t->merged_root && rc == 0 && !r2.refused && r2.negative == k,
@@ -174,7 +174,7 @@ static void small_oracle(void)
     /* the tail way: rows 3, 17, 40 ordered last in the base factor */
     F0 = F = NULL;
     err.msg[0] = 0;
-    rc = fem_factor_new_last(A0, NULL, 0, rows, 3, &F0, NULL, &err);
+    rc = fem_factor_new_last(A0, NULL, 0, rows, 3, NULL, &F0, NULL, &err);
     static double base_before[N0 * NRHS], base_after[N0 * NRHS];
     if (!rc) rc = fem_factor_solve(F0, b, base_before, NRHS, &err);
     if (!rc) rc = fem_factor_bordered_new(F0, A0, A, NULL, &F, &err);
@@ -290,7 +290,7 @@ static void bridge(void)
     int *last = NULL, nlast = 0;
     Fb = NULL;
     rc = s >= 0 ? pipeline_shared_attach_equations(&sh, m, s, &last, &nlast, &err) : 1;
-    if (!rc) rc = fem_factor_new_last(sh.bare->K, NULL, 0, last, nlast, &Fb, NULL, &err);
+    if (!rc) rc = fem_factor_new_last(sh.bare->K, NULL, 0, last, nlast, NULL, &Fb, NULL, &err);
     free(last);
     fem_bordered_cache *c2 = fem_bordered_cache_new();
     int z3 = -1, z4 = -1;
@@ -318,10 +318,10 @@ static void tiny(void)
     fh_error err = { 0, "" };
     fem_factor *F1 = NULL, *F2 = NULL;
     int last0 = 0, last1 = 1;
-    int rc1 = fem_factor_new_last(A1, NULL, 0, &last0, 1, &F1, NULL, &err);
+    int rc1 = fem_factor_new_last(A1, NULL, 0, &last0, 1, NULL, &F1, NULL, &err);
     if (!rc1) rc1 = fem_factor_solve(F1, b, x, 1, &err);
     double x1 = x[0];
-    int rc2 = fem_factor_new_last(A2, NULL, 0, &last1, 1, &F2, NULL, &err);
+    int rc2 = fem_factor_new_last(A2, NULL, 0, &last1, 1, NULL, &F2, NULL, &err);
     if (!rc2) rc2 = fem_factor_solve(F2, b, x, 1, &err);
     test_check(!rc1 && fabs(x1 - 0.5) < 1e-15 && !rc2 && fabs(x[0] - 1) < 1e-15 && fabs(x[1] - 1) < 1e-15,
                "rows last on 1 and 2 equations: factorised and solved", "%s", err.msg);

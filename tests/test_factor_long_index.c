@@ -103,10 +103,10 @@ int main(void)
     test_check(max_rel(xi, xd) < 1e-12, "int_interface_matches_lapack", "CHOLMOD int vs LAPACK %.2g", max_rel(xi, xd));
 
     const fem_ordering ord[] = { FEM_ORDER_AMD, FEM_ORDER_METIS, FEM_ORDER_NESDIS, FEM_ORDER_BEST };
-    fem_factor_options o = *fem_factor_get_options();
+    fem_factor_options o = FEM_FACTOR_DEFAULTS;
     o.index64 = 1;
     for (int k = 0; k < 4; k++) {
-        o.ordering = ord[k];        /* the factor's own options, the process defaults untouched */
+        o.ordering = ord[k];        /* each factor's own options */
         fem_factor *F = NULL;
         fh_error err = { 0, "" };
         int rc = fem_factor_new_opts(A, NULL, 0, FEM_FACTOR_LLT, &o, &F, NULL, &err);
@@ -117,19 +117,17 @@ int main(void)
                    rc ? -1.0 : max_rel(x, xi));
         fem_factor_free(F);
     }
-    o.ordering = FEM_ORDER_AMD;
-    fem_factor_set_options(&o);     /* the prediction and MUMPS' LDL^T take the process defaults */
+    o.ordering = FEM_ORDER_AMD;     /* the factors below take o, the LDL^T (MUMPS) among them */
     fem_factor_stats st;
     fh_error err = { 0, "" };
-    int rc = fem_factor_predict(A, FEM_ORDER_AMD, &st, &err);   /* long: index64 still set */
+    int rc = fem_factor_predict(A, FEM_ORDER_AMD, &st, &err);
     test_check(!rc && st.nnz_factor == lnz_int, "predicted_fill_same_as_int_analysis",
                "nnz(L) long %.0f, int %.0f", st.nnz_factor, lnz_int);
 
     /* the memory check: a limit below the prediction refuses, with the sizes */
     o.mem_available = 0.5 * st.mem_needed;
-    fem_factor_set_options(&o);
     fem_factor *F = NULL;
-    rc = fem_factor_new(A, NULL, 0, FEM_FACTOR_LLT, &F, NULL, &err);
+    rc = fem_factor_new_opts(A, NULL, 0, FEM_FACTOR_LLT, &o, &F, NULL, &err);
     char want[64];
     snprintf(want, sizeof want, "%d equations, nnz(K) = %zu", N, fem_csc_nnz(A));
     test_check(rc == FH_EXIT_FAILED && !F && strstr(err.msg, "will not fit in memory") && strstr(err.msg, want) &&
@@ -137,14 +135,13 @@ int main(void)
                "llt_refused_with_sizes_below_limit", "rc %d: %s", rc, err.msg);
     fem_factor_free(F);
     F = NULL;
-    rc = fem_factor_new(A, NULL, 0, FEM_FACTOR_LDLT, &F, NULL, &err);
+    rc = fem_factor_new_opts(A, NULL, 0, FEM_FACTOR_LDLT, &o, &F, NULL, &err);
     test_check(rc == FH_EXIT_FAILED && !F && strstr(err.msg, "will not fit in memory") && strstr(err.msg, "MUMPS"),
                "ldlt_refused_with_sizes_below_limit", "rc %d: %s", rc, err.msg);
     fem_factor_free(F);
     F = NULL;
     o.mem_available = 2.0 * st.mem_needed + 64e6;   /* room for the MUMPS estimate too */
-    fem_factor_set_options(&o);
-    rc = fem_factor_new(A, NULL, 0, FEM_FACTOR_LLT, &F, NULL, &err);
+    rc = fem_factor_new_opts(A, NULL, 0, FEM_FACTOR_LLT, &o, &F, NULL, &err);
     if (!rc) rc = fem_factor_solve(F, b, x, 1, &err);
     test_check(!rc && max_rel(x, xd) < 1e-12, "llt_runs_above_limit", "rc %d (%s)", rc, rc ? err.msg : "");
     fem_factor_free(F);

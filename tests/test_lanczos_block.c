@@ -128,7 +128,7 @@ static void case_missed(void)
     /* the bare count at a shift between modes 10 and 11 against the 9 modes left */
     double s = 0.5 * (w[nev - 1] + w[nev]), used;
     int cnt = -1;
-    rc = fem_lz_sturm(Kc, Mc, s, NULL, NULL, &cnt, &used, NULL, &err);
+    rc = fem_lz_sturm(Kc, Mc, s, NULL, NULL, NULL, &cnt, &used, NULL, &err);
     test_check(rc == 0 && cnt == nev && cnt != nev - 1, "the Sturm count disagrees with a set missing one mode",
                "count %d below %.6g, %d modes left", cnt, used, nev - 1);
     fem_modes_free(md);

@@ -39,7 +39,7 @@ static void expect_mechanism(const char *name, fem_model *m, const char *must_na
 {
     fem_static_run *run = NULL;
     fh_error_clear(&err);
-    int rc = fem_static_solve(m, &run, &err);
+    int rc = fem_static_solve(m, NULL, &run, &err);
     int ok = rc == FH_EXIT_BADINPUT && strstr(err.msg, "not fully supported") && strstr(err.msg, "mechanism") &&
              strstr(err.msg, "node ") && strstr(err.msg, " DOF ") && !strstr(err.msg, "CHOLMOD") &&
              !strstr(err.msg, "equation") && (!must_name || strstr(err.msg, must_name));
@@ -93,7 +93,7 @@ int main(void)
     m = beam(200, 10.0, 0.01, 0.01);
     fem_model_add_bc(m, 0, 1, 6, 0.0);
     fem_static_run *run = NULL;
-    int rc = fem_static_solve(m, &run, &err);
+    int rc = fem_static_solve(m, NULL, &run, &err);
     test_check(rc == 0, "slender_clamped_beam_is_not_a_mechanism", "%s", rc ? err.msg : "");
     if (!rc) {
         double EI = 2.1e11 * pow(0.01, 4) / 12.0;

@@ -88,7 +88,7 @@ static void analyse(const variant *v, outcome *o)
         return;
     }
     fem_static_run *run = NULL;
-    o->static_rc = fem_static_solve(m, &run, &err);
+    o->static_rc = fem_static_solve(m, NULL, &run, &err);
     snprintf(o->static_msg, sizeof o->static_msg, "%s", o->static_rc ? err.msg : "");
     if (!o->static_rc) o->reaction_z = run->res[0].reaction_sum[2];
     fem_static_run_free(run);

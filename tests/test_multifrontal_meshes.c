@@ -137,7 +137,7 @@ static const char *const way_name[NWAY] = { "ours, one thread", "ours, two threa
 /* One way's solution into x (n); the method it reports and the threads ours used. */
 static int solve_one_way(const fem_system *s, int way, double *x, const char **method, int *threads, fh_error *err)
 {
-    fem_factor_options o = *fem_factor_get_options();
+    fem_factor_options o = FEM_FACTOR_DEFAULTS;
     o.index64 = way == WAY_LONG;
     fem_testing_numeric_cholmod(way == WAY_CHOLMOD);
     fem_testing_numeric_threads(way == WAY_ONE ? 1 : 2);

@@ -57,7 +57,7 @@ static int accelerate(const char *text, int lumped, int d, double a, double *loa
         if (g % 6 == d) *load += f[g];
         if (f[g] != 0 && fem_step_add_cload(&m->step[0], g / 6, g % 6 + 1, f[g]) < 0) rc = 1;
     }
-    if (!rc) rc = fem_static_solve(m, &run, &err);
+    if (!rc) rc = fem_static_solve(m, NULL, &run, &err);
     if (!rc) *reaction = run->res[0].reaction_sum[d];
     if (rc) fprintf(stderr, "%s\n", err.msg);
     fem_static_run_free(run);

@@ -133,7 +133,7 @@ static void pressurised_cylinder(void)
     fem_stress_field *f = NULL;
     fh_error err = { 0 };
     int rc = fem_inp_read_string(deck, "quarter_cylinder.inp", NULL, &m, &err);
-    if (!rc) rc = fem_static_solve(m, &run, &err);
+    if (!rc) rc = fem_static_solve(m, NULL, &run, &err);
     if (!rc) rc = fem_stress_compute(m, run->res[0].u, &f, &err);
     test_check(rc == 0 && run && run->nresult == 1, "S3 quarter cylinder deck is read and solved", "%s", err.msg);
     if (!rc) {

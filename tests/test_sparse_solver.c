@@ -123,7 +123,7 @@ int main(void)
         double sigma = k == 0 ? 0.5 * w[0] : (k >= N ? w[N - 1] * 1.1 : 0.5 * (w[k - 1] + w[k]));
         int want = 0, got = -1;
         for (int i = 0; i < N; i++) if (w[i] < sigma) want++;
-        rc = fem_inertia(K, M, sigma, &got, NULL, &e);
+        rc = fem_inertia(K, M, sigma, NULL, &got, NULL, &e);
         if (rc || got != want) { all_ok = 0; printf("sigma %g: inertia %d (rc %d), %d eigenvalues below\n", sigma, got, rc, want); }
     }
     test_check(all_ok, "MUMPS inertia counts the eigenvalues below the shift", "");
@@ -144,8 +144,8 @@ int main(void)
             fem_csc *S = fem_csc_add(K, -sigma, M);
             rc = fem_pattern_order(S, FEM_ORDER_AMD, order, &e);
             fem_csc_free(S);
-            if (!rc) rc = fem_inertia_ordered(K, M, sigma, order, &got_amd, NULL, &e);
-            if (!rc) rc = fem_inertia_ordered(K, M, sigma, llt, &got_llt, NULL, &e);
+            if (!rc) rc = fem_inertia_ordered(K, M, sigma, NULL, order, &got_amd, NULL, &e);
+            if (!rc) rc = fem_inertia_ordered(K, M, sigma, NULL, llt, &got_llt, NULL, &e);
             if (rc || got_amd != want || got_llt != want) {
                 all_ok = 0;
                 printf("sigma %g: given AMD %d, given LL^T order %d (rc %d), %d eigenvalues below\n", sigma, got_amd, got_llt, rc, want);
@@ -153,7 +153,7 @@ int main(void)
         }
         order[3] = order[4];          /* no longer a permutation */
         int got = -1;
-        rc = fem_inertia_ordered(K, M, w[5], order, &got, NULL, &e);
+        rc = fem_inertia_ordered(K, M, w[5], NULL, order, &got, NULL, &e);
         test_check(rc == FH_EXIT_FAILED && strstr(e.msg, "permutation"), "an order that is not a permutation is refused",
                    "rc %d: %s", rc, rc ? e.msg : "");
     }
@@ -184,7 +184,7 @@ int main(void)
             double sigma = 0.5 * (wc[b] + wc[b + 1]);
             int want = 0, got = -1;
             for (int i = 0; i < NN; i++) want += wc[i] < sigma;
-            rc = fem_inertia(Kcc, Mcc, sigma, &got, NULL, &e);
+            rc = fem_inertia(Kcc, Mcc, sigma, NULL, &got, NULL, &e);
             if (rc || got != want || want != b + 1) { ok = 0; worst_b = b; worst_got = got; }
         }
         test_check(ok, "Sturm counts inside a cluster of 12 eigenvalues 1e-9 apart (relative) match dsygv",

@@ -64,7 +64,7 @@ static void test_inclined_chain(void)
     int s2 = fem_model_add_step(m, "lateral", FEM_STEP_STATIC);
     for (int c = 0; c < 3; c++) fem_step_add_cload(&m->step[s2], tip, c + 1, F * e1[c]);
     fem_static_run *run = NULL;
-    int rc = fem_static_solve(m, &run, &err);
+    int rc = fem_static_solve(m, NULL, &run, &err);
     test_check(rc == 0, "springa_chain_solves", "%s", rc ? err.msg : "");
     if (rc) { fem_model_free(m); return; }
     const double *u = &run->res[0].u[6 * tip];
@@ -120,7 +120,7 @@ static void test_prescribed_and_grav(void)
             fem_step_add_dload(&m->step[st], &dl);
         }
         fem_static_run *run = NULL;
-        int rc = fem_static_solve(m, &run, &err);
+        int rc = fem_static_solve(m, NULL, &run, &err);
         test_check(rc == 0, variant ? "grav_mass_solves" : "prescribed_solves", "%s", rc ? err.msg : "");
         if (!rc) {
             const fem_static_result *r = &run->res[0];
@@ -163,7 +163,7 @@ static void test_spring2_and_mechanisms(void)
         }
         fem_static_run *run = NULL;
         fh_error_clear(&err);
-        int rc = fem_static_solve(m, &run, &err);
+        int rc = fem_static_solve(m, NULL, &run, &err);
         if (variant == 0) {
             test_check(rc == 0, "spring2_solves", "%s", rc ? err.msg : "");
             if (!rc) {
@@ -297,7 +297,7 @@ static void test_no_static_step(void)
     spring(m, 1, FEM_EL_SPRINGA, 1, 2, 1.0, 0, 0);
     fem_model_add_step(m, "f", FEM_STEP_FREQUENCY);
     fem_static_run *run = NULL;
-    int rc = fem_static_solve(m, &run, &err);
+    int rc = fem_static_solve(m, NULL, &run, &err);
     test_check(rc == FH_EXIT_BADINPUT && strstr(err.msg, "*STATIC"), "no_static_step_is_bad_input", "%s", err.msg);
     fem_model_free(m);
 }

@@ -47,7 +47,7 @@ static fem_stress_field *solve_and_recover(fem_model *m, fem_static_run **run)
 {
     fh_error err = {0};
     fem_stress_field *f = NULL;
-    if (fem_static_solve(m, run, &err) || fem_stress_compute(m, (*run)->res[0].u, &f, &err)) {
+    if (fem_static_solve(m, NULL, run, &err) || fem_stress_compute(m, (*run)->res[0].u, &f, &err)) {
         printf("# %s\n", err.msg);
         return NULL;
     }

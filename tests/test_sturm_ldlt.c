@@ -113,7 +113,7 @@ static void plate_counts(void)
                 else if (r.negative != want) { wrong++; printf("  near %d (%+d): counted %d, want %d\n", k, side, r.negative, want); }
                 int got = -1;
                 fem_factor_stats st;
-                if (fem_inertia_tree(s->K, s->M, sigma, t, NULL, &got, &st, &err) || got != want) wrong_tree++;
+                if (fem_inertia_tree(s->K, s->M, sigma, NULL, t, NULL, &got, &st, &err) || got != want) wrong_tree++;
             }
         }
         test_check(!wrong && near > 0, "plate: counts 1e-7 beside eigenvalues: not refused means exact",

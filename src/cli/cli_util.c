@@ -71,24 +71,17 @@ int cli_help(int argc, char **argv, const char *usage, const char *help)
         }
     return 0;
 }
-static int ordering_given;
-
-int cli_set_ordering(const char *usage, const char *cmd, const char *name)
+int cli_set_ordering(const char *usage, const char *cmd, const char *name, fem_factor_options *o)
 {
-    fem_factor_options o = *fem_factor_get_options();
-    if (fem_ordering_parse(name, &o.ordering))
+    if (fem_ordering_parse(name, &o->ordering))
         return cli_usage(usage, "%s: --ordering '%s': amd, metis, nesdis or best expected", cmd, name);
-    fem_factor_set_options(&o);
-    ordering_given = 1;
     return 0;
 }
 
-void cli_case_ordering(int index)
+void cli_case_ordering(int index, int given, fem_factor_options *o)
 {
-    if (ordering_given || index < 1 || index > FEM_ORDER_BEST + 1) return;   /* 0: not in the case */
-    fem_factor_options o = *fem_factor_get_options();
-    o.ordering = (fem_ordering)(index - 1);
-    fem_factor_set_options(&o);
+    if (given || index < 1 || index > FEM_ORDER_BEST + 1) return;   /* 0: not in the case */
+    o->ordering = (fem_ordering)(index - 1);
 }
 
 
@@ -98,15 +91,13 @@ static void note_stderr(void *ctx, const char *msg)
     fprintf(stderr, "fehybrid: note: %s\n", msg);
 }
 
-void cli_factor_ooc_options(int ooc, const char *scratch, int nev, int block)
+void cli_factor_ooc_options(fem_factor_options *o, int ooc, const char *scratch, int nev, int block)
 {
-    fem_factor_options o = *fem_factor_get_options();
-    if (ooc) o.ooc = 1;
-    if (scratch) o.scratch = scratch;
-    o.lanczos_vectors = fem_lz_memory_vectors(nev, block);
-    o.note.fn = note_stderr;
-    o.note.ctx = NULL;
-    fem_factor_set_options(&o);
+    if (ooc) o->ooc = 1;
+    if (scratch) o->scratch = scratch;
+    o->lanczos_vectors = fem_lz_memory_vectors(nev, block);
+    o->note.fn = note_stderr;
+    o->note.ctx = NULL;
 }
 
 void cli_say_sensors(const fh_case_sensor *s, int n, const char *mesh)

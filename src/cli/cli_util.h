@@ -2,6 +2,7 @@
  * warning sink that prints to standard error. */
 #ifndef FH_CLI_UTIL_H
 #define FH_CLI_UTIL_H
+#include "fem/solvers/fem_solver.h"
 #include "util/fh_error.h"
 
 /* Prints "fehybrid: MSG" on stderr and returns err->code (1 if unset). */
@@ -20,16 +21,19 @@ int cli_help(int argc, char **argv, const char *usage, const char *help);
 /* Parses a whole string as a double / int; returns 0 on success. */
 int cli_parse_double(const char *s, double *v);
 int cli_parse_int(const char *s, int *v);
-/* --ordering NAME (amd, metis, nesdis, best): sets the sparse factorisations' ordering for
- * the rest of the run; returns 0, or a usage error (2) naming cmd. */
-int cli_set_ordering(const char *usage, const char *cmd, const char *name);
-/* The out-of-core options of the factorisations (fem_solver.h): ooc 1 forces it (0: auto),
- * scratch its folder (NULL: the default), nev and block size the Lanczos basis the fit check
- * counts; notes from the factorisation go to stderr as "fehybrid: note: ...". */
-void cli_factor_ooc_options(int ooc, const char *scratch, int nev, int block);
-/* A case's [structure] ordering (1 amd, 2 metis, 3 nesdis, 4 best; 0 not given), unless
- * --ordering was given. */
-void cli_case_ordering(int index);
+/* The factorisation options (fem_solver.h) a command fills from its command line, starting
+ * from FEM_FACTOR_DEFAULTS, and hands down to the library with the call that factorises;
+ * nothing is kept by the process. */
+/* --ordering NAME (amd, metis, nesdis, best) into o->ordering; returns 0, or a usage error
+ * (2) naming cmd. */
+int cli_set_ordering(const char *usage, const char *cmd, const char *name, fem_factor_options *o);
+/* The out-of-core options into o: ooc 1 forces it (0: auto), scratch its folder (NULL: the
+ * default), nev and block size the Lanczos basis the fit check counts; notes from the
+ * factorisation go to stderr as "fehybrid: note: ...". */
+void cli_factor_ooc_options(fem_factor_options *o, int ooc, const char *scratch, int nev, int block);
+/* A case's [structure] ordering (1 amd, 2 metis, 3 nesdis, 4 best; 0 not given) into
+ * o->ordering, unless --ordering was given (given 1). */
+void cli_case_ordering(int index, int given, fem_factor_options *o);
 /* The help text of --ordering, for the subcommands' -h. */
 #define CLI_ORDERING_HELP \
     "  --ordering NAME   fill-reducing ordering of the sparse factorisations: best (default:\n" \

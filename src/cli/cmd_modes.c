@@ -60,11 +60,14 @@ typedef struct args {
     int nev, json, has_shift, lumped_mass, block, ooc;
     const char *scratch;
     double shift_hz2;
+    fem_factor_options fo;   /* the factorisations' options, handed to the modes */
+    int ordering_given;      /* --ordering, over the case's */
 } args;
 
 static int parse_args(int argc, char **argv, args *a)
 {
     memset(a, 0, sizeof *a);
+    a->fo = (fem_factor_options)FEM_FACTOR_DEFAULTS;
     if (cli_help(argc, argv, usage, help)) return -1;
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
@@ -83,7 +86,8 @@ static int parse_args(int argc, char **argv, args *a)
                 a->scratch = v;
             }
             else if (!strcmp(s, "--ordering")) {
-                if (cli_set_ordering(usage, "modes", v)) return FH_EXIT_BADINPUT;
+                if (cli_set_ordering(usage, "modes", v, &a->fo)) return FH_EXIT_BADINPUT;
+                a->ordering_given = 1;
             }
             else if (!strcmp(s, "--nev")) {
                 if (cli_parse_int(v, &a->nev) || a->nev < 1)
@@ -104,7 +108,7 @@ static int parse_args(int argc, char **argv, args *a)
     return 0;
 }
 
-static int load_model(const args *a, fem_model **m, int *case_nev, fh_error *err)
+static int load_model(args *a, fem_model **m, int *case_nev, fh_error *err)
 {
     *case_nev = 0;
     if (cli_ends_with(a->model, ".toml")) {
@@ -112,7 +116,7 @@ static int load_model(const args *a, fem_model **m, int *case_nev, fh_error *err
         int rc = fh_case_load(a->model, &c, err);
         if (rc) return rc;
         *case_nev = c.structure.nev;
-        cli_case_ordering(c.structure.ordering);
+        cli_case_ordering(c.structure.ordering, a->ordering_given, &a->fo);
         return pipeline_case_fe_model(a->model, &cli_warn_stderr, m, err);
     }
     return fem_inp_read(a->model, &cli_warn_stderr, m, err);
@@ -129,9 +133,10 @@ int cmd_modes(int argc, char **argv)
     int case_nev = 0;
     rc = load_model(&a, &m, &case_nev, &err);
     if (rc) return cli_report(&err);
-    cli_factor_ooc_options(a.ooc, a.scratch, a.nev ? a.nev : case_nev ? case_nev : 20, a.block);
+    cli_factor_ooc_options(&a.fo, a.ooc, a.scratch, a.nev ? a.nev : case_nev ? case_nev : 20, a.block);
     pipeline_modes_request req = { .nev = a.nev, .has_shift = a.has_shift, .shift_hz2 = a.shift_hz2,
-                                   .lumped_mass = a.lumped_mass, .quiet = a.json, .block = a.block };
+                                   .lumped_mass = a.lumped_mass, .quiet = a.json, .block = a.block,
+                                   .factor_opts = &a.fo };
     pipeline_modes *an = NULL;
     int nan = 0;
     rc = pipeline_modes_of_model(m, &req, case_nev, &an, &nan, &err);

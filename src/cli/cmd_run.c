@@ -129,13 +129,15 @@ static int run_one(const char *case_path, const char *dir, const args *a, fh_err
     static fh_case c;
     int rc = fh_case_load_set(case_path, a->sets, a->nset, &c, err);   /* every --set, then one check */
     if (rc) return rc;
-    cli_case_ordering(c.structure.ordering);
+    fem_factor_options fo = FEM_FACTOR_DEFAULTS;   /* every factorisation of the study */
+    cli_case_ordering(c.structure.ordering, 0, &fo);
     fh_case_warn(&c, &cli_warn_stderr);
     /* written into a work folder and moved into dir at the end: an interrupted run leaves
        dir as it was (util/outdir.h) */
     fh_outdir od;
     if ((rc = fh_outdir_begin(&od, dir, err))) return rc;
-    pipeline_study_opts o = { .dir = od.work, .name_dir = dir, .warn = &cli_warn_stderr, .no_share = a->no_share };
+    pipeline_study_opts o = { .dir = od.work, .name_dir = dir, .warn = &cli_warn_stderr, .no_share = a->no_share,
+                              .factor_opts = &fo };
     pipeline_study s;
     fh_stage_set("study");
     rc = pipeline_study_run(&c, &o, &s, err);

@@ -254,7 +254,7 @@ static void name_file(fh_error *err, const char *path, const fem_model *m)
     } else fh_error_prefix(err, "%s: ", path);
 }
 
-static int parse_args(int argc, char **argv, const char **model, const char **dir, int *json)
+static int parse_args(int argc, char **argv, const char **model, const char **dir, int *json, fem_factor_options *fo)
 {
     *model = NULL; *dir = NULL; *json = 0;
     if (cli_help(argc, argv, usage, help)) return -1;
@@ -262,7 +262,7 @@ static int parse_args(int argc, char **argv, const char **model, const char **di
         if (!strcmp(argv[i], "--json")) *json = 1;
         else if (!strcmp(argv[i], "--ordering")) {
             if (++i >= argc) return cli_usage(usage, "static: --ordering needs a name");
-            if (cli_set_ordering(usage, "static", argv[i])) return FH_EXIT_BADINPUT;
+            if (cli_set_ordering(usage, "static", argv[i], fo)) return FH_EXIT_BADINPUT;
         }
         else if (!strcmp(argv[i], "-o")) {
             if (++i >= argc) return cli_usage(usage, "static: -o needs a folder");
@@ -275,7 +275,7 @@ static int parse_args(int argc, char **argv, const char **model, const char **di
     return 0;
 }
 
-static int run(const char *model_path, const char *dir, int json, fh_error *err)
+static int run(const char *model_path, const char *dir, int json, const fem_factor_options *fo, fh_error *err)
 {
     fem_model *m = NULL;
     fem_static_run *run = NULL;
@@ -284,7 +284,7 @@ static int run(const char *model_path, const char *dir, int json, fh_error *err)
     FILE *mem = NULL;
     int rc = fem_inp_read(model_path, &cli_warn_stderr, &m, err);
     if (rc) return rc ? rc : FH_EXIT_BADINPUT;
-    if ((rc = fem_static_solve(m, &run, err))) {
+    if ((rc = fem_static_solve(m, fo, &run, err))) {
         name_file(err, model_path, m);
         goto done;
     }
@@ -335,7 +335,8 @@ int cmd_static(int argc, char **argv)
 {
     const char *model, *dir;
     int json;
-    int rc = parse_args(argc, argv, &model, &dir, &json);
+    fem_factor_options fo = FEM_FACTOR_DEFAULTS;   /* the factorisations' options, from the command line */
+    int rc = parse_args(argc, argv, &model, &dir, &json, &fo);
     if (rc) return rc < 0 ? 0 : rc;   /* -1: help was printed */
     char stem[512], defdir[600];
     if (!dir) {
@@ -344,7 +345,7 @@ int cmd_static(int argc, char **argv)
         dir = defdir;
     }
     fh_error err = { 0, "" };
-    rc = run(model, dir, json, &err);
+    rc = run(model, dir, json, &fo, &err);
     if (rc) return cli_report(&err);
     return 0;
 }

@@ -165,7 +165,8 @@ static int run_case(const args *a, fh_error *err)
     fh_case c;
     int rc = fh_case_load_set(a->model, a->sets, a->nset, &c, err);   /* every --set, then one check */
     if (rc) return rc;
-    cli_case_ordering(c.structure.ordering);
+    fem_factor_options fo = FEM_FACTOR_DEFAULTS;   /* every factorisation of the transient */
+    cli_case_ordering(c.structure.ordering, 0, &fo);
     fh_case_warn(&c, &cli_warn_stderr);
     char dir[4200];
     if (a->dir) snprintf(dir, sizeof dir, "%s", a->dir);
@@ -175,7 +176,7 @@ static int run_case(const args *a, fh_error *err)
     fh_outdir od;
     if ((rc = fh_outdir_begin(&od, dir, err))) return rc;
     pipeline_transient_opts o = { .quiet = a->json, .out_dir = od.work, .drive = a->drive, .method = a->method,
-                                  .all_nodes = a->all_nodes, .warn = &cli_warn_stderr };
+                                  .all_nodes = a->all_nodes, .warn = &cli_warn_stderr, .factor_opts = &fo };
     pipeline_transient_result r;
     pipeline_direct_check ck;
     fh_stage_set("transient");

@@ -150,7 +150,7 @@ static void mechanism(const fem_model *m, fem_check_result *r)
         return;
     }
     fem_factor *F = NULL;
-    if (s->neq > 0 && fem_static_factorise(m, s, &F, &e)) {
+    if (s->neq > 0 && fem_static_factorise(m, s, NULL, &F, &e)) {
         r->mechanism = e.code == FH_EXIT_BADINPUT;
         r->assembly_failed = !r->mechanism;
         snprintf(r->mechanism_msg, sizeof r->mechanism_msg, "%.*s", (int)sizeof r->mechanism_msg - 1, e.msg);

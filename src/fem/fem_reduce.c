@@ -103,6 +103,7 @@ static int modal_part(const fem_system *s, fem_factor *F, const fem_reduce_opts 
     if (mo.nev > FEM_REDUCE_MAX_MODES) mo.nev = FEM_REDUCE_MAX_MODES;
     if (mo.nev > s->neq) mo.nev = s->neq;
     mo.quiet = o->quiet;
+    mo.factor_opts = o->factor_opts;
     fem_modes *md = NULL;
     double t0 = fh_now();
     int rc = fem_modes_solve(s->K, s->M, &mo, &md, err);
@@ -212,7 +213,7 @@ int fem_reduce_system(const fem_model *m, const fem_system *s, const fem_reduce_
     int given = o->keep_factor && *o->keep_factor;
     fem_factor *F = given ? *o->keep_factor : NULL;
     double t0 = fh_now();
-    if (!rc && !given) rc = fem_static_factorise_last(m, s, o->last_eqs, o->nlast, &F, err);   /* both parts use it */
+    if (!rc && !given) rc = fem_static_factorise_last(m, s, o->last_eqs, o->nlast, o->factor_opts, &F, err);   /* both parts use it */
     double t1 = fh_now();
     r->factor_s = given ? 0 : t1 - t0;
     if (!rc) r->nfactor = !given;
@@ -228,7 +229,7 @@ int fem_reduce_system(const fem_model *m, const fem_system *s, const fem_reduce_
          * mode with share >= 1/2 is the only one, so one found among the first nev is the
          * answer of any larger search) */
         if (!rc && more && !(r->share >= 0.5)) {
-            if (!F) rc = fem_static_factorise_last(m, s, o->last_eqs, o->nlast, &F, err);
+            if (!F) rc = fem_static_factorise_last(m, s, o->last_eqs, o->nlast, o->factor_opts, &F, err);
             if (!rc) {
                 r->nfactor += !o->keep_factor;
                 rc = modal_part(s, F, o, o->nev_more, 1, eq, w, n, r, err);

@@ -49,6 +49,8 @@ typedef struct fem_reduce_opts {
                                   already holds the LL^T of this very K (with these last_eqs),
                                   it is used and not made again (nfactor, factor_s 0): a
                                   sweep's case lent an earlier case's bare system */
+    const fem_factor_options *factor_opts;   /* the LL^T's and the modes' factorisation options
+                                  (NULL: the defaults); read during the call only */
 } fem_reduce_opts;
 
 #define FEM_REDUCE_MAX_MODES 64

@@ -48,13 +48,14 @@ static int mechanism(const fem_model *m, const fem_system *s, int col, fh_error 
 }
 
 /* Factorises K, turning a breakdown or a vanishing pivot into a named DOF. */
-int fem_static_factorise(const fem_model *m, const fem_system *s, fem_factor **F, fh_error *err)
+int fem_static_factorise(const fem_model *m, const fem_system *s, const fem_factor_options *o, fem_factor **F,
+                         fh_error *err)
 {
-    return fem_static_factorise_last(m, s, NULL, 0, F, err);
+    return fem_static_factorise_last(m, s, NULL, 0, o, F, err);
 }
 
-int fem_static_factorise_last(const fem_model *m, const fem_system *s, const int *last, int nlast, fem_factor **F,
-                              fh_error *err)
+int fem_static_factorise_last(const fem_model *m, const fem_system *s, const int *last, int nlast,
+                              const fem_factor_options *o, fem_factor **F, fh_error *err)
 {
     int bad = -1;
     /* A free DOF with nothing on its diagonal (only mass, or a zero spring) is named at once. */
@@ -63,7 +64,7 @@ int fem_static_factorise_last(const fem_model *m, const fem_system *s, const int
         if (p < 0 || !(s->K->val[p] > 0)) return mechanism(m, s, j, err);
     }
     fh_error ferr = { 0, "" };
-    int rc = fem_factor_new_last(s->K, NULL, 0.0, last, nlast, F, &bad, &ferr);
+    int rc = fem_factor_new_last(s->K, NULL, 0.0, last, nlast, o, F, &bad, &ferr);
     if (rc) {
         if (bad >= 0) return mechanism(m, s, bad, err);
         if (err) *err = ferr;
@@ -166,7 +167,7 @@ static int same_fixed(const fem_model *m, const fem_system *s, const fem_step *s
     return same;
 }
 
-int fem_static_solve(const fem_model *m, fem_static_run **out, fh_error *err)
+int fem_static_solve(const fem_model *m, const fem_factor_options *fo, fem_static_run **out, fh_error *err)
 {
     *out = NULL;
     int nstatic = 0, rc = 0;
@@ -194,7 +195,7 @@ int fem_static_solve(const fem_model *m, fem_static_run **out, fh_error *err)
             fem_system_free(s); s = NULL;
             if ((rc = fem_system_new(m, st, &opts, &s, err))) break;
             r->assemble_s = s->assemble_s;
-            if (s->neq > 0 && (rc = fem_static_factorise(m, s, &F, err))) break;
+            if (s->neq > 0 && (rc = fem_static_factorise(m, s, fo, &F, err))) break;
         }
         if (F) {
             const fem_factor_stats *fs = fem_factor_get_stats(F);

@@ -16,13 +16,15 @@
 #include "fem/fem_model.h"
 #include "fem/solvers/fem_solver.h"
 
-/* The LL^T of s->K (free DOFs of a supported structure). A breakdown, an empty diagonal
- * or a vanishing pivot is FH_EXIT_BADINPUT naming the node and DOF that can move. */
-int fem_static_factorise(const fem_model *m, const fem_system *s, fem_factor **F, fh_error *err);
+/* The LL^T of s->K (free DOFs of a supported structure), under the factorisation options o
+ * (NULL: the defaults). A breakdown, an empty diagonal or a vanishing pivot is
+ * FH_EXIT_BADINPUT naming the node and DOF that can move. */
+int fem_static_factorise(const fem_model *m, const fem_system *s, const fem_factor_options *o, fem_factor **F,
+                         fh_error *err);
 /* The same with the nlast equations `last` ordered after all others (fem_factor_new_last):
  * a study orders the trolley's rows last, where the models it builds on the bridge change it. */
-int fem_static_factorise_last(const fem_model *m, const fem_system *s, const int *last, int nlast, fem_factor **F,
-                              fh_error *err);
+int fem_static_factorise_last(const fem_model *m, const fem_system *s, const int *last, int nlast,
+                              const fem_factor_options *o, fem_factor **F, fh_error *err);
 
 typedef struct fem_static_result {
     int step;                   /* index into m->step */
@@ -44,9 +46,10 @@ typedef struct fem_static_run {
     fem_static_result *res;     /* one per *STATIC step, in step order */
 } fem_static_run;
 
-/* Solves every *STATIC step. Returns 0, FH_EXIT_BADINPUT (no *STATIC step, a mechanism,
- * a bad element or load) or FH_EXIT_FAILED, with err set. */
-int fem_static_solve(const fem_model *m, fem_static_run **out, fh_error *err);
+/* Solves every *STATIC step, each factorisation under fo (NULL: the defaults). Returns 0,
+ * FH_EXIT_BADINPUT (no *STATIC step, a mechanism, a bad element or load) or
+ * FH_EXIT_FAILED, with err set. */
+int fem_static_solve(const fem_model *m, const fem_factor_options *fo, fem_static_run **out, fh_error *err);
 void fem_static_run_free(fem_static_run *run);
 
 /* Resultant [F; M about the origin] of a 6*nnode nodal vector. */

@@ -281,7 +281,7 @@ static int initial_state(run *r, fh_error *err)
         r->res->factor_given = 1;
     } else if (loaded || r->o.ncase > 0 || r->o.method == FEM_TR_MODAL) {
         double t2 = fh_now();
-        rc = fem_static_factorise(r->m, s, &r->Kfac, err);
+        rc = fem_static_factorise(r->m, s, r->o.factor_opts, &r->Kfac, err);
         r->res->factor_s += fh_now() - t2;
         if (!rc) r->res->nfactor++;
         if (!rc && ru) ru->Kfac = r->Kfac;

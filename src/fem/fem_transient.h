@@ -156,6 +156,9 @@ typedef struct fem_transient_opts {
                                    the static cases, the modes and the modal static correction,
                                    instead of factorising K; taken over (the run frees it), and
                                    freed unused with reuse or without a system */
+    const fem_factor_options *factor_opts;   /* the options of every factorisation the run makes
+                                   (K, K_eff, M, the modes'); NULL: the defaults. Read during
+                                   the call only */
 } fem_transient_opts;
 
 void fem_transient_opts_default(fem_transient_opts *o);

@@ -22,6 +22,7 @@ static int nm_setup(run *r, fh_error *err)
     no.rayleigh_alpha = r->o.rayleigh_alpha;
     no.rayleigh_beta = r->o.rayleigh_beta;
     no.C = r->C;
+    no.factor_opts = r->o.factor_opts;
     /* The LL^T of K is not needed any more: free it before K_eff's factor exists (unless
      * it is kept for later runs). */
     if (!r->o.reuse) fem_factor_free(r->Kfac);
@@ -63,7 +64,7 @@ static int nm_setup(run *r, fh_error *err)
         for (int i = 0; i < n; i++) if (r->fnext[i] != 0) nz = 1;
         if (nz) {
             fem_factor *Mf = NULL;
-            rc = fem_factor_new(r->s->M, NULL, 0, FEM_FACTOR_LLT, &Mf, NULL, err);
+            rc = fem_factor_new_opts(r->s->M, NULL, 0, FEM_FACTOR_LLT, r->o.factor_opts, &Mf, NULL, err);
             if (rc) {
                 fh_error_prefix(err, "the initial acceleration M^-1 f(0) (the loads do not start at zero): ");
                 return rc;
@@ -263,6 +264,7 @@ static int md_setup(run *r, fh_error *err)
         mo.sigma = 0;
         mo.factor = r->Kfac;
         mo.quiet = r->o.quiet;
+        mo.factor_opts = r->o.factor_opts;
         int rc = fem_modal_solve(r->m, r->s, &mo, &r->modes, err);
         if (rc) return rc;
         r->res->nfactor += r->modes->nfactor;

@@ -70,11 +70,10 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
  * factors are not kept (fem_inertia.h), so the count's memory is the active fronts only.
  * order: a fill-reducing order of the pattern (the LL^T's, fem_factor_order), or NULL for
  * the count's own; tree: the LL^T's supernodes (fem_factor_tree), which count first
- * (fem_inertia_tree), or NULL. */
+ * (fem_inertia_tree), or NULL; fo: the count's factorisation options (NULL: the defaults). */
 struct fem_mf_tree;
-int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, const int *order, const struct fem_mf_tree *tree,
-                 int *count, double *s_used,
-                 fem_factor_stats *st, fh_error *err);
+int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, const fem_factor_options *fo, const int *order,
+                 const struct fem_mf_tree *tree, int *count, double *s_used, fem_factor_stats *st, fh_error *err);
 
 /* fem_modes_solve() that also returns the equation where K - sigma M broke down (-1 if
  * it did not), so that a caller with the fem_system can name the node and DOF. */

@@ -194,14 +194,14 @@ int fem_lz_residuals(const fem_csc *K, const fem_csc *M, fem_factor *F, const do
     return rc ? FH_EXIT_FAILED : 0;
 }
 
-int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, const int *order, const struct fem_mf_tree *tree,
-                 int *count, double *s_used, fem_factor_stats *st, fh_error *err)
+int fem_lz_sturm(const fem_csc *K, const fem_csc *M, double s, const fem_factor_options *fo, const int *order,
+                 const struct fem_mf_tree *tree, int *count, double *s_used, fem_factor_stats *st, fh_error *err)
 {
     double step = 1e-9 * (fabs(s) > 0 ? fabs(s) : 1.0);
     for (int attempt = 0; attempt < 4; attempt++) {
         fh_error e2;
         fh_error_clear(&e2);
-        int rc = fem_inertia_tree(K, M, s, tree, order, count, st, &e2);
+        int rc = fem_inertia_tree(K, M, s, fo, tree, order, count, st, &e2);
         if (rc == 0) {
             *s_used = s;
             return 0;

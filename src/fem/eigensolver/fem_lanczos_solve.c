@@ -81,12 +81,12 @@ static int mass_survey(const fem_csc *K, const fem_csc *M, int nev, double *c, f
     return 0;
 }
 
-static int factor_main(const fem_csc *K, const fem_csc *M, double sigma, fem_factor **F,
-                       int *bad_eq, fh_error *err)
+static int factor_main(const fem_csc *K, const fem_csc *M, double sigma, const fem_factor_options *fo,
+                       fem_factor **F, int *bad_eq, fh_error *err)
 {
     fem_factor_kind kind = sigma <= 0 ? FEM_FACTOR_LLT : FEM_FACTOR_LDLT;
     int bad = -1;
-    int rc = fem_factor_new(K, M, sigma, kind, F, &bad, err);
+    int rc = fem_factor_new_opts(K, M, sigma, kind, fo, F, &bad, err);
     if (rc == 0) {
         /* A massless mechanism need not break the LL^T down in floating point: its pivot
          * comes out as rounding. A rigid motion with mass keeps a pivot ratio of the order
@@ -149,6 +149,7 @@ typedef struct run_state {
     int *order;       /* the LL^T's fill-reducing order, kept for the Sturm counts (NULL: none) */
     fem_mf_tree *tree;  /* the LL^T's supernodes, kept for the Sturm counts (NULL: none) */
     int no_sturm;     /* fem_modes_opts.no_sturm */
+    const fem_factor_options *fopt;   /* fem_modes_opts.factor_opts */
 } run_state;
 
 /* The testing hook: forgets mode k (1-based) of those found. */
@@ -257,7 +258,7 @@ static int sturm(const fem_csc *K, const fem_csc *M, run_state *st, double s, in
          * the matrix's own analysis (4 fronts), 5 times the time; the analysis costs less
          * than a tenth of the difference. */
         if (st->tree && st->tree->merged_root) {
-            fem_mf_tree *own = fem_factor_analysed_tree(K);
+            fem_mf_tree *own = fem_factor_analysed_tree(K, st->fopt);
             if (own) { fem_mf_tree_free(st->tree); st->tree = own; }
         }
         if (!st->tree) {
@@ -269,7 +270,7 @@ static int sturm(const fem_csc *K, const fem_csc *M, run_state *st, double s, in
     double t0 = fh_now();
     fem_factor_stats fs;
     memset(&fs, 0, sizeof fs);
-    int rc = fem_lz_sturm(K, M, s, st->order, st->tree, cnt, s_used, &fs, err);
+    int rc = fem_lz_sturm(K, M, s, st->fopt, st->order, st->tree, cnt, s_used, &fs, err);
     if (!rc) md->sturm_own_ldlt = fs.own_ldlt;
     double dt = fh_now() - t0;
     md->check_s += dt;
@@ -287,7 +288,7 @@ static int converge(const fem_csc *K, const fem_csc *M, int count0, int nev, int
     if (nwant > n) nwant = n;
     for (int attempt = 0; attempt < 5; attempt++) {
         if (!st->F) {                     /* freed for the last Sturm count: made again */
-            int rc = factor_main(K, M, st->sigma, &st->F, NULL, err);
+            int rc = factor_main(K, M, st->sigma, st->fopt, &st->F, NULL, err);
             if (rc) return rc;
             st->own = 1;
             md->nfactor++;
@@ -389,11 +390,11 @@ int fem_modes_solve_eq(const fem_csc *K, const fem_csc *M, const fem_modes_opts 
     fem_modes *md = calloc(1, sizeof *md);
     if (!md) { if (opts->take_factor) fem_factor_free(given); return fh_fail(err, FH_EXIT_FAILED, "out of memory"); }
     run_state st = { NULL, NULL, NULL, 0, 0, 0, c, 0, opts->block, sigma, given, opts->take_factor,
-                     opts->test_drop_mode, NULL, NULL, opts->no_sturm };
+                     opts->test_drop_mode, NULL, NULL, opts->no_sturm, opts->factor_opts };
     if (given && (!opts->has_sigma || fem_factor_n(given) != K->n))
         rc = fh_fail(err, FH_EXIT_FAILED, "modes: a factorisation given without its shift, or of another size");
     else if (!given) {
-        rc = factor_main(K, M, sigma, &st.F, bad_eq, err);
+        rc = factor_main(K, M, sigma, st.fopt, &st.F, bad_eq, err);
         st.own = 1;
         md->nfactor = 1;
     }

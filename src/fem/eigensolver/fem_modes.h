@@ -29,6 +29,9 @@ typedef struct fem_modes_opts {
     int block;              /* Lanczos block size, right-hand sides per solve (0: the default,
                                fem_lz_default_block: 4, and 8 from 21 modes on; 1:
                                single-vector Lanczos) */
+    const fem_factor_options *factor_opts;  /* the options of the factorisations this solve
+                               makes (the Lanczos factor, the Sturm counts' LDL^T); NULL: the
+                               defaults. Read during the call only */
 } fem_modes_opts;
 
 typedef struct fem_modes {

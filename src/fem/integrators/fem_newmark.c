@@ -34,6 +34,7 @@ struct fem_newmark {
     const fem_coupling *cp;
     fem_csc *owned;                 /* K + (cM/cK) M + ... when an explicit C is given */
     fem_factor *F;
+    fem_factor_options fopt;     /* K_eff's factorisation options (fem_newmark_opts.factor_opts) */
     double cK;                      /* K_eff = cK * (factorised matrix) */
     double dt, alpha, beta, gamma, a0, a1, ar, br;
     int fused;                      /* K and M share one pattern */
@@ -136,7 +137,7 @@ static int factorise(fem_newmark *nm, fh_error *err)
         A = next; B = NULL; sigma = 0.0;
     }
     rc = nm->F ? fem_factor_refactor(nm->F, A, B, sigma, &bad, err)
-               : fem_factor_new(A, B, sigma, FEM_FACTOR_LLT, &nm->F, &bad, err);
+               : fem_factor_new_opts(A, B, sigma, FEM_FACTOR_LLT, &nm->fopt, &nm->F, &bad, err);
     fem_csc_free(prev);
     if (rc) {
         if (bad >= 0) fh_error_prefix(err, "effective matrix of the time integration (equation %d): ", bad);
@@ -164,6 +165,7 @@ int fem_newmark_new(const fem_csc *K, const fem_csc *M, const fem_coupling *cp, 
     if (!nm) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     int n = K->n, np = cp ? cp->np : 0;
     nm->n = n; nm->np = np; nm->K = K; nm->M = M; nm->C = o->C; nm->cp = cp;
+    nm->fopt = *fem_factor_options_or_default(o->factor_opts);
     nm->dt = o->dt; nm->alpha = o->hht_alpha; nm->beta = beta; nm->gamma = gamma;
     nm->a0 = 1 / (beta * o->dt * o->dt); nm->a1 = gamma / (beta * o->dt);
     nm->ar = o->rayleigh_alpha; nm->br = o->rayleigh_beta;

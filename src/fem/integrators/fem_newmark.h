@@ -46,6 +46,8 @@ typedef struct fem_newmark_opts {
        factor: k extra solves once, O(k n) a step); no coupling part. */
     const fem_modes *modes;
     const double *modal_zeta;    /* modes->nev ratios, or NULL */
+    const fem_factor_options *factor_opts;   /* K_eff's factorisation (NULL: the defaults);
+                                    copied by fem_newmark_new, kept for every refactorisation */
 } fem_newmark_opts;
 
 typedef struct fem_newmark_stats {

@@ -11,6 +11,7 @@ static fem_factor_options g_opts = { .ordering = FEM_ORDER_BEST };
 
 void fem_factor_set_options(const fem_factor_options *o) { if (o) g_opts = *o; }
 const fem_factor_options *fem_factor_get_options(void) { return &g_opts; }
+const fem_factor_options *fem_factor_options_or_default(const fem_factor_options *o) { return o ? o : &g_opts; }
 
 static const char *const order_names[] = { "amd", "metis", "nesdis", "best" };
 

@@ -9,6 +9,7 @@
  * bridge): see defaults() below. */
 #include "fem/solvers/fem_inertia.h"
 #include "fem/solvers/fem_solver_mumps.h"
+#include "fem/solvers/fem_factor_fit.h"
 #include "fem/solvers/fem_multifrontal.h"
 #include <cholmod.h>
 #include <math.h>
@@ -28,11 +29,12 @@
  * Scaling off (ICNTL(8) = 0) and a 20 % margin measured the same within the noise of the
  * loaded machine (the -noscale and -ws20 settings of bench_solve_bw), so the defaults stay;
  * none of these changes the exact inertia. */
-static fem_mumps_inertia_opts defaults(const int *order)
+static fem_mumps_inertia_opts defaults(const int *order, const fem_factor_options *fo)
 {
-    fem_ordering o = fem_factor_get_options()->ordering;
-    fem_mumps_inertia_opts d = { order, o == FEM_ORDER_METIS || o == FEM_ORDER_NESDIS ? 5 : 0, FEM_MUMPS_KEEP,
-                                 FEM_MUMPS_KEEP, FEM_MUMPS_KEEP };
+    fem_ordering o = fem_factor_options_or_default(fo)->ordering;
+    fem_mumps_inertia_opts d = { .order = order, .icntl7 = o == FEM_ORDER_METIS || o == FEM_ORDER_NESDIS ? 5 : 0,
+                                 .icntl8 = FEM_MUMPS_KEEP, .icntl12 = FEM_MUMPS_KEEP, .icntl14 = FEM_MUMPS_KEEP,
+                                 .factor_opts = fo };
     return d;
 }
 
@@ -85,8 +87,8 @@ int fem_pattern_order(const fem_csc *A, fem_ordering o, int *order, fh_error *er
     return 0;
 }
 
-int fem_inertia_ordered(const fem_csc *K, const fem_csc *M, double sigma, const int *order, int *negative,
-                        fem_factor_stats *st, fh_error *err)
+int fem_inertia_ordered(const fem_csc *K, const fem_csc *M, double sigma, const fem_factor_options *fo,
+                        const int *order, int *negative, fem_factor_stats *st, fh_error *err)
 {
     fem_factor_stats tmp;
     if (!st) st = &tmp;
@@ -95,18 +97,18 @@ int fem_inertia_ordered(const fem_csc *K, const fem_csc *M, double sigma, const 
     int rc;
     fem_csc *A = shifted(K, M, sigma, &rc, err);
     if (rc) return rc;
-    fem_mumps_inertia_opts o = defaults(order);
+    fem_mumps_inertia_opts o = defaults(order, fo);
     rc = fem_mumps_inertia_with(A ? A : K, &o, negative, st, err);
     fem_csc_free(A);
     return rc;
 }
 
-int fem_inertia_tree(const fem_csc *K, const fem_csc *M, double sigma, const fem_mf_tree *tree,
-                     const int *order, int *negative, fem_factor_stats *st, fh_error *err)
+int fem_inertia_tree(const fem_csc *K, const fem_csc *M, double sigma, const fem_factor_options *fo,
+                     const fem_mf_tree *tree, const int *order, int *negative, fem_factor_stats *st, fh_error *err)
 {
     fem_factor_stats tmp;
     if (!st) st = &tmp;
-    if (!tree) return fem_inertia_ordered(K, M, sigma, order, negative, st, err);
+    if (!tree) return fem_inertia_ordered(K, M, sigma, fo, order, negative, st, err);
     fem_mf_result r;
     int rc = fem_mf_inertia(tree, K, M, sigma, 2, &r, err);
     if (rc) return rc;
@@ -121,14 +123,14 @@ int fem_inertia_tree(const fem_csc *K, const fem_csc *M, double sigma, const fem
         st->own_ldlt = 1;
         return 0;
     }
-    rc = fem_inertia_ordered(K, M, sigma, tree->perm, negative, st, err);
+    rc = fem_inertia_ordered(K, M, sigma, fo, tree->perm, negative, st, err);
     st->factor_s += r.seconds;   /* the refused attempt's time counts too */
     st->own_ldlt = 0;
     return rc;
 }
 
-int fem_inertia(const fem_csc *K, const fem_csc *M, double sigma, int *negative, fem_factor_stats *st,
-                fh_error *err)
+int fem_inertia(const fem_csc *K, const fem_csc *M, double sigma, const fem_factor_options *fo, int *negative,
+                fem_factor_stats *st, fh_error *err)
 {
-    return fem_inertia_ordered(K, M, sigma, NULL, negative, st, err);
+    return fem_inertia_ordered(K, M, sigma, fo, NULL, negative, st, err);
 }

@@ -448,7 +448,7 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
     if (!F) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     F->kind = kind;
     F->method.method = "none";
-    F->opt = o ? *o : *fem_factor_get_options();
+    F->opt = *fem_factor_options_or_default(o);
     F->opt.solve_threads = solve_threads_of(F->opt.solve_threads);
     /* all equations last is no constraint (and CAMD aborts on it for n = 1) */
     if (nlast > 0 && nlast < K->n && kind == FEM_FACTOR_LLT) {
@@ -477,7 +477,7 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
     F->pend_K = K; F->pend_M = M; F->pend_sigma = sigma;
     if (F->use_mumps) {
         rc = fem_factor_fill_values(F, err);
-        if (!rc) rc = mumps_check_llt(F, fem_mumps_new(F->A, &F->mu, &F->st, err), err);
+        if (!rc) rc = mumps_check_llt(F, fem_mumps_new(F->A, &F->opt, &F->mu, &F->st, err), err);
         if (rc) { fem_factor_free(F); return rc; }
         F->pend_K = F->pend_M = NULL;
         F->analysed = F->ok = 1;
@@ -505,9 +505,9 @@ int fem_factor_new_opts(const fem_csc *K, const fem_csc *M, double sigma, fem_fa
 }
 
 int fem_factor_new_last(const fem_csc *K, const fem_csc *M, double sigma, const int *last, int nlast,
-                        fem_factor **out, int *bad_col, fh_error *err)
+                        const fem_factor_options *o, fem_factor **out, int *bad_col, fh_error *err)
 {
-    return factor_new(K, M, sigma, FEM_FACTOR_LLT, last, nlast, NULL, out, bad_col, err);
+    return factor_new(K, M, sigma, FEM_FACTOR_LLT, last, nlast, o, out, bad_col, err);
 }
 
 static int same_pattern(const fem_csc *a, const fem_csc *b)
@@ -718,14 +718,14 @@ int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, f
     return rc;
 }
 
-fem_mf_tree *fem_factor_analysed_tree(const fem_csc *A)
+fem_mf_tree *fem_factor_analysed_tree(const fem_csc *A, const fem_factor_options *opts)
 {
     fem_factor F;
     memset(&F, 0, sizeof F);
     fem_factor_ch_start(&F, 0);
     F.n = A->n;
     F.A = A;
-    fem_ordering o = fem_factor_get_options()->ordering;
+    fem_ordering o = fem_factor_options_or_default(opts)->ordering;
     fh_error e;
     fh_error_clear(&e);
     fem_mf_tree *t = NULL;

@@ -83,6 +83,8 @@ typedef struct fem_factor_options {
     fem_solve_code solve;  /* who solves with an in-core supernodal LL^T (FEM_SOLVE_OWN default) */
     int solve_threads;     /* the own solve's threads, 1 or 2 (0: 2) */
 } fem_factor_options;
+/* The defaults, as an initialiser: fem_factor_options o = FEM_FACTOR_DEFAULTS; */
+#define FEM_FACTOR_DEFAULTS { .ordering = FEM_ORDER_BEST }
 #define FEM_FIT_LANCZOS_DEFAULT 186   /* fem_lz_memory_vectors(20, 4), src/fem/eigensolver/fem_lanczos.h */
 
 /* How a factor's last successful factorisation was made, for reports (the modes' JSON
@@ -102,6 +104,8 @@ typedef struct fem_factor_method {
  * memory from the environment, in core unless it will not fit, the own solve on two threads. */
 void fem_factor_set_options(const fem_factor_options *o);
 const fem_factor_options *fem_factor_get_options(void);
+/* The options a factorisation reads: o, or the defaults where o is NULL. */
+const fem_factor_options *fem_factor_options_or_default(const fem_factor_options *o);
 /* "amd", "metis", "nesdis", "best" <-> the enum; parse returns 0, or -1 for another name. */
 int fem_ordering_parse(const char *s, fem_ordering *o);
 const char *fem_ordering_name(fem_ordering o);
@@ -175,7 +179,7 @@ int fem_factor_new_opts(const fem_csc *K, const fem_csc *M, double sigma, fem_fa
  * 63 rows cost no fill, 1.987e8 entries and 125 GFLOP either way). Out of core or MUMPS
  * factors ignore `last`. */
 int fem_factor_new_last(const fem_csc *K, const fem_csc *M, double sigma, const int *last, int nlast,
-                        fem_factor **out, int *bad_col, fh_error *err);
+                        const fem_factor_options *o, fem_factor **out, int *bad_col, fh_error *err);
 /* The trailing r x r lower block of an in-core supernodal LL^T when its last r columns lie in
  * its last supernode with nothing below it (a dense block): cols[j] (r of them) points into
  * the factor's own values at the diagonal of the block's column j, its r - j entries down
@@ -225,9 +229,9 @@ int fem_factor_order(const fem_factor *F, int *order);
  * ops' tree, e.g. a bordered factor's, fem_bordered.h), or when out of memory. */
 struct fem_mf_tree *fem_factor_tree(const fem_factor *F);
 /* The supernodal tree of A's own pattern from an analysis of it alone (no values read, no
- * numeric factorisation): the factor options' ordering, AMD for "best". For a Sturm count
- * whose factor's tree does not fit its matrix well. NULL on failure. */
-struct fem_mf_tree *fem_factor_analysed_tree(const fem_csc *A);
+ * numeric factorisation): o's ordering (NULL: the defaults), AMD for "best". For a Sturm
+ * count whose factor's tree does not fit its matrix well. NULL on failure. */
+struct fem_mf_tree *fem_factor_analysed_tree(const fem_csc *A, const fem_factor_options *o);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
 /* How F's last successful factorisation was made (see fem_factor_method); a factor made by
  * fem_factor_from_ops reports what its ops->method says ("none" without one). */

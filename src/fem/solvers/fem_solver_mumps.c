@@ -24,7 +24,8 @@ struct fem_mumps {
     MUMPS_INT *irn, *jcn;
     int n;
     int slot;                /* the instance's name on the other MPI ranks */
-    int icntl7;              /* ICNTL(7) the analysis uses; -1: from fem_factor_options */
+    int icntl7;              /* ICNTL(7) the analysis uses (from its fem_factor_options' ordering) */
+    double mem_available;    /* its options' memory budget (fem_factor_fit.h; 0: the environment) */
 };
 
 static void call(fem_mumps *mu, int job)
@@ -61,7 +62,7 @@ static int analyse(fem_mumps *mu, const fem_csc *A, fem_factor_stats *st, fh_err
 {
     mu->id.a = A->val;
     /* ICNTL(7) = 1: the order given in PERM_IN (fem_mumps_inertia_with) */
-    mu->id.icntl[6] = mu->id.perm_in ? 1 : mu->icntl7 >= 0 ? mu->icntl7 : fem_ooc_mumps_ordering(fem_factor_get_options()->ordering);
+    mu->id.icntl[6] = mu->id.perm_in ? 1 : mu->icntl7;
     double t0 = fh_now();
     call(mu, JOB_ANALYSE);
     st->analyse_s = fh_now() - t0;
@@ -79,7 +80,7 @@ static int analyse(fem_mumps *mu, const fem_csc *A, fem_factor_stats *st, fh_err
     st->ordering = mu->id.infog[6];
     fem_fit_sizes sz = { "MUMPS LDL^T", fem_ooc_ordering_name(mu->id.infog[6]), A->n, (double)fem_csc_nnz(A),
                          big_count(mu->id.infog[19]), mu->id.rinfog[0], st->mem_needed, ranks, 0, 0,
-                         fem_factor_get_options()->mem_available };
+                         mu->mem_available };
     return fem_factor_fit_check(&sz, err);
 }
 
@@ -110,15 +111,18 @@ static int run(fem_mumps *mu, const fem_csc *A, int job, fem_factor_stats *st, f
     return 0;
 }
 
-/* A MUMPS instance with fehybrid's settings (see the top of the file). */
-static fem_mumps *instance(void)
+/* A MUMPS instance with fehybrid's settings (see the top of the file) and o's ordering and
+ * memory budget (NULL: the defaults). */
+static fem_mumps *instance(const fem_factor_options *o)
 {
     fem_mumps *mu = calloc(1, sizeof *mu);
     if (!mu) return NULL;
+    o = fem_factor_options_or_default(o);
     mu->id.comm_fortran = (MUMPS_INT)fem_mpi_mumps_comm();
     mu->id.par = 1;
     mu->id.sym = 2;
-    mu->icntl7 = -1;
+    mu->icntl7 = fem_ooc_mumps_ordering(o->ordering);
+    mu->mem_available = o->mem_available;
     call(mu, JOB_INIT);
     mu->id.icntl[0] = mu->id.icntl[1] = mu->id.icntl[2] = -1;   /* no output streams */
     mu->id.icntl[3] = 0;
@@ -130,10 +134,11 @@ static fem_mumps *instance(void)
     return mu;
 }
 
-int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_error *err)
+int fem_mumps_new(const fem_csc *A, const fem_factor_options *o, fem_mumps **out, fem_factor_stats *st,
+                  fh_error *err)
 {
     *out = NULL;
-    fem_mumps *mu = instance();
+    fem_mumps *mu = instance(o);
     if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     int rc = set_pattern(mu, A, err);
     if (!rc) rc = analyse(mu, A, st, err);
@@ -149,7 +154,7 @@ int fem_mumps_new(const fem_csc *A, fem_mumps **out, fem_factor_stats *st, fh_er
  * against +283 MB with the factors kept, bench/bench_modes.c). */
 int fem_mumps_inertia(const fem_csc *A, int *negative, fem_factor_stats *st, fh_error *err)
 {
-    fem_mumps *mu = instance();
+    fem_mumps *mu = instance(NULL);
     if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     mu->id.icntl[30] = 1;    /* ICNTL(31): discard the factors */
     int rc = set_pattern(mu, A, err);
@@ -169,7 +174,7 @@ int fem_mumps_inertia(const fem_csc *A, int *negative, fem_factor_stats *st, fh_
 int fem_mumps_inertia_with(const fem_csc *A, const fem_mumps_inertia_opts *o, int *negative,
                            fem_factor_stats *st, fh_error *err)
 {
-    fem_mumps *mu = instance();
+    fem_mumps *mu = instance(o->factor_opts);
     if (!mu) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     MUMPS_INT *perm = NULL;
     mu->id.icntl[30] = 1;    /* ICNTL(31): discard the factors */

@@ -27,7 +27,12 @@ static int attach_set(const fh_case *c, const fem_model *m, fh_error *err)
 }
 
 /* The two unit states solved here: the bare bridge assembled and factorised once. */
-typedef struct units_job { const fh_case *c; const fem_model *m; int attach; } units_job;
+typedef struct units_job {
+    const fh_case *c;
+    const fem_model *m;
+    int attach;
+    const fem_factor_options *fo;
+} units_job;
 
 /* 1 N down at the trolley's wheels (their coupling vector, between rail nodes too) into the
  * second right-hand side f + neq. */
@@ -59,7 +64,7 @@ static int solve_units(void *vjob, double *ug, double *unit, fh_error *err)
     int rc = pipeline_shared_assemble(&tmp, m, err);
     if (!rc) rc = pipeline_shared_free_static_rhs(&tmp, m, c->hoist.g, attach, &f, err);
     if (!rc && attach < 0) rc = wheels_rhs(c, m, tmp.bare, f, err);
-    if (!rc) rc = fem_static_factorise(m, tmp.bare, &F, err);
+    if (!rc) rc = fem_static_factorise(m, tmp.bare, job->fo, &F, err);
     if (!rc) rc = fem_factor_solve(F, f, f + 2 * (size_t)tmp.bare->neq, 2, err);
     if (!rc) rc = pipeline_shared_keep_free_static(&tmp, f + 2 * (size_t)tmp.bare->neq, err);
     if (!rc) {
@@ -161,12 +166,12 @@ static void take_factors(const fh_case *c, const lumped_en13001 *en, pipeline_ra
 
 /* The unit states: the study's (from its reduce), a sweep's cache's (the transient's free
  * static vectors, which are these where the transient's mass is consistent), or solved. */
-static int unit_states(const fh_case *c, const fem_model *m, int attach, const pipeline_shared_system *sh,
-                       struct study_cache *cache, double *own, const double **ug, const double **unit,
-                       pipeline_rated_load *r, fh_error *err)
+static int unit_states(const fh_case *c, const fem_model *m, int attach, const fem_factor_options *fo,
+                       const pipeline_shared_system *sh, struct study_cache *cache, double *own, const double **ug,
+                       const double **unit, pipeline_rated_load *r, fh_error *err)
 {
     size_t n6 = 6 * (size_t)m->nnode;
-    units_job job = { c, m, attach };
+    units_job job = { c, m, attach, fo };
     r->shared = sh && sh->free_u_grav && sh->free_unit && sh->nnode == m->nnode && sh->nelem == m->nelem;
     if (r->shared) { *ug = sh->free_u_grav; *unit = sh->free_unit; return 0; }
     if (cache && !c->transient.lumped_mass) return study_cache_free_static(cache, c, (int)n6, solve_units, &job, ug, unit, err);
@@ -175,8 +180,9 @@ static int unit_states(const fh_case *c, const fem_model *m, int attach, const p
     return solve_units(&job, own, own + n6, err);
 }
 
-int pipeline_rated_load_run(const fh_case *c, const fem_model *m, const pipeline_shared_system *sh,
-                            struct study_cache *cache, pipeline_rated_load *r, fh_error *err)
+int pipeline_rated_load_run(const fh_case *c, const fem_model *m, const fem_factor_options *fo,
+                            const pipeline_shared_system *sh, struct study_cache *cache, pipeline_rated_load *r,
+                            fh_error *err)
 {
     memset(r, 0, sizeof *r);
     double t0 = fh_now();
@@ -189,7 +195,7 @@ int pipeline_rated_load_run(const fh_case *c, const fem_model *m, const pipeline
     double *u = calloc(3 * n6 + 1, sizeof(double));
     if (!u) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     const double *ug = NULL, *unit = NULL;
-    int rc = unit_states(c, m, attach, sh, cache, u + n6, &ug, &unit, r, err);
+    int rc = unit_states(c, m, attach, fo, sh, cache, u + n6, &ug, &unit, r, err);
     /* linear: the factored state is the unit states scaled (unit is 1 N down in all) */
     for (size_t i = 0; !rc && i < n6; i++) u[i] = r->gamma_p_self * ug[i] + r->load_n * unit[i];
     fem_stress_field *sf = NULL;

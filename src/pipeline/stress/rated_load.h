@@ -58,10 +58,11 @@ typedef struct pipeline_rated_load {
 /* The check of case c on the bare bridge m (before the hoist is hung on it). sh: the
  * study's shared system holding the free static vectors of m, or NULL; cache: a sweep's
  * cache (study_cache.h) that keeps them from case to case, or NULL. Neither: they are
- * solved here. */
+ * solved here, factorised under fo (NULL: the defaults). */
 struct study_cache;
-int pipeline_rated_load_run(const fh_case *c, const fem_model *m, const pipeline_shared_system *sh,
-                            struct study_cache *cache, pipeline_rated_load *r, fh_error *err);
+int pipeline_rated_load_run(const fh_case *c, const fem_model *m, const fem_factor_options *fo,
+                            const pipeline_shared_system *sh, struct study_cache *cache, pipeline_rated_load *r,
+                            fh_error *err);
 void pipeline_rated_load_free(pipeline_rated_load *r);
 /* summary.json's rated_load_check members (inside an object the caller opened). */
 void pipeline_rated_load_json(json_writer *w, const pipeline_rated_load *r);

@@ -19,7 +19,7 @@ int pipeline_reduce_girder(const fh_case *c, int quiet, const fh_warn_sink *warn
         return fh_fail(err, FH_EXIT_BADINPUT, "%s: structure.girder_from_mesh needs structure.mesh, the bridge to reduce",
                        c->path);
     int rc = fem_inp_read(c->structure.mesh, warn, bare, err);
-    return rc ? rc : pipeline_reduce_girder_on(c, quiet, *bare, ro, r, NULL, err);
+    return rc ? rc : pipeline_reduce_girder_on(c, quiet, NULL, *bare, ro, r, NULL, err);
 }
 
 /* Wheels between rail nodes: the unit load is the wheels' coupling vector in z, equal
@@ -64,8 +64,8 @@ static int reduce_at_points(const fh_case *c, int quiet, fem_model *bare, fem_re
     return rc;
 }
 
-int pipeline_reduce_girder_on(const fh_case *c, int quiet, fem_model *bare, fem_reduce_opts *ro, fem_reduce_result *r,
-                              pipeline_shared_system *sh, fh_error *err)
+int pipeline_reduce_girder_on(const fh_case *c, int quiet, const fem_factor_options *fo, fem_model *bare,
+                              fem_reduce_opts *ro, fem_reduce_result *r, pipeline_shared_system *sh, fh_error *err)
 {
     int rc;
     if (!pipeline_trolley_given(c) && fem_model_find_set(bare, c->structure.attach, 0) < 0) {   /* the key the user wrote */
@@ -74,6 +74,7 @@ int pipeline_reduce_girder_on(const fh_case *c, int quiet, fem_model *bare, fem_
         return fh_fail(err, FH_EXIT_BADINPUT, "%s: %s", c->path, msg);
     }
     memset(ro, 0, sizeof *ro);
+    ro->factor_opts = fo;
     const lumped_params *h = &c->hoist;
     int attach = -1, between = 0;   /* structure.attach, or the trolley's wheels' nodes (trolley.h) */
     if ((rc = pipeline_trolley_between(bare, c, &between, err))) return rc;

@@ -24,10 +24,12 @@ int pipeline_reduce_girder(const fh_case *c, int quiet, const fh_warn_sink *warn
                            fem_reduce_opts *ro, fem_reduce_result *r, fh_error *err);
 /* The same on the bare bridge the study has read (bare), assembled once into sh
  * (shared_system.h) and reduced on that system, which stays in sh for the study's later
- * models; sh NULL: reduced by itself. */
+ * models; sh NULL: reduced by itself. fo: the factorisations' options (NULL: the defaults;
+ * pipeline_reduce_girder takes the defaults). */
 struct pipeline_shared_system;
-int pipeline_reduce_girder_on(const fh_case *c, int quiet, fem_model *bare, fem_reduce_opts *ro, fem_reduce_result *r,
-                              struct pipeline_shared_system *sh, fh_error *err);
+int pipeline_reduce_girder_on(const fh_case *c, int quiet, const fem_factor_options *fo, fem_model *bare,
+                              fem_reduce_opts *ro, fem_reduce_result *r, struct pipeline_shared_system *sh,
+                              fh_error *err);
 /* The relative difference of the case's [hoist] m1 or c1 from the mesh's reduction past
  * which a study that keeps the case's values warns (a case written for another bridge). */
 #define PIPELINE_GIRDER_COHERENCE 0.05

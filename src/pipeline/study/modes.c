@@ -14,7 +14,7 @@ int pipeline_modes_solve(const fem_model *m, const pipeline_modes_request *a, in
     fem_assembly_opts ao = { .lumped_mass = a->lumped_mass, .want_mass = 1, .prefault_factor = a->factor == NULL };
     int rc = an->sys ? 0 : fem_system_new(m, st, &ao, &an->sys, err);   /* a study may hand one in */
     if (rc) { if (!a->keep_factor) fem_factor_free(a->factor); return rc; }
-    fem_modes_opts o = { .nev = 10, .quiet = a->quiet, .block = a->block };
+    fem_modes_opts o = { .nev = 10, .quiet = a->quiet, .block = a->block, .factor_opts = a->factor_opts };
     if (case_nev > 0) o.nev = case_nev;
     if (st && st->nev > 0) o.nev = st->nev;
     if (a->nev > 0) o.nev = a->nev;

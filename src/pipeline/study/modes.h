@@ -21,6 +21,7 @@ typedef struct pipeline_modes_request {
                                used where no shift and no "every mode up to" is asked */
     int keep_factor;        /* 1: that factor stays the caller's, never freed here (the
                                updating's shape sensitivities solve with it afterwards) */
+    const fem_factor_options *factor_opts;  /* the modes' factorisations (NULL: the defaults) */
 } pipeline_modes_request;
 
 /* One analysis. Timings: sys->assemble_s, md->factor_s, md->lanczos_s, md->check_s. */

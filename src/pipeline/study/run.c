@@ -29,12 +29,18 @@ static void find_vertical_modes(pipeline_structure *s)
 
 /* The reduce on the study's copy of the bridge, on its shared bare system (sh, NULL: by
  * itself); for study_cache_reduce, which a sweep answers from its earlier cases instead. */
-typedef struct reduce_job { const fh_case *c; int quiet; pipeline_structure *s; } reduce_job;
+typedef struct reduce_job {
+    const fh_case *c;
+    int quiet;
+    const fem_factor_options *fo;
+    pipeline_structure *s;
+} reduce_job;
 
 static int reduce_now(void *ctx, fem_reduce_opts *ro, fem_reduce_result *red, fh_error *err)
 {
     const reduce_job *j = ctx;
-    return pipeline_reduce_girder_on(j->c, j->quiet, j->s->model, ro, red, j->s->sharing ? &j->s->shared : NULL, err);
+    return pipeline_reduce_girder_on(j->c, j->quiet, j->fo, j->s->model, ro, red, j->s->sharing ? &j->s->shared : NULL,
+                                     err);
 }
 
 /* Runs before the hoist stage, so that with girder_from_mesh the hoist uses the girder
@@ -61,7 +67,7 @@ static int structure_stage(pipeline_run *run, int quiet, const fh_warn_sink *war
     if (o) s->origin = *o;
     if (!rc) pipeline_girder_default_known(c, s->origin.paper_header);   /* from the bytes read: no second open */
     if (!rc) rc = fem_model_copy(s->bare, &s->model, err);
-    reduce_job job = { c, quiet, s };
+    reduce_job job = { c, quiet, run->factor_opts, s };
     if (!rc) rc = study_cache_reduce(run->cache, c, quiet, reduce_now, &job, share ? &s->shared : NULL, &s->ro, &s->red,
                                      err);
     s->reduce_s = fh_now() - t0 - s->read_s;
@@ -77,7 +83,7 @@ static int structure_stage(pipeline_run *run, int quiet, const fh_warn_sink *war
     s->bare_elements = s->model->nelem;
     /* on the bare bridge, before the hoist is hung on it */
     if (c->stress.check) {
-        rc = pipeline_rated_load_run(c, s->model, share ? &s->shared : NULL,
+        rc = pipeline_rated_load_run(c, s->model, run->factor_opts, share ? &s->shared : NULL,
                                      study_cache_between_cases(run->cache) ? run->cache : NULL, &s->rated, err);
         if (rc) return rc;
         const pipeline_rated_load *q = &s->rated;
@@ -92,7 +98,7 @@ static int structure_stage(pipeline_run *run, int quiet, const fh_warn_sink *war
     rc = pipeline_hang_hoist(s->model, c, err);     /* on the copy the reduce used */
     s->hang_s = fh_now() - t1;
     if (rc) return rc;
-    pipeline_modes_request req = { .quiet = quiet };
+    pipeline_modes_request req = { .quiet = quiet, .factor_opts = run->factor_opts };
     t1 = fh_now();
     if (s->shared.bare) {   /* the hung model's system: the bare one extended by the hoist */
         fem_assembly_opts ao = { 0, 1, 0, 0 };   /* extended, solved with the shared factor */
@@ -112,13 +118,15 @@ static int structure_stage(pipeline_run *run, int quiet, const fh_warn_sink *war
 
 int pipeline_run_stages(const fh_case *c, int quiet, const fh_warn_sink *warn, pipeline_run *r, fh_error *err)
 {
-    return pipeline_run_stages_cached(c, quiet, warn, NULL, 1, 1, r, err);
+    return pipeline_run_stages_cached(c, quiet, warn, NULL, NULL, 1, 1, r, err);
 }
 
 int pipeline_run_stages_cached(const fh_case *c_in, int quiet, const fh_warn_sink *warn, study_cache *cache,
-                               int structure_modes, int share, pipeline_run *r, fh_error *err)
+                               const fem_factor_options *fo, int structure_modes, int share, pipeline_run *r,
+                               fh_error *err)
 {
     memset(r, 0, sizeof *r);
+    r->factor_opts = fo;
     r->c = malloc(sizeof *r->c);
     if (!r->c) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     *r->c = *c_in;

@@ -54,6 +54,8 @@ typedef struct pipeline_run {
                                      reduced girder in [hoist]); owned */
     study_cache *cache;           /* the study's cache: the caller's, or own_cache */
     study_cache *own_cache;       /* made for this run where the caller gave none */
+    const fem_factor_options *factor_opts;   /* every factorisation's options (the caller's;
+                                     NULL: the defaults) */
     pipeline_structure structure;
     pipeline_hoist hoist;
     double hoist_s;               /* wall time of the hoist stage */
@@ -67,8 +69,11 @@ int pipeline_run_stages(const fh_case *c, int quiet, const fh_warn_sink *warn, p
  * sweep gives the one it keeps between cases) and, with structure_modes 0, no modes of the
  * bridge with the hoist hung (structure.an stays empty: an.md NULL). share 0: the bare
  * system and its factorisation are not shared between the models (each assembled and
- * factorised by itself; docs/study_sharing.md). */
+ * factorised by itself; docs/study_sharing.md). fo: the options of every factorisation of the
+ * stages (NULL: the defaults; pipeline_run_stages takes them), held by the caller until
+ * pipeline_run_free. */
 int pipeline_run_stages_cached(const fh_case *c, int quiet, const fh_warn_sink *warn, study_cache *cache,
-                               int structure_modes, int share, pipeline_run *r, fh_error *err);
+                               const fem_factor_options *fo, int structure_modes, int share, pipeline_run *r,
+                               fh_error *err);
 void pipeline_run_free(pipeline_run *r);
 #endif

@@ -56,8 +56,8 @@ int pipeline_study_run(const fh_case *c_in, const pipeline_study_opts *o, pipeli
     if (rc) return rc;
     double t0 = now_s();
     long reads0 = fem_inp_read_count();   /* the meshes read by every stage, counted at the reader */
-    rc = pipeline_run_stages_cached(c, o->quiet, o->warn, o->cache, !o->skip_structure_modes, !o->no_share, &s->run,
-                                    err);
+    rc = pipeline_run_stages_cached(c, o->quiet, o->warn, o->cache, o->factor_opts, !o->skip_structure_modes,
+                                    !o->no_share, &s->run, err);
     double t1 = now_s();
     s->stage_s[0] = t1 - t0;
     s->mesh_reads = (int)(fem_inp_read_count() - reads0);
@@ -67,7 +67,7 @@ int pipeline_study_run(const fh_case *c_in, const pipeline_study_opts *o, pipeli
        bridge the structure stage read and the girder it reduced */
     pipeline_transient_opts to = { .quiet = o->quiet, .out_dir = o->skip_snapshots ? NULL : s->tr_dir, .drive = -1,
                                    .method = -1, .warn = o->warn, .cache = s->run.cache,
-                                   .bare = s->run.structure.bare };
+                                   .bare = s->run.structure.bare, .factor_opts = o->factor_opts };
     rc = fh_mkdir_p(s->tr_dir, err);
     if (!rc) rc = pipeline_transient_shared(c, &to, &s->run.structure.shared, &s->tr, err);  /* the bare system, once */
     if (rc) return rc;

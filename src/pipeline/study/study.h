@@ -25,6 +25,9 @@ typedef struct pipeline_study_opts {
     int no_share;               /* 1: no model shares the bare system or its factorisation
                                    (`fehybrid run --no-share`: the check that sharing changes
                                    no result, docs/study_sharing.md) */
+    const fem_factor_options *factor_opts;   /* the options of every factorisation of the study
+                                   (the command line's, the case's ordering among them; NULL:
+                                   the defaults), held by the caller until pipeline_study_free */
 } pipeline_study_opts;
 
 typedef struct pipeline_study {

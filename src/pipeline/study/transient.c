@@ -267,6 +267,7 @@ typedef struct build {
     double case_value;
     fem_tr_static_case sc;
     struct study_cache *cache;
+    const fem_factor_options *fo;       /* pipeline_transient_opts.factor_opts */
     const pipeline_shared_system *sh;   /* the study's bare bridge, or NULL */
     int mv_n, *mv_node, *mv_dof;        /* moving_force: its static case, the force at mid-rail */
     double *mv_val;
@@ -325,7 +326,7 @@ static int build_displacement(build *b, const fh_case *c, double t_end, fh_error
         if (k < 0) return oom(err);
         st->bc[k].amplitude = ku;
     }
-    return pipeline_tr_free_static(b->m, c, b->attach, b->st.rope_force, b->cache, b->sh, &b->fs, err);
+    return pipeline_tr_free_static(b->m, c, b->attach, b->st.rope_force, b->fo, b->cache, b->sh, &b->fs, err);
 }
 
 /* The rope force F(t) of the lumped model on the drum axle, down (with [travel.trolley] at the
@@ -544,7 +545,7 @@ static int own_girder(fh_case *c, const pipeline_transient_opts *o, fem_model **
     fem_reduce_result red;
     int rc = read_structure(c, o, m, read_s, err);
     if (!rc) rc = fem_model_copy(*m, &bare, err);
-    if (!rc) rc = pipeline_reduce_girder_on(c, o->quiet, bare, &ro, &red, NULL, err);
+    if (!rc) rc = pipeline_reduce_girder_on(c, o->quiet, o->factor_opts, bare, &ro, &red, NULL, err);
     fem_model_free(bare);
     if (!rc) pipeline_girder_into_hoist(c, &red);
     return rc;
@@ -702,6 +703,7 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
     build b;
     memset(&b, 0, sizeof b);
     b.cache = o->cache;
+    b.fo = o->factor_opts;
     b.sh = sh;
     if (!o->bare && c->structure.girder_from_mesh && r->drive != FH_TR_DRIVE_COUPLED && !verification(r->drive))
         rc = own_girder(c, o, &b.m, &r->read_s, err);   /* no study around: the mesh read once here */
@@ -719,6 +721,7 @@ int pipeline_transient_shared(const fh_case *c_in, const pipeline_transient_opts
     if (!rc) {
         driver_opts(c, o, &b, r, t_end, sets, &zeta, &to);
         to.system = shared_sys;
+        to.factor_opts = o->factor_opts;
         to.factor = shared_factor;      /* taken over by the run */
         shared_factor = NULL;
         rc = run_driver(&b, c, o, r, &sn, &to, err);

@@ -29,6 +29,7 @@ typedef struct pipeline_transient_opts {
                                  whose case c carries the girder reduced on it already
                                  (girder_from_mesh); NULL: the transient reads the mesh and,
                                  with girder_from_mesh, reduces it itself */
+    const fem_factor_options *factor_opts;   /* every factorisation's options (NULL: the defaults) */
 } pipeline_transient_opts;
 
 typedef struct pipeline_transient_result {

@@ -16,10 +16,12 @@ typedef struct free_static {
 
 /* fs->u = u_grav + (m3 g + F0) unit, fs->unit = unit (6*nnode each, allocated): the free
  * structure under its self-weight and the hoist's pre-lift load F0, and under 1 N down spread
- * over node set attach; from the study's shared system, else the sweep's cache, else solved. */
+ * over node set attach; from the study's shared system, else the sweep's cache, else solved
+ * (factorised under fo, NULL: the defaults). */
 struct study_cache;
-int pipeline_tr_free_static(const fem_model *m, const fh_case *c, int attach, double F0, struct study_cache *cache,
-                            const pipeline_shared_system *sh, free_static *fs, fh_error *err);
+int pipeline_tr_free_static(const fem_model *m, const fh_case *c, int attach, double F0, const fem_factor_options *fo,
+                            struct study_cache *cache, const pipeline_shared_system *sh, free_static *fs,
+                            fh_error *err);
 /* The mean of component d of the full field over node set `set`. */
 double pipeline_tr_set_mean(const fem_model *m, int set, const double *full, int d);
 /* Adds the static field u to the probe histories and recomputes their peaks. */

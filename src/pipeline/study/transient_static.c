@@ -15,7 +15,12 @@ static int oom(fh_error *err) { return fh_fail(err, FH_EXIT_FAILED, "out of memo
 /* The free structure under its self-weight alone (u_grav) and under 1 N down spread over
  * the attachment set (unit), 6*nnode each: the static state under the hoist's pre-lift load
  * F is u_grav + (m3 g + F) unit, the structure being linear. */
-typedef struct free_static_job { const fem_model *m; const fh_case *c; int attach; } free_static_job;
+typedef struct free_static_job {
+    const fem_model *m;
+    const fh_case *c;
+    int attach;
+    const fem_factor_options *fo;
+} free_static_job;
 
 static int free_static_vectors(void *vjob, double *u_grav, double *unit, fh_error *err)
 {
@@ -26,7 +31,7 @@ static int free_static_vectors(void *vjob, double *u_grav, double *unit, fh_erro
     fem_system *s = NULL;
     fem_factor *F = NULL;
     int rc = fem_system_new(m, NULL, &ao, &s, err);
-    if (!rc) rc = fem_static_factorise(m, s, &F, err);
+    if (!rc) rc = fem_static_factorise(m, s, job->fo, &F, err);
     int n = s ? s->neq : 0, n6 = 6 * m->nnode;
     double *f = calloc(2 * (size_t)n + 1, sizeof(double)), *x = calloc(2 * (size_t)n + 1, sizeof(double));
     if (!rc && (!f || !x)) rc = oom(err);
@@ -59,15 +64,16 @@ static int free_static_vectors(void *vjob, double *u_grav, double *unit, fh_erro
 
 /* fs->u = u_grav + (m3 g + F0) unit, fs->unit = unit: from the study's reduce when it solved
  * them, else from the cache a sweep keeps between cases, else solved here. */
-int pipeline_tr_free_static(const fem_model *m, const fh_case *c, int attach, double F0, struct study_cache *cache,
-                             const pipeline_shared_system *sh, free_static *fs, fh_error *err)
+int pipeline_tr_free_static(const fem_model *m, const fh_case *c, int attach, double F0, const fem_factor_options *fo,
+                            struct study_cache *cache, const pipeline_shared_system *sh, free_static *fs,
+                            fh_error *err)
 {
     int n6 = 6 * m->nnode;
     fs->u = calloc((size_t)n6 + 1, sizeof(double));
     fs->unit = calloc((size_t)n6 + 1, sizeof(double));
     double *ug = calloc((size_t)n6 + 1, sizeof(double));
     if (!fs->u || !fs->unit || !ug) { free(ug); return oom(err); }
-    free_static_job job = { m, c, attach };
+    free_static_job job = { m, c, attach, fo };
     int rc;
     const double *cu = ug, *cunit = fs->unit;
     if (sh && sh->free_u_grav && sh->nnode == m->nnode && sh->nelem == m->nelem) {
