@@ -1,4 +1,4 @@
-/* The factorisation options and the memory check before a numeric factorisation (see
+/* The factorisation options' defaults and the memory check before a numeric factorisation (see
  * fem_factor_fit.h and fem_solver.h). */
 #include "fem/solvers/fem_factor_fit.h"
 #include "fem/solvers/fem_solver.h"
@@ -7,11 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-static fem_factor_options g_opts = { .ordering = FEM_ORDER_BEST };
+static const fem_factor_options defaults = FEM_FACTOR_DEFAULTS;
 
-void fem_factor_set_options(const fem_factor_options *o) { if (o) g_opts = *o; }
-const fem_factor_options *fem_factor_get_options(void) { return &g_opts; }
-const fem_factor_options *fem_factor_options_or_default(const fem_factor_options *o) { return o ? o : &g_opts; }
+const fem_factor_options *fem_factor_options_or_default(const fem_factor_options *o) { return o ? o : &defaults; }
 
 static const char *const order_names[] = { "amd", "metis", "nesdis", "best" };
 

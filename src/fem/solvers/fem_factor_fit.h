@@ -1,4 +1,4 @@
-/* Private to src/fem/solvers: the options every factorisation reads (fem_solver.h) and the
+/* Private to src/fem/solvers: the options' defaults (fem_solver.h) and the
  * check, made from the symbolic analysis before the numeric factorisation, that the factor
  * fits in the memory available, so that a model too large fails at once with its sizes
  * (equations, nnz(K), predicted nnz(L) and flops, memory needed and available) instead of

@@ -57,10 +57,16 @@ typedef enum {
  * cholmod_solve2 on fem_blas_solve_threads BLAS threads. */
 typedef enum { FEM_SOLVE_OWN = 0, FEM_SOLVE_CHOLMOD = 1 } fem_solve_code;
 
-/* A factor's options, copied into it when it is made (fem_factor_new_opts), so that two
- * factors of one process may differ; fem_factor_new takes the process defaults
- * (fem_factor_set_options). Start from *fem_factor_get_options() or fill with designated
- * initialisers: 0 is the default of every field but the ordering (FEM_ORDER_BEST). */
+/* A factor's options, copied into it when it is made (fem_factor_new_opts,
+ * fem_factor_new_last), so that two factors of one process may differ and a factor keeps
+ * what it was made with, refactorisations included. The process holds none: whoever makes a
+ * factor, a Sturm count or an integrator hands its options down with the call (the modes'
+ * fem_modes_opts.factor_opts, fem_newmark_opts, fem_transient_opts, fem_reduce_opts,
+ * fem_static_factorise, fem_inertia; the pipeline's study, transient and modes options),
+ * and the CLI fills one from its command line (and the case's [structure] ordering). NULL
+ * everywhere means the defaults: fem_factor_new takes them. Start from FEM_FACTOR_DEFAULTS
+ * or fill with designated initialisers: 0 is the default of every field but the ordering
+ * (FEM_ORDER_BEST). */
 typedef struct fem_factor_options {
     fem_ordering ordering;
     double mem_available;  /* bytes the factorisation may use; 0: the environment variable
@@ -98,13 +104,9 @@ typedef struct fem_factor_method {
     double mem_counted;
 } fem_factor_method;
 
-/* The process defaults that fem_factor_new and fem_factor_new_last copy into each factor they
- * make (the CLI sets them once, from its options, before any factorisation; a factor keeps
- * what it was made with, refactorisations included). Without a call: the best ordering,
- * memory from the environment, in core unless it will not fit, the own solve on two threads. */
-void fem_factor_set_options(const fem_factor_options *o);
-const fem_factor_options *fem_factor_get_options(void);
-/* The options a factorisation reads: o, or the defaults where o is NULL. */
+/* The options a factorisation reads: o, or the defaults where o is NULL (FEM_FACTOR_DEFAULTS:
+ * the best ordering, memory from the environment, in core unless it will not fit, the own
+ * solve on two threads). */
 const fem_factor_options *fem_factor_options_or_default(const fem_factor_options *o);
 /* "amd", "metis", "nesdis", "best" <-> the enum; parse returns 0, or -1 for another name. */
 int fem_ordering_parse(const char *s, fem_ordering *o);
@@ -164,12 +166,12 @@ typedef struct fem_factor_stats {
  * (r = 1e-11: refused by both analyses). */
 #define FEM_MECHANISM_PIVOT_RATIO 1e-10
 
-/* Factorises K - sigma*M (M may be NULL: factorises K). On failure, err says so and, for
+/* Factorises K - sigma*M (M may be NULL: factorises K) under the default options. On failure, err says so and, for
  * a matrix that is not positive definite under LLT, the column where it broke down is in
  * *bad_col (if bad_col is not NULL) so the caller can name the node and DOF. */
 int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_kind kind,
                    fem_factor **out, int *bad_col, fh_error *err);
-/* The same with this factor's own options (NULL: the process defaults). */
+/* The same with this factor's own options (NULL: the defaults). */
 int fem_factor_new_opts(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_kind kind,
                         const fem_factor_options *o, fem_factor **out, int *bad_col, fh_error *err);
 /* The same LL^T with the nlast equations `last` ordered after all others (CHOLMOD's CAMD,
