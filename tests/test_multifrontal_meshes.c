@@ -144,7 +144,7 @@ static int solve_one_way(const fem_system *s, int way, double *x, const char **m
     fem_factor *F = NULL;
     int rc = fem_factor_new_opts(s->K, s->M, SHIFT, FEM_FACTOR_LLT, &o, &F, NULL, err);
     *method = rc ? "failed" : fem_factor_get_method(F)->method;
-    *threads = fem_testing_numeric_threads_used();
+    *threads = fem_testing_numeric_threads_used(F);
     for (int i = 0; i < s->neq; i++) x[i] = sin(0.37 * i) + 0.1;
     if (!rc) rc = fem_factor_solve(F, x, x, 1, err);
     fem_factor_free(F);

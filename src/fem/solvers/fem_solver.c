@@ -313,7 +313,7 @@ static void pack_for_own_solve(fem_factor *F);
 
 /* Whether the LL^T's numeric factorisation is our own multifrontal one (fem_multifrontal.h)
  * or CHOLMOD's, which tests and bench_solve_bw ask for to compare (fem_testing.h). */
-static int numeric_cholmod = 0, numeric_threads = 2, numeric_threads_used = 0;
+static int numeric_cholmod = 0, numeric_threads = 2;
 int fem_testing_numeric_cholmod(int on)
 {
     int prev = numeric_cholmod;
@@ -326,7 +326,7 @@ int fem_testing_numeric_threads(int n)
     numeric_threads = n == 1 ? 1 : 2;
     return prev;
 }
-int fem_testing_numeric_threads_used(void) { return numeric_threads_used; }
+int fem_testing_numeric_threads_used(const fem_factor *F) { return F ? F->numeric_threads : 0; }
 const cholmod_factor *fem_testing_cholmod_factor(const fem_factor *F)
 {
     return F->mu || F->ooc || F->ops || !F->L || !F->L->is_super ? NULL : F->L;
@@ -354,7 +354,7 @@ static int own_numeric(fem_factor *F, fh_error *err)
     int rc = fem_mf_cholesky(t, K, M, sigma, numeric_threads, L->x, &r, err);
     fem_mf_tree_free(t);
     if (rc) return -1;
-    numeric_threads_used = r.threads;
+    F->numeric_threads = r.threads;
     if (r.refused) return 0;
     L->minor = L->n;
     F->c.status = CHOLMOD_OK;

@@ -55,6 +55,7 @@ struct fem_factor {
     int analysed;            /* the analysis (L's symbolic part, or MUMPS') is that of A's pattern */
     int ok;                  /* the last (re)factorisation succeeded: solves are allowed */
     int own_numeric;         /* the last LL^T's values are our multifrontal one's (own_numeric) */
+    int numeric_threads;     /* the threads its last multifrontal LL^T ran on (fem_testing.h) */
 };
 
 /* CHOLMOD's common block for the int or the long interface (F->wide), and its release. */

@@ -16,9 +16,9 @@
  * multifrontal one (fem_multifrontal.h), the default 0. */
 int fem_testing_numeric_cholmod(int on);
 /* Our multifrontal LL^T on 1 thread or 2 (the default: the tree's heaviest subtrees dealt to
- * two workers where it splits), and how many the last one used. */
+ * two workers where it splits), and how many F's last one used (0: none of ours). */
 int fem_testing_numeric_threads(int n);
-int fem_testing_numeric_threads_used(void);
+int fem_testing_numeric_threads_used(const fem_factor *F);
 /* 1: the Lanczos basis products A^T B and W += A C go through the own kernels
  * (fem_lz_kern.h) at every block width, not only up to the width where they beat dgemm. */
 int fem_testing_lz_all_widths(int on);

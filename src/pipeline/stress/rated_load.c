@@ -27,12 +27,7 @@ static int attach_set(const fh_case *c, const fem_model *m, fh_error *err)
 }
 
 /* The two unit states solved here: the bare bridge assembled and factorised once. */
-typedef struct units_job {
-    const fh_case *c;
-    const fem_model *m;
-    int attach;
-    const fem_factor_options *fo;
-} units_job;
+typedef struct units_job { const fh_case *c; const fem_model *m; int attach; const fem_factor_options *fo; } units_job;
 
 /* 1 N down at the trolley's wheels (their coupling vector, between rail nodes too) into the
  * second right-hand side f + neq. */

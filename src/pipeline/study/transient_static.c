@@ -15,12 +15,8 @@ static int oom(fh_error *err) { return fh_fail(err, FH_EXIT_FAILED, "out of memo
 /* The free structure under its self-weight alone (u_grav) and under 1 N down spread over
  * the attachment set (unit), 6*nnode each: the static state under the hoist's pre-lift load
  * F is u_grav + (m3 g + F) unit, the structure being linear. */
-typedef struct free_static_job {
-    const fem_model *m;
-    const fh_case *c;
-    int attach;
-    const fem_factor_options *fo;
-} free_static_job;
+typedef struct free_static_job { const fem_model *m; const fh_case *c; int attach; const fem_factor_options *fo; }
+    free_static_job;
 
 static int free_static_vectors(void *vjob, double *u_grav, double *unit, fh_error *err)
 {
