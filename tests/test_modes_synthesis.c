@@ -84,7 +84,7 @@ int main(void)
     fem_modes_opts mo;
     memset(&mo, 0, sizeof mo);
     mo.nev = NBARE; mo.has_sigma = 1; mo.quiet = 1;
-    if (!rc && ext) rc = fem_static_factorise(m0, bare, &Kfac, &err);
+    if (!rc && ext) rc = fem_static_factorise(m0, bare, NULL, &Kfac, &err);
     mo.factor = Kfac;
     if (!rc && Kfac) rc = fem_modes_solve(bare->K, bare->M, &mo, &base, &err);
     if (!rc && base) rc = fem_factor_bordered_new(Kfac, bare->K, ext->K, NULL, &F, &err);

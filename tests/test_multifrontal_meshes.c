@@ -137,14 +137,14 @@ static const char *const way_name[NWAY] = { "ours, one thread", "ours, two threa
 /* One way's solution into x (n); the method it reports and the threads ours used. */
 static int solve_one_way(const fem_system *s, int way, double *x, const char **method, int *threads, fh_error *err)
 {
-    fem_factor_options o = *fem_factor_get_options();
+    fem_factor_options o = FEM_FACTOR_DEFAULTS;
     o.index64 = way == WAY_LONG;
     fem_testing_numeric_cholmod(way == WAY_CHOLMOD);
     fem_testing_numeric_threads(way == WAY_ONE ? 1 : 2);
     fem_factor *F = NULL;
     int rc = fem_factor_new_opts(s->K, s->M, SHIFT, FEM_FACTOR_LLT, &o, &F, NULL, err);
-    *method = rc ? "failed" : fem_factor_last_method()->method;
-    *threads = fem_testing_numeric_threads_used();
+    *method = rc ? "failed" : fem_factor_get_method(F)->method;
+    *threads = fem_testing_numeric_threads_used(F);
     for (int i = 0; i < s->neq; i++) x[i] = sin(0.37 * i) + 0.1;
     if (!rc) rc = fem_factor_solve(F, x, x, 1, err);
     fem_factor_free(F);

@@ -78,7 +78,7 @@ int main(void)
         double used;
         rc = fem_sturm_extended(sh->K, sh->M, st->K, st->M, &sp, s, &cnt, &dec, &err);
         if (!rc && dec) {
-            rc = fem_lz_sturm(sh->K, sh->M, s, NULL, NULL, &want, &used, NULL, &err);
+            rc = fem_lz_sturm(sh->K, sh->M, s, NULL, NULL, NULL, &want, &used, NULL, &err);
             decided_n++;
             int base = 0;
             for (int j = 0; j < sp.nmode; j++) base += sp.lambda[j] < s;

@@ -56,6 +56,8 @@ typedef struct fem_reduce_opts {
                                   holds modes of this very K (a sweep's earlier case), the mode
                                   is chosen among them and nothing is solved */
     int keep_nev;
+    const fem_factor_options *factor_opts;   /* the LL^T's and the modes' factorisation options
+                                  (NULL: the defaults); read during the call only */
 } fem_reduce_opts;
 
 #define FEM_REDUCE_MAX_MODES 64

@@ -167,6 +167,9 @@ typedef struct fem_transient_opts {
                                    instead of factorising K; taken over (the run frees it), and
                                    freed unused with a reuse that keeps more than modes, or
                                    without a system */
+    const fem_factor_options *factor_opts;   /* the options of every factorisation the run makes
+                                   (K, K_eff, M, the modes'); NULL: the defaults. Read during
+                                   the call only */
 } fem_transient_opts;
 
 void fem_transient_opts_default(fem_transient_opts *o);

@@ -34,6 +34,9 @@ typedef struct fem_modes_opts {
     int block;              /* Lanczos block size, right-hand sides per solve (0: the default,
                                fem_lz_default_block: 4, and 8 from 21 modes on; 1:
                                single-vector Lanczos) */
+    const fem_factor_options *factor_opts;  /* the options of the factorisations this solve
+                               makes (the Lanczos factor, the Sturm counts' LDL^T); NULL: the
+                               defaults. Read during the call only */
 } fem_modes_opts;
 
 typedef struct fem_modes {
@@ -60,6 +63,8 @@ typedef struct fem_modes {
     double factor_s, lanczos_s, check_s;
     double sturm_s;         /* of check_s: the Sturm counts */
     double solve_s;         /* of lanczos_s: the block solves */
+    fem_factor_method factor_method;   /* how the factor of the solves was last made
+                               (fem_factor_get_method; the JSON timing's factor_method) */
 } fem_modes;
 
 int fem_modes_solve(const fem_csc *K, const fem_csc *M, const fem_modes_opts *opts,

@@ -172,9 +172,10 @@ int fem_factor_ooc_mode(const fem_factor *F)
     return F->opt.ooc;
 }
 
-static fem_factor_method last_method = { "none", 0, 0 };
-const fem_factor_method *fem_factor_last_method(void) { return &last_method; }
-fem_factor_method *fem_factor_method_now(void) { return &last_method; }
+const fem_factor_method *fem_factor_get_method(const fem_factor *F)
+{
+    return F->ops && F->ops->method ? F->ops->method(F->ops_ctx) : &F->method;
+}
 
 /* A's bytes: its values, and its pattern unless it shares K's (counted with K). */
 static double csc_bytes(const fem_csc *A, const fem_csc *K)
@@ -312,7 +313,7 @@ static void pack_for_own_solve(fem_factor *F);
 
 /* Whether the LL^T's numeric factorisation is our own multifrontal one (fem_multifrontal.h)
  * or CHOLMOD's, which tests and bench_solve_bw ask for to compare (fem_testing.h). */
-static int numeric_cholmod = 0, numeric_threads = 2, numeric_threads_used = 0;
+static int numeric_cholmod = 0, numeric_threads = 2;
 int fem_testing_numeric_cholmod(int on)
 {
     int prev = numeric_cholmod;
@@ -325,7 +326,7 @@ int fem_testing_numeric_threads(int n)
     numeric_threads = n == 1 ? 1 : 2;
     return prev;
 }
-int fem_testing_numeric_threads_used(void) { return numeric_threads_used; }
+int fem_testing_numeric_threads_used(const fem_factor *F) { return F ? F->numeric_threads : 0; }
 const cholmod_factor *fem_testing_cholmod_factor(const fem_factor *F)
 {
     return F->mu || F->ooc || F->ops || !F->L || !F->L->is_super ? NULL : F->L;
@@ -353,7 +354,7 @@ static int own_numeric(fem_factor *F, fh_error *err)
     int rc = fem_mf_cholesky(t, K, M, sigma, numeric_threads, L->x, &r, err);
     fem_mf_tree_free(t);
     if (rc) return -1;
-    numeric_threads_used = r.threads;
+    F->numeric_threads = r.threads;
     if (r.refused) return 0;
     L->minor = L->n;
     F->c.status = CHOLMOD_OK;
@@ -408,8 +409,8 @@ static int numeric(fem_factor *F, int *bad_col, fh_error *err)
     if (F->wide) cholmod_l_free_work(&F->c);
     else cholmod_free_work(&F->c);
     pack_for_own_solve(F);
-    last_method.method = F->own_numeric ? "multifrontal_in_core" : "cholmod_in_core";
-    last_method.scratch_bytes = 0;
+    F->method.method = F->own_numeric ? "multifrontal_in_core" : "cholmod_in_core";
+    F->method.scratch_bytes = 0;
     return 0;
 }
 
@@ -420,8 +421,8 @@ static int numeric_ooc(fem_factor *F, fh_error *err)
     int rc = fem_ooc_factorise(F->ooc, F->A, F->opt.scratch, F->ooc_cap, &F->st, err);
     if (rc) return rc;
     F->ok = 1;
-    last_method.method = "mumps_out_of_core";
-    last_method.scratch_bytes = fem_ooc_scratch_bytes(F->ooc);
+    F->method.method = "mumps_out_of_core";
+    F->method.scratch_bytes = fem_ooc_scratch_bytes(F->ooc);
     return 0;
 }
 
@@ -446,7 +447,8 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
     fem_factor *F = calloc(1, sizeof *F);
     if (!F) return fh_fail(err, FH_EXIT_FAILED, "out of memory");
     F->kind = kind;
-    F->opt = o ? *o : *fem_factor_get_options();
+    F->method.method = "none";
+    F->opt = *fem_factor_options_or_default(o);
     F->opt.solve_threads = solve_threads_of(F->opt.solve_threads);
     /* all equations last is no constraint (and CAMD aborts on it for n = 1) */
     if (nlast > 0 && nlast < K->n && kind == FEM_FACTOR_LLT) {
@@ -475,12 +477,12 @@ static int factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_fact
     F->pend_K = K; F->pend_M = M; F->pend_sigma = sigma;
     if (F->use_mumps) {
         rc = fem_factor_fill_values(F, err);
-        if (!rc) rc = mumps_check_llt(F, fem_mumps_new(F->A, &F->mu, &F->st, err), err);
+        if (!rc) rc = mumps_check_llt(F, fem_mumps_new(F->A, &F->opt, &F->mu, &F->st, err), err);
         if (rc) { fem_factor_free(F); return rc; }
         F->pend_K = F->pend_M = NULL;
         F->analysed = F->ok = 1;
-        last_method.method = "mumps_in_core";
-        last_method.scratch_bytes = 0;
+        F->method.method = "mumps_in_core";
+        F->method.scratch_bytes = 0;
         *out = F;
         return 0;
     }
@@ -503,9 +505,9 @@ int fem_factor_new_opts(const fem_csc *K, const fem_csc *M, double sigma, fem_fa
 }
 
 int fem_factor_new_last(const fem_csc *K, const fem_csc *M, double sigma, const int *last, int nlast,
-                        fem_factor **out, int *bad_col, fh_error *err)
+                        const fem_factor_options *o, fem_factor **out, int *bad_col, fh_error *err)
 {
-    return factor_new(K, M, sigma, FEM_FACTOR_LLT, last, nlast, NULL, out, bad_col, err);
+    return factor_new(K, M, sigma, FEM_FACTOR_LLT, last, nlast, o, out, bad_col, err);
 }
 
 static int same_pattern(const fem_csc *a, const fem_csc *b)
@@ -716,14 +718,14 @@ int fem_factor_predict(const fem_csc *A, fem_ordering o, fem_factor_stats *st, f
     return rc;
 }
 
-fem_mf_tree *fem_factor_analysed_tree(const fem_csc *A)
+fem_mf_tree *fem_factor_analysed_tree(const fem_csc *A, const fem_factor_options *opts)
 {
     fem_factor F;
     memset(&F, 0, sizeof F);
     fem_factor_ch_start(&F, 0);
     F.n = A->n;
     F.A = A;
-    fem_ordering o = fem_factor_get_options()->ordering;
+    fem_ordering o = fem_factor_options_or_default(opts)->ordering;
     fh_error e;
     fh_error_clear(&e);
     fem_mf_tree *t = NULL;
@@ -769,6 +771,7 @@ fem_factor *fem_factor_from_ops(int n, const fem_factor_ops *ops, void *ctx, con
     F->ops_ctx = ctx;
     F->n = n;
     F->ok = 1;
+    F->method.method = "none";
     F->st = *st;
     F->st.zero_pivot_col = F->st.min_pivot_col = -1;
     return F;

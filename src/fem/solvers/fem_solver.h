@@ -57,10 +57,16 @@ typedef enum {
  * cholmod_solve2 on fem_blas_solve_threads BLAS threads. */
 typedef enum { FEM_SOLVE_OWN = 0, FEM_SOLVE_CHOLMOD = 1 } fem_solve_code;
 
-/* A factor's options, copied into it when it is made (fem_factor_new_opts), so that two
- * factors of one process may differ; fem_factor_new takes the process defaults
- * (fem_factor_set_options). Start from *fem_factor_get_options() or fill with designated
- * initialisers: 0 is the default of every field but the ordering (FEM_ORDER_BEST). */
+/* A factor's options, copied into it when it is made (fem_factor_new_opts,
+ * fem_factor_new_last), so that two factors of one process may differ and a factor keeps
+ * what it was made with, refactorisations included. The process holds none: whoever makes a
+ * factor, a Sturm count or an integrator hands its options down with the call (the modes'
+ * fem_modes_opts.factor_opts, fem_newmark_opts, fem_transient_opts, fem_reduce_opts,
+ * fem_static_factorise, fem_inertia; the pipeline's study, transient and modes options),
+ * and the CLI fills one from its command line (and the case's [structure] ordering). NULL
+ * everywhere means the defaults: fem_factor_new takes them. Start from FEM_FACTOR_DEFAULTS
+ * or fill with designated initialisers: 0 is the default of every field but the ordering
+ * (FEM_ORDER_BEST). */
 typedef struct fem_factor_options {
     fem_ordering ordering;
     double mem_available;  /* bytes the factorisation may use; 0: the environment variable
@@ -83,24 +89,25 @@ typedef struct fem_factor_options {
     fem_solve_code solve;  /* who solves with an in-core supernodal LL^T (FEM_SOLVE_OWN default) */
     int solve_threads;     /* the own solve's threads, 1 or 2 (0: 2) */
 } fem_factor_options;
+/* The defaults, as an initialiser: fem_factor_options o = FEM_FACTOR_DEFAULTS; */
+#define FEM_FACTOR_DEFAULTS { .ordering = FEM_ORDER_BEST }
 #define FEM_FIT_LANCZOS_DEFAULT 186   /* fem_lz_memory_vectors(20, 4), src/fem/eigensolver/fem_lanczos.h */
 
-/* How the last successful factorisation of this process was made, for reports (the modes'
- * JSON timing): method "cholmod_in_core", "mumps_in_core" or "mumps_out_of_core", and for
- * the last: the scratch bytes its factor files took, and the bytes the fit check counted. */
+/* How a factor's last successful factorisation was made, for reports (the modes' JSON
+ * timing, fem_modes.factor_method): method "multifrontal_in_core", "cholmod_in_core",
+ * "mumps_in_core" or "mumps_out_of_core" ("none" before any succeeded), and for the last:
+ * the scratch bytes its factor files took, and the bytes the fit check counted. A record of
+ * the factor, not of the process: two factors made side by side each report their own. */
 typedef struct fem_factor_method {
     const char *method;
     double scratch_bytes;
     double mem_counted;
 } fem_factor_method;
-const fem_factor_method *fem_factor_last_method(void);
 
-/* The process defaults that fem_factor_new and fem_factor_new_last copy into each factor they
- * make (the CLI sets them once, from its options, before any factorisation; a factor keeps
- * what it was made with, refactorisations included). Without a call: the best ordering,
- * memory from the environment, in core unless it will not fit, the own solve on two threads. */
-void fem_factor_set_options(const fem_factor_options *o);
-const fem_factor_options *fem_factor_get_options(void);
+/* The options a factorisation reads: o, or the defaults where o is NULL (FEM_FACTOR_DEFAULTS:
+ * the best ordering, memory from the environment, in core unless it will not fit, the own
+ * solve on two threads). */
+const fem_factor_options *fem_factor_options_or_default(const fem_factor_options *o);
 /* "amd", "metis", "nesdis", "best" <-> the enum; parse returns 0, or -1 for another name. */
 int fem_ordering_parse(const char *s, fem_ordering *o);
 const char *fem_ordering_name(fem_ordering o);
@@ -159,12 +166,12 @@ typedef struct fem_factor_stats {
  * (r = 1e-11: refused by both analyses). */
 #define FEM_MECHANISM_PIVOT_RATIO 1e-10
 
-/* Factorises K - sigma*M (M may be NULL: factorises K). On failure, err says so and, for
+/* Factorises K - sigma*M (M may be NULL: factorises K) under the default options. On failure, err says so and, for
  * a matrix that is not positive definite under LLT, the column where it broke down is in
  * *bad_col (if bad_col is not NULL) so the caller can name the node and DOF. */
 int fem_factor_new(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_kind kind,
                    fem_factor **out, int *bad_col, fh_error *err);
-/* The same with this factor's own options (NULL: the process defaults). */
+/* The same with this factor's own options (NULL: the defaults). */
 int fem_factor_new_opts(const fem_csc *K, const fem_csc *M, double sigma, fem_factor_kind kind,
                         const fem_factor_options *o, fem_factor **out, int *bad_col, fh_error *err);
 /* The same LL^T with the nlast equations `last` ordered after all others (CHOLMOD's CAMD,
@@ -174,7 +181,7 @@ int fem_factor_new_opts(const fem_csc *K, const fem_csc *M, double sigma, fem_fa
  * 63 rows cost no fill, 1.987e8 entries and 125 GFLOP either way). Out of core or MUMPS
  * factors ignore `last`. */
 int fem_factor_new_last(const fem_csc *K, const fem_csc *M, double sigma, const int *last, int nlast,
-                        fem_factor **out, int *bad_col, fh_error *err);
+                        const fem_factor_options *o, fem_factor **out, int *bad_col, fh_error *err);
 /* The trailing r x r lower block of an in-core supernodal LL^T when its last r columns lie in
  * its last supernode with nothing below it (a dense block): cols[j] (r of them) points into
  * the factor's own values at the diagonal of the block's column j, its r - j entries down
@@ -224,10 +231,13 @@ int fem_factor_order(const fem_factor *F, int *order);
  * ops' tree, e.g. a bordered factor's, fem_bordered.h), or when out of memory. */
 struct fem_mf_tree *fem_factor_tree(const fem_factor *F);
 /* The supernodal tree of A's own pattern from an analysis of it alone (no values read, no
- * numeric factorisation): the factor options' ordering, AMD for "best". For a Sturm count
- * whose factor's tree does not fit its matrix well. NULL on failure. */
-struct fem_mf_tree *fem_factor_analysed_tree(const fem_csc *A);
+ * numeric factorisation): o's ordering (NULL: the defaults), AMD for "best". For a Sturm
+ * count whose factor's tree does not fit its matrix well. NULL on failure. */
+struct fem_mf_tree *fem_factor_analysed_tree(const fem_csc *A, const fem_factor_options *o);
 const fem_factor_stats *fem_factor_get_stats(const fem_factor *F);
+/* How F's last successful factorisation was made (see fem_factor_method); a factor made by
+ * fem_factor_from_ops reports what its ops->method says ("none" without one). */
+const fem_factor_method *fem_factor_get_method(const fem_factor *F);
 int fem_factor_n(const fem_factor *F);
 /* A factor whose solves another module makes (fem_bordered.h: a matrix that differs from a
  * factorised one in a few rows and columns): fem_factor_solve calls ops->solve, and
@@ -239,6 +249,7 @@ typedef struct fem_factor_ops {
     int (*order)(const void *ctx, int *order);
     void (*free)(void *ctx);
     struct fem_mf_tree *(*tree)(const void *ctx);   /* fem_factor_tree; NULL: none */
+    const fem_factor_method *(*method)(const void *ctx);   /* fem_factor_get_method; NULL: "none" */
 } fem_factor_ops;
 fem_factor *fem_factor_from_ops(int n, const fem_factor_ops *ops, void *ctx, const fem_factor_stats *st);
 /* The ctx of a factor made by fem_factor_from_ops with these very ops, else NULL. */

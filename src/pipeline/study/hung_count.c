@@ -7,15 +7,15 @@
 
 /* The count by an LDL^T of the hung K - s M, on a tree of its own analysis (as the modes
  * solve's count on a bordered factor takes, fem_lanczos_solve.c). */
-static int count_ldlt(pipeline_modes *hung, fh_error *err)
+static int count_ldlt(pipeline_modes *hung, const fem_factor_options *fo, fh_error *err)
 {
     fem_modes *md = hung->md;
     const fem_csc *K = hung->sys->K, *M = hung->sys->M;
     double t0 = fh_now(), s_used = md->sturm_shift;
-    fem_mf_tree *tree = fem_factor_analysed_tree(K);
+    fem_mf_tree *tree = fem_factor_analysed_tree(K, fo);
     fem_factor_stats fs;
     memset(&fs, 0, sizeof fs);
-    int cnt = -1, rc = fem_lz_sturm(K, M, md->sturm_shift, NULL, tree, &cnt, &s_used, &fs, err);
+    int cnt = -1, rc = fem_lz_sturm(K, M, md->sturm_shift, fo, NULL, tree, &cnt, &s_used, &fs, err);
     fem_mf_tree_free(tree);
     double dt = fh_now() - t0;
     md->check_s += dt;
@@ -29,7 +29,7 @@ static int count_ldlt(pipeline_modes *hung, fh_error *err)
 }
 
 int pipeline_hung_count(pipeline_modes *hung, const fem_system *drum_sys, const fem_spectrum_at *watch,
-                        fh_error *err)
+                        const fem_factor_options *fo, fh_error *err)
 {
     fem_modes *md = hung->md;
     if (!md || md->sturm_count >= 0) return 0;   /* counted already */
@@ -47,7 +47,7 @@ int pipeline_hung_count(pipeline_modes *hung, const fem_system *drum_sys, const 
         md->sturm_count = cnt;
         md->sturm_own_ldlt = 2;
     } else {
-        int rc = count_ldlt(hung, err);
+        int rc = count_ldlt(hung, fo, err);
         if (rc) return rc;
     }
     if (md->sturm_count != md->sturm_expect)

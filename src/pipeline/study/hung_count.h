@@ -12,7 +12,8 @@
 /* Fills hung->md's sturm_count (and sturm_shift, sturm_own_ldlt: 2 when from the drum
  * model's modes, timings, factorisations); drum_sys: the transient's system (NULL: none
  * shared), watch: its run's view from the drum's DOFs (nmode -1: none). A count that is
- * not the modes found below the shift fails with FH_EXIT_FAILED: a mode was missed. */
+ * not the modes found below the shift fails with FH_EXIT_FAILED: a mode was missed. fo:
+ * the LDL^T's factorisation options where one counts (NULL: the defaults). */
 int pipeline_hung_count(pipeline_modes *hung, const fem_system *drum_sys, const fem_spectrum_at *watch,
-                        fh_error *err);
+                        const fem_factor_options *fo, fh_error *err);
 #endif

@@ -23,6 +23,7 @@ typedef struct pipeline_modes_request {
                                updating's shape sensitivities solve with it afterwards) */
     int defer_sturm;        /* 1: no Sturm count here (fem_modes_opts.defer_sturm): the study's
                                transient settles it (pipeline_transient_opts.hung) */
+    const fem_factor_options *factor_opts;  /* the modes' factorisations (NULL: the defaults) */
 } pipeline_modes_request;
 
 /* One analysis. Timings: sys->assemble_s, md->factor_s, md->lanczos_s, md->check_s. */

@@ -33,6 +33,7 @@ typedef struct pipeline_transient_opts {
                                      left to the transient (sturm_count -1, run.h), it is taken
                                      here: from the run's own checked modes of the drum model
                                      (fem_sturm_extended.h), else by an LDL^T */
+    const fem_factor_options *factor_opts;   /* every factorisation's options (NULL: the defaults) */
 } pipeline_transient_opts;
 
 typedef struct pipeline_transient_result {
