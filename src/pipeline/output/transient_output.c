@@ -2,7 +2,7 @@
 #include "pipeline/output/transient_output.h"
 #include "pipeline/output/travel_output.h"
 #include "pipeline/stress/hotspots.h"
-#include "pipeline/study/transient_check.h"
+#include "pipeline/transient/transient_check.h"
 #include "util/json_file.h"
 #include "util/outfile.h"
 #include <math.h>

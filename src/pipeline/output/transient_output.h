@@ -6,7 +6,7 @@
 #ifndef FH_PIPELINE_TRANSIENT_OUTPUT_H
 #define FH_PIPELINE_TRANSIENT_OUTPUT_H
 #include "fem/fem_transient.h"
-#include "pipeline/study/transient.h"
+#include "pipeline/transient/transient.h"
 #include "util/json.h"
 
 /* DIR/probe_NAME.csv for every probe (and DIR/probe_NAME_nodes.csv with all_nodes). */

@@ -2,8 +2,8 @@
  * DIR/travel.csv and the summary's `travel` object. */
 #ifndef FH_PIPELINE_TRAVEL_OUTPUT_H
 #define FH_PIPELINE_TRAVEL_OUTPUT_H
-#include "pipeline/study/transient.h"
-#include "pipeline/study/travel_loads.h"
+#include "pipeline/transient/transient.h"
+#include "pipeline/transient/travel_loads.h"
 #include "util/json.h"
 #include <stdio.h>
 

@@ -8,7 +8,7 @@
 #include "mesh/mesh_bridge.h"
 #include "pipeline/study/check.h"
 #include "pipeline/study/shared_system.h"
-#include "pipeline/study/transient_synthesis.h"
+#include "pipeline/transient/transient_synthesis.h"
 #include "pipeline/study/trolley.h"
 #include "util/progress.h"
 

@@ -1,6 +1,6 @@
 /* The whole study of `fehybrid CASE.toml [-o DIR]`, as the paper did it: the
  * structure reduced and its modes with the hoist hung (pipeline/study/run.h), the hoist, the
- * hybrid transient (pipeline/study/transient.h), the spectra at every probe (pipeline/study/spectra.h)
+ * hybrid transient (pipeline/transient/transient.h), the spectra at every probe (pipeline/study/spectra.h)
  * and, when the case names a measured record, the comparison with it; then every output
  * into DIR: summary.json (one member per stage), lumped.csv, modes.csv, modes.vtu,
  * transient/, spectra/ and report.html. The command line only parses, calls and prints. */
@@ -10,7 +10,7 @@
 #include "pipeline/study/compare.h"
 #include "pipeline/study/run.h"
 #include "pipeline/study/spectra.h"
-#include "pipeline/study/transient.h"
+#include "pipeline/transient/transient.h"
 
 struct study_cache;
 typedef struct pipeline_study_opts {

@@ -2,7 +2,7 @@
  * in memory and on disk. */
 #define _DEFAULT_SOURCE
 #include "pipeline/study/study_cache.h"
-#include "pipeline/study/coupled_travel.h"
+#include "pipeline/transient/coupled_travel.h"
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>

@@ -1,11 +1,31 @@
-/* The transient's parts that stand by themselves (transient.c runs them): the free
- * structure's static state for the displacement drive (transient_static.c) and the
- * snapshots of the run (transient_snapshots.c). Private to src/pipeline/study. */
+/* The transient's parts that stand by themselves (transient.c runs them): the coupled
+ * drive's hoist side (coupled_drive.c), the free structure's static state for the
+ * displacement drive (transient_static.c) and the snapshots of the run
+ * (transient_snapshots.c). Private to src/pipeline/transient. */
 #ifndef FH_PIPELINE_TRANSIENT_INT_H
 #define FH_PIPELINE_TRANSIENT_INT_H
 #include "case/case.h"
 #include "fem/fem_transient.h"
 #include "pipeline/study/shared_system.h"
+#include "lumped/lumped.h"
+
+/* The coupled drive: the hoist side met at the drum axle D, the structure's coupling channel
+ * (fem_tr_couple) solve and commit with a coupled_ctx as their ctx. */
+typedef struct coupled_ctx {
+    lumped_problem pb;
+    lumped_side *side;
+    double dt, t_n, u_n, v_n;   /* drum axle D, z, total (up positive) at the committed time */
+    double u1, v1;              /* its trial end state */
+    double X;                   /* the last force on D (+z), -rope force */
+    long iters;
+    lumped_sample *rows;
+    int nrows, cap;
+    double max_F, t_max_F;
+} coupled_ctx;
+int pipeline_tr_coupled_solve(void *vctx, double t_next, const double *u_trial, const double *v_trial,
+                              const double *G_u, const double *G_v, double *force, fh_error *err);
+int pipeline_tr_coupled_commit(void *vctx, double t, const double *u, const double *v, const double *a,
+                               fh_error *err);
 
 typedef struct free_static {
     double *u;       /* 6*nnode under self-weight and the hoist's pre-lift load */

@@ -1,5 +1,5 @@
 /* See transient_int.h: the transient's snapshots as .vtu files and their .pvd series. */
-#include "pipeline/study/transient_int.h"
+#include "pipeline/transient/transient_int.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

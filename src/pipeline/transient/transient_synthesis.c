@@ -1,8 +1,8 @@
 /* See transient_synthesis.h. */
-#include "pipeline/study/transient_synthesis.h"
+#include "pipeline/transient/transient_synthesis.h"
 #include <stdio.h>
-#include "pipeline/study/coupled_travel.h"
-#include "pipeline/study/transient.h"
+#include "pipeline/transient/coupled_travel.h"
+#include "pipeline/transient/transient.h"
 
 int pipeline_synthesis_wanted(const fh_case *c)
 {

@@ -1,5 +1,5 @@
 /* See moving_mass.h. The spring's axis is global z, up: gravity acts along -z. */
-#include "pipeline/study/moving_mass.h"
+#include "pipeline/transient/moving_mass.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

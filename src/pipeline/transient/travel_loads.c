@@ -10,7 +10,7 @@
  * rails and the end carriages to the runway. The load is not part of the structure: its
  * inertia reaches the trolley as the rope's force, whose horizontal part the lumped sway
  * gives. Each is one *CLOAD shape times one amplitude table (the hoist's own time grid). */
-#include "pipeline/study/travel_loads.h"
+#include "pipeline/transient/travel_loads.h"
 #include "fem/fem_assembly.h"
 #include <math.h>
 #include <stdio.h>

@@ -2,7 +2,7 @@
  * history at the driver's step times, so that each step's load is the wheels' coupling
  * vector at that step's position times that step's force; between step times the driver
  * interpolates linearly, as for every table. */
-#include "pipeline/study/travel_force.h"
+#include "pipeline/transient/travel_force.h"
 #include "fem/fem_assembly.h"
 #include "fem/fem_moving_load.h"
 #include "pipeline/study/trolley.h"

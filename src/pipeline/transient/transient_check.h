@@ -7,7 +7,7 @@
  * has no modes and the direct one only its numerics). */
 #ifndef FH_PIPELINE_TRANSIENT_CHECK_H
 #define FH_PIPELINE_TRANSIENT_CHECK_H
-#include "pipeline/study/transient.h"
+#include "pipeline/transient/transient.h"
 #include "util/json.h"
 
 typedef struct pipeline_direct_check {

@@ -1,6 +1,6 @@
 /* See transient_int.h: the free structure's static state under the hoist's pre-lift load,
  * over which the displacement drive integrates the motion. */
-#include "pipeline/study/transient_int.h"
+#include "pipeline/transient/transient_int.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

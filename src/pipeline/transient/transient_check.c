@@ -1,5 +1,5 @@
 /* See transient_check.h. */
-#include "pipeline/study/transient_check.h"
+#include "pipeline/transient/transient_check.h"
 #include <stdlib.h>
 #include <string.h>
 

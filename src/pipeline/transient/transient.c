@@ -7,9 +7,9 @@
  * per newton of rope force (one extra static case with the driver's factor of K, or, for the
  * displacement drive, of the free structure). "Unloaded" is F = 0 (the load's weight on the
  * ground), "hanging" is F = m2 g, as the lumped model's q1_unloaded and q1_hanging. */
-#include "pipeline/study/transient.h"
+#include "pipeline/transient/transient.h"
 #include "pipeline/study/hung_count.h"
-#include "pipeline/study/transient_int.h"
+#include "pipeline/transient/transient_int.h"
 #include "fem/fem_assembly.h"
 #include "fem/fem_static.h"
 #include "fem/fem_stress.h"
@@ -21,13 +21,13 @@
 #include "pipeline/stress/hotspots.h"
 #include "pipeline/study/shared_system.h"
 #include "pipeline/study/study_cache.h"
-#include "pipeline/study/travel_force.h"
-#include "pipeline/study/coupled_travel.h"
-#include "pipeline/study/travel_loads.h"
+#include "pipeline/transient/travel_force.h"
+#include "pipeline/transient/coupled_travel.h"
+#include "pipeline/transient/travel_loads.h"
 #include "pipeline/study/trolley.h"
-#include "pipeline/study/transient_synthesis.h"
+#include "pipeline/transient/transient_synthesis.h"
 #include "fem/fem_moving_load.h"
-#include "pipeline/study/moving_mass.h"
+#include "pipeline/transient/moving_mass.h"
 #include "signal/sig_filter.h"
 #include "util/fh_math.h"
 #include "util/outfile.h"
@@ -126,132 +126,6 @@ static int case_hotspots(const fh_case *c, const fem_model *m, int s_set, struct
     int rc = pipeline_hotspots_parse(m, spec, c->stress.npoints, s_set, what, out, err);
     if (!rc) rc = hotspot_categories(c, *out, err);
     return rc;
-}
-
-/* ---- the coupled drive ---- */
-
-typedef struct coupled_ctx {
-    lumped_problem pb;
-    lumped_side *side;
-    double dt, t_n, u_n, v_n;   /* drum axle D, z, total (up positive) at the committed time */
-    double u1, v1;              /* its trial end state */
-    double X;                   /* the last force on D (+z), -rope force */
-    long iters;
-    lumped_sample *rows;
-    int nrows, cap;
-    double max_F, t_max_F;
-} coupled_ctx;
-
-/* The drum axle over the interval: cubic Hermite through (u_n, v_n) and (u1, v1); the
- * hoist's q3 is down positive. */
-static void axle_motion(void *vctx, double t, double *q3, double *v3)
-{
-    const coupled_ctx *c = vctx;
-    double h = c->dt, s = (t - c->t_n) / h;
-    if (s < 0) s = 0;
-    if (s > 1) s = 1;
-    double s2 = s * s, s3 = s2 * s;
-    double u = (2 * s3 - 3 * s2 + 1) * c->u_n + (s3 - 2 * s2 + s) * h * c->v_n + (-2 * s3 + 3 * s2) * c->u1
-             + (s3 - s2) * h * c->v1;
-    double du = ((6 * s2 - 6 * s) * c->u_n + (3 * s2 - 4 * s + 1) * h * c->v_n + (-6 * s2 + 6 * s) * c->u1
-                 + (3 * s2 - 2 * s) * h * c->v1) / h;
-    *q3 = -u;
-    *v3 = -du;
-}
-
-/* Residual of the step's force balance at D for a trial force X: X + F_rope(t_next). */
-static int coupled_residual(coupled_ctx *c, double X, double ut, double vt, double Gu, double Gv, double *R,
-                            fh_error *err)
-{
-    c->u1 = ut + Gu * X;
-    c->v1 = vt + Gv * X;
-    lumped_axle_fn fn = { axle_motion, c };
-    double F_end, F_mean;
-    int rc = lumped_side_trial(c->side, c->dt, &fn, &F_end, &F_mean, err);
-    if (rc) return rc;
-    c->iters++;
-    *R = X + F_end;
-    return 0;
-}
-
-/* The scalar force balance at D, R(X) = X + F_rope(X), is increasing in X with a slope of
- * at least 1 (a force up on D lifts the axle, which stretches the rope: dF/dX >= 0), so
- * the fixed-point step X1 = X0 - R(X0) lands on the other side of the root or on it:
- * [X0, X1] brackets it, and the Illinois variant of regula falsi inside the bracket
- * converges whatever the rope does. F_rope(X) jumps where the rope goes taut exactly at the
- * step's end (F = b_L Delta' there), so the bracket's width ends the search too. The last
- * residual evaluated is at the answer, so the hoist side's trial state goes with it. */
-static int coupled_solve(void *vctx, double t_next, const double *u_trial, const double *v_trial, const double *G_u,
-                         const double *G_v, double *force, fh_error *err)
-{
-    coupled_ctx *c = vctx;
-    double ut = u_trial[0], vt = v_trial[0], Gu = G_u[0], Gv = G_v[0];
-    double scale = fmax(c->pb.p.m2 * c->pb.p.g, fabs(c->X)), tol = 1e-10 * scale, width = 1e-12 * scale;
-    double a = c->X, fa, b, fb;
-    int rc = coupled_residual(c, a, ut, vt, Gu, Gv, &fa, err);
-    if (rc) return rc;
-    if (fabs(fa) <= tol) { force[0] = c->X = a; return 0; }
-    b = a - fa;
-    rc = coupled_residual(c, b, ut, vt, Gu, Gv, &fb, err);
-    if (rc) return rc;
-    for (int expand = 0; fa * fb > 0 && fabs(fb) > tol; expand++) {   /* not bracketed: step on */
-        if (expand >= 40)
-            return fh_fail(err, FH_EXIT_FAILED, "coupled drive: no bracket for the rope force at t = %.6g s "
-                           "(residual %.3g N); a smaller transient.dt_s may help", t_next, fb);
-        double step = 2 * (b - a);
-        a = b; fa = fb; b = a + step;
-        rc = coupled_residual(c, b, ut, vt, Gu, Gv, &fb, err);
-        if (rc) return rc;
-    }
-    double x = b, fx = fb;
-    for (int it = 0; fabs(fx) > tol && fabs(b - a) > width; it++) {
-        if (it >= 200)
-            return fh_fail(err, FH_EXIT_FAILED, "coupled drive: the rope force did not converge at t = %.6g s "
-                           "(residual %.3g N)", t_next, fx);
-        x = b - fb * (b - a) / (fb - fa);
-        if (!(x > fmin(a, b) && x < fmax(a, b))) x = 0.5 * (a + b);
-        rc = coupled_residual(c, x, ut, vt, Gu, Gv, &fx, err);
-        if (rc) return rc;
-        if (fx * fb < 0) { a = b; fa = fb; }
-        else fa *= 0.5;                            /* Illinois: the end kept twice is halved */
-        b = x; fb = fx;
-    }
-    force[0] = x;
-    c->X = x;
-    return 0;
-}
-
-static int coupled_record(coupled_ctx *c, fh_error *err)
-{
-    if (c->nrows == c->cap) {
-        int cap = c->cap ? 2 * c->cap : 4096;
-        lumped_sample *n = realloc(c->rows, sizeof *n * (size_t)cap);
-        if (!n) return oom(err);
-        c->rows = n; c->cap = cap;
-    }
-    lumped_sample *s = &c->rows[c->nrows++];
-    lumped_side_sample(c->side, s);
-    s->t = c->t_n;
-    s->q3 = -c->u_n;
-    s->v3 = -c->v_n;
-    if (s->rope_force > c->max_F) { c->max_F = s->rope_force; c->t_max_F = s->t; }
-    return 0;
-}
-
-static int coupled_commit(void *vctx, double t, const double *u, const double *v, const double *a, fh_error *err)
-{
-    coupled_ctx *c = vctx;
-    (void)a;
-    if (!c->side) {   /* the initial state: the hoist side starts at rest with D where it is */
-        int rc = lumped_side_new(&c->pb, -u[0], &c->side, err);
-        if (rc) return rc;
-    } else {
-        lumped_side_commit(c->side, c->dt);
-    }
-    c->t_n = t;
-    c->u_n = u[0];
-    c->v_n = v[0];
-    return coupled_record(c, err);
 }
 
 /* ---- the run ---- */
@@ -662,8 +536,8 @@ static int run_driver(build *b, const fh_case *c, const pipeline_transient_opts 
     }
     if (r->drive == FH_TR_DRIVE_COUPLED) {
         static const int dof3 = 3;
-        to->couple = (fem_tr_couple){ .n = 1, .node = &b->drum, .dof = &dof3, .solve = coupled_solve,
-                                      .commit = coupled_commit, .ctx = &b->cc };
+        to->couple = (fem_tr_couple){ .n = 1, .node = &b->drum, .dof = &dof3, .solve = pipeline_tr_coupled_solve,
+                                      .commit = pipeline_tr_coupled_commit, .ctx = &b->cc };
         double f0 = -b->st.rope_force;
         to->couple.force0 = &f0;
         if (!rc && b->riding) rc = pipeline_coupled_travel_opts(&b->ct, b->m, &to->couple, f0, to, err);

@@ -11,7 +11,7 @@
  *     q* = G_D (m3 (A - g) + alpha m3 V + phi),  q' = a1 q - V,
  * which is the fixed axle's y = y* + G X the hoist side's search takes (without damping
  * G_D = 1 / (m3 a0 + c3 / (1 + Gu c3))). */
-#include "pipeline/study/coupled_travel.h"
+#include "pipeline/transient/coupled_travel.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
