@@ -31,6 +31,7 @@ awk -v m="$machine" -v d="$date" -v c="$commit" '
   match($0, /^(bench_[a-z_]+):/) { cur = substr($0, RSTART, RLENGTH - 1) }
   /^lumped (rk4|adaptive) [0-9]+ s lift:/                 { row("bench_lumped", $0); next }
   /^inp read /                                            { row("bench_inp_read", $0); next }
+  /^oma ssi-cov [0-9]+ channels/                          { row("bench_oma", $0); next }
   /assembly [0-9.]+ s, ordering \+ analysis/              { row("bench_static", $0); next }
   /^ +[0-9]+ modes: factorise .* total/                   { row("bench_modes", $0); next }
   /^ +S4 +[0-9]+ x +[0-9]+ .*ccx\/fehybrid/               { row("bench_modes", $0); next }
