@@ -1,5 +1,5 @@
 /* The rigid-body inertia load of a structure that its supports accelerate (the bridge's
- * travel, src/pipeline/study/travel_loads.c, through fem_rigid_inertia): a plate deck of
+ * travel, src/pipeline/transient/travel_loads.c, through fem_rigid_inertia): a plate deck of
  * S4 with a B31 rib and a point mass, simply supported at its four corners, under a uniform
  * acceleration a along y and along x, with the consistent and with the lumped mass. The load
  * -M r a sums to -m a and the static reactions to +m a, m the deck's mass computed here from

@@ -1,4 +1,4 @@
-/* pipeline_transient_checked (src/pipeline/study/transient_check.h), the comparison behind
+/* pipeline_transient_checked (src/pipeline/transient/transient_check.h), the comparison behind
  * `fehybrid transient --check-direct`, held against the same case run by each method on
  * its own through pipeline_transient: its direct run is that run (every probe's history
  * bit for bit), and its raw figures are recomputed here from the two runs' histories: the
@@ -8,7 +8,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include "pipeline/study/transient_check.h"
+#include "pipeline/transient/transient_check.h"
 #include "testlib.h"
 
 static const char *const sets[] = { "transient.end_s=0.1", "transient.nmodes=20" };

@@ -7,6 +7,7 @@
 #include <string.h>
 #include "fem/integrators/fem_modal_ritz.h"
 #include "fem/solvers/fem_bordered.h"
+#include "util/fh_math.h"
 #include "util/progress.h"
 
 static int oom(fh_error *err) { return fh_fail(err, FH_EXIT_FAILED, "mode synthesis: out of memory"); }
@@ -204,7 +205,7 @@ static int ritz_modes(const cms *c, const double *W, const double *lam, int nev,
     for (int j = 0; j < nev; j++) {
         for (int i = 0; i < c->p; i++) md->phi[(size_t)j * n + n0 + i] = W[(size_t)j * nb + m0 + 2 * r + i];
         md->omega2[j] = lam[j];
-        md->freq_hz[j] = sqrt(lam[j]) / (2 * 3.14159265358979323846);
+        md->freq_hz[j] = sqrt(lam[j]) / (2 * FH_PI);
     }
     *out = md;
     return 0;
@@ -234,8 +235,8 @@ static int solve_pencil(cms *c, int nev, fem_modes **out, int *nkept, fh_error *
                      "the %d modes asked for", nz, nev);
     if (!rc && c->m0 > 0 && lam[nev - 1] > c->w2[c->m0 - 1])
         rc = fh_fail(err, FH_EXIT_BADINPUT, "mode synthesis: mode %d at %.4g Hz lies past the highest base mode "
-                     "(%.4g Hz); more base modes are needed", nev, sqrt(lam[nev - 1]) / (2 * 3.14159265358979323846),
-                     sqrt(c->w2[c->m0 - 1]) / (2 * 3.14159265358979323846));
+                     "(%.4g Hz); more base modes are needed", nev, sqrt(lam[nev - 1]) / (2 * FH_PI),
+                     sqrt(c->w2[c->m0 - 1]) / (2 * FH_PI));
     for (int j = 0; !rc && j < nev; j++)
         for (int a = 0; a < nb; a++) W[(size_t)j * nb + a] *= s[a];
     if (!rc) rc = ritz_modes(c, W, lam, nev, out, err);
